@@ -1,0 +1,56 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
+cmake_minimum_required(VERSION 3.16)
+project(Shape_interpolation VERSION 0.1.0 LANGUAGES CXX)
+
+option(SHAPE_INTERPOLATION_BUILD_EXAMPLES "Build the examples and the shape_interpolate program" ON)
+option(SHAPE_INTERPOLATION_BUILD_TESTS "Build the test suite" ON)
+option(SHAPE_INTERPOLATION_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(CGAL_Eigen3_support)
+
+# The header-only library.
+add_library(Shape_interpolation INTERFACE)
+add_library(Shape_interpolation::Shape_interpolation ALIAS Shape_interpolation)
+target_include_directories(Shape_interpolation INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(Shape_interpolation INTERFACE cxx_std_17)
+target_link_libraries(Shape_interpolation INTERFACE CGAL::CGAL Eigen3::Eigen)
+target_compile_definitions(Shape_interpolation INTERFACE CGAL_EIGEN3_ENABLED)
+
+# Warnings for the project's own programs.
+function(shape_interpolation_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+endfunction()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/Shape_interpolation DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Shape_interpolation EXPORT Shape_interpolationTargets)
+install(EXPORT Shape_interpolationTargets NAMESPACE Shape_interpolation::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Shape_interpolation)
+configure_package_config_file(cmake/Shape_interpolationConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/Shape_interpolationConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Shape_interpolation)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Shape_interpolationConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Shape_interpolationConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/Shape_interpolationConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Shape_interpolation)
+
+if(SHAPE_INTERPOLATION_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(SHAPE_INTERPOLATION_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
+if(SHAPE_INTERPOLATION_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()

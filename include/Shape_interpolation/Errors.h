@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_ERRORS_H
+#define SHAPE_INTERPOLATION_ERRORS_H
+
+/// \file Errors.h
+/// The exceptions thrown by Shape_interpolation.
+
+#include <stdexcept>
+#include <string>
+
+namespace Shape_interpolation {
+
+/// \ingroup PkgShapeInterpolationRef
+/// Thrown when the input violates a documented precondition: fewer than two poses,
+/// poses with different combinatorics, a non-triangle face, an empty mesh, a non-finite
+/// coordinate, a non-manifold or inconsistently oriented edge, weights that do not match
+/// the poses or do not sum to one, or an invalid parameter value.
+/// These checks are made in release builds too.
+class Invalid_input : public std::invalid_argument
+{
+public:
+  /// Constructs the exception with a message describing the problem.
+  explicit Invalid_input(const std::string& what) : std::invalid_argument(what) {}
+};
+
+/// \ingroup PkgShapeInterpolationRef
+/// Thrown when a numerical step fails although the input was valid, for example when
+/// a sparse factorization reports an error. Never silently ignored.
+class Numerical_failure : public std::runtime_error
+{
+public:
+  /// Constructs the exception with a message describing the failed step.
+  explicit Numerical_failure(const std::string& what) : std::runtime_error(what) {}
+};
+
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_ERRORS_H

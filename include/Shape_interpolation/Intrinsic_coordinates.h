@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_INTRINSIC_COORDINATES_H
+#define SHAPE_INTERPOLATION_INTRINSIC_COORDINATES_H
+
+/// \file Intrinsic_coordinates.h
+/// Edge lengths and signed dihedral angles of poses, their weighted blend and its repair.
+
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/internal/Triangle_connectivity.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace Shape_interpolation {
+
+/// Vertex positions of one pose, one row per vertex.
+typedef Eigen::Matrix<double, Eigen::Dynamic, 3> Point_matrix;
+
+/// \ingroup PkgShapeInterpolationRef
+/// Signed dihedral angle, in radians in (-pi, pi], at the edge from `i` to `j`, where the
+/// triangle (i, j, k1) holds the halfedge i->j and the triangle (j, i, k2) the halfedge j->i.
+/// It is 0 for a flat wedge and positive where the wedge folds towards the normal of
+/// the first triangle's opposite side (the convention of `shapeeval.py`).
+inline double signed_dihedral_angle(const Eigen::Vector3d& i, const Eigen::Vector3d& j,
+                                    const Eigen::Vector3d& k1, const Eigen::Vector3d& k2)
+{
+  const Eigen::Vector3d e = j - i;
+  const Eigen::Vector3d n1 = e.cross(k1 - i);
+  const Eigen::Vector3d n2 = (k2 - i).cross(e);
+  const double len = e.norm();
+  if(!(len > 0))
+    return 0;
+  return std::atan2(n1.cross(n2).dot(e) / len, n1.dot(n2));
+}
+
+/// \ingroup PkgShapeInterpolationRef
+/// Wraps an angle difference into (-pi, pi].
+inline double wrap_angle(double a)
+{
+  const double two_pi = 2 * M_PI;
+  a = std::fmod(a, two_pi);
+  if(a > M_PI)
+    a -= two_pi;
+  else if(a <= -M_PI)
+    a += two_pi;
+  return a;
+}
+
+/// \ingroup PkgShapeInterpolationRef
+/// The intrinsic targets of one frame: a blended length per edge and a blended dihedral
+/// angle per interior edge (indexed as `internal::Triangle_connectivity` numbers them).
+struct Intrinsic_targets
+{
+  /// Blended edge lengths, positive (see `Intrinsic_coordinates::blend()`).
+  std::vector<double> edge_lengths;
+  /// Blended signed dihedral angles in radians, one per interior edge. Poses are unwrapped
+  /// relative to the first pose, so the blend may leave (-pi, pi] when extrapolating.
+  std::vector<double> dihedral_angles;
+};
+
+/// \ingroup PkgShapeInterpolationRef
+/// Edge lengths and unwrapped signed dihedral angles of k poses sharing one connectivity,
+/// and their weighted blend (paper sections 3, 3.4 and 3.5).
+class Intrinsic_coordinates
+{
+public:
+  /// Relative floor of blended edge lengths: no blended length goes below this fraction
+  /// of the edge's largest length among the poses (extrapolation can drive it negative).
+  static constexpr double length_floor = 1e-3;
+
+  Intrinsic_coordinates() = default;
+
+  /// Computes lengths and angles of every pose. Angles of every pose are unwrapped
+  /// relative to pose 0: the representative within pi of pose 0's angle is kept, so a
+  /// fold going from +179 to -179 degrees does not blend through 0.
+  Intrinsic_coordinates(const internal::Triangle_connectivity& connectivity,
+                        const std::vector<Point_matrix>& poses)
+  {
+    const std::size_t ne = connectivity.number_of_edges();
+    const std::size_t ni = connectivity.interior_edges().size();
+    m_lengths.assign(poses.size(), std::vector<double>(ne));
+    m_angles.assign(poses.size(), std::vector<double>(ni));
+    for(std::size_t p = 0; p < poses.size(); ++p)
+    {
+      m_lengths[p] = edge_lengths(connectivity, poses[p]);
+      m_angles[p] = dihedral_angles(connectivity, poses[p]);
+      if(p > 0)
+        for(std::size_t a = 0; a < ni; ++a)
+          m_angles[p][a] = m_angles[0][a] + wrap_angle(m_angles[p][a] - m_angles[0][a]);
+    }
+  }
+
+  std::size_t number_of_poses() const { return m_lengths.size(); }
+  /// Edge lengths of pose `p`.
+  const std::vector<double>& pose_lengths(std::size_t p) const { return m_lengths[p]; }
+  /// Unwrapped dihedral angles of pose `p`.
+  const std::vector<double>& pose_angles(std::size_t p) const { return m_angles[p]; }
+
+  /// Blends lengths and angles with `weights` (one per pose, any real values; the caller
+  /// checks that they sum to 1). A blended length below `length_floor` times the edge's
+  /// largest pose length is raised to it, so lengths stay positive when extrapolating.
+  void blend(const std::vector<double>& weights, Intrinsic_targets& out) const
+  {
+    const std::size_t ne = m_lengths.empty() ? 0 : m_lengths[0].size();
+    const std::size_t ni = m_angles.empty() ? 0 : m_angles[0].size();
+    out.edge_lengths.assign(ne, 0.);
+    out.dihedral_angles.assign(ni, 0.);
+    for(std::size_t p = 0; p < m_lengths.size(); ++p)
+    {
+      const double w = weights[p];
+      for(std::size_t e = 0; e < ne; ++e)
+        out.edge_lengths[e] += w * m_lengths[p][e];
+      for(std::size_t a = 0; a < ni; ++a)
+        out.dihedral_angles[a] += w * m_angles[p][a];
+    }
+    for(std::size_t e = 0; e < ne; ++e)
+    {
+      double largest = 0;
+      for(std::size_t p = 0; p < m_lengths.size(); ++p)
+        largest = (std::max)(largest, m_lengths[p][e]);
+      const double floor = length_floor * largest;
+      if(!(out.edge_lengths[e] >= floor))
+        out.edge_lengths[e] = floor;
+    }
+  }
+
+  /// Edge lengths of positions `x`.
+  static std::vector<double> edge_lengths(const internal::Triangle_connectivity& c,
+                                          const Point_matrix& x)
+  {
+    std::vector<double> l(c.number_of_edges());
+    for(std::size_t e = 0; e < l.size(); ++e)
+      l[e] = (x.row(c.edge(static_cast<int>(e))[0]) - x.row(c.edge(static_cast<int>(e))[1])).norm();
+    return l;
+  }
+
+  /// Signed dihedral angles of positions `x` at the interior edges, in (-pi, pi].
+  static std::vector<double> dihedral_angles(const internal::Triangle_connectivity& c,
+                                             const Point_matrix& x)
+  {
+    std::vector<double> a(c.interior_edges().size());
+    for(std::size_t k = 0; k < a.size(); ++k)
+    {
+      const internal::Interior_edge& ie = c.interior_edges()[k];
+      a[k] = signed_dihedral_angle(x.row(ie.i).transpose(), x.row(ie.j).transpose(),
+                                   x.row(ie.k1).transpose(), x.row(ie.k2).transpose());
+    }
+    return a;
+  }
+
+  /// Repairs the three side lengths of one triangle so that they satisfy the strict
+  /// triangle inequality: a side longer than (1 - 1e-6) times the sum of the two others is
+  /// shortened to that value. Lengths that already form a triangle are returned unchanged.
+  static std::array<double, 3> repaired_triangle(std::array<double, 3> l)
+  {
+    const double slack = 1 - 1e-6;
+    const int longest = static_cast<int>(std::max_element(l.begin(), l.end()) - l.begin());
+    const double others = l[(longest + 1) % 3] + l[(longest + 2) % 3];
+    if(l[longest] > slack * others)
+      l[longest] = slack * others;
+    return l;
+  }
+
+private:
+  std::vector<std::vector<double> > m_lengths;
+  std::vector<std::vector<double> > m_angles;
+};
+
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_INTRINSIC_COORDINATES_H

@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_METRICS_H
+#define SHAPE_INTERPOLATION_METRICS_H
+
+/// \file Metrics.h
+/// Fidelity of a result against the blended intrinsic targets (paper Figs. 7-9).
+
+#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/internal/Triangle_connectivity.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace Shape_interpolation {
+
+/// \ingroup PkgShapeInterpolationMetrics
+/// Quantiles of absolute errors.
+struct Error_quantiles
+{
+  double p99 = 0;  ///< 99 % of the errors are at most this
+  double p999 = 0; ///< 99.9 % of the errors are at most this
+  double max = 0;  ///< the largest error
+};
+
+/// \ingroup PkgShapeInterpolationMetrics
+/// Intrinsic errors of one result.
+struct Intrinsic_errors
+{
+  /// |l - l*| / l* over all edges (l* the blended length).
+  Error_quantiles edge_length;
+  /// |theta - theta*| in degrees over interior edges, the difference wrapped to (-180, 180].
+  Error_quantiles dihedral_degrees;
+  /// (V - V*) / V*, V* the weighted blend of the poses' signed volumes.
+  double volume_relative = 0;
+  /// E = (sum_e ((l - l*)/l*)^2 + 0.25 sum_interior (theta - theta*)^2) / number of edges,
+  /// angles in radians.
+  double energy = 0;
+  /// Number of non-finite coordinates in the result.
+  std::size_t nonfinite_coordinates = 0;
+};
+
+/// \ingroup PkgShapeInterpolationMetrics
+/// The q-quantile of `values` with linear interpolation between order statistics
+/// (numpy's default); 0 for an empty range.
+inline double quantile(std::vector<double> values, double q)
+{
+  if(values.empty())
+    return 0;
+  std::sort(values.begin(), values.end());
+  const double pos = q * static_cast<double>(values.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = (std::min)(lo + 1, values.size() - 1);
+  return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+/// \ingroup PkgShapeInterpolationMetrics
+/// p99, p99.9 and maximum of `values`.
+inline Error_quantiles error_quantiles(const std::vector<double>& values)
+{
+  Error_quantiles e;
+  e.p99 = quantile(values, 0.99);
+  e.p999 = quantile(values, 0.999);
+  e.max = values.empty() ? 0 : *std::max_element(values.begin(), values.end());
+  return e;
+}
+
+/// \ingroup PkgShapeInterpolationMetrics
+/// Signed volume enclosed by the faces (sum of a . (b x c) / 6).
+inline double signed_volume(const internal::Triangle_connectivity& c, const Point_matrix& x)
+{
+  double v = 0;
+  for(const std::array<int, 3>& f : c.faces())
+    v += x.row(f[0]).dot(x.row(f[1]).cross(x.row(f[2])));
+  return v / 6;
+}
+
+/// \ingroup PkgShapeInterpolationMetrics
+/// Errors of positions `x` against `targets` and the target volume.
+inline Intrinsic_errors intrinsic_errors(const internal::Triangle_connectivity& c,
+                                         const Intrinsic_targets& targets, double target_volume,
+                                         const Point_matrix& x)
+{
+  Intrinsic_errors out;
+  for(Eigen::Index i = 0; i < x.size(); ++i)
+    if(!std::isfinite(x.data()[i]))
+      ++out.nonfinite_coordinates;
+  const std::vector<double> l = Intrinsic_coordinates::edge_lengths(c, x);
+  const std::vector<double> a = Intrinsic_coordinates::dihedral_angles(c, x);
+  std::vector<double> rel(l.size()), deg(a.size());
+  double energy = 0;
+  for(std::size_t e = 0; e < l.size(); ++e)
+  {
+    const double r = (l[e] - targets.edge_lengths[e]) / targets.edge_lengths[e];
+    rel[e] = std::abs(r);
+    energy += r * r;
+  }
+  for(std::size_t k = 0; k < a.size(); ++k)
+  {
+    const double d = wrap_angle(a[k] - targets.dihedral_angles[k]);
+    deg[k] = std::abs(d) * 180 / M_PI;
+    energy += 0.25 * d * d;
+  }
+  out.edge_length = error_quantiles(rel);
+  out.dihedral_degrees = error_quantiles(deg);
+  out.volume_relative = (signed_volume(c, x) - target_volume) / target_volume;
+  out.energy = l.empty() ? 0 : energy / static_cast<double>(l.size());
+  return out;
+}
+
+/// \ingroup PkgShapeInterpolationMetrics
+/// Errors of positions `x` (e.g. `interpolation.interpolate(weights)`) against the targets
+/// of `weights` for a `Multiscale_interpolation`.
+template <class Interpolation>
+Intrinsic_errors intrinsic_errors(const Interpolation& interpolation, const std::vector<double>& weights,
+                                  const Point_matrix& x)
+{
+  double volume = 0;
+  for(std::size_t p = 0; p < interpolation.number_of_poses(); ++p)
+    volume += weights[p] * signed_volume(interpolation.connectivity(), interpolation.pose_points()[p]);
+  return intrinsic_errors(interpolation.connectivity(), interpolation.targets(weights), volume, x);
+}
+
+/// \ingroup PkgShapeInterpolationMetrics
+/// RMS distance between corresponding rows of `x` and `reference` after the rigid motion
+/// of `x` that best fits `reference`.
+inline double aligned_rms_distance(const Point_matrix& x, const Point_matrix& reference)
+{
+  if(x.rows() == 0)
+    return 0;
+  const Point_matrix moved = best_rigid_motion(x, reference).transformed(x);
+  return std::sqrt((moved - reference).rowwise().squaredNorm().mean());
+}
+
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_METRICS_H

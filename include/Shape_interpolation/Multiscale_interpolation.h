@@ -1,0 +1,293 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_MULTISCALE_INTERPOLATION_H
+#define SHAPE_INTERPOLATION_MULTISCALE_INTERPOLATION_H
+
+/// \file Multiscale_interpolation.h
+/// The multi-scale interpolation pipeline (Winkler et al. 2010) and its one-shot function.
+
+#include <Shape_interpolation/Blending/Length_preserving.h>
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Named_parameters.h>
+#include <Shape_interpolation/Patch_hierarchy.h>
+#include <Shape_interpolation/Registration/Williams_bennamoun.h>
+#include <Shape_interpolation/internal/Face_graph_io.h>
+#include <Shape_interpolation/internal/Multiscale_pipeline.h>
+
+#include <CGAL/Default.h>
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace Shape_interpolation {
+
+/// \ingroup PkgShapeInterpolationRef
+/// The default sparse solver: Eigen's `SimplicialLDLT` behind CGAL's
+/// `SparseLinearAlgebraWithFactorTraits_d` interface.
+typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> >
+  Default_solver_traits;
+
+/// \ingroup PkgShapeInterpolationRef
+/// Checks interpolation weights: one per pose, finite, summing to 1 within 1e-9.
+/// \throws Invalid_input otherwise.
+inline void check_weights(const std::vector<double>& weights, std::size_t number_of_poses)
+{
+  if(weights.size() != number_of_poses)
+    throw Invalid_input("got " + std::to_string(weights.size()) + " weights for " +
+                        std::to_string(number_of_poses) + " poses");
+  double sum = 0;
+  for(double w : weights)
+  {
+    if(!std::isfinite(w))
+      throw Invalid_input("a weight is not finite");
+    sum += w;
+  }
+  if(!(std::abs(sum - 1) <= 1e-9))
+    throw Invalid_input("the weights sum to " + std::to_string(sum) + ", not 1");
+}
+
+/// \ingroup PkgShapeInterpolationRef
+/// Multi-scale interpolation of k >= 2 poses of one triangle mesh (paper sections 3-3.4).
+///
+/// Preprocessing (the constructor) computes the edge lengths and dihedral angles of every
+/// pose, splits each connected component into a hierarchy of overlapping patches, and
+/// factors the blending system of every inner node. Each call of `interpolate()` then
+/// blends lengths and angles with the given weights, builds the leaves, registers and
+/// blends children into parents bottom-up, and places each root rigidly onto the linear
+/// blend of the poses, so that weights (1, 0, ...) return pose 1 in place.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` whose faces
+///         are triangles (checked), e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`.
+/// \tparam Registration registration policy; `Default` is `Williams_bennamoun_registration`.
+/// \tparam Blending blending policy; `Default` is `Length_preserving_blending<SolverTraits>`.
+/// \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`; `Default` is
+///         `Default_solver_traits`. One object is default-constructed per node.
+/// \tparam VertexPointMap vertex point map of the poses; `Default` is the internal one.
+///
+/// Numerics run in `double`: points of any CGAL kernel (inexact, exact, float) are
+/// converted with `CGAL::to_double` and written back through the point type's
+/// (x, y, z) constructor.
+///
+/// Thread safety: after construction every member function is `const` and may be called
+/// from several threads at once.
+template <class TriangleMesh, class Registration = CGAL::Default, class Blending = CGAL::Default,
+          class SolverTraits = CGAL::Default, class VertexPointMap = CGAL::Default>
+class Multiscale_interpolation
+{
+public:
+  /// \name Types
+  /// @{
+  typedef TriangleMesh Triangle_mesh;
+  typedef typename CGAL::Default::Get<SolverTraits, Default_solver_traits>::type Solver_traits;
+  typedef typename CGAL::Default::Get<Registration, Williams_bennamoun_registration>::type Registration_policy;
+  typedef typename CGAL::Default::Get<Blending, Length_preserving_blending<Solver_traits> >::type Blending_policy;
+  typedef typename CGAL::Default::Get<
+    VertexPointMap, typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::type
+    Vertex_point_map;
+  typedef typename boost::property_traits<Vertex_point_map>::value_type Point_3;
+  /// @}
+
+  /// Preprocesses `poses` (k >= 2 meshes with identical combinatorics: the same numbers
+  /// of vertices and faces, and face i made of the same vertex indices in every pose).
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{the point of each vertex of each pose}
+  ///     \cgalParamType{`Vertex_point_map`}
+  ///     \cgalParamDefault{`get(CGAL::vertex_point, pose)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{patches_per_node}
+  ///     \cgalParamDescription{seed patches per split (m of the paper); patches of fewer faces are leaves}
+  ///     \cgalParamType{`int`, at least 2}
+  ///     \cgalParamDefault{6}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{random_seed}
+  ///     \cgalParamDescription{seed of the random seed faces; equal seeds give bit-identical results}
+  ///     \cgalParamType{`unsigned int`}
+  ///     \cgalParamDefault{0}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{registration_sweeps}
+  ///     \cgalParamDescription{Williams-Bennamoun sweeps (default registration only)}
+  ///     \cgalParamType{`int`, at least 0}
+  ///     \cgalParamDefault{4}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{registration_start}
+  ///     \cgalParamDescription{start of the registration (default registration only)}
+  ///     \cgalParamType{`Registration_start`}
+  ///     \cgalParamDefault{`Registration_start::Spanning_tree`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  ///
+  /// \throws Invalid_input for fewer than two poses, an empty mesh, a non-triangle face,
+  ///         a non-finite coordinate, poses with different combinatorics, a non-manifold or
+  ///         inconsistently oriented edge, or an invalid parameter value.
+  /// \throws Numerical_failure if a node system cannot be factored.
+  template <class PoseRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  explicit Multiscale_interpolation(const PoseRange& poses,
+                                    const NamedParameters& np = CGAL::parameters::default_values())
+    : m_pipeline(make_pipeline(poses, np))
+  {
+  }
+
+  /// Number of poses.
+  std::size_t number_of_poses() const { return m_pipeline.poses().size(); }
+  /// Number of vertices of every pose.
+  std::size_t number_of_vertices() const { return m_pipeline.connectivity().number_of_vertices(); }
+  /// The patch hierarchy.
+  const Patch_hierarchy& hierarchy() const { return m_pipeline.hierarchy(); }
+  /// Times of the preprocessing stages.
+  const Preprocessing_timings& preprocessing_timings() const { return m_pipeline.preprocessing_timings(); }
+
+  /// The interpolated positions, one row per vertex in the order of `vertices(pose 1)`.
+  /// \param weights one weight per pose, summing to 1; values outside [0, 1] extrapolate.
+  /// \param timings if not null, receives the times of the frame's stages.
+  /// \throws Invalid_input if the weights do not match the poses or do not sum to 1.
+  Point_matrix interpolate(const std::vector<double>& weights, Frame_timings* timings = nullptr) const
+  {
+    check_weights(weights, number_of_poses());
+    Point_matrix out;
+    m_pipeline.interpolate(weights, out, timings);
+    return out;
+  }
+
+  /// Writes the interpolated positions into `out`, which must have the poses' vertices
+  /// (typically a copy of the first pose); its faces are not touched.
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{the point map of `out` written to}
+  ///     \cgalParamDefault{`get(CGAL::vertex_point, out)`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  /// \throws Invalid_input as the other overload, or if `out` has another vertex count.
+  template <class OutputMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  void interpolate(const std::vector<double>& weights, OutputMesh& out,
+                   const NamedParameters& np = CGAL::parameters::default_values(),
+                   Frame_timings* timings = nullptr) const
+  {
+    const Point_matrix x = interpolate(weights, timings);
+    internal::write_points(out, CGAL::parameters::choose_parameter(
+                                  CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                  get(CGAL::vertex_point, out)),
+                           x);
+  }
+
+  /// The linear blend of the poses' vertex positions (a reference and a fallback).
+  Point_matrix linear_blend(const std::vector<double>& weights) const
+  {
+    check_weights(weights, number_of_poses());
+    return m_pipeline.linear_blend(weights);
+  }
+
+  /// The blended intrinsic targets (edge lengths, dihedral angles) of `weights`.
+  Intrinsic_targets targets(const std::vector<double>& weights) const
+  {
+    check_weights(weights, number_of_poses());
+    Intrinsic_targets t;
+    m_pipeline.intrinsic_coordinates().blend(weights, t);
+    return t;
+  }
+
+  /// The indexed connectivity the pipeline runs on.
+  const internal::Triangle_connectivity& connectivity() const { return m_pipeline.connectivity(); }
+  /// The poses' positions, one matrix per pose.
+  const std::vector<Point_matrix>& pose_points() const { return m_pipeline.poses(); }
+
+private:
+  typedef internal::Multiscale_pipeline<Registration_policy, Blending_policy> Pipeline;
+
+  template <class PoseRange, class NamedParameters>
+  static Pipeline make_pipeline(const PoseRange& poses, const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    const std::size_t k = static_cast<std::size_t>(std::distance(std::begin(poses), std::end(poses)));
+    if(k < 2)
+      throw Invalid_input("at least two poses are needed, got " + std::to_string(k));
+
+    std::vector<Point_matrix> points(k);
+    std::vector<std::array<int, 3> > faces0, faces;
+    std::size_t p = 0;
+    for(const TriangleMesh& pose : poses)
+    {
+      const Vertex_point_map vpm =
+        choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pose));
+      const std::string name = "pose " + std::to_string(p + 1);
+      internal::read_face_graph(pose, vpm, name, p == 0 ? faces0 : faces, points[p]);
+      if(p > 0)
+        check_same_combinatorics(faces0, faces, points[0].rows(), points[p].rows(), name);
+      ++p;
+    }
+    const int m = choose_parameter(get_parameter(np, internal_np::patches_per_node), 6);
+    if(m < 2)
+      throw Invalid_input("patches_per_node must be at least 2, got " + std::to_string(m));
+    const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+    internal::Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces0));
+    return Pipeline(std::move(connectivity), std::move(points), m, seed, make_registration(np), Blending_policy());
+  }
+
+  template <class NamedParameters>
+  static Registration_policy make_registration(const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    if constexpr(std::is_same<Registration_policy, Williams_bennamoun_registration>::value)
+      return Williams_bennamoun_registration(
+        choose_parameter(get_parameter(np, internal_np::registration_sweeps), 4),
+        choose_parameter(get_parameter(np, internal_np::registration_start), Registration_start::Spanning_tree));
+    else
+      return Registration_policy();
+  }
+
+  static void check_same_combinatorics(const std::vector<std::array<int, 3> >& a,
+                                       const std::vector<std::array<int, 3> >& b, Eigen::Index nva,
+                                       Eigen::Index nvb, const std::string& name)
+  {
+    if(nva != nvb)
+      throw Invalid_input(name + " has " + std::to_string(nvb) + " vertices, pose 1 has " + std::to_string(nva));
+    if(a.size() != b.size())
+      throw Invalid_input(name + " has " + std::to_string(b.size()) + " faces, pose 1 has " +
+                          std::to_string(a.size()));
+    auto canonical = [](std::array<int, 3> f) {
+      std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+      return f;
+    };
+    for(std::size_t f = 0; f < a.size(); ++f)
+      if(canonical(a[f]) != canonical(b[f]))
+        throw Invalid_input(name + ": face " + std::to_string(f) + " differs from pose 1's (different combinatorics)");
+  }
+
+  Pipeline m_pipeline;
+};
+
+/// \ingroup PkgShapeInterpolationRef
+/// One-shot interpolation: preprocesses `poses` with `np` (see `Multiscale_interpolation`)
+/// and writes the frame of `weights` into `out`. If `out` is empty it first becomes a copy
+/// of the first pose; otherwise it must have the poses' vertices. The `vertex_point_map`
+/// of `np` is read for the poses; `out` is written through its internal point map.
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+void interpolate(const std::vector<TriangleMesh>& poses, const std::vector<double>& weights, TriangleMesh& out,
+                 const NamedParameters& np = CGAL::parameters::default_values())
+{
+  typedef typename CGAL::GetVertexPointMap<TriangleMesh, NamedParameters>::const_type Pose_point_map;
+  const Multiscale_interpolation<TriangleMesh, CGAL::Default, CGAL::Default, CGAL::Default, Pose_point_map>
+    interpolation(poses, np);
+  if(num_vertices(out) == 0)
+    out = poses.front();
+  interpolation.interpolate(weights, out);
+}
+
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_MULTISCALE_INTERPOLATION_H

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_NAMED_PARAMETERS_H
+#define SHAPE_INTERPOLATION_NAMED_PARAMETERS_H
+
+/// \file Named_parameters.h
+/// Named parameters of Shape_interpolation, chainable with the CGAL ones it uses.
+///
+/// An out-of-tree library cannot add members to CGAL's `Named_function_parameters`, so
+/// Shape_interpolation has a thin derived pack of its own. Start a chain with a function of
+/// `Shape_interpolation::parameters` and chain members from there:
+/// \code
+/// namespace SIP = Shape_interpolation::parameters;
+/// auto np = SIP::patches_per_node(8).registration_sweeps(2).random_seed(7);
+/// \endcode
+/// Every function that takes named parameters also accepts plain CGAL packs such as
+/// `CGAL::parameters::random_seed(7)`, for the CGAL parameters it reads.
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace Shape_interpolation {
+
+/// How the multi-registration of a node's children is started.
+enum class Registration_start
+{
+  /// Pairwise Kabsch alignments along a maximum-overlap spanning tree of the children,
+  /// then Williams-Bennamoun sweeps (default; exact reproduction of the input poses).
+  Spanning_tree,
+  /// All rotations start as the identity, as in the paper (needs many more sweeps).
+  Identity
+};
+
+namespace internal_np {
+enum patches_per_node_t { patches_per_node };
+enum registration_sweeps_t { registration_sweeps };
+enum registration_start_t { registration_start };
+} // namespace internal_np
+
+/// A pack of named parameters (a `CGAL::Named_function_parameters`) whose members also
+/// chain the Shape_interpolation parameters.
+template <class T, class Tag, class Base = CGAL::internal_np::No_property>
+struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  typedef CGAL::Named_function_parameters<T, Tag, Base> Cgal_pack;
+  typedef Named_function_parameters<T, Tag, Base> Self;
+
+  Named_function_parameters(const T& v) : Cgal_pack(v) {}
+  Named_function_parameters(const T& v, const Base& b) : Cgal_pack(v, b) {}
+
+#define SHAPE_INTERPOLATION_NP_MEMBER(TAG, NAME)                                   \
+  template <class K>                                                               \
+  Named_function_parameters<K, TAG, Self> NAME(const K& k) const                   \
+  {                                                                                \
+    return Named_function_parameters<K, TAG, Self>(k, *this);                      \
+  }
+  SHAPE_INTERPOLATION_NP_MEMBER(internal_np::patches_per_node_t, patches_per_node)
+  SHAPE_INTERPOLATION_NP_MEMBER(internal_np::registration_sweeps_t, registration_sweeps)
+  SHAPE_INTERPOLATION_NP_MEMBER(internal_np::registration_start_t, registration_start)
+  SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::random_seed_t, random_seed)
+  SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::vertex_point_t, vertex_point_map)
+  SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::geom_traits_t, geom_traits)
+#undef SHAPE_INTERPOLATION_NP_MEMBER
+};
+
+/// Functions that start a chain of named parameters.
+namespace parameters {
+
+#define SHAPE_INTERPOLATION_NP_FUNCTION(TAG, NAME)                                 \
+  template <class K>                                                               \
+  Named_function_parameters<K, TAG> NAME(const K& k)                               \
+  {                                                                                \
+    return Named_function_parameters<K, TAG>(k);                                   \
+  }
+/// Number of seed patches a node is split into (`int`, default 6, at least 2).
+SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::patches_per_node_t, patches_per_node)
+/// Williams-Bennamoun sweeps per registration (`int`, default 4, at least 0).
+SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::registration_sweeps_t, registration_sweeps)
+/// Start of the registration (`Registration_start`, default `Spanning_tree`).
+SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::registration_start_t, registration_start)
+/// Seed of the random seed faces of the hierarchy (`unsigned int`, default 0).
+SHAPE_INTERPOLATION_NP_FUNCTION(CGAL::internal_np::random_seed_t, random_seed)
+/// Vertex point map of the meshes (default `get(CGAL::vertex_point, mesh)`).
+SHAPE_INTERPOLATION_NP_FUNCTION(CGAL::internal_np::vertex_point_t, vertex_point_map)
+/// Geometric traits: a CGAL kernel (default the kernel of the points).
+SHAPE_INTERPOLATION_NP_FUNCTION(CGAL::internal_np::geom_traits_t, geom_traits)
+#undef SHAPE_INTERPOLATION_NP_FUNCTION
+
+/// The empty pack: every parameter at its default.
+inline CGAL::parameters::Default_named_parameters default_values()
+{
+  return CGAL::parameters::default_values();
+}
+
+} // namespace parameters
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_NAMED_PARAMETERS_H

@@ -1,0 +1,243 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_PATCH_HIERARCHY_H
+#define SHAPE_INTERPOLATION_PATCH_HIERARCHY_H
+
+/// \file Patch_hierarchy.h
+/// The hierarchy of overlapping patches (paper section 3.3), built from connectivity only.
+
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/internal/Triangle_connectivity.h>
+
+#include <CGAL/Random.h>
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+namespace Shape_interpolation {
+
+/// \ingroup PkgShapeInterpolationRef
+/// One patch of the hierarchy.
+struct Patch_node
+{
+  /// Faces of the patch (indices of `internal::Triangle_connectivity`), increasing.
+  std::vector<int> faces;
+  /// Vertices of the patch, increasing; a vertex's position in this list is its local index.
+  std::vector<int> vertices;
+  /// Child patches (node indices); empty for a leaf.
+  std::vector<int> children;
+  /// Parent node, or -1 for a root.
+  int parent = -1;
+  /// Depth below the root (0 for a root).
+  int level = 0;
+};
+
+/// \ingroup PkgShapeInterpolationRef
+/// The vertices two children of a node have in common, as pairs of child-local indices
+/// (index in `first`'s vertex list, index in `second`'s vertex list).
+struct Patch_overlap
+{
+  int first = 0;
+  int second = 0;
+  std::vector<std::array<int, 2> > vertex_pairs;
+};
+
+/// \ingroup PkgShapeInterpolationRef
+/// Recursive split of every face-connected component into `m` overlapping, connected
+/// patches (paper section 3.3). A patch of fewer than `m` faces is a leaf. Otherwise `m`
+/// distinct seed faces are drawn at random, regions grow simultaneously (breadth first over
+/// the edge-adjacent faces of the patch) until they meet, and each region is widened by one
+/// strip: the faces of the patch that share a vertex with it (restricted to the part that is
+/// edge-connected to the region). Neighbouring children then overlap by a strip of faces.
+/// A child that would equal its parent is widened by edge-adjacent faces only; if it is
+/// still not smaller the patch stays a leaf. Identical children are merged.
+/// Nodes are stored parents before children; the result is a function of the
+/// connectivity, `m` and the seed only.
+class Patch_hierarchy
+{
+public:
+  Patch_hierarchy() = default;
+
+  /// Builds the hierarchy. \pre `patches_per_node >= 2`.
+  Patch_hierarchy(const internal::Triangle_connectivity& c, int patches_per_node, unsigned int seed)
+    : m_c(&c), m_m(patches_per_node), m_random(seed)
+  {
+    if(patches_per_node < 2)
+      throw Invalid_input("patches per node must be at least 2");
+    const int nf = static_cast<int>(c.number_of_faces());
+    m_mark.assign(nf, 0);
+    m_label.assign(nf, -1);
+    std::vector<std::vector<int> > component_faces(c.number_of_components());
+    for(int f = 0; f < nf; ++f)
+      component_faces[c.face_component(f)].push_back(f);
+    for(std::vector<int>& faces : component_faces)
+    {
+      m_roots.push_back(static_cast<int>(m_nodes.size()));
+      add_node(std::move(faces), -1, 0);
+    }
+    for(std::size_t n = 0; n < m_nodes.size(); ++n)
+      split(static_cast<int>(n));
+    m_c = nullptr;
+  }
+
+  const std::vector<Patch_node>& nodes() const { return m_nodes; }
+  /// One root per face-connected component, in order of the components.
+  const std::vector<int>& roots() const { return m_roots; }
+  /// Largest node level plus one.
+  int number_of_levels() const
+  {
+    int l = 0;
+    for(const Patch_node& n : m_nodes)
+      l = (std::max)(l, n.level + 1);
+    return l;
+  }
+
+private:
+  void add_node(std::vector<int> faces, int parent, int level)
+  {
+    Patch_node node;
+    node.parent = parent;
+    node.level = level;
+    for(int f : faces)
+      for(int v : m_c->face(f))
+        node.vertices.push_back(v);
+    std::sort(node.vertices.begin(), node.vertices.end());
+    node.vertices.erase(std::unique(node.vertices.begin(), node.vertices.end()), node.vertices.end());
+    node.faces = std::move(faces);
+    m_nodes.push_back(std::move(node));
+  }
+
+  // Marks with a fresh stamp; m_mark[f] == m_stamp means "in the current set".
+  int new_stamp() { return ++m_stamp; }
+
+  void split(int n)
+  {
+    const std::vector<int> faces = m_nodes[n].faces; // copy: m_nodes grows below
+    const int size = static_cast<int>(faces.size());
+    if(size < m_m)
+      return;
+
+    const int in_patch = new_stamp();
+    for(int f : faces)
+      m_mark[f] = in_patch;
+
+    // m distinct random seeds (partial Fisher-Yates on a copy of the face list).
+    std::vector<int> pool = faces;
+    std::vector<int> frontier;
+    for(int s = 0; s < m_m; ++s)
+    {
+      const int r = s + m_random.get_int(0, size - s);
+      std::swap(pool[s], pool[r]);
+      m_label[pool[s]] = s;
+      frontier.push_back(pool[s]);
+    }
+    // Simultaneous region growing: breadth first from all seeds at once.
+    for(std::size_t q = 0; q < frontier.size(); ++q)
+    {
+      const int f = frontier[q];
+      for(int k = 0; k < 3; ++k)
+      {
+        const int g = m_c->face_neighbor(f, k);
+        if(g != -1 && m_mark[g] == in_patch && m_label[g] == -1)
+        {
+          m_label[g] = m_label[f];
+          frontier.push_back(g);
+        }
+      }
+    }
+    std::vector<std::vector<int> > regions(m_m);
+    for(int f : faces)
+      regions[m_label[f]].push_back(f);
+    for(int f : faces)
+      m_label[f] = -1;
+
+    std::vector<std::vector<int> > children;
+    for(const std::vector<int>& region : regions)
+    {
+      std::vector<int> child = widened(region, in_patch, false);
+      if(static_cast<int>(child.size()) == size)
+        return; // cannot split this patch into smaller children: it stays a leaf
+      children.push_back(std::move(child));
+    }
+    std::sort(children.begin(), children.end());
+    children.erase(std::unique(children.begin(), children.end()), children.end());
+    for(std::vector<int>& child : children)
+    {
+      m_nodes[n].children.push_back(static_cast<int>(m_nodes.size()));
+      add_node(std::move(child), n, m_nodes[n].level + 1);
+    }
+  }
+
+  // The region plus the faces of the patch sharing a vertex (or, if `by_vertex` is false,
+  // an edge) with it, restricted to the edge-connected part containing the region. Sorted.
+  std::vector<int> widened(const std::vector<int>& region, int in_patch, bool by_vertex)
+  {
+    const int candidate = new_stamp();
+    std::vector<int> candidates;
+    auto add = [&](int g) {
+      if(m_mark[g] == in_patch)
+      {
+        m_mark[g] = candidate;
+        candidates.push_back(g);
+      }
+    };
+    for(int f : region)
+      add(f);
+    for(int f : region)
+    {
+      if(by_vertex)
+      {
+        for(int v : m_c->face(f))
+          for(const int* g = m_c->vertex_faces_begin(v); g != m_c->vertex_faces_end(v); ++g)
+            add(*g);
+      }
+      else
+      {
+        for(int k = 0; k < 3; ++k)
+        {
+          const int g = m_c->face_neighbor(f, k);
+          if(g != -1)
+            add(g);
+        }
+      }
+    }
+    // Keep the edge-connected part of the candidates that contains the region.
+    const int kept = new_stamp();
+    std::vector<int> child;
+    child.push_back(region.front());
+    m_mark[region.front()] = kept;
+    for(std::size_t q = 0; q < child.size(); ++q)
+    {
+      const int f = child[q];
+      for(int k = 0; k < 3; ++k)
+      {
+        const int g = m_c->face_neighbor(f, k);
+        if(g != -1 && m_mark[g] == candidate)
+        {
+          m_mark[g] = kept;
+          child.push_back(g);
+        }
+      }
+    }
+    // Restore the patch mark for the next child.
+    for(int g : candidates)
+      m_mark[g] = in_patch;
+    std::sort(child.begin(), child.end());
+    return child;
+  }
+
+  const internal::Triangle_connectivity* m_c = nullptr;
+  int m_m = 6;
+  CGAL::Random m_random;
+  std::vector<Patch_node> m_nodes;
+  std::vector<int> m_roots;
+  std::vector<int> m_mark;
+  std::vector<int> m_label;
+  int m_stamp = 0;
+};
+
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_PATCH_HIERARCHY_H

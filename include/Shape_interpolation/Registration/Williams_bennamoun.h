@@ -1,0 +1,206 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_REGISTRATION_WILLIAMS_BENNAMOUN_H
+#define SHAPE_INTERPOLATION_REGISTRATION_WILLIAMS_BENNAMOUN_H
+
+/// \file Williams_bennamoun.h
+/// Simultaneous multi-registration of overlapping patches (Williams and Bennamoun 2000).
+
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Named_parameters.h>
+#include <Shape_interpolation/Patch_hierarchy.h>
+#include <Shape_interpolation/Rigid_motion.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <vector>
+
+namespace Shape_interpolation {
+
+/// \ingroup PkgShapeInterpolationRegistration
+/// Registration policy: rigid motions of m patches minimising the summed squared
+/// distances between all copies of their shared vertices (paper section 3.1).
+///
+/// The energy is tr(T A T^T) with T = [R_1 .. R_m | t_1 .. t_m] and a constant 4m x 4m
+/// matrix A assembled from the correspondences. With t_1 = 0 the translations are
+/// eliminated: tr(R M R^T), M = A_rr - A_rt A_tt^-1 A_tr. R_1 stays the identity; a
+/// sweep sets each other R_i to the rotation maximising tr(R_i (-C_i)),
+/// C_i = sum_{j != i} M_ij R_j^T (a 3 x 3 SVD, reflections fixed by negating the last
+/// column); sweeps stop early when the rotations no longer change. The translations are recovered from the rotations at the end.
+///
+/// The sweeps start from pairwise Kabsch alignments along a maximum-overlap spanning tree
+/// of the patches (`Registration_start::Spanning_tree`, default) or from identity
+/// rotations as in the paper (`Registration_start::Identity`).
+class Williams_bennamoun_registration
+{
+public:
+  /// Sweeps stop early once no rotation entry changed by more than this in a sweep.
+  static constexpr double convergence_tolerance = 1e-6;
+
+  /// \param sweeps number of block-coordinate sweeps over the rotations (at least 0).
+  /// \param start how the rotations are initialised.
+  explicit Williams_bennamoun_registration(int sweeps = 4,
+                                           Registration_start start = Registration_start::Spanning_tree)
+    : m_sweeps(sweeps), m_start(start)
+  {
+    if(sweeps < 0)
+      throw Invalid_input("the number of registration sweeps must not be negative");
+  }
+
+  int sweeps() const { return m_sweeps; }
+  Registration_start start() const { return m_start; }
+
+  /// Computes one rigid motion per patch. `patches[k]` holds the local coordinates of
+  /// patch k (one row per vertex); `overlaps` lists the corresponding vertices of pairs of
+  /// patches and must connect all patches. `motions[0]` is the identity.
+  void operator()(const std::vector<const Point_matrix*>& patches,
+                  const std::vector<Patch_overlap>& overlaps,
+                  std::vector<Rigid_motion>& motions) const
+  {
+    const int m = static_cast<int>(patches.size());
+    motions.assign(m, Rigid_motion());
+    if(m < 2)
+      return;
+    if(m_start == Registration_start::Spanning_tree)
+      spanning_tree_start(patches, overlaps, motions);
+
+    // Small nodes (the vast majority) use stack matrices; larger m falls back to the heap.
+    if(m <= max_stack_patches)
+      sweep_and_translate<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3 * max_stack_patches,
+                                        3 * max_stack_patches> >(patches, overlaps, motions);
+    else
+      sweep_and_translate<Eigen::MatrixXd>(patches, overlaps, motions);
+  }
+
+private:
+  static constexpr int max_stack_patches = 12;
+
+  template <class Matrix>
+  void sweep_and_translate(const std::vector<const Point_matrix*>& patches,
+                           const std::vector<Patch_overlap>& overlaps, std::vector<Rigid_motion>& motions) const
+  {
+    const int m = static_cast<int>(patches.size());
+    // A = sum z z^T over corresponding pairs, z = [.. q_a .. -q_b ..], q = (p, 1).
+    Matrix Arr = Matrix::Zero(3 * m, 3 * m);
+    Matrix Art = Matrix::Zero(3 * m, m);
+    Matrix Att = Matrix::Zero(m, m);
+    for(const Patch_overlap& o : overlaps)
+    {
+      const int a = o.first, b = o.second;
+      Eigen::Matrix3d Saa = Eigen::Matrix3d::Zero(), Sbb = Eigen::Matrix3d::Zero(),
+                      Sab = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d sa = Eigen::Vector3d::Zero(), sb = Eigen::Vector3d::Zero();
+      for(const std::array<int, 2>& p : o.vertex_pairs)
+      {
+        const Eigen::Vector3d pa = patches[a]->row(p[0]).transpose();
+        const Eigen::Vector3d pb = patches[b]->row(p[1]).transpose();
+        Saa += pa * pa.transpose();
+        Sbb += pb * pb.transpose();
+        Sab += pa * pb.transpose();
+        sa += pa;
+        sb += pb;
+      }
+      const double count = static_cast<double>(o.vertex_pairs.size());
+      Arr.template block<3, 3>(3 * a, 3 * a) += Saa;
+      Arr.template block<3, 3>(3 * b, 3 * b) += Sbb;
+      Arr.template block<3, 3>(3 * a, 3 * b) -= Sab;
+      Arr.template block<3, 3>(3 * b, 3 * a) -= Sab.transpose();
+      Art.template block<3, 1>(3 * a, a) += sa;
+      Art.template block<3, 1>(3 * b, b) += sb;
+      Art.template block<3, 1>(3 * a, b) -= sa;
+      Art.template block<3, 1>(3 * b, a) -= sb;
+      Att(a, a) += count;
+      Att(b, b) += count;
+      Att(a, b) -= count;
+      Att(b, a) -= count;
+    }
+    // Eliminate the translations with t_1 = 0.
+    const Eigen::LDLT<Matrix> Att_reduced(Att.bottomRightCorner(m - 1, m - 1));
+    if(Att_reduced.info() != Eigen::Success)
+      throw Numerical_failure("registration: the overlap graph of a node is not connected");
+    const Matrix Art_reduced = Art.rightCols(m - 1);
+    const Matrix G = Att_reduced.solve(Art_reduced.transpose()); // (m-1) x 3m
+    Matrix M = Arr;
+    M.noalias() -= Art_reduced.lazyProduct(G);
+
+    for(int sweep = 0; sweep < m_sweeps; ++sweep)
+    {
+      double change = 0;
+      for(int i = 1; i < m; ++i)
+      {
+        Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+        for(int j = 0; j < m; ++j)
+          if(j != i)
+            C += M.template block<3, 3>(3 * i, 3 * j) * motions[j].rotation.transpose();
+        const Eigen::Matrix3d R = closest_rotation_maximizing_trace(-C);
+        change = (std::max)(change, (R - motions[i].rotation).cwiseAbs().maxCoeff());
+        motions[i].rotation = R;
+      }
+      if(change <= convergence_tolerance)
+        break; // converged: further sweeps would not change the rotations
+    }
+
+    // Translations: t' = -R A_rt' A_tt'^-1, i.e. t'^T = -G R^T.
+    Eigen::Matrix<double, Eigen::Dynamic, 3, 0, Matrix::MaxRowsAtCompileTime, 3> Rt(3 * m, 3);
+    for(int k = 0; k < m; ++k)
+      Rt.template block<3, 3>(3 * k, 0) = motions[k].rotation.transpose();
+    const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, Matrix::MaxRowsAtCompileTime, 3> T = -G.lazyProduct(Rt); // (m-1) x 3
+    motions[0].translation.setZero();
+    for(int k = 1; k < m; ++k)
+      motions[k].translation = T.row(k - 1).transpose();
+  }
+
+  // Pairwise Kabsch along a maximum spanning tree (Prim, weight = shared vertices) from patch 0.
+  static void spanning_tree_start(const std::vector<const Point_matrix*>& patches,
+                                  const std::vector<Patch_overlap>& overlaps,
+                                  std::vector<Rigid_motion>& motions)
+  {
+    const int m = static_cast<int>(patches.size());
+    std::vector<char> placed(m, 0);
+    placed[0] = 1;
+    for(int added = 1; added < m; ++added)
+    {
+      const Patch_overlap* best = nullptr;
+      for(const Patch_overlap& o : overlaps)
+        if(placed[o.first] != placed[o.second] &&
+           (best == nullptr || o.vertex_pairs.size() > best->vertex_pairs.size()))
+          best = &o;
+      if(best == nullptr)
+        throw Numerical_failure("registration: the overlap graph of a node is not connected");
+      const bool forward = placed[best->first] != 0; // first is placed, second is new
+      const int fixed = forward ? best->first : best->second;
+      const int moving = forward ? best->second : best->first;
+      // Kabsch of the moving patch's copies onto the placed patch's (already moved) copies.
+      const Rigid_motion& placed_motion = motions[fixed];
+      Eigen::Vector3d cf = Eigen::Vector3d::Zero(), ct = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+      for(const std::array<int, 2>& p : best->vertex_pairs)
+      {
+        const Eigen::Vector3d from = patches[moving]->row(forward ? p[1] : p[0]).transpose();
+        const Eigen::Vector3d to = patches[fixed]->row(forward ? p[0] : p[1]).transpose();
+        cf += from;
+        ct += to;
+        H += from * to.transpose();
+      }
+      const double n = static_cast<double>(best->vertex_pairs.size());
+      cf /= n;
+      ct /= n;
+      H -= n * cf * ct.transpose();
+      // The placed patch moves by (Rf, tf): fit onto Rf to + tf, i.e. H' = H Rf^T.
+      Rigid_motion& motion = motions[moving];
+      motion.rotation = closest_rotation_maximizing_trace(H * placed_motion.rotation.transpose());
+      motion.translation = placed_motion.rotation * ct + placed_motion.translation - motion.rotation * cf;
+      placed[moving] = 1;
+    }
+  }
+
+  int m_sweeps;
+  Registration_start m_start;
+};
+
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_REGISTRATION_WILLIAMS_BENNAMOUN_H

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_INTERNAL_EDGE_BLENDING_SYSTEM_H
+#define SHAPE_INTERPOLATION_INTERNAL_EDGE_BLENDING_SYSTEM_H
+
+#include <Shape_interpolation/Blending/Blending_stencil.h>
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Rigid_motion.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace Shape_interpolation {
+namespace internal {
+
+/// The least-squares system M^T M v = M^T e of eqs. (1)-(3) with node vertex 0 pinned at
+/// the origin. The matrix depends on the stencil only and is factored once.
+template <class SolverTraits>
+class Edge_blending_system
+{
+public:
+  typedef typename SolverTraits::Matrix Matrix;
+  typedef typename SolverTraits::Vector Vector;
+  typedef typename SolverTraits::NT NT;
+
+  // A fresh solver per node: `CGAL::Eigen_solver_traits` copies share one Eigen solver.
+  explicit Edge_blending_system(const Blending_stencil& stencil)
+    : m_unknowns(stencil.number_of_vertices - 1)
+  {
+    if(m_unknowns < 1)
+      throw Invalid_input("blending: a node needs at least two vertices");
+    std::map<std::pair<int, int>, double> entries;
+    for(const Blending_row& r : stencil.rows)
+    {
+      const int i = r.i - 1, j = r.j - 1; // vertex 0 is pinned
+      if(i >= 0)
+        entries[{i, i}] += 1;
+      if(j >= 0)
+        entries[{j, j}] += 1;
+      if(i >= 0 && j >= 0)
+      {
+        entries[{i, j}] -= 1;
+        entries[{j, i}] -= 1;
+      }
+    }
+    m_matrix.reset(new Matrix(m_unknowns, m_unknowns));
+    for(const auto& entry : entries)
+      m_matrix->set_coef(entry.first.first, entry.first.second, entry.second, true);
+    NT denominator;
+    if(!m_solver.factor(*m_matrix, denominator))
+      throw Numerical_failure("blending: factorization of a node system failed");
+  }
+
+  /// Solves for the node's vertices given the right-hand side edge vector of every row.
+  template <class EdgeVector>
+  void solve(const Blending_stencil& stencil, EdgeVector edge_vector, Point_matrix& out) const
+  {
+    Eigen::Matrix<double, Eigen::Dynamic, 3> b = Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(m_unknowns, 3);
+    for(std::size_t r = 0; r < stencil.rows.size(); ++r)
+    {
+      const Blending_row& row = stencil.rows[r];
+      const Eigen::RowVector3d e = edge_vector(row);
+      if(row.i > 0)
+        b.row(row.i - 1) += e;
+      if(row.j > 0)
+        b.row(row.j - 1) -= e;
+    }
+    out.resize(m_unknowns + 1, 3);
+    out.row(0).setZero();
+    Vector rhs(m_unknowns), x(m_unknowns);
+    for(int c = 0; c < 3; ++c)
+    {
+      for(int i = 0; i < m_unknowns; ++i)
+        rhs[i] = b(i, c);
+      if(!m_solver.linear_solver(rhs, x))
+        throw Numerical_failure("blending: back-substitution failed");
+      for(int i = 0; i < m_unknowns; ++i)
+        out(i + 1, c) = x[i];
+    }
+  }
+
+private:
+  mutable SolverTraits m_solver; // back-substitution only reads the factorization
+  std::unique_ptr<Matrix> m_matrix; // kept alive: the solver traits may refer to it
+  int m_unknowns;
+};
+
+/// The edge vector of eq. (1) (`preserve_length` false) or eq. (3) (true) for one row: the
+/// child's edge turned by the child's rotation, or its direction scaled to the target
+/// length. A degenerate child edge keeps its (zero) vector.
+inline Eigen::RowVector3d blending_edge_vector(const Blending_row& row, const std::vector<const Point_matrix*>& patches,
+                                               const std::vector<Rigid_motion>& motions,
+                                               const std::vector<double>& target_lengths, bool preserve_length)
+{
+  const Point_matrix& x = *patches[row.patch];
+  const Eigen::Vector3d d = motions[row.patch].rotation * (x.row(row.pi) - x.row(row.pj)).transpose();
+  if(!preserve_length)
+    return d.transpose();
+  const double len = d.norm();
+  return len > 0 ? Eigen::RowVector3d(d.transpose() * (target_lengths[row.edge] / len)) : Eigen::RowVector3d(d.transpose());
+}
+
+} // namespace internal
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_INTERNAL_EDGE_BLENDING_SYSTEM_H

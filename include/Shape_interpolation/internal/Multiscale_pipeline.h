@@ -1,0 +1,361 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_INTERNAL_MULTISCALE_PIPELINE_H
+#define SHAPE_INTERPOLATION_INTERNAL_MULTISCALE_PIPELINE_H
+
+#include <Shape_interpolation/Blending/Blending_stencil.h>
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Patch_hierarchy.h>
+#include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/internal/Triangle_connectivity.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace Shape_interpolation {
+
+/// \ingroup PkgShapeInterpolationRef
+/// Wall-clock times of preprocessing, in milliseconds (paper Table 1).
+struct Preprocessing_timings
+{
+  double splitting_ms = 0;   ///< hierarchy, leaf plans, correspondences
+  double factorizing_ms = 0; ///< factorization of every node's blending system
+};
+
+/// \ingroup PkgShapeInterpolationRef
+/// Wall-clock times of one frame, in milliseconds (paper Table 1).
+struct Frame_timings
+{
+  double interpolation_ms = 0; ///< blending lengths and angles, building the leaves
+  double registration_ms = 0;  ///< multi-registration at every inner node
+  double blending_ms = 0;      ///< least-squares blending at every inner node, final placement
+  double total_ms = 0;         ///< the whole frame
+};
+
+namespace internal {
+
+class Stopwatch
+{
+public:
+  Stopwatch() : m_start(std::chrono::steady_clock::now()) {}
+  /// Milliseconds since construction or the last call, and restarts.
+  double lap()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - m_start).count();
+    m_start = now;
+    return ms;
+  }
+
+private:
+  std::chrono::steady_clock::time_point m_start;
+};
+
+/// Greedy construction of one leaf (paper section 3.3): the first triangle from its three
+/// lengths, every next one across an edge of a placed triangle from its two other lengths and
+/// the dihedral angle at that edge, breadth first. Vertex indices are node-local.
+struct Leaf_plan
+{
+  struct Step
+  {
+    int a, b, c, d;              // halfedge a->b of a placed face (a, b, c); d is new
+    std::array<int, 3> edges;    // global edges ab, ad, db of the new face
+    int interior;                // interior index of edge ab (its dihedral angle)
+  };
+  std::array<int, 3> first;       // vertices of the first face
+  std::array<int, 3> first_edges; // its global edges ab, bc, ca
+  std::vector<Step> steps;
+};
+
+/// The mesh-independent pipeline: connectivity, poses, hierarchy, per-node data.
+template <class Registration, class Blending>
+class Multiscale_pipeline
+{
+  typedef typename Blending::Node_system Node_system;
+
+  struct Inner_node
+  {
+    std::vector<Patch_overlap> overlaps;
+    Blending_stencil stencil;
+  };
+
+public:
+  Multiscale_pipeline(Triangle_connectivity connectivity, std::vector<Point_matrix> poses,
+                      int patches_per_node, unsigned int seed, const Registration& registration,
+                      const Blending& blending)
+    : m_connectivity(std::move(connectivity)), m_poses(std::move(poses)),
+      m_registration(registration), m_blending(blending)
+  {
+    Stopwatch clock;
+    m_intrinsic = Intrinsic_coordinates(m_connectivity, m_poses);
+    m_hierarchy = Patch_hierarchy(m_connectivity, patches_per_node, seed);
+    const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
+    m_slot.assign(nodes.size(), -1);
+    for(std::size_t n = 0; n < nodes.size(); ++n)
+    {
+      if(nodes[n].children.empty())
+      {
+        m_slot[n] = static_cast<int>(m_leaves.size());
+        m_leaves.push_back(make_leaf_plan(nodes[n]));
+      }
+      else
+      {
+        m_slot[n] = static_cast<int>(m_inner.size());
+        m_inner.push_back(make_inner_node(nodes, nodes[n]));
+      }
+    }
+    m_timings.splitting_ms = clock.lap();
+    m_systems.reserve(m_inner.size());
+    for(const Inner_node& inner : m_inner)
+      m_systems.push_back(m_blending.prepare(inner.stencil));
+    m_timings.factorizing_ms = clock.lap();
+  }
+
+  const Triangle_connectivity& connectivity() const { return m_connectivity; }
+  const std::vector<Point_matrix>& poses() const { return m_poses; }
+  const Patch_hierarchy& hierarchy() const { return m_hierarchy; }
+  const Intrinsic_coordinates& intrinsic_coordinates() const { return m_intrinsic; }
+  const Preprocessing_timings& preprocessing_timings() const { return m_timings; }
+
+  /// The linear blend of the poses.
+  Point_matrix linear_blend(const std::vector<double>& weights) const
+  {
+    Point_matrix x = Point_matrix::Zero(m_connectivity.number_of_vertices(), 3);
+    for(std::size_t p = 0; p < m_poses.size(); ++p)
+      x += weights[p] * m_poses[p];
+    return x;
+  }
+
+  /// One frame. `weights` are already validated.
+  void interpolate(const std::vector<double>& weights, Point_matrix& out, Frame_timings* timings) const
+  {
+    Stopwatch total, clock;
+    Frame_timings t;
+    Intrinsic_targets targets;
+    m_intrinsic.blend(weights, targets);
+
+    const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
+    std::vector<Point_matrix> coordinates(nodes.size());
+    for(std::size_t n = 0; n < nodes.size(); ++n)
+      if(nodes[n].children.empty())
+        build_leaf(m_leaves[m_slot[n]], targets, coordinates[n]);
+    t.interpolation_ms = clock.lap();
+
+    std::vector<const Point_matrix*> patches;
+    std::vector<Rigid_motion> motions;
+    for(std::size_t n = nodes.size(); n-- > 0;)
+    {
+      const Patch_node& node = nodes[n];
+      if(node.children.empty())
+        continue;
+      patches.clear();
+      for(int c : node.children)
+        patches.push_back(&coordinates[c]);
+      m_registration(patches, m_inner[m_slot[n]].overlaps, motions);
+      t.registration_ms += clock.lap();
+      m_blending.blend(m_systems[m_slot[n]], m_inner[m_slot[n]].stencil, patches, motions,
+                       targets.edge_lengths, coordinates[n]);
+      for(int c : node.children)
+        coordinates[c] = Point_matrix();
+      t.blending_ms += clock.lap();
+    }
+
+    // Each root is placed rigidly onto the linear blend of its vertices; vertices of no
+    // face keep the linear blend, vertices of several components get the mean placement.
+    const Point_matrix linear = linear_blend(weights);
+    out = linear;
+    std::vector<int> count(m_connectivity.number_of_vertices(), 0);
+    for(int root : m_hierarchy.roots())
+    {
+      const std::vector<int>& vertices = nodes[root].vertices;
+      Point_matrix target(vertices.size(), 3);
+      for(std::size_t i = 0; i < vertices.size(); ++i)
+        target.row(i) = linear.row(vertices[i]);
+      const Point_matrix placed = best_rigid_motion(coordinates[root], target).transformed(coordinates[root]);
+      for(std::size_t i = 0; i < vertices.size(); ++i)
+      {
+        const int v = vertices[i];
+        out.row(v) = (count[v] == 0 ? placed.row(i) : Eigen::RowVector3d(out.row(v) + placed.row(i)));
+        ++count[v];
+      }
+    }
+    for(std::size_t v = 0; v < count.size(); ++v)
+      if(count[v] > 1)
+        out.row(v) /= count[v];
+    t.blending_ms += clock.lap();
+    t.total_ms = total.lap();
+    if(timings != nullptr)
+      *timings = t;
+  }
+
+private:
+  static int local_index(const std::vector<int>& sorted, int global)
+  {
+    return static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), global) - sorted.begin());
+  }
+
+  Leaf_plan make_leaf_plan(const Patch_node& node) const
+  {
+    const Triangle_connectivity& c = m_connectivity;
+    const std::vector<int>& faces = node.faces;
+    auto local = [&](int v) { return local_index(node.vertices, v); };
+    Leaf_plan plan;
+    const std::array<int, 3>& f0 = c.face(faces.front());
+    plan.first = {local(f0[0]), local(f0[1]), local(f0[2])};
+    plan.first_edges = {c.face_edge(faces.front(), 0), c.face_edge(faces.front(), 1),
+                        c.face_edge(faces.front(), 2)};
+    std::vector<char> visited(faces.size(), 0), placed(node.vertices.size(), 0);
+    for(int v : plan.first)
+      placed[v] = 1;
+    visited[0] = 1;
+    std::vector<int> queue(1, faces.front());
+    for(std::size_t q = 0; q < queue.size(); ++q)
+    {
+      const int f = queue[q];
+      const std::array<int, 3>& fv = c.face(f);
+      for(int k = 0; k < 3; ++k)
+      {
+        const int g = c.face_neighbor(f, k);
+        if(g == -1)
+          continue;
+        const int slot = local_index(faces, g);
+        if(slot == static_cast<int>(faces.size()) || faces[slot] != g || visited[slot])
+          continue;
+        visited[slot] = 1;
+        queue.push_back(g);
+        const int a = fv[k], b = fv[(k + 1) % 3];
+        const std::array<int, 3>& gv = c.face(g);
+        int s = 0; // side of g holding halfedge b->a
+        while(gv[s] != b)
+          ++s;
+        const int d = gv[(s + 2) % 3];
+        if(placed[local(d)])
+          continue; // a fan closes here: blending smooths the gap
+        placed[local(d)] = 1;
+        Leaf_plan::Step step;
+        step.a = local(a);
+        step.b = local(b);
+        step.c = local(fv[(k + 2) % 3]);
+        step.d = local(d);
+        step.edges = {c.face_edge(g, s), c.face_edge(g, (s + 1) % 3), c.face_edge(g, (s + 2) % 3)};
+        step.interior = c.interior_index(c.face_edge(f, k));
+        plan.steps.push_back(step);
+      }
+    }
+    return plan;
+  }
+
+  Inner_node make_inner_node(const std::vector<Patch_node>& nodes, const Patch_node& node) const
+  {
+    const Triangle_connectivity& c = m_connectivity;
+    Inner_node inner;
+    Blending_stencil& stencil = inner.stencil;
+    stencil.number_of_vertices = static_cast<int>(node.vertices.size());
+    const int m = static_cast<int>(node.children.size());
+    std::vector<std::vector<std::pair<int, int> > > copies(node.vertices.size());
+    stencil.to_node.resize(m);
+    for(int k = 0; k < m; ++k)
+    {
+      const Patch_node& child = nodes[node.children[k]];
+      std::vector<int>& to_node = stencil.to_node[k];
+      to_node.resize(child.vertices.size());
+      for(std::size_t i = 0; i < child.vertices.size(); ++i)
+      {
+        to_node[i] = local_index(node.vertices, child.vertices[i]);
+        copies[to_node[i]].push_back({k, static_cast<int>(i)});
+      }
+      std::vector<int> edges;
+      for(int f : child.faces)
+        for(int s = 0; s < 3; ++s)
+          edges.push_back(c.face_edge(f, s));
+      std::sort(edges.begin(), edges.end());
+      edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+      for(int e : edges)
+      {
+        Blending_row row;
+        row.patch = k;
+        row.pi = local_index(child.vertices, c.edge(e)[0]);
+        row.pj = local_index(child.vertices, c.edge(e)[1]);
+        row.i = to_node[row.pi];
+        row.j = to_node[row.pj];
+        row.edge = e;
+        stencil.rows.push_back(row);
+      }
+    }
+    std::map<std::pair<int, int>, std::size_t> overlap_of;
+    for(const std::vector<std::pair<int, int> >& list : copies)
+      for(std::size_t x = 0; x < list.size(); ++x)
+        for(std::size_t y = x + 1; y < list.size(); ++y)
+        {
+          const std::pair<int, int> key(list[x].first, list[y].first);
+          auto it = overlap_of.find(key);
+          if(it == overlap_of.end())
+          {
+            it = overlap_of.emplace(key, inner.overlaps.size()).first;
+            Patch_overlap o;
+            o.first = key.first;
+            o.second = key.second;
+            inner.overlaps.push_back(o);
+          }
+          inner.overlaps[it->second].vertex_pairs.push_back({list[x].second, list[y].second});
+        }
+    return inner;
+  }
+
+  void build_leaf(const Leaf_plan& plan, const Intrinsic_targets& targets, Point_matrix& x) const
+  {
+    const std::vector<double>& l = targets.edge_lengths;
+    // Every vertex of a leaf is placed once: by the first face or by one step.
+    x.setZero(static_cast<Eigen::Index>(plan.steps.size() + 3), 3);
+    const std::array<double, 3> t0 = Intrinsic_coordinates::repaired_triangle(
+      {l[plan.first_edges[0]], l[plan.first_edges[1]], l[plan.first_edges[2]]});
+    const double ab = t0[0], bc = t0[1], ca = t0[2];
+    const double cx = ab > 0 ? (ab * ab + ca * ca - bc * bc) / (2 * ab) : 0.;
+    x.row(plan.first[1]) << ab, 0, 0;
+    x.row(plan.first[2]) << cx, std::sqrt((std::max)(0., ca * ca - cx * cx)), 0;
+    for(const Leaf_plan::Step& s : plan.steps)
+    {
+      const std::array<double, 3> t = Intrinsic_coordinates::repaired_triangle(
+        {l[s.edges[0]], l[s.edges[1]], l[s.edges[2]]});
+      const double ad = t[1], bd = t[2];
+      const Eigen::Vector3d a = x.row(s.a).transpose(), b = x.row(s.b).transpose(),
+                            c = x.row(s.c).transpose();
+      const double len = (b - a).norm();
+      // Degenerate placed geometry (zero-length edge, needle face) gets an arbitrary but
+      // finite frame instead of a division by zero.
+      const Eigen::Vector3d e = len > 0 ? Eigen::Vector3d((b - a) / len) : Eigen::Vector3d::UnitX();
+      Eigen::Vector3d u = (c - a) - (c - a).dot(e) * e;
+      const double un = u.norm();
+      u = un > 0 ? Eigen::Vector3d(u / un) : Eigen::Vector3d(e.unitOrthogonal());
+      const Eigen::Vector3d n = e.cross(u);
+      const double theta = targets.dihedral_angles[s.interior];
+      const double along = len > 0 ? (ad * ad - bd * bd + len * len) / (2 * len) : 0.;
+      const double height = std::sqrt((std::max)(0., ad * ad - along * along));
+      x.row(s.d) = (a + along * e + height * (-std::cos(theta) * u - std::sin(theta) * n)).transpose();
+    }
+  }
+
+  Triangle_connectivity m_connectivity;
+  std::vector<Point_matrix> m_poses;
+  Registration m_registration;
+  Blending m_blending;
+  Intrinsic_coordinates m_intrinsic;
+  Patch_hierarchy m_hierarchy;
+  std::vector<int> m_slot; // index into m_leaves or m_inner
+  std::vector<Leaf_plan> m_leaves;
+  std::vector<Inner_node> m_inner;
+  std::vector<Node_system> m_systems;
+  Preprocessing_timings m_timings;
+};
+
+} // namespace internal
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_INTERNAL_MULTISCALE_PIPELINE_H
