@@ -21,8 +21,7 @@ target_include_directories(Shape_interpolation INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(Shape_interpolation INTERFACE cxx_std_17)
-target_link_libraries(Shape_interpolation INTERFACE CGAL::CGAL Eigen3::Eigen)
-target_compile_definitions(Shape_interpolation INTERFACE CGAL_EIGEN3_ENABLED)
+target_link_libraries(Shape_interpolation INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 
 # Warnings for the project's own programs.
 function(shape_interpolation_warnings target)

@@ -50,11 +50,14 @@ inline double quantile(std::vector<double> values, double q)
 {
   if(values.empty())
     return 0;
-  std::sort(values.begin(), values.end());
   const double pos = q * static_cast<double>(values.size() - 1);
   const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = (std::min)(lo + 1, values.size() - 1);
-  return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(lo), values.end());
+  const double low = values[lo];
+  if(lo + 1 >= values.size())
+    return low;
+  const double high = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lo) + 1, values.end());
+  return low + (pos - static_cast<double>(lo)) * (high - low);
 }
 
 /// \ingroup PkgShapeInterpolationMetrics

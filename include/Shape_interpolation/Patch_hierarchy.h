@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace Shape_interpolation {
@@ -47,12 +48,12 @@ struct Patch_overlap
 /// \ingroup PkgShapeInterpolationRef
 /// Recursive split of every face-connected component into `m` overlapping, connected
 /// patches (paper section 3.3). A patch of fewer than `m` faces is a leaf. Otherwise `m`
-/// distinct seed faces are drawn at random, regions grow simultaneously (breadth first over
+/// seed faces are chosen: the first at random, each next one farthest (in face steps) from
+/// those chosen so far, which gives compact children of similar size; regions grow simultaneously (breadth first over
 /// the edge-adjacent faces of the patch) until they meet, and each region is widened by one
-/// strip: the faces of the patch that share a vertex with it (restricted to the part that is
-/// edge-connected to the region). Neighbouring children then overlap by a strip of faces.
-/// A child that would equal its parent is widened by edge-adjacent faces only; if it is
-/// still not smaller the patch stays a leaf. Identical children are merged.
+/// strip: the faces of the patch that share an edge with it. Neighbouring children then
+/// overlap by a strip of faces (at least the two faces at every shared region edge). If a
+/// child would not be smaller than its parent, the patch stays a leaf. Identical children are merged.
 /// Nodes are stored parents before children; the result is a function of the
 /// connectivity, `m` and the seed only.
 class Patch_hierarchy
@@ -69,6 +70,7 @@ public:
     const int nf = static_cast<int>(c.number_of_faces());
     m_mark.assign(nf, 0);
     m_label.assign(nf, -1);
+    m_distance.assign(nf, 0);
     std::vector<std::vector<int> > component_faces(c.number_of_components());
     for(int f = 0; f < nf; ++f)
       component_faces[c.face_component(f)].push_back(f);
@@ -123,16 +125,9 @@ private:
     for(int f : faces)
       m_mark[f] = in_patch;
 
-    // m distinct random seeds (partial Fisher-Yates on a copy of the face list).
-    std::vector<int> pool = faces;
-    std::vector<int> frontier;
+    std::vector<int> frontier = farthest_seeds(faces, in_patch);
     for(int s = 0; s < m_m; ++s)
-    {
-      const int r = s + m_random.get_int(0, size - s);
-      std::swap(pool[s], pool[r]);
-      m_label[pool[s]] = s;
-      frontier.push_back(pool[s]);
-    }
+      m_label[frontier[s]] = s;
     // Simultaneous region growing: breadth first from all seeds at once.
     for(std::size_t q = 0; q < frontier.size(); ++q)
     {
@@ -156,7 +151,7 @@ private:
     std::vector<std::vector<int> > children;
     for(const std::vector<int>& region : regions)
     {
-      std::vector<int> child = widened(region, in_patch, false);
+      std::vector<int> child = widened(region, in_patch);
       if(static_cast<int>(child.size()) == size)
         return; // cannot split this patch into smaller children: it stays a leaf
       children.push_back(std::move(child));
@@ -170,60 +165,61 @@ private:
     }
   }
 
-  // The region plus the faces of the patch sharing a vertex (or, if `by_vertex` is false,
-  // an edge) with it, restricted to the edge-connected part containing the region. Sorted.
-  std::vector<int> widened(const std::vector<int>& region, int in_patch, bool by_vertex)
+  // A random first seed, then each next seed the face farthest (breadth-first over edge
+  // adjacency inside the patch) from the seeds so far; ties go to the earliest face.
+  std::vector<int> farthest_seeds(const std::vector<int>& faces, int in_patch)
   {
-    const int candidate = new_stamp();
-    std::vector<int> candidates;
-    auto add = [&](int g) {
-      if(m_mark[g] == in_patch)
+    const int size = static_cast<int>(faces.size());
+    std::vector<int> seeds(1, faces[m_random.get_int(0, size)]);
+    for(int f : faces)
+      m_distance[f] = std::numeric_limits<int>::max();
+    std::vector<int> queue;
+    while(static_cast<int>(seeds.size()) < m_m)
+    {
+      queue.assign(1, seeds.back());
+      m_distance[seeds.back()] = 0;
+      for(std::size_t q = 0; q < queue.size(); ++q)
       {
-        m_mark[g] = candidate;
-        candidates.push_back(g);
+        const int f = queue[q];
+        for(int k = 0; k < 3; ++k)
+        {
+          const int g = m_c->face_neighbor(f, k);
+          if(g != -1 && m_mark[g] == in_patch && m_distance[g] > m_distance[f] + 1)
+          {
+            m_distance[g] = m_distance[f] + 1;
+            queue.push_back(g);
+          }
+        }
+      }
+      int best = -1;
+      for(int f : faces)
+        if(m_distance[f] > 0 && (best == -1 || m_distance[f] > m_distance[best]))
+          best = f;
+      seeds.push_back(best);
+    }
+    return seeds;
+  }
+
+  // The region plus the faces of the patch that share an edge with it, sorted. Connected
+  // because the region is.
+  std::vector<int> widened(const std::vector<int>& region, int in_patch)
+  {
+    const int taken = new_stamp();
+    std::vector<int> child;
+    auto add = [&](int g) {
+      if(g != -1 && m_mark[g] == in_patch)
+      {
+        m_mark[g] = taken;
+        child.push_back(g);
       }
     };
     for(int f : region)
       add(f);
     for(int f : region)
-    {
-      if(by_vertex)
-      {
-        for(int v : m_c->face(f))
-          for(const int* g = m_c->vertex_faces_begin(v); g != m_c->vertex_faces_end(v); ++g)
-            add(*g);
-      }
-      else
-      {
-        for(int k = 0; k < 3; ++k)
-        {
-          const int g = m_c->face_neighbor(f, k);
-          if(g != -1)
-            add(g);
-        }
-      }
-    }
-    // Keep the edge-connected part of the candidates that contains the region.
-    const int kept = new_stamp();
-    std::vector<int> child;
-    child.push_back(region.front());
-    m_mark[region.front()] = kept;
-    for(std::size_t q = 0; q < child.size(); ++q)
-    {
-      const int f = child[q];
       for(int k = 0; k < 3; ++k)
-      {
-        const int g = m_c->face_neighbor(f, k);
-        if(g != -1 && m_mark[g] == candidate)
-        {
-          m_mark[g] = kept;
-          child.push_back(g);
-        }
-      }
-    }
-    // Restore the patch mark for the next child.
-    for(int g : candidates)
-      m_mark[g] = in_patch;
+        add(m_c->face_neighbor(f, k));
+    for(int g : child)
+      m_mark[g] = in_patch; // restore the patch mark for the next child
     std::sort(child.begin(), child.end());
     return child;
   }
@@ -235,6 +231,7 @@ private:
   std::vector<int> m_roots;
   std::vector<int> m_mark;
   std::vector<int> m_label;
+  std::vector<int> m_distance;
   int m_stamp = 0;
 };
 

@@ -1,0 +1,439 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+//
+// shape_interpolate: the command-line front end of Shape_interpolation.
+// Reads k >= 2 poses (OBJ, OFF, PLY) with identical combinatorics, writes interpolated
+// frames; `--demo DIR` runs the built-in tube -> 3-turn helix example without input files.
+
+#include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Multiscale_interpolation.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace SI = Shape_interpolation;
+namespace fs = std::filesystem;
+typedef CGAL::Simple_cartesian<double> Kernel;
+typedef Kernel::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+
+namespace {
+
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+const char* const usage =
+  "usage: shape_interpolate [options] POSE1 POSE2 [POSE3 ...]\n"
+  "       shape_interpolate --demo DIR\n"
+  "  --t T                 two poses: weights (1-T, T); T outside [0,1] extrapolates\n"
+  "  --weights w1,...,wk   any number of poses (sum 1)\n"
+  "  --frames N            N frames with T = 0, 1/(N-1), ..., 1 (two poses)\n"
+  "  -o OUT                output file (.off/.obj/.ply); with --frames a pattern with %d\n"
+  "  --seed S              hierarchy seed (default 0)\n"
+  "  --patches M           patches per node (default 6)\n"
+  "  --sweeps K            registration sweeps (default 4)\n"
+  "  --timings             print one JSON object with stage times (ms) on stdout\n"
+  "  --demo DIR            tube -> 3-turn helix demo: frames and an error table\n"
+  "  -h, --help            this text\n";
+
+struct Options
+{
+  std::vector<std::string> poses;
+  std::vector<double> weights;
+  bool has_t = false, has_weights = false, timings = false;
+  double t = 0.5;
+  int frames = 0, patches = 6, sweeps = 4;
+  unsigned int seed = 0;
+  std::string output, demo;
+};
+
+double parse_number(const std::string& option, const std::string& text)
+{
+  std::size_t used = 0;
+  double v = 0;
+  try
+  {
+    v = std::stod(text, &used);
+  }
+  catch(const std::exception&)
+  {
+    used = 0;
+  }
+  if(used != text.size() || text.empty() || !std::isfinite(v))
+    throw Usage_error(option + " expects a finite number, got '" + text + "'");
+  return v;
+}
+
+long parse_integer(const std::string& option, const std::string& text, long lo, long hi)
+{
+  const double v = parse_number(option, text);
+  if(v != std::floor(v) || v < lo || v > hi)
+    throw Usage_error(option + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                      "], got '" + text + "'");
+  return static_cast<long>(v);
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  auto value = [&](int& i) -> std::string {
+    if(i + 1 >= argc)
+      throw Usage_error(std::string(argv[i]) + " needs a value");
+    return argv[++i];
+  };
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if(a == "-h" || a == "--help")
+    {
+      std::cout << usage;
+      std::exit(0);
+    }
+    else if(a == "--t")
+    {
+      o.t = parse_number(a, value(i));
+      o.has_t = true;
+    }
+    else if(a == "--weights")
+    {
+      std::stringstream ss(value(i));
+      std::string item;
+      while(std::getline(ss, item, ','))
+        o.weights.push_back(parse_number(a, item));
+      o.has_weights = true;
+    }
+    else if(a == "--frames")
+      o.frames = static_cast<int>(parse_integer(a, value(i), 2, 100000));
+    else if(a == "-o")
+      o.output = value(i);
+    else if(a == "--seed")
+      o.seed = static_cast<unsigned int>(parse_integer(a, value(i), 0, 4294967295L));
+    else if(a == "--patches")
+      o.patches = static_cast<int>(parse_integer(a, value(i), 2, 1000));
+    else if(a == "--sweeps")
+      o.sweeps = static_cast<int>(parse_integer(a, value(i), 0, 100000));
+    else if(a == "--timings")
+      o.timings = true;
+    else if(a == "--demo")
+      o.demo = value(i);
+    else if(!a.empty() && a[0] == '-' && a.size() > 1)
+      throw Usage_error("unknown option " + a);
+    else
+      o.poses.push_back(a);
+  }
+  if(!o.demo.empty())
+  {
+    if(!o.poses.empty())
+      throw Usage_error("--demo takes no pose files");
+    return o;
+  }
+  if(o.poses.size() < 2)
+    throw Usage_error("at least two pose files are needed");
+  if(o.has_t + o.has_weights + (o.frames > 0) > 1)
+    throw Usage_error("--t, --weights and --frames exclude each other");
+  if((o.has_t || o.frames > 0) && o.poses.size() != 2)
+    throw Usage_error("--t and --frames need exactly two poses; use --weights");
+  if(o.has_weights && o.weights.size() != o.poses.size())
+    throw Usage_error("--weights has " + std::to_string(o.weights.size()) + " values for " +
+                      std::to_string(o.poses.size()) + " poses");
+  if(o.output.empty() && !o.timings)
+    throw Usage_error("nothing to do: give -o OUT or --timings");
+  return o;
+}
+
+// The extension of `path` if it is one we write, else an error.
+void check_output_extension(const std::string& path)
+{
+  const std::string ext = fs::path(path).extension().string();
+  if(ext != ".off" && ext != ".obj" && ext != ".ply")
+    throw Usage_error(path + ": output must end in .off, .obj or .ply");
+}
+
+// Reads one pose without reordering its vertices: a polygon soup that must already be an
+// oriented manifold triangle mesh.
+Mesh read_pose(const std::string& path)
+{
+  std::error_code ec;
+  if(!fs::is_regular_file(path, ec))
+    throw SI::Invalid_input(path + ": no such file");
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)))
+    throw SI::Invalid_input(path + ": cannot be read as an OBJ, OFF or PLY mesh");
+  if(points.empty() || polygons.empty())
+    throw SI::Invalid_input(path + ": the mesh is empty");
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+  {
+    if(polygons[f].size() != 3)
+      throw SI::Invalid_input(path + ": face " + std::to_string(f) + " is not a triangle");
+    for(std::size_t v : polygons[f])
+      if(v >= points.size())
+        throw SI::Invalid_input(path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
+                                " of " + std::to_string(points.size()));
+  }
+  for(std::size_t v = 0; v < points.size(); ++v)
+    if(!std::isfinite(points[v].x()) || !std::isfinite(points[v].y()) || !std::isfinite(points[v].z()))
+      throw SI::Invalid_input(path + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
+    throw SI::Invalid_input(path + ": not an oriented manifold surface (non-manifold edge or vertex, "
+                                   "inconsistent orientation, or repeated vertex in a face)");
+  Mesh mesh;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  if(num_vertices(mesh) != points.size())
+    throw SI::Invalid_input(path + ": has vertices used by no face");
+  return mesh;
+}
+
+// Output path of frame `index` from a pattern holding exactly one %d (optionally %0Nd).
+std::string frame_path(const std::string& pattern, int index)
+{
+  char buffer[4096];
+  std::snprintf(buffer, sizeof buffer, pattern.c_str(), index);
+  return buffer;
+}
+
+void check_frame_pattern(const std::string& pattern)
+{
+  int conversions = 0;
+  for(std::size_t i = 0; i < pattern.size(); ++i)
+  {
+    if(pattern[i] != '%')
+      continue;
+    if(i + 1 < pattern.size() && pattern[i + 1] == '%')
+    {
+      ++i;
+      continue;
+    }
+    std::size_t j = i + 1;
+    while(j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j])))
+      ++j;
+    if(j >= pattern.size() || pattern[j] != 'd' || j - i > 4)
+      throw Usage_error(pattern + ": the -o pattern may hold only %d or %0Nd");
+    ++conversions;
+    i = j;
+  }
+  if(conversions != 1 || pattern.size() > 4000)
+    throw Usage_error(pattern + ": with --frames, -o must contain exactly one %d");
+}
+
+// Writes all frames to temporary files beside their targets, then renames them: on any
+// failure nothing is left under the outputs.
+class Frame_writer
+{
+public:
+  ~Frame_writer()
+  {
+    for(const auto& f : m_pending)
+    {
+      std::error_code ec;
+      fs::remove(f.first, ec);
+    }
+  }
+  void add(const Mesh& mesh, const std::string& path)
+  {
+    const fs::path target(path);
+    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    std::error_code ec;
+    if(!fs::is_directory(dir, ec))
+      throw SI::Invalid_input(path + ": the output folder does not exist");
+    const std::string tmp = (dir / (".tmp-" + target.filename().string() + target.extension().string())).string();
+    m_pending.push_back({tmp, path});
+    if(!CGAL::IO::write_polygon_mesh(tmp, mesh, CGAL::parameters::stream_precision(17)))
+      throw SI::Invalid_input(path + ": cannot be written");
+  }
+  void commit()
+  {
+    for(const auto& f : m_pending)
+    {
+      std::error_code ec;
+      fs::rename(f.first, f.second, ec);
+      if(ec)
+        throw SI::Invalid_input(f.second + ": cannot be written (" + ec.message() + ")");
+    }
+    m_pending.clear();
+  }
+
+private:
+  std::vector<std::pair<std::string, std::string> > m_pending;
+};
+
+std::string json_stages(const SI::Frame_timings& t)
+{
+  std::ostringstream s;
+  s << "{\"interpolation\": " << t.interpolation_ms << ", \"registration\": " << t.registration_ms
+    << ", \"blending\": " << t.blending_ms << ", \"total\": " << t.total_ms << "}";
+  return s.str();
+}
+
+SI::Frame_timings median_timings(std::vector<SI::Frame_timings> v)
+{
+  auto median = [&](double SI::Frame_timings::*field) {
+    std::vector<double> x;
+    for(const SI::Frame_timings& t : v)
+      x.push_back(t.*field);
+    std::sort(x.begin(), x.end());
+    return x.size() % 2 ? x[x.size() / 2] : 0.5 * (x[x.size() / 2 - 1] + x[x.size() / 2]);
+  };
+  SI::Frame_timings m;
+  m.interpolation_ms = median(&SI::Frame_timings::interpolation_ms);
+  m.registration_ms = median(&SI::Frame_timings::registration_ms);
+  m.blending_ms = median(&SI::Frame_timings::blending_ms);
+  m.total_ms = median(&SI::Frame_timings::total_ms);
+  return m;
+}
+
+void print_row(double t, const SI::Intrinsic_errors& e, const SI::Intrinsic_errors& linear)
+{
+  std::printf("%6.2f | %9.4f %9.4f | %9.4f %9.3f | %9.4f %9.3f\n", t, 100 * e.edge_length.p99,
+              100 * e.edge_length.max, e.dihedral_degrees.p99, e.dihedral_degrees.max, 100 * linear.edge_length.p99,
+              linear.dihedral_degrees.p99);
+}
+
+int run_demo(const Options& o)
+{
+  std::error_code ec;
+  fs::create_directories(o.demo, ec);
+  if(!fs::is_directory(o.demo, ec))
+    throw SI::Invalid_input(o.demo + ": cannot create the demo folder");
+  std::vector<Mesh> poses(2);
+  SI::Tube_parameters tube;
+  SI::make_tube(poses[0], tube);
+  tube.helix_turns = 3;
+  SI::make_tube(poses[1], tube);
+  const SI::Multiscale_interpolation<Mesh> interpolation(
+    poses, SI::parameters::random_seed(o.seed).patches_per_node(o.patches).registration_sweeps(o.sweeps));
+  std::printf("Tube (%zu vertices, %zu faces) -> helix of 3 turns; preprocessing %.1f ms\n",
+              static_cast<std::size_t>(num_vertices(poses[0])), static_cast<std::size_t>(num_faces(poses[0])),
+              interpolation.preprocessing_timings().splitting_ms + interpolation.preprocessing_timings().factorizing_ms);
+  std::printf("Intrinsic errors against the blended lengths and dihedral angles:\n");
+  std::printf("     t | edge p99%%  edge max%% | dih p99°  dih max°  | linear blend: edge p99%% dih p99°\n");
+  Frame_writer writer;
+  writer.add(poses[0], (fs::path(o.demo) / "pose_tube.obj").string());
+  writer.add(poses[1], (fs::path(o.demo) / "pose_helix.obj").string());
+  int index = 0;
+  for(double t : {0.0, 0.25, 0.5, 0.75, 1.0})
+  {
+    const std::vector<double> w{1 - t, t};
+    Mesh frame = poses[0];
+    interpolation.interpolate(w, frame);
+    const SI::Point_matrix x = interpolation.interpolate(w);
+    print_row(t, SI::intrinsic_errors(interpolation, w, x),
+              SI::intrinsic_errors(interpolation, w, interpolation.linear_blend(w)));
+    writer.add(frame, frame_path((fs::path(o.demo) / "frame_%d.obj").string(), index++));
+  }
+  writer.commit();
+  std::printf("Frames written to %s/frame_0.obj .. frame_4.obj (t = 0, 0.25, 0.5, 0.75, 1)\n", o.demo.c_str());
+  return 0;
+}
+
+int run(const Options& o)
+{
+  if(!o.output.empty())
+  {
+    check_output_extension(o.output);
+    if(o.frames > 0)
+      check_frame_pattern(o.output);
+  }
+  std::vector<Mesh> poses;
+  for(const std::string& path : o.poses)
+    poses.push_back(read_pose(path));
+  std::vector<std::vector<double> > frames;
+  if(o.frames > 0)
+    for(int i = 0; i < o.frames; ++i)
+    {
+      const double t = static_cast<double>(i) / (o.frames - 1);
+      frames.push_back({1 - t, t});
+    }
+  else if(o.has_weights)
+    frames.push_back(o.weights);
+  else if(poses.size() == 2)
+    frames.push_back({1 - o.t, o.t});
+  else
+    throw Usage_error("give --weights for more than two poses");
+  for(const std::vector<double>& w : frames)
+    SI::check_weights(w, poses.size());
+
+  std::unique_ptr<SI::Multiscale_interpolation<Mesh> > interpolation;
+  try
+  {
+    interpolation.reset(new SI::Multiscale_interpolation<Mesh>(
+      poses, SI::parameters::random_seed(o.seed).patches_per_node(o.patches).registration_sweeps(o.sweeps)));
+  }
+  catch(const SI::Invalid_input& e)
+  {
+    // Name the file: pose k is the k-th path.
+    const std::string what = e.what();
+    for(std::size_t p = o.poses.size(); p-- > 0;)
+    {
+      const std::string tag = "pose " + std::to_string(p + 1);
+      if(what.compare(0, tag.size(), tag) == 0)
+        throw SI::Invalid_input(o.poses[p] + what.substr(tag.size()));
+    }
+    throw SI::Invalid_input(o.poses[0] + ": " + what);
+  }
+  Frame_writer writer;
+  std::vector<SI::Frame_timings> timings;
+  for(std::size_t f = 0; f < frames.size(); ++f)
+  {
+    Mesh frame = poses[0];
+    SI::Frame_timings t;
+    interpolation->interpolate(frames[f], frame, CGAL::parameters::default_values(), &t);
+    timings.push_back(t);
+    if(!o.output.empty())
+      writer.add(frame, o.frames > 0 ? frame_path(o.output, static_cast<int>(f)) : o.output);
+  }
+  writer.commit();
+  if(o.timings)
+  {
+    const SI::Preprocessing_timings& p = interpolation->preprocessing_timings();
+    std::ostringstream s;
+    s << "{\"vertices\": " << interpolation->number_of_vertices() << ", \"faces\": " << num_faces(poses[0])
+      << ", \"nodes\": " << interpolation->hierarchy().nodes().size()
+      << ", \"preprocessing\": {\"splitting\": " << p.splitting_ms << ", \"factorizing\": " << p.factorizing_ms
+      << "}, \"frames\": [";
+    for(std::size_t f = 0; f < timings.size(); ++f)
+      s << (f ? ", " : "") << json_stages(timings[f]);
+    s << "], \"median\": " << json_stages(median_timings(timings)) << "}";
+    std::cout << s.str() << std::endl;
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    const Options o = parse(argc, argv);
+    return o.demo.empty() ? run(o) : run_demo(o);
+  }
+  catch(const Usage_error& e)
+  {
+    std::cerr << "shape_interpolate: error: " << e.what() << "\n" << usage;
+    return 2;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "shape_interpolate: error: " << e.what() << std::endl;
+    return 1;
+  }
+}

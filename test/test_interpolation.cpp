@@ -1,0 +1,693 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+//
+// Test suites of Shape_interpolation. Every mesh is built in memory with Generators.h.
+// Tolerances are relative to the bounding-box diagonal of the reference pose.
+
+#include <boost/test/unit_test.hpp>
+
+#include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Named_parameters.h>
+#include <Shape_interpolation/Rigid_motion.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace SI = Shape_interpolation;
+namespace SIP = Shape_interpolation::parameters;
+
+namespace {
+
+typedef CGAL::Simple_cartesian<double> K;
+typedef K::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef SI::Multiscale_interpolation<Mesh> Interpolation;
+typedef SI::Point_matrix Point_matrix;
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+typedef CGAL::Surface_mesh<Epick::Point_3> Epick_mesh;
+typedef CGAL::Polyhedron_3<K> Polyhedron;
+
+// ---------------------------------------------------------------------------------------
+// Helpers
+
+/// The points of `mesh`, one row per vertex in the order of its vertex index map.
+template <class TriangleMesh>
+Point_matrix points_of(const TriangleMesh& mesh)
+{
+  const auto vim = CGAL::get_initialized_vertex_index_map(mesh);
+  const auto vpm = get(CGAL::vertex_point, mesh);
+  Point_matrix x(static_cast<Eigen::Index>(num_vertices(mesh)), 3);
+  for(auto v : vertices(mesh))
+  {
+    const auto& p = get(vpm, v);
+    x.row(static_cast<Eigen::Index>(get(vim, v))) << CGAL::to_double(p.x()), CGAL::to_double(p.y()),
+      CGAL::to_double(p.z());
+  }
+  return x;
+}
+
+/// Bounding-box diagonal of the rows of `x`.
+double diagonal(const Point_matrix& x)
+{
+  return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm();
+}
+
+/// Largest distance between corresponding rows (infinity if the sizes differ).
+double max_distance(const Point_matrix& a, const Point_matrix& b)
+{
+  if(a.rows() != b.rows())
+    return std::numeric_limits<double>::infinity();
+  if(a.rows() == 0)
+    return 0;
+  return (a - b).rowwise().norm().maxCoeff();
+}
+
+/// Largest distance between corresponding rows after the best rigid motion of `x` onto `ref`.
+double aligned_max_distance(const Point_matrix& x, const Point_matrix& ref)
+{
+  return max_distance(SI::best_rigid_motion(x, ref).transformed(x), ref);
+}
+
+/// Applies x -> R x + t to every vertex of `mesh`.
+void move_rigidly(Mesh& mesh, const Eigen::Matrix3d& R, const Eigen::Vector3d& t)
+{
+  for(Mesh::Vertex_index v : mesh.vertices())
+  {
+    const Point& p = mesh.point(v);
+    const Eigen::Vector3d q = R * Eigen::Vector3d(p.x(), p.y(), p.z()) + t;
+    mesh.point(v) = Point(q.x(), q.y(), q.z());
+  }
+}
+
+Eigen::Matrix3d test_rotation()
+{
+  return Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+}
+
+SI::Tube_parameters tube(int segments, int rings, double helix_turns)
+{
+  SI::Tube_parameters p;
+  p.segments = segments;
+  p.rings = rings;
+  p.helix_turns = helix_turns;
+  return p;
+}
+
+/// Two poses: a tube and the same tube wound into a helix.
+std::vector<Mesh> tube_pair(const SI::Tube_parameters& straight, double helix_turns)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_tube(poses[0], straight);
+  SI::Tube_parameters wound = straight;
+  wound.helix_turns = helix_turns;
+  SI::make_tube(poses[1], wound);
+  return poses;
+}
+
+/// Edge-length p99 of `x` and of the linear blend, both against the targets of `w`.
+template <class Interp>
+std::array<double, 2> edge_p99_and_linear(const Interp& interp, const std::vector<double>& w,
+                                          const Point_matrix& x)
+{
+  return {SI::intrinsic_errors(interp, w, x).edge_length.p99,
+          SI::intrinsic_errors(interp, w, interp.linear_blend(w)).edge_length.p99};
+}
+
+/// A soup of the faces and points of `mesh` (Surface_mesh indices).
+void soup_of(const Mesh& mesh, std::vector<Point>& points, std::vector<std::array<std::size_t, 3> >& faces)
+{
+  points.clear();
+  faces.clear();
+  for(Mesh::Vertex_index v : mesh.vertices())
+    points.push_back(mesh.point(v));
+  for(Mesh::Face_index f : mesh.faces())
+  {
+    std::array<std::size_t, 3> t;
+    std::size_t k = 0;
+    for(Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      t[k++] = static_cast<std::size_t>(v.idx());
+    faces.push_back(t);
+  }
+}
+
+/// One mesh holding two separate spheres scaled by (sx, 1, sz), the second one shifted
+/// by 4 along x. The combinatorics do not depend on the scaling.
+Mesh two_spheres(double sx, double sz)
+{
+  Mesh sphere;
+  SI::make_sphere(sphere, 8, 10, 1, sx, 1, sz);
+  std::vector<Point> points;
+  std::vector<std::array<std::size_t, 3> > faces;
+  soup_of(sphere, points, faces);
+  const std::size_t n = points.size(), nf = faces.size();
+  for(std::size_t i = 0; i < n; ++i)
+    points.push_back(Point(points[i].x() + 4, points[i].y(), points[i].z()));
+  for(std::size_t f = 0; f < nf; ++f)
+    faces.push_back({faces[f][0] + n, faces[f][1] + n, faces[f][2] + n});
+  Mesh out;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, out);
+  return out;
+}
+
+/// The checks of the small_meshes suite for one pair of poses.
+void check_small_pair(const std::vector<Mesh>& poses)
+{
+  const Interpolation interp(poses);
+  const Point_matrix p1 = points_of(poses[0]);
+  const double diag = diagonal(p1);
+  const std::vector<double> half{0.5, 0.5};
+
+  const Point_matrix x = interp.interpolate(half);
+  BOOST_TEST(x.rows() == p1.rows());
+  BOOST_TEST(x.allFinite());
+
+  const double reproduction = max_distance(interp.interpolate({1, 0}), p1);
+  BOOST_TEST(reproduction <= 1e-9 * diag, "t=0 error " << reproduction << ", diagonal " << diag);
+
+  const std::array<double, 2> e = edge_p99_and_linear(interp, half, x);
+  BOOST_TEST((e[0] < e[1] || e[0] <= 1e-6),
+             "edge-length p99 " << e[0] << " vs linear blend " << e[1]);
+  BOOST_TEST_MESSAGE("  t=0 error / diagonal " << reproduction / diag << ", edge p99 " << e[0]
+                     << ", linear blend " << e[1]);
+}
+
+} // namespace
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(reproduction)
+
+BOOST_AUTO_TEST_CASE(tube_and_helix)
+{
+  SI::Tube_parameters straight;
+  const std::vector<Mesh> poses = tube_pair(straight, 3);
+  const Interpolation interp(poses);
+  for(std::size_t p = 0; p < 2; ++p)
+  {
+    const Point_matrix ref = points_of(poses[p]);
+    const double diag = diagonal(ref);
+    const std::vector<double> w = p == 0 ? std::vector<double>{1, 0} : std::vector<double>{0, 1};
+    const double err = max_distance(interp.interpolate(w), ref);
+    BOOST_TEST(err <= 1e-9 * diag, "pose " << p + 1 << ": max error " << err << ", diagonal " << diag);
+    BOOST_TEST_MESSAGE("  reproduction of pose " << p + 1 << ": error / diagonal " << err / diag);
+
+    // The same through the mesh overload, writing into a copy of pose 1.
+    Mesh out = poses[0];
+    interp.interpolate(w, out);
+    const double err_mesh = max_distance(points_of(out), ref);
+    BOOST_TEST(err_mesh <= 1e-9 * diag, "pose " << p + 1 << " (mesh output): max error " << err_mesh);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bent_tori)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_torus(poses[0], 24, 12, 1, 0.3, 0.1);
+  SI::make_torus(poses[1], 24, 12, 1, 0.3, 0.4);
+  const Interpolation interp(poses);
+  for(std::size_t p = 0; p < 2; ++p)
+  {
+    const Point_matrix ref = points_of(poses[p]);
+    const double diag = diagonal(ref);
+    const std::vector<double> w = p == 0 ? std::vector<double>{1, 0} : std::vector<double>{0, 1};
+    const double err = max_distance(interp.interpolate(w), ref);
+    BOOST_TEST(err <= 1e-9 * diag, "pose " << p + 1 << ": max error " << err << ", diagonal " << diag);
+    BOOST_TEST_MESSAGE("  reproduction of pose " << p + 1 << ": error / diagonal " << err / diag);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(rigid_invariance)
+
+BOOST_AUTO_TEST_CASE(moved_pose)
+{
+  const std::vector<Mesh> poses = tube_pair(tube(8, 40, 0), 3);
+  const Eigen::Matrix3d R = test_rotation();
+  const Eigen::Vector3d t(3, -2, 5);
+  const Interpolation interp(poses);
+  // Move pose 2, then pose 1, rigidly.
+  for(std::size_t moved = 0; moved < 2; ++moved)
+  {
+    std::vector<Mesh> moved_poses = poses;
+    move_rigidly(moved_poses[moved], R, t);
+    const Interpolation moved_interp(moved_poses);
+    for(double s : {0.3, 0.5})
+    {
+      const std::vector<double> w{1 - s, s};
+      const Point_matrix x = interp.interpolate(w);
+      const Point_matrix y = moved_interp.interpolate(w);
+      const double diag = diagonal(x);
+      BOOST_TEST(y.allFinite());
+      const double rms = SI::aligned_rms_distance(y, x);
+      const double worst = aligned_max_distance(y, x);
+      BOOST_TEST(rms <= 1e-8 * diag, "pose " << moved + 1 << " moved, t=" << s << ": aligned rms " << rms);
+      BOOST_TEST(worst <= 1e-8 * diag, "pose " << moved + 1 << " moved, t=" << s << ": aligned max " << worst);
+      BOOST_TEST_MESSAGE("  pose " << moved + 1 << " moved, t=" << s << ": aligned rms / diagonal " << rms / diag
+                         << ", aligned max / diagonal " << worst / diag);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(identical_poses)
+
+BOOST_AUTO_TEST_CASE(helix_twice)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_tube(poses[0], tube(8, 40, 2));
+  poses[1] = poses[0];
+  const Interpolation interp(poses);
+  const Point_matrix ref = points_of(poses[0]);
+  const double diag = diagonal(ref);
+  for(double s : {-0.5, 0.0, 0.5, 1.0, 2.0})
+  {
+    const Point_matrix x = interp.interpolate({1 - s, s});
+    const double err = max_distance(x, ref);
+    BOOST_TEST(err <= 1e-9 * diag, "t=" << s << ": max error " << err << ", diagonal " << diag);
+    BOOST_TEST_MESSAGE("  identical poses, t=" << s << ": error / diagonal " << err / diag);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(torus_twice)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_torus(poses[0], 16, 8, 1, 0.3, 0.3);
+  poses[1] = poses[0];
+  const Interpolation interp(poses);
+  const Point_matrix ref = points_of(poses[0]);
+  const double diag = diagonal(ref);
+  for(double s : {-0.5, 0.5, 2.0})
+  {
+    const double err = max_distance(interp.interpolate({1 - s, s}), ref);
+    BOOST_TEST(err <= 1e-9 * diag, "t=" << s << ": max error " << err << ", diagonal " << diag);
+    BOOST_TEST_MESSAGE("  identical poses, t=" << s << ": error / diagonal " << err / diag);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(helix_fidelity)
+
+BOOST_AUTO_TEST_CASE(tube_to_three_turn_helix)
+{
+  const std::vector<Mesh> poses = tube_pair(SI::Tube_parameters(), 3);
+  const Interpolation interp(poses);
+  const std::vector<double> w{0.5, 0.5};
+  const Point_matrix x = interp.interpolate(w);
+  BOOST_TEST(x.rows() == 1200);
+  BOOST_TEST(x.allFinite());
+
+  const SI::Intrinsic_errors e = SI::intrinsic_errors(interp, w, x);
+  BOOST_TEST(e.nonfinite_coordinates == 0u);
+  BOOST_TEST(e.edge_length.p99 <= 0.005, "edge-length p99 " << e.edge_length.p99);
+  BOOST_TEST(e.dihedral_degrees.p99 <= 0.5, "dihedral p99 (degrees) " << e.dihedral_degrees.p99);
+
+  const SI::Intrinsic_errors linear = SI::intrinsic_errors(interp, w, interp.linear_blend(w));
+  BOOST_TEST(e.edge_length.p99 <= 0.1 * linear.edge_length.p99,
+             "edge-length p99 " << e.edge_length.p99 << " vs linear blend " << linear.edge_length.p99);
+  BOOST_TEST_MESSAGE("helix t=0.5: edge p99 " << e.edge_length.p99 << ", dihedral p99 " << e.dihedral_degrees.p99
+                     << " deg, linear edge p99 " << linear.edge_length.p99);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(small_meshes)
+
+BOOST_AUTO_TEST_CASE(single_triangle)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_triangle_strip(poses[0], 1);
+  SI::make_triangle_strip(poses[1], 1);
+  // Pose 2: the apex moved (same combinatorics, other lengths).
+  poses[1].point(Mesh::Vertex_index(2)) = Point(0.3, 1.5, 0.4);
+  check_small_pair(poses);
+}
+
+BOOST_AUTO_TEST_CASE(two_triangle_strip)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_triangle_strip(poses[0], 2, 0.3);
+  SI::make_triangle_strip(poses[1], 2, 1.2);
+  check_small_pair(poses);
+}
+
+BOOST_AUTO_TEST_CASE(open_tube)
+{
+  check_small_pair(tube_pair(tube(8, 30, 0), 1));
+}
+
+BOOST_AUTO_TEST_CASE(sphere)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_sphere(poses[0], 12, 16, 1, 1.5, 1, 0.7);
+  SI::make_sphere(poses[1], 12, 16, 1, 0.8, 1, 1.4);
+  check_small_pair(poses);
+}
+
+BOOST_AUTO_TEST_CASE(torus)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_torus(poses[0], 24, 12, 1, 0.3, 0);
+  SI::make_torus(poses[1], 24, 12, 1, 0.3, 0.3);
+  check_small_pair(poses);
+}
+
+BOOST_AUTO_TEST_CASE(two_components)
+{
+  std::vector<Mesh> poses{two_spheres(1.5, 0.7), two_spheres(0.8, 1.4)};
+  BOOST_TEST_REQUIRE(poses[0].number_of_vertices() == poses[1].number_of_vertices());
+  const Interpolation interp(poses);
+  BOOST_TEST(interp.hierarchy().roots().size() == 2u);
+  check_small_pair(poses);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(multiple_poses)
+
+void check_poses(const std::vector<Mesh>& poses, const std::vector<double>& w)
+{
+  const std::size_t k = poses.size();
+  const Interpolation interp(poses);
+  BOOST_TEST(interp.number_of_poses() == k);
+  const Point_matrix x = interp.interpolate(w);
+  BOOST_TEST(x.allFinite());
+
+  std::vector<double> last(k, 0.);
+  last.back() = 1;
+  const Point_matrix ref = points_of(poses.back());
+  const double diag = diagonal(ref);
+  const double err = max_distance(interp.interpolate(last), ref);
+  BOOST_TEST(err <= 1e-9 * diag, "pose " << k << ": max error " << err << ", diagonal " << diag);
+
+  const std::array<double, 2> e = edge_p99_and_linear(interp, w, x);
+  BOOST_TEST(e[0] < e[1], "edge-length p99 " << e[0] << " vs linear blend " << e[1]);
+  BOOST_TEST_MESSAGE("  " << k << " poses: last-pose error / diagonal " << err / diag << ", edge p99 " << e[0]
+                     << ", linear blend " << e[1]);
+}
+
+BOOST_AUTO_TEST_CASE(three_tubes)
+{
+  std::vector<Mesh> poses(3);
+  for(int p = 0; p < 3; ++p)
+    SI::make_tube(poses[p], tube(8, 40, p));
+  check_poses(poses, {0.2, 0.3, 0.5});
+}
+
+BOOST_AUTO_TEST_CASE(four_tubes)
+{
+  std::vector<Mesh> poses(4);
+  for(int p = 0; p < 4; ++p)
+    SI::make_tube(poses[p], tube(8, 40, p));
+  check_poses(poses, {0.1, 0.2, 0.3, 0.4});
+}
+
+BOOST_AUTO_TEST_CASE(three_bent_tori)
+{
+  std::vector<Mesh> poses(3);
+  for(int p = 0; p < 3; ++p)
+    SI::make_torus(poses[p], 24, 12, 1, 0.3, 0.15 * p);
+  check_poses(poses, {0.2, 0.3, 0.5});
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(determinism)
+
+BOOST_AUTO_TEST_CASE(same_seed_is_bit_identical)
+{
+  const std::vector<Mesh> poses = tube_pair(tube(8, 40, 0), 3);
+  const std::vector<double> w{0.6, 0.4};
+  const Interpolation a(poses, SIP::random_seed(5u));
+  const Interpolation b(poses, SIP::random_seed(5u));
+  const Point_matrix xa = a.interpolate(w);
+  BOOST_TEST((xa == b.interpolate(w)));
+  BOOST_TEST((xa == a.interpolate(w)));
+
+  // Another seed: another hierarchy, still a valid result.
+  const Interpolation c(poses, SIP::random_seed(12345u));
+  const Point_matrix xc = c.interpolate(w);
+  BOOST_TEST(xc.allFinite());
+  const std::array<double, 2> e = edge_p99_and_linear(c, w, xc);
+  BOOST_TEST(e[0] < e[1], "edge-length p99 " << e[0] << " vs linear blend " << e[1]);
+  const double diag = diagonal(points_of(poses[0]));
+  BOOST_TEST(max_distance(c.interpolate({1, 0}), points_of(poses[0])) <= 1e-9 * diag);
+}
+
+BOOST_AUTO_TEST_CASE(surface_mesh_and_polyhedron_agree)
+{
+  const SI::Tube_parameters straight = tube(8, 40, 0), wound = tube(8, 40, 3);
+  std::vector<Mesh> sm(2);
+  SI::make_tube(sm[0], straight);
+  SI::make_tube(sm[1], wound);
+  std::vector<Polyhedron> ph(2);
+  SI::make_tube(ph[0], straight);
+  SI::make_tube(ph[1], wound);
+
+  const std::vector<double> w{0.3, 0.7};
+  const Point_matrix xs = Interpolation(sm).interpolate(w);
+  const SI::Multiscale_interpolation<Polyhedron> ph_interp(ph);
+  const Point_matrix xp = ph_interp.interpolate(w);
+  const double diag = diagonal(xs);
+  const double err = max_distance(xs, xp);
+  BOOST_TEST(err <= 1e-12 * diag, "Surface_mesh vs Polyhedron_3: max difference " << err);
+  BOOST_TEST_MESSAGE("  Surface_mesh vs Polyhedron_3: difference / diagonal " << err / diag);
+
+  // The mesh overload writes the same points into a Polyhedron_3.
+  Polyhedron out = ph[0];
+  ph_interp.interpolate(w, out);
+  const double err_out = max_distance(xs, points_of(out));
+  BOOST_TEST(err_out <= 1e-12 * diag, "Polyhedron_3 output mesh: max difference " << err_out);
+}
+
+BOOST_AUTO_TEST_CASE(epick_and_simple_cartesian_agree)
+{
+  const SI::Tube_parameters straight = tube(8, 40, 0), wound = tube(8, 40, 3);
+  std::vector<Mesh> sc(2);
+  SI::make_tube(sc[0], straight);
+  SI::make_tube(sc[1], wound);
+  std::vector<Epick_mesh> ep(2);
+  SI::make_tube(ep[0], straight);
+  SI::make_tube(ep[1], wound);
+
+  const std::vector<double> w{0.3, 0.7};
+  const Point_matrix xs = Interpolation(sc).interpolate(w);
+  const SI::Multiscale_interpolation<Epick_mesh> ep_interp(ep);
+  const Point_matrix xe = ep_interp.interpolate(w);
+  const double diag = diagonal(xs);
+  const double err = max_distance(xs, xe);
+  BOOST_TEST(err <= 1e-12 * diag, "Epick vs Simple_cartesian: max difference " << err);
+  BOOST_TEST_MESSAGE("  Epick vs Simple_cartesian: difference / diagonal " << err / diag);
+
+  Epick_mesh out = ep[0];
+  ep_interp.interpolate(w, out);
+  const double err_out = max_distance(xs, points_of(out));
+  BOOST_TEST(err_out <= 1e-12 * diag, "Epick output mesh: max difference " << err_out);
+}
+
+BOOST_AUTO_TEST_CASE(free_function_equals_class)
+{
+  const std::vector<Mesh> poses = tube_pair(tube(8, 40, 0), 3);
+  const std::vector<double> w{0.4, 0.6};
+  const auto np = SIP::patches_per_node(8).registration_sweeps(2).random_seed(7u);
+  const Point_matrix expected = Interpolation(poses, np).interpolate(w);
+  BOOST_TEST(expected.allFinite());
+
+  Mesh out; // empty: becomes a copy of pose 1
+  SI::interpolate(poses, w, out, np);
+  BOOST_TEST(out.number_of_vertices() == poses[0].number_of_vertices());
+  BOOST_TEST(out.number_of_faces() == poses[0].number_of_faces());
+  BOOST_TEST((points_of(out) == expected));
+
+  // A non-empty output mesh is written in place.
+  Mesh out2 = poses[1];
+  SI::interpolate(poses, w, out2, np);
+  BOOST_TEST((points_of(out2) == expected));
+
+  // Default parameters.
+  Mesh out3;
+  SI::interpolate(poses, w, out3);
+  BOOST_TEST((points_of(out3) == Interpolation(poses).interpolate(w)));
+}
+
+BOOST_AUTO_TEST_CASE(named_parameters)
+{
+  const std::vector<Mesh> poses = tube_pair(tube(8, 40, 0), 3);
+  const std::vector<double> w{0.5, 0.5};
+
+  // A chain of Shape_interpolation parameters.
+  const Interpolation chained(poses, SIP::patches_per_node(8).registration_sweeps(2).random_seed(7u));
+  const Point_matrix x_chained = chained.interpolate(w);
+  BOOST_TEST(x_chained.allFinite());
+
+  // A plain CGAL pack is accepted and means the same as the Shape_interpolation one.
+  const Interpolation cgal_seed(poses, CGAL::parameters::random_seed(7u));
+  const Interpolation si_seed(poses, SIP::random_seed(7u));
+  const Point_matrix x_cgal = cgal_seed.interpolate(w);
+  BOOST_TEST(x_cgal.allFinite());
+  BOOST_TEST((x_cgal == si_seed.interpolate(w)));
+
+  // Identity start of the registration.
+  const Interpolation identity(poses, SIP::registration_start(SI::Registration_start::Identity));
+  const Point_matrix x_identity = identity.interpolate(w);
+  BOOST_TEST(x_identity.rows() == x_chained.rows());
+  BOOST_TEST(x_identity.allFinite());
+  const Interpolation identity_chained(
+    poses, SIP::registration_start(SI::Registration_start::Identity).registration_sweeps(20).patches_per_node(4));
+  BOOST_TEST(identity_chained.interpolate(w).allFinite());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(bad_input)
+
+BOOST_AUTO_TEST_CASE(different_vertex_counts)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_tube(poses[0], tube(8, 40, 0));
+  SI::make_tube(poses[1], tube(8, 41, 0));
+  BOOST_CHECK_THROW(Interpolation{poses}, SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(different_combinatorics)
+{
+  // Same vertex count, different faces: 8 x 40 and 10 x 32 tubes (320 vertices each).
+  std::vector<Mesh> tubes(2);
+  SI::make_tube(tubes[0], tube(8, 40, 0));
+  SI::make_tube(tubes[1], tube(10, 32, 0));
+  BOOST_TEST_REQUIRE(tubes[0].number_of_vertices() == tubes[1].number_of_vertices());
+  BOOST_CHECK_THROW(Interpolation{tubes}, SI::Invalid_input);
+
+  // Same vertex and face counts, faces on other vertex indices: a sphere and the same
+  // sphere with two vertex labels swapped (same geometry).
+  Mesh sphere;
+  SI::make_sphere(sphere);
+  std::vector<Point> points;
+  std::vector<std::array<std::size_t, 3> > faces;
+  soup_of(sphere, points, faces);
+  const std::size_t a = 0, b = 5;
+  std::swap(points[a], points[b]);
+  for(std::array<std::size_t, 3>& f : faces)
+    for(std::size_t& v : f)
+      v = v == a ? b : (v == b ? a : v);
+  std::vector<Mesh> spheres(2);
+  spheres[0] = sphere;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, spheres[1]);
+  BOOST_TEST_REQUIRE(spheres[0].number_of_vertices() == spheres[1].number_of_vertices());
+  BOOST_TEST_REQUIRE(spheres[0].number_of_faces() == spheres[1].number_of_faces());
+  BOOST_CHECK_THROW(Interpolation{spheres}, SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(non_triangle_face)
+{
+  Mesh quad;
+  const Mesh::Vertex_index v0 = quad.add_vertex(Point(0, 0, 0));
+  const Mesh::Vertex_index v1 = quad.add_vertex(Point(1, 0, 0));
+  const Mesh::Vertex_index v2 = quad.add_vertex(Point(1, 1, 0));
+  const Mesh::Vertex_index v3 = quad.add_vertex(Point(0, 1, 0));
+  BOOST_TEST_REQUIRE(quad.add_face(v0, v1, v2, v3) != Mesh::null_face());
+  Mesh quad2 = quad;
+  quad2.point(v2) = Point(1, 1, 0.5);
+  const std::vector<Mesh> poses{quad, quad2};
+  BOOST_CHECK_THROW(Interpolation{poses}, SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(empty_mesh)
+{
+  const std::vector<Mesh> empty(2);
+  BOOST_CHECK_THROW(Interpolation{empty}, SI::Invalid_input);
+
+  std::vector<Mesh> second_empty(2);
+  SI::make_triangle_strip(second_empty[0], 2);
+  BOOST_CHECK_THROW(Interpolation{second_empty}, SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(non_finite_coordinates)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_sphere(poses[0]);
+  SI::make_sphere(poses[1], 12, 16, 1, 1.3, 1, 0.8);
+  for(double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                    -std::numeric_limits<double>::infinity()})
+    for(std::size_t p = 0; p < 2; ++p)
+    {
+      std::vector<Mesh> broken = poses;
+      broken[p].point(Mesh::Vertex_index(7)) = Point(0.1, bad, 0.2);
+      BOOST_CHECK_THROW(Interpolation{broken}, SI::Invalid_input);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(bad_weights)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_triangle_strip(poses[0], 2, 0.3);
+  SI::make_triangle_strip(poses[1], 2, 1.2);
+  const Interpolation interp(poses);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+
+  // Weight count different from the pose count.
+  BOOST_CHECK_THROW(interp.interpolate({0.2, 0.3, 0.5}), SI::Invalid_input);
+  BOOST_CHECK_THROW(interp.interpolate({1.0}), SI::Invalid_input);
+  // Weights not summing to 1.
+  BOOST_CHECK_THROW(interp.interpolate({0.5, 0.6}), SI::Invalid_input);
+  BOOST_CHECK_THROW(interp.interpolate({0, 0}), SI::Invalid_input);
+  // Non-finite weights.
+  BOOST_CHECK_THROW(interp.interpolate({nan, 0.5}), SI::Invalid_input);
+  BOOST_CHECK_THROW(interp.interpolate({nan, nan}), SI::Invalid_input);
+  BOOST_CHECK_THROW(interp.interpolate({inf, -inf}), SI::Invalid_input);
+
+  // The other entry points check the weights too.
+  BOOST_CHECK_THROW(interp.linear_blend({0.5, 0.6}), SI::Invalid_input);
+  BOOST_CHECK_THROW(interp.targets({0.2, 0.3, 0.5}), SI::Invalid_input);
+  Mesh out = poses[0];
+  BOOST_CHECK_THROW(interp.interpolate({0.5, 0.6}, out), SI::Invalid_input);
+  Mesh free_out;
+  BOOST_CHECK_THROW(SI::interpolate(poses, {0.2, 0.3, 0.5}, free_out), SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(too_few_poses)
+{
+  std::vector<Mesh> one(1);
+  SI::make_triangle_strip(one[0], 2);
+  BOOST_CHECK_THROW(Interpolation{one}, SI::Invalid_input);
+  const std::vector<Mesh> none;
+  BOOST_CHECK_THROW(Interpolation{none}, SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(invalid_parameters)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_triangle_strip(poses[0], 2, 0.3);
+  SI::make_triangle_strip(poses[1], 2, 1.2);
+  BOOST_CHECK_THROW(Interpolation(poses, SIP::patches_per_node(1)), SI::Invalid_input);
+  BOOST_CHECK_THROW(Interpolation(poses, SIP::patches_per_node(0)), SI::Invalid_input);
+  BOOST_CHECK_THROW(Interpolation(poses, SIP::registration_sweeps(-1)), SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
