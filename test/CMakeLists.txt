@@ -19,3 +19,53 @@ add_test(NAME determinism COMMAND test_shape_interpolation --run_test=determinis
 add_test(NAME bad_input COMMAND test_shape_interpolation --run_test=bad_input)
 
 # CLI and install tests
+if(TARGET shape_interpolate)
+  set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_output)
+  function(cli_test name)
+    cmake_parse_arguments(T "FAIL;ABSENT" "ERROR;OUTPUT" "ARGS" ${ARGN})
+    string(REPLACE ";" "|" args "${T_ARGS}") # a CMake list cannot cross the command line
+    set(defs -DCLI=$<TARGET_FILE:shape_interpolate> "-DARGS=${args}" -DEXPECT_FAIL=${T_FAIL})
+    if(T_ERROR)
+      list(APPEND defs "-DEXPECT_ERROR=${T_ERROR}")
+    endif()
+    if(T_OUTPUT)
+      list(APPEND defs -DOUTPUT=${T_OUTPUT} -DOUTPUT_ABSENT=${T_ABSENT})
+    endif()
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+  endfunction()
+  cli_test(cli_demo ARGS --demo ${out}/demo OUTPUT ${out}/demo/frame_4.obj)
+  cli_test(cli_two_poses ARGS --t 0.3 -o ${out}/t03.off ${data}/strip_a.off ${data}/strip_b.off
+           OUTPUT ${out}/t03.off)
+  cli_test(cli_frames ARGS --frames 3 -o ${out}/frame_%02d.obj --timings ${data}/strip_a.off ${data}/strip_b.off
+           OUTPUT ${out}/frame_02.obj)
+  cli_test(cli_weights ARGS --weights 0.2,0.3,0.5 -o ${out}/w.ply ${data}/strip_a.off ${data}/strip_b.off
+           ${data}/strip_a.off OUTPUT ${out}/w.ply)
+  cli_test(cli_missing_file FAIL ERROR "missing.off: no such file"
+           ARGS --t 0.5 -o ${out}/missing.off ${data}/missing.off ${data}/strip_b.off
+           OUTPUT ${out}/missing.off ABSENT)
+  cli_test(cli_quad FAIL ERROR "quad.off: face 0 is not a triangle"
+           ARGS -o ${out}/quad.off ${data}/quad.off ${data}/strip_b.off OUTPUT ${out}/quad.off ABSENT)
+  cli_test(cli_vertex_count FAIL ERROR "isolated_vertex.off"
+           ARGS -o ${out}/iso.off ${data}/strip_a.off ${data}/isolated_vertex.off OUTPUT ${out}/iso.off ABSENT)
+  cli_test(cli_nan FAIL ERROR "nan.off"
+           ARGS -o ${out}/nan.off ${data}/strip_a.off ${data}/nan.off OUTPUT ${out}/nan.off ABSENT)
+  cli_test(cli_huge_index FAIL ERROR "huge_index.obj"
+           ARGS -o ${out}/huge.off ${data}/huge_index.obj ${data}/huge_index.obj OUTPUT ${out}/huge.off ABSENT)
+  cli_test(cli_truncated FAIL ERROR "truncated.off"
+           ARGS -o ${out}/trunc.off ${data}/truncated.off ${data}/strip_b.off OUTPUT ${out}/trunc.off ABSENT)
+  cli_test(cli_combinatorics FAIL ERROR "other_faces.off: face 0 differs"
+           ARGS -o ${out}/comb.off ${data}/strip_a.off ${data}/other_faces.off OUTPUT ${out}/comb.off ABSENT)
+  cli_test(cli_bad_weights FAIL ERROR "sum to"
+           ARGS --weights 0.5,0.6 -o ${out}/bw.off ${data}/strip_a.off ${data}/strip_b.off
+           OUTPUT ${out}/bw.off ABSENT)
+  cli_test(cli_bad_pattern FAIL ERROR "exactly one %d"
+           ARGS --frames 3 -o ${out}/nopattern.off ${data}/strip_a.off ${data}/strip_b.off)
+  cli_test(cli_bad_extension FAIL ERROR "must end in"
+           ARGS -o ${out}/x.stl ${data}/strip_a.off ${data}/strip_b.off)
+  cli_test(cli_one_pose FAIL ERROR "at least two pose files" ARGS -o ${out}/one.off ${data}/strip_a.off)
+endif()
+
+add_test(NAME install_and_find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
