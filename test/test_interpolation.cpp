@@ -458,55 +458,42 @@ BOOST_AUTO_TEST_CASE(same_seed_is_bit_identical)
   BOOST_TEST(max_distance(c.interpolate({1, 0}), points_of(poses[0])) <= 1e-9 * diag);
 }
 
-BOOST_AUTO_TEST_CASE(surface_mesh_and_polyhedron_agree)
+// The same tube pair in another mesh type (or kernel) gives the Surface_mesh result to 1e-12,
+// both as returned points and as points written into an output mesh.
+template <class OtherMesh>
+void check_agrees_with_surface_mesh(const char* label)
 {
   const SI::Tube_parameters straight = tube(8, 40, 0), wound = tube(8, 40, 3);
   std::vector<Mesh> sm(2);
   SI::make_tube(sm[0], straight);
   SI::make_tube(sm[1], wound);
-  std::vector<Polyhedron> ph(2);
-  SI::make_tube(ph[0], straight);
-  SI::make_tube(ph[1], wound);
+  std::vector<OtherMesh> other(2);
+  SI::make_tube(other[0], straight);
+  SI::make_tube(other[1], wound);
 
   const std::vector<double> w{0.3, 0.7};
   const Point_matrix xs = Interpolation(sm).interpolate(w);
-  const SI::Multiscale_interpolation<Polyhedron> ph_interp(ph);
-  const Point_matrix xp = ph_interp.interpolate(w);
+  const SI::Multiscale_interpolation<OtherMesh> other_interp(other);
+  const Point_matrix xo = other_interp.interpolate(w);
   const double diag = diagonal(xs);
-  const double err = max_distance(xs, xp);
-  BOOST_TEST(err <= 1e-12 * diag, "Surface_mesh vs Polyhedron_3: max difference " << err);
-  BOOST_TEST_MESSAGE("  Surface_mesh vs Polyhedron_3: difference / diagonal " << err / diag);
+  const double err = max_distance(xs, xo);
+  BOOST_TEST(err <= 1e-12 * diag, label << ": max difference " << err);
+  BOOST_TEST_MESSAGE("  " << label << ": difference / diagonal " << err / diag);
 
-  // The mesh overload writes the same points into a Polyhedron_3.
-  Polyhedron out = ph[0];
-  ph_interp.interpolate(w, out);
+  OtherMesh out = other[0];
+  other_interp.interpolate(w, out);
   const double err_out = max_distance(xs, points_of(out));
-  BOOST_TEST(err_out <= 1e-12 * diag, "Polyhedron_3 output mesh: max difference " << err_out);
+  BOOST_TEST(err_out <= 1e-12 * diag, label << " output mesh: max difference " << err_out);
+}
+
+BOOST_AUTO_TEST_CASE(surface_mesh_and_polyhedron_agree)
+{
+  check_agrees_with_surface_mesh<Polyhedron>("Surface_mesh vs Polyhedron_3");
 }
 
 BOOST_AUTO_TEST_CASE(epick_and_simple_cartesian_agree)
 {
-  const SI::Tube_parameters straight = tube(8, 40, 0), wound = tube(8, 40, 3);
-  std::vector<Mesh> sc(2);
-  SI::make_tube(sc[0], straight);
-  SI::make_tube(sc[1], wound);
-  std::vector<Epick_mesh> ep(2);
-  SI::make_tube(ep[0], straight);
-  SI::make_tube(ep[1], wound);
-
-  const std::vector<double> w{0.3, 0.7};
-  const Point_matrix xs = Interpolation(sc).interpolate(w);
-  const SI::Multiscale_interpolation<Epick_mesh> ep_interp(ep);
-  const Point_matrix xe = ep_interp.interpolate(w);
-  const double diag = diagonal(xs);
-  const double err = max_distance(xs, xe);
-  BOOST_TEST(err <= 1e-12 * diag, "Epick vs Simple_cartesian: max difference " << err);
-  BOOST_TEST_MESSAGE("  Epick vs Simple_cartesian: difference / diagonal " << err / diag);
-
-  Epick_mesh out = ep[0];
-  ep_interp.interpolate(w, out);
-  const double err_out = max_distance(xs, points_of(out));
-  BOOST_TEST(err_out <= 1e-12 * diag, "Epick output mesh: max difference " << err_out);
+  check_agrees_with_surface_mesh<Epick_mesh>("Epick vs Simple_cartesian");
 }
 
 BOOST_AUTO_TEST_CASE(free_function_equals_class)
