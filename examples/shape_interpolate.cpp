@@ -332,9 +332,10 @@ int run_demo(const Options& o)
   for(double t : {0.0, 0.25, 0.5, 0.75, 1.0})
   {
     const std::vector<double> w{1 - t, t};
-    Mesh frame = poses[0];
-    interpolation.interpolate(w, frame);
     const SI::Point_matrix x = interpolation.interpolate(w);
+    Mesh frame = poses[0];
+    for(Mesh::Vertex_index v : vertices(frame))
+      frame.point(v) = Point(x(v.idx(), 0), x(v.idx(), 1), x(v.idx(), 2));
     print_row(t, SI::intrinsic_errors(interpolation, w, x),
               SI::intrinsic_errors(interpolation, w, interpolation.linear_blend(w)));
     writer.add(frame, frame_path((fs::path(o.demo) / "frame_%d.obj").string(), index++));

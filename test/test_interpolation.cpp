@@ -193,10 +193,10 @@ void check_small_pair(const std::vector<Mesh>& poses)
 // =======================================================================================
 BOOST_AUTO_TEST_SUITE(reproduction)
 
-BOOST_AUTO_TEST_CASE(tube_and_helix)
+// Weights (1, 0) and (0, 1) give back each pose in place, as points and through the mesh
+// overload (writing into a copy of pose 1).
+void check_reproduces_both_poses(const std::vector<Mesh>& poses)
 {
-  SI::Tube_parameters straight;
-  const std::vector<Mesh> poses = tube_pair(straight, 3);
   const Interpolation interp(poses);
   for(std::size_t p = 0; p < 2; ++p)
   {
@@ -207,7 +207,6 @@ BOOST_AUTO_TEST_CASE(tube_and_helix)
     BOOST_TEST(err <= 1e-9 * diag, "pose " << p + 1 << ": max error " << err << ", diagonal " << diag);
     BOOST_TEST_MESSAGE("  reproduction of pose " << p + 1 << ": error / diagonal " << err / diag);
 
-    // The same through the mesh overload, writing into a copy of pose 1.
     Mesh out = poses[0];
     interp.interpolate(w, out);
     const double err_mesh = max_distance(points_of(out), ref);
@@ -215,21 +214,18 @@ BOOST_AUTO_TEST_CASE(tube_and_helix)
   }
 }
 
+BOOST_AUTO_TEST_CASE(tube_and_helix)
+{
+  SI::Tube_parameters straight;
+  check_reproduces_both_poses(tube_pair(straight, 3));
+}
+
 BOOST_AUTO_TEST_CASE(bent_tori)
 {
   std::vector<Mesh> poses(2);
   SI::make_torus(poses[0], 24, 12, 1, 0.3, 0.1);
   SI::make_torus(poses[1], 24, 12, 1, 0.3, 0.4);
-  const Interpolation interp(poses);
-  for(std::size_t p = 0; p < 2; ++p)
-  {
-    const Point_matrix ref = points_of(poses[p]);
-    const double diag = diagonal(ref);
-    const std::vector<double> w = p == 0 ? std::vector<double>{1, 0} : std::vector<double>{0, 1};
-    const double err = max_distance(interp.interpolate(w), ref);
-    BOOST_TEST(err <= 1e-9 * diag, "pose " << p + 1 << ": max error " << err << ", diagonal " << diag);
-    BOOST_TEST_MESSAGE("  reproduction of pose " << p + 1 << ": error / diagonal " << err / diag);
-  }
+  check_reproduces_both_poses(poses);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
