@@ -3,7 +3,8 @@
 
 find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 
-add_executable(test_shape_interpolation test_main.cpp test_interpolation.cpp)
+add_executable(test_shape_interpolation test_main.cpp test_interpolation.cpp test_gauss_newton.cpp
+  test_wedge_refinement.cpp)
 target_link_libraries(test_shape_interpolation PRIVATE
   Shape_interpolation::Shape_interpolation Boost::unit_test_framework)
 target_compile_definitions(test_shape_interpolation PRIVATE BOOST_TEST_DYN_LINK)
