@@ -172,6 +172,38 @@ private:
   std::vector<std::vector<double> > m_angles;
 };
 
+/// \ingroup PkgShapeInterpolationRef
+/// Weight of the squared dihedral-angle residuals (radians) in `intrinsic_energy()`.
+constexpr double dihedral_energy_weight = 0.25;
+
+/// \ingroup PkgShapeInterpolationRef
+/// The intrinsic energy of positions `x` against `targets`:
+/// E = (sum_e ((l_e - l*_e) / l*_e)^2 + 0.25 sum_interior (wrap(theta_e - theta*_e))^2) / #edges,
+/// with l* and theta* the target lengths and angles. Its minimum over x is the best any
+/// interpolation of these targets can reach.
+inline double intrinsic_energy(const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+                               const Point_matrix& x)
+{
+  if(c.number_of_edges() == 0)
+    return 0;
+  double sum = 0;
+  for(std::size_t e = 0; e < c.number_of_edges(); ++e)
+  {
+    const std::array<int, 2>& ij = c.edge(static_cast<int>(e));
+    const double r = ((x.row(ij[0]) - x.row(ij[1])).norm() - targets.edge_lengths[e]) / targets.edge_lengths[e];
+    sum += r * r;
+  }
+  for(std::size_t k = 0; k < c.interior_edges().size(); ++k)
+  {
+    const internal::Interior_edge& ie = c.interior_edges()[k];
+    const double d = wrap_angle(signed_dihedral_angle(x.row(ie.i).transpose(), x.row(ie.j).transpose(),
+                                                      x.row(ie.k1).transpose(), x.row(ie.k2).transpose()) -
+                                targets.dihedral_angles[k]);
+    sum += dihedral_energy_weight * d * d;
+  }
+  return sum / static_cast<double>(c.number_of_edges());
+}
+
 } // namespace Shape_interpolation
 
 #endif // SHAPE_INTERPOLATION_INTRINSIC_COORDINATES_H

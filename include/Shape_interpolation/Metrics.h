@@ -94,23 +94,14 @@ inline Intrinsic_errors intrinsic_errors(const internal::Triangle_connectivity& 
   const std::vector<double> l = Intrinsic_coordinates::edge_lengths(c, x);
   const std::vector<double> a = Intrinsic_coordinates::dihedral_angles(c, x);
   std::vector<double> rel(l.size()), deg(a.size());
-  double energy = 0;
   for(std::size_t e = 0; e < l.size(); ++e)
-  {
-    const double r = (l[e] - targets.edge_lengths[e]) / targets.edge_lengths[e];
-    rel[e] = std::abs(r);
-    energy += r * r;
-  }
+    rel[e] = std::abs((l[e] - targets.edge_lengths[e]) / targets.edge_lengths[e]);
   for(std::size_t k = 0; k < a.size(); ++k)
-  {
-    const double d = wrap_angle(a[k] - targets.dihedral_angles[k]);
-    deg[k] = std::abs(d) * 180 / M_PI;
-    energy += 0.25 * d * d;
-  }
+    deg[k] = std::abs(wrap_angle(a[k] - targets.dihedral_angles[k])) * 180 / M_PI;
   out.edge_length = error_quantiles(rel);
   out.dihedral_degrees = error_quantiles(deg);
   out.volume_relative = (signed_volume(c, x) - target_volume) / target_volume;
-  out.energy = l.empty() ? 0 : energy / static_cast<double>(l.size());
+  out.energy = intrinsic_energy(c, targets, x);
   return out;
 }
 

@@ -8,6 +8,7 @@
 /// Rigid motions and their least-squares fit to point correspondences (Kabsch / Horn).
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include <cmath>
 
@@ -43,29 +44,69 @@ inline Eigen::Matrix3d rotation_by_svd(const Eigen::Matrix3d& K)
 } // namespace internal
 
 /// \ingroup PkgShapeInterpolationRef
-/// The proper rotation R maximising trace(R K): R = V U^T from the SVD K = U S V^T, with
-/// the sign of V's last column flipped when that would be a reflection. When K is well
-/// conditioned with det(K) > 0, R is the orthogonal polar factor of K^T, computed by the
-/// scaled Newton iteration X <- (g X + (g X)^-T) / 2 (Higham), several times cheaper than
-/// the SVD used otherwise.
+/// The proper rotation R maximising trace(R K) (for K = sum_i a_i b_i^T, the rotation best
+/// mapping the a_i onto the b_i). Horn's quaternion method: the unit quaternion of R is the
+/// eigenvector of the largest eigenvalue of a symmetric, traceless 4 x 4 matrix N built from
+/// K. That eigenvalue is found by Newton's method on the characteristic polynomial of N,
+/// started above it (all roots are real, so the iteration decreases monotonically onto the
+/// largest one), and the eigenvector is a column of the adjugate of N - lambda I. This is
+/// exact for rank-deficient K (planar point sets) and several times cheaper than an SVD,
+/// which remains the fallback when the largest eigenvalue is (nearly) double, that is when
+/// the rotation is not determined (collinear points).
 inline Eigen::Matrix3d closest_rotation_maximizing_trace(const Eigen::Matrix3d& K)
 {
-  const double norm = K.norm();
-  const double det = K.determinant();
-  if(!(det > 1e-4 * norm * norm * norm))
-    return internal::rotation_by_svd(K);
-  Eigen::Matrix3d X = K.transpose();
-  for(int it = 0; it < 30; ++it)
+  const double xx = K(0, 0), xy = K(0, 1), xz = K(0, 2), yx = K(1, 0), yy = K(1, 1), yz = K(1, 2),
+               zx = K(2, 0), zy = K(2, 1), zz = K(2, 2);
+  Eigen::Matrix4d N;
+  N << xx + yy + zz, yz - zy, zx - xz, xy - yx,
+       yz - zy, xx - yy - zz, xy + yx, zx + xz,
+       zx - xz, xy + yx, -xx + yy - zz, yz + zy,
+       xy - yx, zx + xz, yz + zy, -xx - yy + zz;
+  const Eigen::Matrix4d N2 = N * N;
+  const double t2 = N2.trace();
+  if(!(t2 > 0) || !std::isfinite(t2))
+    return Eigen::Matrix3d::Identity(); // K = 0: every rotation is optimal
+  // det(N - l I) = l^4 + c2 l^2 + c1 l + c0 for a traceless N.
+  const double c2 = -0.5 * t2, c1 = -N2.cwiseProduct(N).sum() / 3, c0 = N.determinant();
+  double lambda = std::sqrt(0.75 * t2); // bound on the largest eigenvalue of a traceless N
+  for(int it = 0; it < 100; ++it)
   {
-    const Eigen::Matrix3d Xinv_t = X.inverse().transpose();
-    const double g = std::sqrt(std::sqrt(Xinv_t.squaredNorm() / X.squaredNorm()));
-    const Eigen::Matrix3d next = 0.5 * (g * X + Xinv_t / g);
-    const double change = (next - X).cwiseAbs().maxCoeff();
-    X = next;
-    if(change < 1e-15)
-      return X;
+    const double l2 = lambda * lambda;
+    const double p = (l2 + c2) * l2 + c1 * lambda + c0;
+    const double dp = (4 * l2 + 2 * c2) * lambda + c1;
+    if(!(dp > 0))
+      break;
+    const double step = p / dp;
+    lambda -= step;
+    if(std::abs(step) <= 1e-15 * std::abs(lambda))
+      break;
   }
-  return internal::rotation_by_svd(K);
+  Eigen::Matrix4d B = N;
+  B.diagonal().array() -= lambda;
+  // adj(B) = mu q q^T: take the column whose diagonal entry is largest.
+  static const int others[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  auto minor = [&B](const int* r, const int* c) {
+    return B(r[0], c[0]) * (B(r[1], c[1]) * B(r[2], c[2]) - B(r[1], c[2]) * B(r[2], c[1])) -
+           B(r[0], c[1]) * (B(r[1], c[0]) * B(r[2], c[2]) - B(r[1], c[2]) * B(r[2], c[0])) +
+           B(r[0], c[2]) * (B(r[1], c[0]) * B(r[2], c[1]) - B(r[1], c[1]) * B(r[2], c[0]));
+  };
+  int column = 0;
+  double largest = -1;
+  for(int k = 0; k < 4; ++k)
+  {
+    const double d = std::abs(minor(others[k], others[k]));
+    if(d > largest)
+    {
+      largest = d;
+      column = k;
+    }
+  }
+  Eigen::Vector4d q;
+  for(int r = 0; r < 4; ++r)
+    q[r] = (((column + r) & 1) ? -1 : 1) * minor(others[column], others[r]);
+  if(!(q.squaredNorm() > 1e-30 * t2 * t2 * t2))
+    return internal::rotation_by_svd(K);
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
 }
 
 /// \ingroup PkgShapeInterpolationRef

@@ -67,26 +67,38 @@ public:
     if(m_start == Registration_start::Spanning_tree)
       spanning_tree_start(patches, overlaps, motions);
 
-    // Small nodes (the vast majority) use stack matrices; larger m falls back to the heap.
-    if(m <= max_stack_patches)
-      sweep_and_translate<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3 * max_stack_patches,
-                                        3 * max_stack_patches> >(patches, overlaps, motions);
+    // The default 6 patches get fixed-size matrices; other small nodes use stack matrices
+    // of bounded size; larger ones fall back to the heap.
+    if(m == 6)
+      sweep_and_translate<6, 6>(patches, overlaps, motions);
+    else if(m <= max_stack_patches)
+      sweep_and_translate<Eigen::Dynamic, max_stack_patches>(patches, overlaps, motions);
     else
-      sweep_and_translate<Eigen::MatrixXd>(patches, overlaps, motions);
+      sweep_and_translate<Eigen::Dynamic, Eigen::Dynamic>(patches, overlaps, motions);
   }
 
 private:
   static constexpr int max_stack_patches = 12;
 
-  template <class Matrix>
+  static constexpr int times(int factor, int size) { return size == Eigen::Dynamic ? Eigen::Dynamic : factor * size; }
+  static constexpr int minus_one(int size) { return size == Eigen::Dynamic ? Eigen::Dynamic : size - 1; }
+
+  // Size patches (or Eigen::Dynamic with at most MaxSize, which may be Eigen::Dynamic too).
+  template <int Size, int MaxSize>
   void sweep_and_translate(const std::vector<const Point_matrix*>& patches,
                            const std::vector<Patch_overlap>& overlaps, std::vector<Rigid_motion>& motions) const
   {
+    typedef Eigen::Matrix<double, times(3, Size), times(3, Size), 0, times(3, MaxSize), times(3, MaxSize)> Matrix_rr;
+    typedef Eigen::Matrix<double, times(3, Size), Size, 0, times(3, MaxSize), MaxSize> Matrix_rt;
+    typedef Eigen::Matrix<double, Size, Size, 0, MaxSize, MaxSize> Matrix_tt;
+    typedef Eigen::Matrix<double, minus_one(Size), minus_one(Size), 0, minus_one(MaxSize), minus_one(MaxSize)> Matrix_reduced;
+    typedef Eigen::Matrix<double, minus_one(Size), times(3, Size), 0, minus_one(MaxSize), times(3, MaxSize)> Matrix_g;
+    typedef Eigen::Matrix<double, times(3, Size), 3, 0, times(3, MaxSize), 3> Matrix_r3;
     const int m = static_cast<int>(patches.size());
     // A = sum z z^T over corresponding pairs, z = [.. q_a .. -q_b ..], q = (p, 1).
-    Matrix Arr = Matrix::Zero(3 * m, 3 * m);
-    Matrix Art = Matrix::Zero(3 * m, m);
-    Matrix Att = Matrix::Zero(m, m);
+    Matrix_rr Arr = Matrix_rr::Zero(3 * m, 3 * m);
+    Matrix_rt Art = Matrix_rt::Zero(3 * m, m);
+    Matrix_tt Att = Matrix_tt::Zero(m, m);
     for(const Patch_overlap& o : overlaps)
     {
       const int a = o.first, b = o.second;
@@ -118,13 +130,13 @@ private:
       Att(b, a) -= count;
     }
     // Eliminate the translations with t_1 = 0.
-    const Eigen::LDLT<Matrix> Att_reduced(Att.bottomRightCorner(m - 1, m - 1));
+    const Eigen::LDLT<Matrix_reduced> Att_reduced(Att.bottomRightCorner(m - 1, m - 1));
     if(Att_reduced.info() != Eigen::Success)
       throw Numerical_failure("registration: the overlap graph of a node is not connected");
-    const Matrix Art_reduced = Art.rightCols(m - 1);
-    const Matrix G = Att_reduced.solve(Art_reduced.transpose()); // (m-1) x 3m
-    Matrix M = Arr;
-    M.noalias() -= Art_reduced.lazyProduct(G);
+    const Matrix_g G = Att_reduced.solve(Art.rightCols(m - 1).transpose()); // (m-1) x 3m
+    Matrix_rr M_reduced = Arr;
+    M_reduced.noalias() -= Art.rightCols(m - 1) * G;
+    const Matrix_rr& M = M_reduced;
 
     for(int sweep = 0; sweep < m_sweeps; ++sweep)
     {
@@ -144,10 +156,10 @@ private:
     }
 
     // Translations: t' = -R A_rt' A_tt'^-1, i.e. t'^T = -G R^T.
-    Eigen::Matrix<double, Eigen::Dynamic, 3, 0, Matrix::MaxRowsAtCompileTime, 3> Rt(3 * m, 3);
+    Matrix_r3 Rt(3 * m, 3);
     for(int k = 0; k < m; ++k)
       Rt.template block<3, 3>(3 * k, 0) = motions[k].rotation.transpose();
-    const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, Matrix::MaxRowsAtCompileTime, 3> T = -G.lazyProduct(Rt); // (m-1) x 3
+    const Eigen::Matrix<double, minus_one(Size), 3, 0, minus_one(MaxSize), 3> T = -G * Rt; // (m-1) x 3
     motions[0].translation.setZero();
     for(int k = 1; k < m; ++k)
       motions[k].translation = T.row(k - 1).transpose();
