@@ -2,3 +2,7 @@
 add_executable(fidelity_benchmark fidelity_benchmark.cpp)
 target_link_libraries(fidelity_benchmark PRIVATE Shape_interpolation::Shape_interpolation)
 shape_interpolation_warnings(fidelity_benchmark)
+
+add_executable(intrinsic_floor intrinsic_floor.cpp)
+target_link_libraries(intrinsic_floor PRIVATE Shape_interpolation::Shape_interpolation)
+shape_interpolation_warnings(intrinsic_floor)

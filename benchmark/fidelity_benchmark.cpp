@@ -4,8 +4,11 @@
 // fidelity_benchmark: intrinsic errors and times of the multi-scale interpolation against
 // the linear blend, for the built-in tube -> 3-turn helix and for pose pairs given by path.
 //
-//   fidelity_benchmark [--t T] [--frames N] [--write DIR] [NAME=A.obj,B.obj ...]
+//   fidelity_benchmark [--t T] [--frames N] [--write DIR] [--refinement METHOD[:K] ...]
+//                      [NAME=A.obj,B.obj ...]
 //
+// METHOD is none, wedge or gauss-newton, with K iterations (default: the method's own);
+// repeat --refinement for several configurations (default: none, wedge, gauss-newton).
 // Per pair: edge-length error p99 / p99.9 / max (%), dihedral error p99 / p99.9 / max (deg),
 // volume error (%), the energy E, preprocessing (splitting + factorizing) and the median
 // per-frame time of N frames (default 5), each at the same T. Prints a Markdown table.
@@ -30,44 +33,65 @@ typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
 
 namespace {
 
-void print_errors(const char* method, const SI::Intrinsic_errors& e)
+void print_errors(const std::string& method, const SI::Intrinsic_errors& e)
 {
-  std::printf("| %-7s | %7.3f | %7.3f | %7.3f | %7.3f | %7.3f | %7.2f | %7.3f | %9.3g |", method,
+  std::printf("| %-16s | %7.3f | %7.3f | %7.3f | %7.3f | %7.3f | %7.2f | %7.3f | %9.3g |", method.c_str(),
               100 * e.edge_length.p99, 100 * e.edge_length.p999, 100 * e.edge_length.max, e.dihedral_degrees.p99,
               e.dihedral_degrees.p999, e.dihedral_degrees.max, 100 * e.volume_relative, e.energy);
 }
 
-void run(const std::string& name, const std::vector<Mesh>& poses, double t, int frames, const std::string& write_dir)
+struct Configuration
 {
-  SI::internal::Stopwatch clock;
-  const SI::Multiscale_interpolation<Mesh> interpolation(poses);
-  const double preprocessing = clock.lap();
+  SI::Refinement_method method;
+  int iterations; // -1: the method's default
+};
+
+void run(const std::string& name, const std::vector<Mesh>& poses, double t, int frames,
+         const std::vector<Configuration>& configurations, const std::string& write_dir)
+{
   const std::vector<double> w{1 - t, t};
-  std::vector<double> totals;
-  SI::Point_matrix x;
-  for(int f = 0; f < frames; ++f)
+  for(const Configuration& configuration : configurations)
   {
-    SI::Frame_timings timings;
-    x = interpolation.interpolate(w, &timings);
-    totals.push_back(timings.total_ms);
-  }
-  std::sort(totals.begin(), totals.end());
-  const SI::Intrinsic_errors ours = SI::intrinsic_errors(interpolation, w, x);
-  const SI::Intrinsic_errors linear = SI::intrinsic_errors(interpolation, w, interpolation.linear_blend(w));
-  const SI::Preprocessing_timings& p = interpolation.preprocessing_timings();
-  std::printf("| %-16s ", name.c_str());
-  print_errors("ours", ours);
-  std::printf(" %8.0f (%0.0f + %0.0f) | %8.1f | %zu |\n", preprocessing, p.splitting_ms, p.factorizing_ms,
-              totals[totals.size() / 2], ours.nonfinite_coordinates);
-  std::printf("| %-16s ", name.c_str());
-  print_errors("linear", linear);
-  std::printf(" | | |\n");
-  std::fflush(stdout);
-  if(!write_dir.empty())
-  {
-    Mesh out = poses[0];
-    interpolation.interpolate(w, out);
-    CGAL::IO::write_polygon_mesh(write_dir + "/" + name + ".obj", out, CGAL::parameters::stream_precision(17));
+    const SI::Selectable_refinement refinement(configuration.method, configuration.iterations);
+    SI::internal::Stopwatch clock;
+    const SI::Multiscale_interpolation<Mesh> interpolation(
+      poses, SI::parameters::refinement(configuration.method).refinement_iterations(refinement.iterations()));
+    const double preprocessing = clock.lap();
+    std::vector<double> totals;
+    SI::Point_matrix x;
+    for(int f = 0; f < frames; ++f)
+    {
+      SI::Frame_timings timings;
+      x = interpolation.interpolate(w, &timings);
+      totals.push_back(timings.total_ms);
+    }
+    std::sort(totals.begin(), totals.end());
+    const SI::Intrinsic_errors ours = SI::intrinsic_errors(interpolation, w, x);
+    const SI::Preprocessing_timings& p = interpolation.preprocessing_timings();
+    const std::string method = std::string(SI::refinement_method_name(configuration.method)) +
+                               (configuration.method == SI::Refinement_method::None
+                                  ? std::string()
+                                  : " x" + std::to_string(refinement.iterations()));
+    std::printf("| %-16s ", name.c_str());
+    print_errors(method, ours);
+    std::printf(" %8.0f (%0.0f + %0.0f) | %8.1f | %zu |\n", preprocessing, p.splitting_ms, p.factorizing_ms,
+                totals[totals.size() / 2], ours.nonfinite_coordinates);
+    std::fflush(stdout);
+    if(!write_dir.empty())
+    {
+      Mesh out = poses[0];
+      for(Mesh::Vertex_index v : vertices(out))
+        out.point(v) = Kernel::Point_3(x(v.idx(), 0), x(v.idx(), 1), x(v.idx(), 2));
+      CGAL::IO::write_polygon_mesh(write_dir + "/" + name + "_" + SI::refinement_method_name(configuration.method) +
+                                     ".obj",
+                                   out, CGAL::parameters::stream_precision(17));
+    }
+    if(&configuration == &configurations.back())
+    {
+      std::printf("| %-16s ", name.c_str());
+      print_errors("linear blend", SI::intrinsic_errors(interpolation, w, interpolation.linear_blend(w)));
+      std::printf(" | | |\n");
+    }
   }
 }
 
@@ -79,6 +103,7 @@ int main(int argc, char** argv)
   int frames = 5;
   std::string write_dir;
   std::vector<std::string> pairs;
+  std::vector<Configuration> configurations;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -88,9 +113,30 @@ int main(int argc, char** argv)
       frames = std::max(1, std::stoi(argv[++i]));
     else if(a == "--write" && i + 1 < argc)
       write_dir = argv[++i];
+    else if(a == "--refinement" && i + 1 < argc)
+    {
+      // METHOD or METHOD:ITERATIONS, repeatable
+      const std::string spec = argv[++i];
+      const std::size_t colon = spec.find(':');
+      const std::string method = spec.substr(0, colon);
+      Configuration c{SI::Refinement_method::None, colon == std::string::npos ? -1 : std::stoi(spec.substr(colon + 1))};
+      if(method == "wedge")
+        c.method = SI::Refinement_method::Wedge;
+      else if(method == "gauss-newton")
+        c.method = SI::Refinement_method::Gauss_newton;
+      else if(method != "none")
+      {
+        std::cerr << "fidelity_benchmark: unknown refinement " << method << std::endl;
+        return 2;
+      }
+      configurations.push_back(c);
+    }
     else
       pairs.push_back(a);
   }
+  if(configurations.empty())
+    configurations = {{SI::Refinement_method::None, -1}, {SI::Refinement_method::Wedge, -1},
+                      {SI::Refinement_method::Gauss_newton, -1}};
   std::printf("t = %g, per-frame time = median of %d frames, one thread\n\n", t, frames);
   std::printf("| pair | method | edge p99 %% | p99.9 %% | max %% | dihedral p99 deg | p99.9 deg | max deg | volume %% "
               "| E | preprocessing ms (split + factor) | frame ms | non-finite |\n");
@@ -102,7 +148,7 @@ int main(int argc, char** argv)
     SI::make_tube(tube[0], p);
     p.helix_turns = 3;
     SI::make_tube(tube[1], p);
-    run("tube-helix", tube, t, frames, write_dir);
+    run("tube-helix", tube, t, frames, configurations, write_dir);
     for(const std::string& spec : pairs)
     {
       const std::size_t eq = spec.find('='), comma = spec.find(',');
@@ -113,7 +159,7 @@ int main(int argc, char** argv)
       for(int k = 0; k < 2; ++k)
         if(!CGAL::IO::read_polygon_mesh(files[k], poses[k]))
           throw SI::Invalid_input(files[k] + ": cannot be read");
-      run(spec.substr(0, eq), poses, t, frames, write_dir);
+      run(spec.substr(0, eq), poses, t, frames, configurations, write_dir);
     }
   }
   catch(const std::exception& e)

@@ -50,7 +50,11 @@ const char* const usage =
   "  --seed S              hierarchy seed (default 0)\n"
   "  --patches M           patches per node (default 6)\n"
   "  --sweeps K            registration sweeps (default 4)\n"
-  "  --timings             print one JSON object with stage times (ms) on stdout\n"
+  "  --refinement R        none, wedge or gauss-newton (default wedge)\n"
+  "  --refinement-iterations K\n"
+  "                        refinement iterations (default: the method's own)\n"
+  "  --timings             print one JSON object on stdout: stage times (ms) and, per\n"
+  "                        frame, the intrinsic energy E and error quantiles\n"
   "  --demo DIR            tube -> 3-turn helix demo: frames and an error table\n"
   "  -h, --help            this text\n";
 
@@ -60,7 +64,8 @@ struct Options
   std::vector<double> weights;
   bool has_t = false, has_weights = false, timings = false;
   double t = 0.5;
-  int frames = 0, patches = 6, sweeps = 4;
+  int frames = 0, patches = 6, sweeps = 4, refinement_iterations = -1;
+  SI::Refinement_method refinement = SI::Selectable_refinement::default_method;
   unsigned int seed = 0;
   std::string output, demo;
 };
@@ -89,6 +94,15 @@ long parse_integer(const std::string& option, const std::string& text, long lo, 
     throw Usage_error(option + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
                       "], got '" + text + "'");
   return static_cast<long>(v);
+}
+
+SI::Refinement_method parse_refinement(const std::string& option, const std::string& text)
+{
+  for(SI::Refinement_method m : {SI::Refinement_method::None, SI::Refinement_method::Wedge,
+                                 SI::Refinement_method::Gauss_newton})
+    if(text == SI::refinement_method_name(m))
+      return m;
+  throw Usage_error(option + " expects none, wedge or gauss-newton, got '" + text + "'");
 }
 
 Options parse(int argc, char** argv)
@@ -130,6 +144,10 @@ Options parse(int argc, char** argv)
       o.patches = static_cast<int>(parse_integer(a, value(i), 2, 1000));
     else if(a == "--sweeps")
       o.sweeps = static_cast<int>(parse_integer(a, value(i), 0, 100000));
+    else if(a == "--refinement")
+      o.refinement = parse_refinement(a, value(i));
+    else if(a == "--refinement-iterations")
+      o.refinement_iterations = static_cast<int>(parse_integer(a, value(i), 0, 1000000));
     else if(a == "--timings")
       o.timings = true;
     else if(a == "--demo")
@@ -279,7 +297,8 @@ std::string json_stages(const SI::Frame_timings& t)
 {
   std::ostringstream s;
   s << "{\"interpolation\": " << t.interpolation_ms << ", \"registration\": " << t.registration_ms
-    << ", \"blending\": " << t.blending_ms << ", \"total\": " << t.total_ms << "}";
+    << ", \"blending\": " << t.blending_ms << ", \"refinement\": " << t.refinement_ms
+    << ", \"total\": " << t.total_ms << "}";
   return s.str();
 }
 
@@ -296,6 +315,7 @@ SI::Frame_timings median_timings(std::vector<SI::Frame_timings> v)
   m.interpolation_ms = median(&SI::Frame_timings::interpolation_ms);
   m.registration_ms = median(&SI::Frame_timings::registration_ms);
   m.blending_ms = median(&SI::Frame_timings::blending_ms);
+  m.refinement_ms = median(&SI::Frame_timings::refinement_ms);
   m.total_ms = median(&SI::Frame_timings::total_ms);
   return m;
 }
@@ -305,6 +325,27 @@ void print_row(double t, const SI::Intrinsic_errors& e, const SI::Intrinsic_erro
   std::printf("%6.2f | %9.4f %9.4f | %9.4f %9.3f | %9.4f %9.3f\n", t, 100 * e.edge_length.p99,
               100 * e.edge_length.max, e.dihedral_degrees.p99, e.dihedral_degrees.max, 100 * linear.edge_length.p99,
               linear.dihedral_degrees.p99);
+}
+
+auto named_parameters(const Options& o)
+{
+  auto np = SI::parameters::random_seed(o.seed).patches_per_node(o.patches).registration_sweeps(o.sweeps).refinement(o.refinement);
+  return np.refinement_iterations(o.refinement_iterations >= 0 ? o.refinement_iterations
+                                                               : SI::Selectable_refinement(o.refinement).iterations());
+}
+
+std::string json_errors(const SI::Intrinsic_errors& e)
+{
+  auto quantiles = [](const SI::Error_quantiles& q) {
+    std::ostringstream s;
+    s << "{\"p99\": " << q.p99 << ", \"p999\": " << q.p999 << ", \"max\": " << q.max << "}";
+    return s.str();
+  };
+  std::ostringstream s;
+  s << "{\"energy\": " << e.energy << ", \"edge_length_relative\": " << quantiles(e.edge_length)
+    << ", \"dihedral_degrees\": " << quantiles(e.dihedral_degrees) << ", \"volume_relative\": " << e.volume_relative
+    << "}";
+  return s.str();
 }
 
 int run_demo(const Options& o)
@@ -318,8 +359,7 @@ int run_demo(const Options& o)
   SI::make_tube(poses[0], tube);
   tube.helix_turns = 3;
   SI::make_tube(poses[1], tube);
-  const SI::Multiscale_interpolation<Mesh> interpolation(
-    poses, SI::parameters::random_seed(o.seed).patches_per_node(o.patches).registration_sweeps(o.sweeps));
+  const SI::Multiscale_interpolation<Mesh> interpolation(poses, named_parameters(o));
   std::printf("Tube (%zu vertices, %zu faces) -> helix of 3 turns; preprocessing %.1f ms\n",
               static_cast<std::size_t>(num_vertices(poses[0])), static_cast<std::size_t>(num_faces(poses[0])),
               interpolation.preprocessing_timings().splitting_ms + interpolation.preprocessing_timings().factorizing_ms);
@@ -375,8 +415,7 @@ int run(const Options& o)
   std::unique_ptr<SI::Multiscale_interpolation<Mesh> > interpolation;
   try
   {
-    interpolation.reset(new SI::Multiscale_interpolation<Mesh>(
-      poses, SI::parameters::random_seed(o.seed).patches_per_node(o.patches).registration_sweeps(o.sweeps)));
+    interpolation.reset(new SI::Multiscale_interpolation<Mesh>(poses, named_parameters(o)));
   }
   catch(const SI::Invalid_input& e)
   {
@@ -392,12 +431,17 @@ int run(const Options& o)
   }
   Frame_writer writer;
   std::vector<SI::Frame_timings> timings;
+  std::vector<std::string> errors;
   for(std::size_t f = 0; f < frames.size(); ++f)
   {
     Mesh frame = poses[0];
     SI::Frame_timings t;
-    interpolation->interpolate(frames[f], frame, CGAL::parameters::default_values(), &t);
+    const SI::Point_matrix x = interpolation->interpolate(frames[f], &t);
+    for(Mesh::Vertex_index v : vertices(frame))
+      frame.point(v) = Point(x(v.idx(), 0), x(v.idx(), 1), x(v.idx(), 2));
     timings.push_back(t);
+    if(o.timings)
+      errors.push_back(json_errors(SI::intrinsic_errors(*interpolation, frames[f], x)));
     if(!o.output.empty())
       writer.add(frame, o.frames > 0 ? frame_path(o.output, static_cast<int>(f)) : o.output);
   }
@@ -412,7 +456,11 @@ int run(const Options& o)
       << "}, \"frames\": [";
     for(std::size_t f = 0; f < timings.size(); ++f)
       s << (f ? ", " : "") << json_stages(timings[f]);
-    s << "], \"median\": " << json_stages(median_timings(timings)) << "}";
+    s << "], \"median\": " << json_stages(median_timings(timings)) << ", \"refinement\": \""
+      << SI::refinement_method_name(o.refinement) << "\", \"errors\": [";
+    for(std::size_t f = 0; f < errors.size(); ++f)
+      s << (f ? ", " : "") << errors[f];
+    s << "]}";
     std::cout << s.str() << std::endl;
   }
   return 0;

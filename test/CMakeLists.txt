@@ -18,6 +18,9 @@ add_test(NAME small_meshes COMMAND test_shape_interpolation --run_test=small_mes
 add_test(NAME multiple_poses COMMAND test_shape_interpolation --run_test=multiple_poses)
 add_test(NAME determinism COMMAND test_shape_interpolation --run_test=determinism)
 add_test(NAME bad_input COMMAND test_shape_interpolation --run_test=bad_input)
+add_test(NAME rigid_motion COMMAND test_shape_interpolation --run_test=rigid_motion)
+add_test(NAME gauss_newton_refinement COMMAND test_shape_interpolation --run_test=gauss_newton_refinement)
+add_test(NAME wedge_refinement COMMAND test_shape_interpolation --run_test=wedge_refinement)
 
 # CLI and install tests
 if(TARGET shape_interpolate)

@@ -1,2 +1,453 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
+//
+// Test suite of the Gauss-Newton (Levenberg-Marquardt) refinement policy and of the
+// analytic derivatives of the intrinsic energy. Every mesh is built in memory.
+
+#include <boost/test/unit_test.hpp>
+
+#include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Named_parameters.h>
+#include <Shape_interpolation/Refinement/Gauss_newton.h>
+#include <Shape_interpolation/internal/Intrinsic_energy_derivatives.h>
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <cmath>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace SI = Shape_interpolation;
+
+namespace {
+
+typedef CGAL::Simple_cartesian<double> K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef SI::Multiscale_interpolation<Mesh> Interpolation;
+typedef SI::Point_matrix Point_matrix;
+typedef SI::Gauss_newton_refinement Refinement;
+
+/// The interpolation of `poses` without refinement: `interpolate()` gives the hierarchy's
+/// result (or the linear blend where that is better), the start refinement improves on.
+Interpolation unrefined(const std::vector<Mesh>& poses)
+{
+  return Interpolation(poses, SI::parameters::refinement(SI::Refinement_method::None));
+}
+
+double diagonal(const Point_matrix& x)
+{
+  return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm();
+}
+
+/// `x` with every coordinate moved by a normal variate of deviation `sigma`.
+Point_matrix perturbed(Point_matrix x, double sigma, unsigned int seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0, sigma);
+  for(Eigen::Index i = 0; i < x.size(); ++i)
+    x.data()[i] += noise(rng);
+  return x;
+}
+
+std::vector<Mesh> torus_pair(double bend1, double bend2)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_torus(poses[0], 24, 12, 1, 0.3, bend1);
+  SI::make_torus(poses[1], 24, 12, 1, 0.3, bend2);
+  return poses;
+}
+
+/// A straight tube and the same tube wound into `turns` helix turns.
+std::vector<Mesh> tube_pair(int segments, int rings, double turns)
+{
+  std::vector<Mesh> poses(2);
+  SI::Tube_parameters p;
+  p.segments = segments;
+  p.rings = rings;
+  SI::make_tube(poses[0], p);
+  p.helix_turns = turns;
+  SI::make_tube(poses[1], p);
+  return poses;
+}
+
+/// The dense Jacobian of `intrinsic_residuals()` from the analytic gradients.
+Eigen::MatrixXd analytic_jacobian(const SI::internal::Triangle_connectivity& c, const SI::Intrinsic_targets& t,
+                                  const Point_matrix& x)
+{
+  const Eigen::Index ne = static_cast<Eigen::Index>(c.number_of_edges());
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(ne + static_cast<Eigen::Index>(c.interior_edges().size()), x.size());
+  SI::internal::visit_intrinsic_residuals(
+    c, t, x,
+    [&](int e, double, const Eigen::Vector3d& g) {
+      for(int d = 0; d < 3; ++d)
+      {
+        J(e, 3 * c.edge(e)[0] + d) += g[d];
+        J(e, 3 * c.edge(e)[1] + d) -= g[d];
+      }
+    },
+    [&](int k, double, const std::array<Eigen::Vector3d, 4>& g) {
+      const SI::internal::Interior_edge& ie = c.interior_edges()[k];
+      const int v[4] = {ie.i, ie.j, ie.k1, ie.k2};
+      for(int p = 0; p < 4; ++p)
+        for(int d = 0; d < 3; ++d)
+          J(ne + k, 3 * v[p] + d) += g[p][d];
+    });
+  return J;
+}
+
+/// Largest error of the analytic Jacobian against central differences, relative to the
+/// largest Jacobian entry, separately for the edge rows and the interior-edge rows.
+std::array<double, 2> jacobian_errors(const Interpolation& interp, const Point_matrix& x)
+{
+  const SI::internal::Triangle_connectivity& c = interp.connectivity();
+  // Targets of x itself: residuals near 0, far from the wrap-around of the angles.
+  SI::Intrinsic_targets t;
+  t.edge_lengths = SI::Intrinsic_coordinates::edge_lengths(c, x);
+  t.dihedral_angles = SI::Intrinsic_coordinates::dihedral_angles(c, x);
+  const Eigen::MatrixXd J = analytic_jacobian(c, t, x);
+  Eigen::MatrixXd fd(J.rows(), J.cols());
+  const double h = 1e-6 * diagonal(x);
+  for(Eigen::Index v = 0; v < x.rows(); ++v)
+    for(int d = 0; d < 3; ++d)
+    {
+      Point_matrix plus = x, minus = x;
+      plus(v, d) += h;
+      minus(v, d) -= h;
+      fd.col(3 * v + d) =
+        (SI::internal::intrinsic_residuals(c, t, plus) - SI::internal::intrinsic_residuals(c, t, minus)) / (2 * h);
+    }
+  const Eigen::Index ne = static_cast<Eigen::Index>(c.number_of_edges());
+  const Eigen::Index ni = J.rows() - ne;
+  const double lengths = (J.topRows(ne) - fd.topRows(ne)).cwiseAbs().maxCoeff() / J.topRows(ne).cwiseAbs().maxCoeff();
+  const double angles =
+    (J.bottomRows(ni) - fd.bottomRows(ni)).cwiseAbs().maxCoeff() / J.bottomRows(ni).cwiseAbs().maxCoeff();
+  return {lengths, angles};
+}
+
+/// Refines `x` with `refinement`, checking that the energy passed to the observer never
+/// increases and ends at the returned value, below the start's energy.
+double refine_checked(const Refinement& refinement, const Refinement::State& state,
+                      const SI::internal::Triangle_connectivity& c, const SI::Intrinsic_targets& t, Point_matrix& x,
+                      const std::string& name)
+{
+  const double before = SI::intrinsic_energy(c, t, x);
+  double previous = before;
+  bool monotone = true;
+  int solves = 0;
+  refinement.refine(state, c, t, x, refinement.iterations(), [&](int s, double energy, const Point_matrix&) {
+    monotone = monotone && energy <= previous && s == solves + 1;
+    previous = energy;
+    solves = s;
+  });
+  const double after = SI::intrinsic_energy(c, t, x);
+  BOOST_TEST(x.allFinite(), name);
+  BOOST_TEST(monotone, name << ": the energy increased during refinement");
+  BOOST_TEST(solves <= refinement.iterations(), name);
+  BOOST_TEST(after <= before, name << ": E " << before << " -> " << after);
+  BOOST_TEST(after == previous, name << ": final energy " << after << ", last reported " << previous);
+  BOOST_TEST_MESSAGE("  " << name << ": E " << before << " -> " << after << " in " << solves << " solves");
+  return after;
+}
+
+} // namespace
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(gauss_newton_refinement)
+
+// The analytic gradients of edge lengths and signed dihedral angles match central
+// differences on a perturbed sphere and on a bent torus.
+BOOST_AUTO_TEST_CASE(jacobian_matches_finite_differences)
+{
+  std::vector<Mesh> spheres(2);
+  SI::make_sphere(spheres[0], 6, 8, 1, 1.3, 1, 0.8);
+  SI::make_sphere(spheres[1], 6, 8);
+  const Interpolation sphere = unrefined(spheres);
+  const std::vector<Mesh> tori = torus_pair(0.4, 0.1);
+  const Interpolation torus = unrefined(tori);
+  const std::array<const Interpolation*, 2> cases{&sphere, &torus};
+  for(const Interpolation* interp : cases)
+  {
+    const Point_matrix x = perturbed(interp->pose_points()[0], 0.02, 3);
+    const std::array<double, 2> err = jacobian_errors(*interp, x);
+    BOOST_TEST(err[0] < 1e-6, "edge-length rows: relative error " << err[0]);
+    BOOST_TEST(err[1] < 1e-6, "dihedral rows: relative error " << err[1]);
+    BOOST_TEST_MESSAGE("  Jacobian vs central differences: lengths " << err[0] << ", angles " << err[1]);
+  }
+}
+
+// A face of zero area or a zero-length hinge gives a finite (zero) gradient contribution.
+BOOST_AUTO_TEST_CASE(degenerate_faces_give_finite_gradients)
+{
+  std::array<Eigen::Vector3d, 4> g;
+  const Eigen::Vector3d i(0, 0, 0), j(1, 0, 0), k2(0.5, -1, 0.3);
+  // k1 on the hinge line: face 1 has no area.
+  SI::internal::dihedral_angle_gradient(i, j, Eigen::Vector3d(0.5, 0, 0), k2, g);
+  for(const Eigen::Vector3d& v : g)
+    BOOST_TEST(v.allFinite());
+  BOOST_TEST(g[2].norm() == 0.);
+  BOOST_TEST(g[3].norm() > 0.);
+  // i == j: no hinge.
+  const double theta = SI::internal::dihedral_angle_gradient(i, i, Eigen::Vector3d(0, 1, 0), k2, g);
+  BOOST_TEST(theta == 0.);
+  for(const Eigen::Vector3d& v : g)
+    BOOST_TEST(v.norm() == 0.);
+  Eigen::Vector3d ge;
+  BOOST_TEST(SI::internal::edge_length_gradient(i, i, ge) == 0.);
+  BOOST_TEST(ge.norm() == 0.);
+}
+
+// The residual vector reproduces intrinsic_energy.
+BOOST_AUTO_TEST_CASE(residuals_match_the_energy)
+{
+  const std::vector<Mesh> poses = torus_pair(0.1, 0.4);
+  const Interpolation interp = unrefined(poses);
+  const std::vector<double> w{0.3, 0.7};
+  const SI::Intrinsic_targets t = interp.targets(w);
+  const Point_matrix x = interp.interpolate(w);
+  const Eigen::VectorXd r = SI::internal::intrinsic_residuals(interp.connectivity(), t, x);
+  const double energy = SI::intrinsic_energy(interp.connectivity(), t, x);
+  BOOST_TEST(r.squaredNorm() / static_cast<double>(interp.connectivity().number_of_edges()) == energy,
+             boost::test_tools::tolerance(1e-12));
+}
+
+// Refinement never increases the energy: the hierarchy result of tube -> 3-turn helix,
+// a perturbed start, the linear blend of two tori and an extrapolated frame.
+BOOST_AUTO_TEST_CASE(never_increases_the_energy)
+{
+  const Refinement refinement(8);
+  {
+    const std::vector<Mesh> poses = tube_pair(12, 100, 3);
+    const Interpolation interp = unrefined(poses);
+    const Refinement::State state = refinement.prepare(interp.connectivity());
+    const std::vector<double> w{0.5, 0.5};
+    const SI::Intrinsic_targets t = interp.targets(w);
+    Point_matrix x = interp.interpolate(w);
+    const double before = SI::intrinsic_energy(interp.connectivity(), t, x);
+    const double after = refine_checked(refinement, state, interp.connectivity(), t, x, "helix, hierarchy start");
+    BOOST_TEST(after < 0.5 * before, "helix: E " << before << " -> " << after);
+    Point_matrix y = perturbed(interp.interpolate(w), 0.01, 5);
+    refine_checked(refinement, state, interp.connectivity(), t, y, "helix, perturbed start");
+  }
+  {
+    const std::vector<Mesh> poses = torus_pair(0.0, 0.4);
+    const Interpolation interp = unrefined(poses);
+    const Refinement::State state = refinement.prepare(interp.connectivity());
+    for(double s : {0.5, 1.6})
+    {
+      const std::vector<double> w{1 - s, s};
+      const SI::Intrinsic_targets t = interp.targets(w);
+      Point_matrix x = interp.linear_blend(w);
+      refine_checked(refinement, state, interp.connectivity(), t, x, "torus, linear blend, t=" + std::to_string(s));
+      Point_matrix y = interp.interpolate(w);
+      refine_checked(refinement, state, interp.connectivity(), t, y, "torus, hierarchy, t=" + std::to_string(s));
+    }
+  }
+}
+
+// From the hierarchy result and from the linear blend, refinement to convergence reaches
+// the same optimum: the same energy and the same shape up to a rigid motion.
+BOOST_AUTO_TEST_CASE(same_optimum_from_both_starts)
+{
+  const Refinement converge(200);
+  const std::vector<std::vector<Mesh> > pairs{torus_pair(0.1, 0.4), tube_pair(8, 30, 0.5)};
+  for(const std::vector<Mesh>& poses : pairs)
+  {
+    const Interpolation interp = unrefined(poses);
+    const SI::internal::Triangle_connectivity& c = interp.connectivity();
+    const Refinement::State state = converge.prepare(c);
+    const std::vector<double> w{0.5, 0.5};
+    const SI::Intrinsic_targets t = interp.targets(w);
+    Point_matrix a = interp.interpolate(w);
+    Point_matrix b = interp.linear_blend(w);
+    const double ea = refine_checked(converge, state, c, t, a, "from the hierarchy");
+    const double eb = refine_checked(converge, state, c, t, b, "from the linear blend");
+    BOOST_TEST(std::abs(ea - eb) <= 1e-8 * ea, "E " << ea << " vs " << eb);
+    const double rms = SI::aligned_rms_distance(b, a);
+    BOOST_TEST(rms <= 1e-6 * diagonal(a), "aligned rms " << rms << ", diagonal " << diagonal(a));
+    BOOST_TEST_MESSAGE("  same optimum: E " << ea << " / " << eb << ", aligned rms / diagonal " << rms / diagonal(a));
+  }
+}
+
+// Targets of a real embedding (weights (1, 0)) from a perturbed start converge to E ~ 0.
+BOOST_AUTO_TEST_CASE(embedding_targets_converge_to_zero)
+{
+  const Refinement converge(100);
+  std::vector<Mesh> spheres(2);
+  SI::make_sphere(spheres[0], 10, 12, 1, 1.4, 1, 0.8);
+  SI::make_sphere(spheres[1], 10, 12);
+  const std::vector<std::vector<Mesh> > pairs{torus_pair(0.3, 0.0), spheres};
+  for(const std::vector<Mesh>& poses : pairs)
+  {
+    const Interpolation interp = unrefined(poses);
+    const SI::internal::Triangle_connectivity& c = interp.connectivity();
+    const Refinement::State state = converge.prepare(c);
+    const SI::Intrinsic_targets t = interp.targets({1, 0});
+    const Point_matrix pose = interp.pose_points()[0];
+    Point_matrix x = perturbed(pose, 0.01 * diagonal(pose), 11);
+    const double after = refine_checked(converge, state, c, t, x, "embedding targets");
+    BOOST_TEST(after < 1e-12, "E " << after);
+    const double rms = SI::aligned_rms_distance(x, pose);
+    BOOST_TEST(rms <= 1e-5 * diagonal(pose), "aligned rms to the pose " << rms);
+  }
+}
+
+// A single triangle, two components, a mesh with a border and a vertex in no face:
+// finite results, energy not increased, the lone vertex not moved.
+BOOST_AUTO_TEST_CASE(small_and_irregular_meshes)
+{
+  const Refinement refinement(20);
+  std::vector<std::vector<Mesh> > pairs;
+  {
+    std::vector<Mesh> p(2);
+    SI::make_triangle_strip(p[0], 1);
+    SI::make_triangle_strip(p[1], 1);
+    p[1].point(Mesh::Vertex_index(2)) = K::Point_3(0.3, 1.5, 0.4);
+    pairs.push_back(p);
+  }
+  {
+    std::vector<Mesh> p(2);
+    SI::make_triangle_strip(p[0], 9, 0.1);
+    SI::make_triangle_strip(p[1], 9, 0.5);
+    pairs.push_back(p);
+  }
+  pairs.push_back(tube_pair(6, 12, 0.5));
+  for(const std::vector<Mesh>& poses : pairs)
+  {
+    const Interpolation interp = unrefined(poses);
+    const SI::internal::Triangle_connectivity& c = interp.connectivity();
+    const Refinement::State state = refinement.prepare(c);
+    const std::vector<double> w{0.5, 0.5};
+    const SI::Intrinsic_targets t = interp.targets(w);
+    Point_matrix x = interp.linear_blend(w);
+    refine_checked(refinement, state, c, t, x, std::to_string(c.number_of_faces()) + " faces, linear blend");
+  }
+
+  // Two components and a vertex in no face, built as connectivity directly.
+  std::vector<std::array<int, 3> > faces{{0, 1, 2}, {0, 2, 3}, {4, 5, 6}};
+  const SI::internal::Triangle_connectivity c(8, faces);
+  BOOST_TEST(c.number_of_components() == 2);
+  Point_matrix pose(8, 3), start(8, 3);
+  pose << 0, 0, 0, 1, 0, 0, 1, 1, 0.3, 0, 1, 0, 3, 0, 0, 4, 0, 0, 3, 2, 0, 7, 7, 7;
+  start << 0, 0, 0, 1.2, 0, 0, 1, 0.8, 0, 0, 1.1, 0.2, 3, 0, 0, 4.5, 0, 0, 3, 1, 0, 5, 6, 7;
+  SI::Intrinsic_targets t;
+  t.edge_lengths = SI::Intrinsic_coordinates::edge_lengths(c, pose);
+  t.dihedral_angles = SI::Intrinsic_coordinates::dihedral_angles(c, pose);
+  const Refinement converge(100);
+  const Refinement::State state = converge.prepare(c);
+  Point_matrix x = start;
+  const double after = refine_checked(converge, state, c, t, x, "two components and a lone vertex");
+  BOOST_TEST(after < 1e-12, "E " << after);
+  BOOST_TEST((x.row(7) == start.row(7)), "the vertex in no face moved");
+}
+
+// Concurrent refine() calls on one State give the results of sequential calls.
+BOOST_AUTO_TEST_CASE(concurrent_calls_match_sequential_ones)
+{
+  const std::vector<Mesh> poses = tube_pair(8, 40, 2);
+  const Interpolation interp = unrefined(poses);
+  const SI::internal::Triangle_connectivity& c = interp.connectivity();
+  const Refinement refinement(6);
+  const Refinement::State state = refinement.prepare(c);
+  const std::vector<double> w{0.5, 0.5};
+  const SI::Intrinsic_targets t = interp.targets(w);
+  const std::array<Point_matrix, 2> starts{interp.interpolate(w), perturbed(interp.interpolate(w), 0.005, 7)};
+
+  std::array<Point_matrix, 2> sequential = starts, concurrent = starts;
+  for(Point_matrix& x : sequential)
+    refinement.refine(state, c, t, x);
+  for(int round = 0; round < 2; ++round)
+  {
+    concurrent = starts;
+    std::thread other([&] { refinement.refine(state, c, t, concurrent[1]); });
+    refinement.refine(state, c, t, concurrent[0]);
+    other.join();
+    for(int k = 0; k < 2; ++k)
+      BOOST_TEST((concurrent[k] == sequential[k]), "round " << round << ", start " << k);
+  }
+  BOOST_TEST(SI::intrinsic_energy(c, t, sequential[1]) < SI::intrinsic_energy(c, t, starts[1]));
+}
+
+// The solver pool hands out distinct analysed solvers and takes them back.
+BOOST_AUTO_TEST_CASE(solver_pool)
+{
+  typedef Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > Solver;
+  Eigen::SparseMatrix<double> pattern(2, 2);
+  pattern.insert(0, 0) = 0;
+  pattern.insert(1, 0) = 0;
+  pattern.insert(1, 1) = 0;
+  const SI::internal::Analysed_solver_pool<Solver> pool(pattern);
+  BOOST_TEST(pool.number_of_idle_entries() == 1u);
+  {
+    SI::internal::Analysed_solver_pool<Solver>::Lease a = pool.acquire();
+    SI::internal::Analysed_solver_pool<Solver>::Lease b = pool.acquire();
+    BOOST_TEST(&a.solver() != &b.solver());
+    BOOST_TEST(pool.number_of_idle_entries() == 0u);
+    // Both are usable: factorize [[2, 1], [1, 2]] and solve.
+    for(SI::internal::Analysed_solver_pool<Solver>::Lease* lease : {&a, &b})
+    {
+      lease->matrix().coeffRef(0, 0) = 2;
+      lease->matrix().coeffRef(1, 0) = 1;
+      lease->matrix().coeffRef(1, 1) = 2;
+      lease->solver().factorize(lease->matrix());
+      BOOST_TEST((lease->solver().info() == Eigen::Success));
+      const Eigen::Vector2d y = lease->solver().solve(Eigen::Vector2d(3, 3));
+      BOOST_TEST((y - Eigen::Vector2d(1, 1)).norm() < 1e-14);
+    }
+  }
+  BOOST_TEST(pool.number_of_idle_entries() == 2u);
+}
+
+// Parameters and mismatched inputs are rejected; zero iterations leave x unchanged and a
+// per-call iteration budget is obeyed.
+BOOST_AUTO_TEST_CASE(invalid_input)
+{
+  BOOST_CHECK_THROW(Refinement(-1), SI::Invalid_input);
+  BOOST_CHECK_THROW(Refinement(5, -1.), SI::Invalid_input);
+  BOOST_TEST(Refinement().iterations() == Refinement::default_iterations);
+
+  const std::vector<Mesh> poses = torus_pair(0.0, 0.3);
+  const Interpolation interp = unrefined(poses);
+  const SI::internal::Triangle_connectivity& c = interp.connectivity();
+  const SI::Intrinsic_targets t = interp.targets({0.5, 0.5});
+  const Point_matrix start = interp.linear_blend({0.5, 0.5});
+
+  const Refinement none(0);
+  Point_matrix x = start;
+  none.refine(none.prepare(c), c, t, x);
+  BOOST_TEST((x == start));
+
+  // A per-call budget overrides iterations().
+  const Refinement refinement;
+  const Refinement::State state = refinement.prepare(c);
+  refinement.refine(state, c, t, x, 0);
+  BOOST_TEST((x == start));
+  int solves = 0;
+  refinement.refine(state, c, t, x, 2, [&](int s, double, const Point_matrix&) { solves = s; });
+  BOOST_TEST(solves == 2);
+  BOOST_TEST(SI::intrinsic_energy(c, t, x) < SI::intrinsic_energy(c, t, start));
+  BOOST_CHECK_THROW(refinement.refine(state, c, t, x, -1), SI::Invalid_input);
+
+  Point_matrix fewer = start.topRows(10);
+  BOOST_CHECK_THROW(refinement.refine(state, c, t, fewer), SI::Invalid_input);
+  SI::Intrinsic_targets bad = t;
+  bad.edge_lengths[0] = 0;
+  BOOST_CHECK_THROW(refinement.refine(state, c, bad, x), SI::Invalid_input);
+  bad = t;
+  bad.dihedral_angles.pop_back();
+  BOOST_CHECK_THROW(refinement.refine(state, c, bad, x), SI::Invalid_input);
+  Point_matrix nan = start;
+  nan(0, 0) = std::nan("");
+  BOOST_CHECK_THROW(refinement.refine(state, c, t, nan), SI::Invalid_input);
+  BOOST_CHECK_THROW(refinement.refine(Refinement::State(), c, t, x), SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -15,6 +15,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
+#include <CGAL/Random.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
@@ -671,6 +672,56 @@ BOOST_AUTO_TEST_CASE(invalid_parameters)
   BOOST_CHECK_THROW(Interpolation(poses, SIP::patches_per_node(1)), SI::Invalid_input);
   BOOST_CHECK_THROW(Interpolation(poses, SIP::patches_per_node(0)), SI::Invalid_input);
   BOOST_CHECK_THROW(Interpolation(poses, SIP::registration_sweeps(-1)), SI::Invalid_input);
+  BOOST_CHECK_THROW(Interpolation(poses, SIP::refinement_iterations(-1)), SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(rigid_motion)
+
+// The rotation maximising trace(R K) for K = sum a_i b_i^T with b_i = R0 a_i maps a onto b.
+Eigen::Matrix3d covariance(const std::vector<Eigen::Vector3d>& a, const Eigen::Matrix3d& R0)
+{
+  Eigen::Matrix3d K = Eigen::Matrix3d::Zero();
+  for(const Eigen::Vector3d& p : a)
+    K += p * (R0 * p).transpose();
+  return K;
+}
+
+BOOST_AUTO_TEST_CASE(recovers_rotations_of_spatial_planar_and_scaled_sets)
+{
+  CGAL::Random random(3);
+  for(int trial = 0; trial < 200; ++trial)
+  {
+    const Eigen::Quaterniond q(random.get_double(-1, 1), random.get_double(-1, 1), random.get_double(-1, 1),
+                               random.get_double(-1, 1));
+    const Eigen::Matrix3d R0 = q.normalized().toRotationMatrix();
+    const double scale = std::pow(10., random.get_int(-6, 7));
+    std::vector<Eigen::Vector3d> a;
+    for(int i = 0; i < 5; ++i)
+      a.push_back(scale * Eigen::Vector3d(random.get_double(-1, 1), random.get_double(-1, 1),
+                                          trial % 2 ? 0. : random.get_double(-1, 1))); // odd trials: planar
+    const Eigen::Matrix3d R = SI::closest_rotation_maximizing_trace(covariance(a, R0));
+    BOOST_TEST((R - R0).cwiseAbs().maxCoeff() < 1e-9, "trial " << trial);
+    BOOST_TEST(std::abs(R.determinant() - 1) < 1e-12);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(degenerate_covariances_give_rotations)
+{
+  const Eigen::Matrix3d R0 = Eigen::AngleAxisd(2.5, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  // Collinear points: the rotation about their line is free, the line must be mapped.
+  const std::vector<Eigen::Vector3d> line{{1, 1, 0}, {-2, -2, 0}, {3, 3, 0}};
+  const Eigen::Matrix3d R = SI::closest_rotation_maximizing_trace(covariance(line, R0));
+  BOOST_TEST(((R - R0) * Eigen::Vector3d(1, 1, 0)).norm() < 1e-9);
+  BOOST_TEST((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-12);
+  // Zero and reflecting covariances.
+  BOOST_TEST((SI::closest_rotation_maximizing_trace(Eigen::Matrix3d::Zero()) - Eigen::Matrix3d::Identity()).norm() == 0);
+  const Eigen::Matrix3d reflection = Eigen::Vector3d(1, 1, -1).asDiagonal();
+  const Eigen::Matrix3d Rr = SI::closest_rotation_maximizing_trace(reflection);
+  BOOST_TEST(std::abs(Rr.determinant() - 1) < 1e-12);
+  BOOST_TEST((Rr * reflection).trace() >= 1 - 1e-12); // the best proper rotation reaches 1
 }
 
 BOOST_AUTO_TEST_SUITE_END()

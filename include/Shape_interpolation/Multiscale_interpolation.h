@@ -12,6 +12,7 @@
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Patch_hierarchy.h>
+#include <Shape_interpolation/Refinement/Selectable_refinement.h>
 #include <Shape_interpolation/Registration/Williams_bennamoun.h>
 #include <Shape_interpolation/internal/Face_graph_io.h>
 #include <Shape_interpolation/internal/Multiscale_pipeline.h>
@@ -66,7 +67,11 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
 /// factors the blending system of every inner node. Each call of `interpolate()` then
 /// blends lengths and angles with the given weights, builds the leaves, registers and
 /// blends children into parents bottom-up, and places each root rigidly onto the linear
-/// blend of the poses, so that weights (1, 0, ...) return pose 1 in place.
+/// blend of the poses, so that weights (1, 0, ...) return pose 1 in place. Unless the
+/// refinement is `Refinement_method::None`, the result and the linear blend of the poses
+/// (always a valid candidate) then each get one refinement iteration towards the minimum
+/// of the intrinsic energy (`intrinsic_energy()`), and the one of lower energy gets the
+/// remaining iterations.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` whose faces
 ///         are triangles (checked), e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`.
@@ -75,6 +80,9 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
 /// \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`; `Default` is
 ///         `Default_solver_traits`. One object is default-constructed per node.
 /// \tparam VertexPointMap vertex point map of the poses; `Default` is the internal one.
+/// \tparam Refinement refinement policy; `Default` is `Selectable_refinement`, configured by
+///         the named parameters `refinement` and `refinement_iterations`; any other policy
+///         is default-constructed.
 ///
 /// Numerics run in `double`: points of any CGAL kernel (inexact, exact, float) are
 /// converted with `CGAL::to_double` and written back through the point type's
@@ -83,7 +91,8 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
 /// Thread safety: after construction every member function is `const` and may be called
 /// from several threads at once.
 template <class TriangleMesh, class Registration = CGAL::Default, class Blending = CGAL::Default,
-          class SolverTraits = CGAL::Default, class VertexPointMap = CGAL::Default>
+          class SolverTraits = CGAL::Default, class VertexPointMap = CGAL::Default,
+          class Refinement = CGAL::Default>
 class Multiscale_interpolation
 {
 public:
@@ -93,6 +102,7 @@ public:
   typedef typename CGAL::Default::Get<SolverTraits, Default_solver_traits>::type Solver_traits;
   typedef typename CGAL::Default::Get<Registration, Williams_bennamoun_registration>::type Registration_policy;
   typedef typename CGAL::Default::Get<Blending, Length_preserving_blending<Solver_traits> >::type Blending_policy;
+  typedef typename CGAL::Default::Get<Refinement, Selectable_refinement>::type Refinement_policy;
   typedef typename CGAL::Default::Get<
     VertexPointMap, typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::type
     Vertex_point_map;
@@ -127,6 +137,16 @@ public:
   ///     \cgalParamDescription{start of the registration (default registration only)}
   ///     \cgalParamType{`Registration_start`}
   ///     \cgalParamDefault{`Registration_start::Spanning_tree`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{refinement}
+  ///     \cgalParamDescription{refinement after the hierarchy (default refinement policy only)}
+  ///     \cgalParamType{`Refinement_method`}
+  ///     \cgalParamDefault{`Refinement_method::Wedge`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{refinement_iterations}
+  ///     \cgalParamDescription{iterations of the refinement (default refinement policy only)}
+  ///     \cgalParamType{`int`, at least 0}
+  ///     \cgalParamDefault{the method's default}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///
@@ -205,7 +225,7 @@ public:
   const std::vector<Point_matrix>& pose_points() const { return m_pipeline.poses(); }
 
 private:
-  typedef internal::Multiscale_pipeline<Registration_policy, Blending_policy> Pipeline;
+  typedef internal::Multiscale_pipeline<Registration_policy, Blending_policy, Refinement_policy> Pipeline;
 
   template <class PoseRange, class NamedParameters>
   static Pipeline make_pipeline(const PoseRange& poses, const NamedParameters& np)
@@ -234,7 +254,29 @@ private:
       throw Invalid_input("patches_per_node must be at least 2, got " + std::to_string(m));
     const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
     internal::Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces0));
-    return Pipeline(std::move(connectivity), std::move(points), m, seed, make_registration(np), Blending_policy());
+    return Pipeline(std::move(connectivity), std::move(points), m, seed, make_registration(np), Blending_policy(),
+                    make_refinement(np));
+  }
+
+  template <class NamedParameters>
+  static Refinement_policy make_refinement(const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    if constexpr(std::is_same<Refinement_policy, Selectable_refinement>::value)
+    {
+      int iterations = -1; // the method's default
+      if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::refinement_iterations_t>::value)
+      {
+        iterations = get_parameter(np, internal_np::refinement_iterations);
+        if(iterations < 0)
+          throw Invalid_input("refinement_iterations must be at least 0, got " + std::to_string(iterations));
+      }
+      return Selectable_refinement(
+        choose_parameter(get_parameter(np, internal_np::refinement), Selectable_refinement::default_method), iterations);
+    }
+    else
+      return Refinement_policy();
   }
 
   template <class NamedParameters>

@@ -35,6 +35,8 @@ namespace internal_np {
 enum patches_per_node_t { patches_per_node };
 enum registration_sweeps_t { registration_sweeps };
 enum registration_start_t { registration_start };
+enum refinement_t { refinement };
+enum refinement_iterations_t { refinement_iterations };
 } // namespace internal_np
 
 /// A pack of named parameters (a `CGAL::Named_function_parameters`) whose members also
@@ -57,6 +59,8 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::patches_per_node_t, patches_per_node)
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::registration_sweeps_t, registration_sweeps)
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::registration_start_t, registration_start)
+  SHAPE_INTERPOLATION_NP_MEMBER(internal_np::refinement_t, refinement)
+  SHAPE_INTERPOLATION_NP_MEMBER(internal_np::refinement_iterations_t, refinement_iterations)
   SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::random_seed_t, random_seed)
   SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::vertex_point_t, vertex_point_map)
   SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::geom_traits_t, geom_traits)
@@ -78,6 +82,11 @@ SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::patches_per_node_t, patches_per_nod
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::registration_sweeps_t, registration_sweeps)
 /// Start of the registration (`Registration_start`, default `Spanning_tree`).
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::registration_start_t, registration_start)
+/// Refinement after the hierarchy (`Refinement_method`, default `Wedge`; default
+/// refinement policy only).
+SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::refinement_t, refinement)
+/// Iterations of the refinement (`int`, at least 0; default: the method's own default).
+SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::refinement_iterations_t, refinement_iterations)
 /// Seed of the random seed faces of the hierarchy (`unsigned int`, default 0).
 SHAPE_INTERPOLATION_NP_FUNCTION(CGAL::internal_np::random_seed_t, random_seed)
 /// Vertex point map of the meshes (default `get(CGAL::vertex_point, mesh)`).

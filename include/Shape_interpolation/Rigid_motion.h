@@ -51,8 +51,8 @@ inline Eigen::Matrix3d rotation_by_svd(const Eigen::Matrix3d& K)
 /// started above it (all roots are real, so the iteration decreases monotonically onto the
 /// largest one), and the eigenvector is a column of the adjugate of N - lambda I. This is
 /// exact for rank-deficient K (planar point sets) and several times cheaper than an SVD,
-/// which remains the fallback when the largest eigenvalue is (nearly) double, that is when
-/// the rotation is not determined (collinear points).
+/// which remains the fallback when the largest eigenvalue is (nearly) double: then the
+/// rotation is (nearly) undetermined, as for collinear points.
 inline Eigen::Matrix3d closest_rotation_maximizing_trace(const Eigen::Matrix3d& K)
 {
   const double xx = K(0, 0), xy = K(0, 1), xz = K(0, 2), yx = K(1, 0), yy = K(1, 1), yz = K(1, 2),
@@ -69,18 +69,23 @@ inline Eigen::Matrix3d closest_rotation_maximizing_trace(const Eigen::Matrix3d& 
   // det(N - l I) = l^4 + c2 l^2 + c1 l + c0 for a traceless N.
   const double c2 = -0.5 * t2, c1 = -N2.cwiseProduct(N).sum() / 3, c0 = N.determinant();
   double lambda = std::sqrt(0.75 * t2); // bound on the largest eigenvalue of a traceless N
+  double slope = 0;
   for(int it = 0; it < 100; ++it)
   {
     const double l2 = lambda * lambda;
     const double p = (l2 + c2) * l2 + c1 * lambda + c0;
-    const double dp = (4 * l2 + 2 * c2) * lambda + c1;
-    if(!(dp > 0))
+    slope = (4 * l2 + 2 * c2) * lambda + c1;
+    if(!(slope > 0))
       break;
-    const double step = p / dp;
+    const double step = p / slope;
     lambda -= step;
     if(std::abs(step) <= 1e-15 * std::abs(lambda))
       break;
   }
+  // The slope is the product of the gaps to the other eigenvalues: a (nearly) double
+  // largest eigenvalue would leave the eigenvector inaccurate.
+  if(!(slope > 1e-4 * t2 * std::sqrt(t2)))
+    return internal::rotation_by_svd(K);
   Eigen::Matrix4d B = N;
   B.diagonal().array() -= lambda;
   // adj(B) = mu q q^T: take the column whose diagonal entry is largest.
@@ -104,8 +109,6 @@ inline Eigen::Matrix3d closest_rotation_maximizing_trace(const Eigen::Matrix3d& 
   Eigen::Vector4d q;
   for(int r = 0; r < 4; ++r)
     q[r] = (((column + r) & 1) ? -1 : 1) * minor(others[column], others[r]);
-  if(!(q.squaredNorm() > 1e-30 * t2 * t2 * t2))
-    return internal::rotation_by_svd(K);
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
 }
 

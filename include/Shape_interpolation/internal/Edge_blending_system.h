@@ -9,7 +9,10 @@
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Rigid_motion.h>
 
+#include <CGAL/Eigen_solver_traits.h>
+
 #include <cmath>
+#include <type_traits>
 #include <map>
 #include <memory>
 #include <utility>
@@ -17,6 +20,16 @@
 
 namespace Shape_interpolation {
 namespace internal {
+
+template <class T>
+struct Is_eigen_solver_traits : std::false_type
+{
+};
+
+template <class EigenSolver>
+struct Is_eigen_solver_traits<CGAL::Eigen_solver_traits<EigenSolver> > : std::true_type
+{
+};
 
 /// The least-squares system M^T M v = M^T e of eqs. (1)-(3) with node vertex 0 pinned at
 /// the origin. The matrix depends on the stencil only and is factored once.
@@ -60,28 +73,36 @@ public:
   template <class EdgeVector>
   void solve(const Blending_stencil& stencil, EdgeVector edge_vector, Point_matrix& out) const
   {
-    Eigen::Matrix<double, Eigen::Dynamic, 3> b = Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(m_unknowns, 3);
-    for(std::size_t r = 0; r < stencil.rows.size(); ++r)
+    // The right-hand side is assembled in rows 1.. of `out`; row 0 is the pinned vertex.
+    out.setZero(m_unknowns + 1, 3);
+    for(const Blending_row& row : stencil.rows)
     {
-      const Blending_row& row = stencil.rows[r];
       const Eigen::RowVector3d e = edge_vector(row);
-      if(row.i > 0)
-        b.row(row.i - 1) += e;
-      if(row.j > 0)
-        b.row(row.j - 1) -= e;
+      out.row(row.i) += e;
+      out.row(row.j) -= e;
     }
-    out.resize(m_unknowns + 1, 3);
-    out.row(0).setZero();
-    Vector rhs(m_unknowns), x(m_unknowns);
-    for(int c = 0; c < 3; ++c)
+    auto b = out.bottomRows(m_unknowns);
+    if constexpr(Is_eigen_solver_traits<SolverTraits>::value)
     {
-      for(int i = 0; i < m_unknowns; ++i)
-        rhs[i] = b(i, c);
-      if(!m_solver.linear_solver(rhs, x))
+      // One solve for the three coordinates at once, in place.
+      b = m_solver.solver().solve(b);
+      if(m_solver.solver().info() != Eigen::Success)
         throw Numerical_failure("blending: back-substitution failed");
-      for(int i = 0; i < m_unknowns; ++i)
-        out(i + 1, c) = x[i];
     }
+    else
+    {
+      Vector rhs(m_unknowns), x(m_unknowns);
+      for(int c = 0; c < 3; ++c)
+      {
+        for(int i = 0; i < m_unknowns; ++i)
+          rhs[i] = b(i, c);
+        if(!m_solver.linear_solver(rhs, x))
+          throw Numerical_failure("blending: back-substitution failed");
+        for(int i = 0; i < m_unknowns; ++i)
+          b(i, c) = x[i];
+      }
+    }
+    out.row(0).setZero();
   }
 
 private:

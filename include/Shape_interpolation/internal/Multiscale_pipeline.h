@@ -26,7 +26,7 @@ namespace Shape_interpolation {
 struct Preprocessing_timings
 {
   double splitting_ms = 0;   ///< hierarchy, leaf plans, correspondences
-  double factorizing_ms = 0; ///< factorization of every node's blending system
+  double factorizing_ms = 0; ///< factorization of every node's blending system and the refinement's
 };
 
 /// \ingroup PkgShapeInterpolationRef
@@ -36,6 +36,7 @@ struct Frame_timings
   double interpolation_ms = 0; ///< blending lengths and angles, building the leaves
   double registration_ms = 0;  ///< multi-registration at every inner node
   double blending_ms = 0;      ///< least-squares blending at every inner node, final placement
+  double refinement_ms = 0;    ///< start safeguard and refinement
   double total_ms = 0;         ///< the whole frame
 };
 
@@ -75,7 +76,7 @@ struct Leaf_plan
 };
 
 /// The mesh-independent pipeline: connectivity, poses, hierarchy, per-node data.
-template <class Registration, class Blending>
+template <class Registration, class Blending, class Refinement>
 class Multiscale_pipeline
 {
   typedef typename Blending::Node_system Node_system;
@@ -89,9 +90,9 @@ class Multiscale_pipeline
 public:
   Multiscale_pipeline(Triangle_connectivity connectivity, std::vector<Point_matrix> poses,
                       int patches_per_node, unsigned int seed, const Registration& registration,
-                      const Blending& blending)
+                      const Blending& blending, const Refinement& refinement)
     : m_connectivity(std::move(connectivity)), m_poses(std::move(poses)),
-      m_registration(registration), m_blending(blending)
+      m_registration(registration), m_blending(blending), m_refinement(refinement)
   {
     Stopwatch clock;
     m_intrinsic = Intrinsic_coordinates(m_connectivity, m_poses);
@@ -115,6 +116,7 @@ public:
     m_systems.reserve(m_inner.size());
     for(const Inner_node& inner : m_inner)
       m_systems.push_back(m_blending.prepare(inner.stencil));
+    m_refinement_state = m_refinement.prepare(m_connectivity);
     m_timings.factorizing_ms = clock.lap();
   }
 
@@ -190,12 +192,33 @@ public:
       if(count[v] > 1)
         out.row(v) /= count[v];
     t.blending_ms += clock.lap();
+
+    refine_from_the_better_start(targets, linear, out);
+    t.refinement_ms = clock.lap();
     t.total_ms = total.lap();
     if(timings != nullptr)
       *timings = t;
   }
 
 private:
+  // Start safeguard: the linear blend is always a valid candidate. Both starts get one
+  // refinement iteration (an unrefined start can look better than it refines), and the
+  // one of lower energy then gets the remaining iterations. Without refinement the
+  // hierarchy's result is returned as it is.
+  void refine_from_the_better_start(const Intrinsic_targets& targets, const Point_matrix& linear,
+                                    Point_matrix& x) const
+  {
+    const int iterations = m_refinement.iterations();
+    if(iterations <= 0)
+      return;
+    Point_matrix from_linear = linear;
+    m_refinement.refine(m_refinement_state, m_connectivity, targets, x, 1);
+    m_refinement.refine(m_refinement_state, m_connectivity, targets, from_linear, 1);
+    if(intrinsic_energy(m_connectivity, targets, from_linear) < intrinsic_energy(m_connectivity, targets, x))
+      x.swap(from_linear);
+    m_refinement.refine(m_refinement_state, m_connectivity, targets, x, iterations - 1);
+  }
+
   static int local_index(const std::vector<int>& sorted, int global)
   {
     return static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), global) - sorted.begin());
@@ -346,6 +369,8 @@ private:
   std::vector<Point_matrix> m_poses;
   Registration m_registration;
   Blending m_blending;
+  Refinement m_refinement;
+  typename Refinement::State m_refinement_state;
   Intrinsic_coordinates m_intrinsic;
   Patch_hierarchy m_hierarchy;
   std::vector<int> m_slot; // index into m_leaves or m_inner

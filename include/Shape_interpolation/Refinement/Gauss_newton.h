@@ -1,0 +1,603 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_REFINEMENT_GAUSS_NEWTON_H
+#define SHAPE_INTERPOLATION_REFINEMENT_GAUSS_NEWTON_H
+
+/// \file Gauss_newton.h
+/// Refinement policy minimising the intrinsic energy by Levenberg-Marquardt steps on the
+/// edge-length and dihedral-angle residuals, with a sparse Cholesky factorization whose
+/// symbolic analysis is done once per connectivity.
+
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/internal/Intrinsic_energy_derivatives.h>
+#include <Shape_interpolation/internal/Triangle_connectivity.h>
+
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace Shape_interpolation {
+namespace internal {
+
+/// A thread-safe pool of sparse solvers that have all run `analyzePattern()` on one
+/// sparsity pattern, each with its own matrix of that pattern to fill and factorize.
+/// Eigen solvers are neither copyable nor usable from two threads at once; `acquire()`
+/// hands out an idle one (analysing a new one when none is idle) and the returned
+/// `Lease` gives it back when destroyed. Moving the pool keeps outstanding leases valid.
+/// \tparam Solver an Eigen sparse solver with `analyzePattern()` and `factorize()`.
+template <class Solver>
+class Analysed_solver_pool
+{
+  struct Shared;
+
+public:
+  /// The sparse matrix type of `Solver`.
+  typedef typename Solver::MatrixType Matrix;
+
+  /// One analysed solver and its own matrix with the pool's pattern.
+  struct Entry
+  {
+    /// The matrix to fill with values and factorize (its pattern must not change).
+    Matrix matrix;
+    /// The solver, analysed on `matrix`'s pattern.
+    Solver solver;
+  };
+
+  /// Exclusive use of one entry; gives it back to the pool when destroyed.
+  class Lease
+  {
+  public:
+    /// Not copyable: an entry has one user at a time.
+    Lease(const Lease&) = delete;
+    /// Not copyable: an entry has one user at a time.
+    Lease& operator=(const Lease&) = delete;
+    /// Takes over the entry of `other`, which then holds none.
+    Lease(Lease&& other) noexcept : m_shared(other.m_shared), m_entry(std::move(other.m_entry)) {}
+    /// Gives the entry back to the pool (whose idle list has room for it: no allocation).
+    ~Lease()
+    {
+      if(!m_entry)
+        return;
+      const std::lock_guard<std::mutex> lock(m_shared->mutex);
+      m_shared->idle.push_back(std::move(m_entry));
+    }
+    /// The leased matrix.
+    Matrix& matrix() { return m_entry->matrix; }
+    /// The leased solver.
+    Solver& solver() { return m_entry->solver; }
+
+  private:
+    friend class Analysed_solver_pool;
+    Lease(Shared* shared, std::unique_ptr<Entry> entry)
+      : m_shared(shared), m_entry(std::move(entry))
+    {
+    }
+    Shared* m_shared;
+    std::unique_ptr<Entry> m_entry;
+  };
+
+  /// An empty pool; `acquire()` must not be called on it.
+  Analysed_solver_pool() = default;
+
+  /// A pool for `pattern` (square; its values are irrelevant), holding one analysed entry.
+  explicit Analysed_solver_pool(Matrix pattern) : m_shared(new Shared)
+  {
+    m_shared->pattern = std::move(pattern);
+    m_shared->idle.push_back(make_entry());
+  }
+
+  /// The common sparsity pattern.
+  const Matrix& pattern() const { return m_shared->pattern; }
+
+  /// Number of entries currently idle in the pool.
+  std::size_t number_of_idle_entries() const
+  {
+    const std::lock_guard<std::mutex> lock(m_shared->mutex);
+    return m_shared->idle.size();
+  }
+
+  /// An idle entry, or a newly analysed one if none is idle. Safe to call concurrently.
+  Lease acquire() const
+  {
+    {
+      const std::lock_guard<std::mutex> lock(m_shared->mutex);
+      if(!m_shared->idle.empty())
+      {
+        std::unique_ptr<Entry> entry = std::move(m_shared->idle.back());
+        m_shared->idle.pop_back();
+        return Lease(m_shared.get(), std::move(entry));
+      }
+    }
+    return Lease(m_shared.get(), make_entry());
+  }
+
+private:
+  struct Shared
+  {
+    Matrix pattern;
+    std::mutex mutex;
+    std::vector<std::unique_ptr<Entry> > idle;
+    std::size_t entries = 0; // idle or leased
+  };
+
+  // A new analysed entry, with room reserved for it in the idle list.
+  std::unique_ptr<Entry> make_entry() const
+  {
+    std::unique_ptr<Entry> entry(new Entry);
+    entry->matrix = m_shared->pattern;
+    entry->solver.analyzePattern(entry->matrix);
+    const std::lock_guard<std::mutex> lock(m_shared->mutex);
+    m_shared->idle.reserve(++m_shared->entries);
+    return entry;
+  }
+
+  std::unique_ptr<Shared> m_shared;
+};
+
+} // namespace internal
+
+/// \ingroup PkgShapeInterpolationRefinement
+/// Refinement policy: Levenberg-Marquardt minimisation of `intrinsic_energy()`.
+///
+/// The residuals are r_e = (l_e - l*_e) / l*_e for every edge and
+/// r_k = wrap(theta_k - theta*_k) / 2 for every interior edge, so that |r|^2 / #edges is
+/// the energy. Each iteration solves (J^T J + lambda D) dx = -J^T r, with J the analytic
+/// Jacobian (see `Intrinsic_energy_derivatives.h`) and D = diag(J^T J) plus a tiny floor
+/// (for the rigid motions and for unknowns no residual depends on). A step is accepted
+/// if it lowers the energy; lambda then shrinks by max(1/10, 1 - (2 rho - 1)^3), rho the
+/// ratio of actual to predicted decrease (Nielsen). Otherwise the step is halved up to
+/// `step_halvings` times, and the first shorter step that lowers the energy is accepted;
+/// lambda grows by 2, 4, 8, ... both then and when no step is accepted. `refine()` stops
+/// before its budget of linear solves when a full step lowers the energy by less than
+/// `tolerance()` times its value, when every component of J^T r is negligible against its
+/// column of J times |r| (a stationary point), when the energy reaches `negligible_energy`,
+/// or when lambda exceeds 1e16 without an improving step.
+///
+/// `prepare()` builds the pattern of J^T J (3 x 3 blocks between the vertices of every
+/// edge and of every interior edge's four-vertex stencil), orders it by approximate
+/// minimum degree on the vertex graph, precomputes where every Jacobian product lands in
+/// the compressed matrix, and analyses one `Solver` on it. `refine()` then only fills
+/// values and factorizes numerically.
+///
+/// Thread safety: `refine()` may be called concurrently with one `State`; each call takes
+/// its own analysed solver from the state's pool (analysing a new one only when all are
+/// busy).
+class Gauss_newton_refinement
+{
+public:
+  /// The sparse Cholesky solver. The matrix is pre-permuted by `prepare()`, so the solver
+  /// uses the natural ordering and reads the upper triangle in place, without a copy.
+  typedef Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int> > Solver;
+
+  /// Default number of linear solves per `refine()`.
+  static constexpr int default_iterations = 5;
+  /// Default convergence tolerance on the relative decrease of the energy.
+  static constexpr double default_tolerance = 1e-10;
+  /// Damping lambda of the first solve of every `refine()`: small, as starts from the
+  /// hierarchy are close to a minimum and Gauss-Newton steps converge fastest there.
+  static constexpr double initial_damping = 1e-6;
+  /// Number of times a step that does not lower the energy is halved before the solve
+  /// counts as rejected.
+  static constexpr int step_halvings = 3;
+  /// Energy at which `refine()` stops: residuals at the level of rounding errors.
+  static constexpr double negligible_energy = 1e-30;
+
+  /// The preprocessed data of one connectivity: the vertex ordering, the value slots of
+  /// the Jacobian products in the compressed matrix, and a pool of analysed solvers.
+  /// Movable, not copyable.
+  class State
+  {
+  public:
+    /// An empty state; only the result of `prepare()` can be refined with.
+    State() = default;
+    /// Moves a state.
+    State(State&&) = default;
+    /// Move-assigns a state.
+    State& operator=(State&&) = default;
+
+    /// Number of unknowns (three per vertex).
+    Eigen::Index number_of_unknowns() const { return 3 * static_cast<Eigen::Index>(m_rank.size()); }
+    /// Number of stored entries of the (upper, block-padded) matrix.
+    Eigen::Index number_of_stored_entries() const
+    {
+      return m_rank.empty() ? 0 : m_pool.pattern().nonZeros();
+    }
+
+  private:
+    friend class Gauss_newton_refinement;
+
+    // Entry (r, c) of the 3 x 3 product g_p g_q^T goes to value base + r row_step + c col_step.
+    struct Slot
+    {
+      int base;
+      int row_step;
+      int col_step;
+    };
+
+    std::size_t m_edges = 0;
+    std::size_t m_interior = 0;
+    std::vector<int> m_rank;            // block position of every vertex in the solver's order
+    std::vector<Slot> m_edge_slots;     // 3 per edge: pairs (0,0), (1,1), (0,1)
+    std::vector<Slot> m_hinge_slots;    // 10 per interior edge: pairs (p,q), p <= q, of (i,j,k1,k2)
+    std::vector<int> m_diagonal;        // value index of the diagonal entry of every unknown
+    internal::Analysed_solver_pool<Solver> m_pool;
+  };
+
+  /// A policy making at most `iterations` linear solves per `refine()` (accepted or not),
+  /// stopping earlier once an accepted step lowers the energy by less than `tolerance`
+  /// times its value. Use many iterations (e.g. 1000) to run to convergence.
+  /// \throws Invalid_input if `iterations < 0` or `tolerance` is negative or not finite.
+  explicit Gauss_newton_refinement(int iterations = default_iterations, double tolerance = default_tolerance)
+    : m_iterations(iterations), m_tolerance(tolerance)
+  {
+    if(iterations < 0)
+      throw Invalid_input("the number of refinement iterations must be at least 0, got " + std::to_string(iterations));
+    if(!(tolerance >= 0) || !std::isfinite(tolerance))
+      throw Invalid_input("the refinement tolerance must be finite and non-negative");
+  }
+
+  /// The maximum number of linear solves per `refine()`.
+  int iterations() const { return m_iterations; }
+  /// The relative decrease of the energy below which `refine()` stops.
+  double tolerance() const { return m_tolerance; }
+
+  /// Builds the sparsity pattern of J^T J for `c`, its fill-reducing ordering and value
+  /// slots, and analyses one solver on it.
+  State prepare(const internal::Triangle_connectivity& c) const
+  {
+    State s;
+    const int n = static_cast<int>(c.number_of_vertices());
+    s.m_edges = c.number_of_edges();
+    s.m_interior = c.interior_edges().size();
+    if(n == 0)
+      return s;
+
+    // Vertex pairs coupled by a residual, each once as (smaller, larger).
+    std::vector<std::pair<int, int> > pairs;
+    pairs.reserve(s.m_edges + s.m_interior);
+    for(std::size_t e = 0; e < s.m_edges; ++e)
+      pairs.emplace_back(c.edge(static_cast<int>(e))[0], c.edge(static_cast<int>(e))[1]);
+    for(const internal::Interior_edge& ie : c.interior_edges())
+      if(ie.k1 != ie.k2)
+        pairs.emplace_back((std::min)(ie.k1, ie.k2), (std::max)(ie.k1, ie.k2));
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+
+    s.m_rank = vertex_order(n, pairs);
+
+    // Upper block pattern in solver order: block column b holds rows[b] (sorted, ending with b).
+    std::vector<std::vector<int> > rows(n);
+    for(int v = 0; v < n; ++v)
+      rows[s.m_rank[v]].push_back(s.m_rank[v]);
+    for(const std::pair<int, int>& p : pairs)
+    {
+      const int a = s.m_rank[p.first], b = s.m_rank[p.second];
+      rows[(std::max)(a, b)].push_back((std::min)(a, b));
+    }
+    std::vector<int> start(n + 1, 0); // first value of every block column
+    for(int b = 0; b < n; ++b)
+    {
+      std::sort(rows[b].begin(), rows[b].end());
+      start[b + 1] = start[b] + 9 * static_cast<int>(rows[b].size());
+    }
+    const Eigen::Index size = 3 * static_cast<Eigen::Index>(n);
+    std::vector<int> outer(static_cast<std::size_t>(size) + 1), inner(static_cast<std::size_t>(start[n]));
+    for(int b = 0; b < n; ++b)
+      for(int col = 0; col < 3; ++col)
+      {
+        int slot = outer[3 * b + col] = start[b] + 3 * col * static_cast<int>(rows[b].size());
+        for(int a : rows[b])
+          for(int r = 0; r < 3; ++r)
+            inner[slot++] = 3 * a + r;
+      }
+    outer.back() = start[n];
+    const std::vector<double> zeros(inner.size(), 0.);
+    Eigen::SparseMatrix<double> pattern = Eigen::Map<const Eigen::SparseMatrix<double> >(
+      size, size, start[n], outer.data(), inner.data(), zeros.data());
+
+    // Value slot of the block (a, b), a <= b in solver order: base, and the column stride.
+    auto block = [&](int a, int b, int& base, int& stride) {
+      const std::vector<int>& rb = rows[b];
+      base = start[b] + 3 * static_cast<int>(std::lower_bound(rb.begin(), rb.end(), a) - rb.begin());
+      stride = 3 * static_cast<int>(rb.size());
+    };
+    auto slot = [&](int vp, int vq) {
+      const int a = s.m_rank[vp], b = s.m_rank[vq];
+      State::Slot sl;
+      int stride;
+      if(a <= b)
+      {
+        block(a, b, sl.base, stride);
+        sl.row_step = 1;
+        sl.col_step = stride;
+      }
+      else
+      {
+        block(b, a, sl.base, stride);
+        sl.row_step = stride;
+        sl.col_step = 1;
+      }
+      return sl;
+    };
+    s.m_edge_slots.reserve(3 * s.m_edges);
+    for(std::size_t e = 0; e < s.m_edges; ++e)
+    {
+      const std::array<int, 2>& ab = c.edge(static_cast<int>(e));
+      s.m_edge_slots.push_back(slot(ab[0], ab[0]));
+      s.m_edge_slots.push_back(slot(ab[1], ab[1]));
+      s.m_edge_slots.push_back(slot(ab[0], ab[1]));
+    }
+    s.m_hinge_slots.reserve(10 * s.m_interior);
+    for(const internal::Interior_edge& ie : c.interior_edges())
+    {
+      const int v[4] = {ie.i, ie.j, ie.k1, ie.k2};
+      for(int p = 0; p < 4; ++p)
+        for(int q = p; q < 4; ++q)
+          s.m_hinge_slots.push_back(slot(v[p], v[q]));
+    }
+    s.m_diagonal.resize(static_cast<std::size_t>(size));
+    for(int b = 0; b < n; ++b)
+    {
+      int base, stride;
+      block(b, b, base, stride);
+      for(int k = 0; k < 3; ++k)
+        s.m_diagonal[3 * b + k] = base + k + k * stride;
+    }
+    s.m_pool = internal::Analysed_solver_pool<Solver>(std::move(pattern));
+    return s;
+  }
+
+  /// Improves `x` in place towards the minimum of `intrinsic_energy(c, targets, x)` by at
+  /// most `iterations()` linear solves; the energy never increases (only improving steps
+  /// are taken) and vertices in no face are not moved.
+  /// \throws Invalid_input if `state`, `targets` or `x` do not match `c`, if a target
+  ///         length is not positive or if `x` is not finite.
+  /// \throws Numerical_failure if the damped system cannot be factorized at all.
+  void refine(const State& state, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+              Point_matrix& x) const
+  {
+    refine(state, c, targets, x, m_iterations);
+  }
+
+  /// As the other overload, with at most `iterations` linear solves instead of `iterations()`.
+  /// \throws Invalid_input also if `iterations < 0`.
+  void refine(const State& state, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+              Point_matrix& x, int iterations) const
+  {
+    refine(state, c, targets, x, iterations, [](int, double, const Point_matrix&) {});
+  }
+
+  /// As the other overloads, with at most `iterations` linear solves, and calls
+  /// `observer(solves, energy, x)` after every linear solve, with the number of solves so
+  /// far, the energy of the best iterate and that iterate (the current `x`).
+  template <class Observer>
+  void refine(const State& state, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+              Point_matrix& x, int iterations, Observer&& observer) const
+  {
+    if(iterations < 0)
+      throw Invalid_input("the number of refinement iterations must be at least 0, got " + std::to_string(iterations));
+    check(state, c, targets, x);
+    if(iterations <= 0 || c.number_of_edges() == 0)
+      return;
+    typename internal::Analysed_solver_pool<Solver>::Lease lease = state.m_pool.acquire();
+    Eigen::SparseMatrix<double>& matrix = lease.matrix();
+    Solver& solver = lease.solver();
+    double* values = matrix.valuePtr();
+    const Eigen::Index nnz = matrix.nonZeros();
+    const Eigen::Index size = state.number_of_unknowns();
+    const double edges = static_cast<double>(c.number_of_edges());
+
+    Eigen::VectorXd gradient(size), diagonal(size), damping(size), step(size);
+    Point_matrix trial(x.rows(), 3);
+    double energy = intrinsic_energy(c, targets, x);
+    double lambda = initial_damping, nu = 2;
+    int solves = 0;
+    bool assembled = false;
+    while(solves < iterations && energy > negligible_energy)
+    {
+      if(!assembled)
+      {
+        std::fill(values, values + nnz, 0.);
+        assemble(state, c, targets, x, values, gradient);
+        double mean = 0;
+        for(Eigen::Index u = 0; u < size; ++u)
+          mean += diagonal[u] = values[state.m_diagonal[u]];
+        mean /= static_cast<double>(size);
+        if(!(mean > 0) || converged(gradient, diagonal, energy * edges))
+          return;
+        damping = diagonal.array() + 1e-12 * mean;
+        assembled = true;
+      }
+      for(Eigen::Index u = 0; u < size; ++u)
+        values[state.m_diagonal[u]] = diagonal[u] + lambda * damping[u];
+      solver.factorize(matrix);
+      ++solves;
+      const bool factorized = solver.info() == Eigen::Success;
+      bool accepted = false;
+      if(factorized)
+      {
+        step = solver.solve(-gradient);
+        if(step.allFinite())
+        {
+          apply(state, c, x, step, trial);
+          double candidate = intrinsic_energy(c, targets, trial);
+          const bool full_step = candidate < energy;
+          // Before giving up this solve, try shorter steps (cheap: energy evaluations only).
+          for(int halving = 0; halving < step_halvings && !(candidate < energy); ++halving)
+          {
+            step *= 0.5;
+            apply(state, c, x, step, trial);
+            candidate = intrinsic_energy(c, targets, trial);
+          }
+          if(candidate < energy)
+          {
+            const double decrease = (energy - candidate) / energy;
+            if(full_step)
+            {
+              // Gain ratio: actual over predicted decrease of |r|^2.
+              const double predicted = step.dot(lambda * damping.cwiseProduct(step) - gradient);
+              const double rho = predicted > 0 ? (energy - candidate) * edges / predicted : 1.;
+              lambda *= (std::max)(0.1, 1 - std::pow(2 * rho - 1, 3));
+              nu = 2;
+            }
+            else
+            {
+              lambda *= nu;
+              nu *= 2;
+            }
+            x.swap(trial);
+            energy = candidate;
+            accepted = true;
+            assembled = false;
+            observer(solves, energy, static_cast<const Point_matrix&>(x));
+            if(full_step && decrease < m_tolerance)
+              return;
+          }
+        }
+      }
+      if(accepted)
+        continue;
+      observer(solves, energy, static_cast<const Point_matrix&>(x));
+      lambda *= nu;
+      nu *= 2;
+      if(lambda > 1e16)
+      {
+        if(!factorized)
+          throw Numerical_failure("Gauss-Newton refinement: the damped normal equations cannot be factorized");
+        return;
+      }
+    }
+  }
+
+private:
+  // Approximate minimum degree ordering of the vertex graph: position of every vertex.
+  static std::vector<int> vertex_order(int n, const std::vector<std::pair<int, int> >& pairs)
+  {
+    std::vector<Eigen::Triplet<double> > triplets;
+    triplets.reserve(2 * pairs.size() + static_cast<std::size_t>(n));
+    for(int v = 0; v < n; ++v)
+      triplets.emplace_back(v, v, 1.);
+    for(const std::pair<int, int>& p : pairs)
+    {
+      triplets.emplace_back(p.first, p.second, 1.);
+      triplets.emplace_back(p.second, p.first, 1.);
+    }
+    Eigen::SparseMatrix<double> graph(n, n);
+    graph.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;
+    Eigen::AMDOrdering<int>()(graph, order);
+    std::vector<int> rank(static_cast<std::size_t>(n));
+    for(int k = 0; k < n; ++k)
+      rank[order.indices()[k]] = k;
+    return rank;
+  }
+
+  static void check(const State& state, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+                    const Point_matrix& x)
+  {
+    if(state.m_rank.size() != c.number_of_vertices() || state.m_edges != c.number_of_edges() ||
+       state.m_interior != c.interior_edges().size())
+      throw Invalid_input("Gauss-Newton refinement: the state was prepared for another connectivity");
+    if(targets.edge_lengths.size() != c.number_of_edges() ||
+       targets.dihedral_angles.size() != c.interior_edges().size())
+      throw Invalid_input("Gauss-Newton refinement: the targets do not match the connectivity");
+    if(static_cast<std::size_t>(x.rows()) != c.number_of_vertices())
+      throw Invalid_input("Gauss-Newton refinement: got " + std::to_string(x.rows()) + " points for " +
+                          std::to_string(c.number_of_vertices()) + " vertices");
+    if(!x.allFinite())
+      throw Invalid_input("Gauss-Newton refinement: a coordinate is not finite");
+    for(double l : targets.edge_lengths)
+      if(!(l > 0) || !std::isfinite(l))
+        throw Invalid_input("Gauss-Newton refinement: a target edge length is not positive");
+    for(double a : targets.dihedral_angles)
+      if(!std::isfinite(a))
+        throw Invalid_input("Gauss-Newton refinement: a target dihedral angle is not finite");
+  }
+
+  // Fills the upper triangle of J^T J into `values` (zeroed) and J^T r into `gradient`,
+  // both in the solver's order.
+  static void assemble(const State& state, const internal::Triangle_connectivity& c,
+                       const Intrinsic_targets& targets, const Point_matrix& x, double* values,
+                       Eigen::VectorXd& gradient)
+  {
+    gradient.setZero();
+    const std::vector<int>& rank = state.m_rank;
+    auto add = [values](const State::Slot& s, const Eigen::Vector3d& gp, const Eigen::Vector3d& gq, double sign) {
+      for(int col = 0; col < 3; ++col)
+      {
+        const double w = sign * gq[col];
+        double* v = values + s.base + col * s.col_step;
+        for(int row = 0; row < 3; ++row)
+          v[row * s.row_step] += w * gp[row];
+      }
+    };
+    internal::visit_intrinsic_residuals(
+      c, targets, x,
+      [&](int e, double r, const Eigen::Vector3d& g) {
+        const std::array<int, 2>& ab = c.edge(e);
+        gradient.segment<3>(3 * rank[ab[0]]) += r * g;
+        gradient.segment<3>(3 * rank[ab[1]]) -= r * g;
+        const State::Slot* s = &state.m_edge_slots[3 * static_cast<std::size_t>(e)];
+        add(s[0], g, g, 1);
+        add(s[1], g, g, 1);
+        add(s[2], g, g, -1);
+      },
+      [&](int k, double r, std::array<Eigen::Vector3d, 4>& g) {
+        const internal::Interior_edge& ie = c.interior_edges()[k];
+        if(ie.k1 == ie.k2) // both tips are one vertex: it gets the sum of their gradients
+        {
+          g[2] += g[3];
+          g[3].setZero();
+        }
+        const int v[4] = {ie.i, ie.j, ie.k1, ie.k2};
+        for(int p = 0; p < 4; ++p)
+          gradient.segment<3>(3 * rank[v[p]]) += r * g[p];
+        const State::Slot* s = &state.m_hinge_slots[10 * static_cast<std::size_t>(k)];
+        for(int p = 0; p < 4; ++p)
+          for(int q = p; q < 4; ++q)
+            add(*s++, g[p], g[q], 1);
+      });
+  }
+
+  // Stationary: every unknown's gradient is negligible against its column norm times |r|.
+  static bool converged(const Eigen::VectorXd& gradient, const Eigen::VectorXd& diagonal, double squared_residual)
+  {
+    const double scale = 1e-14 * std::sqrt(squared_residual);
+    for(Eigen::Index u = 0; u < gradient.size(); ++u)
+      if(std::abs(gradient[u]) > scale * std::sqrt(diagonal[u]))
+        return false;
+    return true;
+  }
+
+  // trial = x + step (step in solver order); vertices in no face stay where they are.
+  static void apply(const State& state, const internal::Triangle_connectivity& c, const Point_matrix& x,
+                    const Eigen::VectorXd& step, Point_matrix& trial)
+  {
+    for(Eigen::Index v = 0; v < x.rows(); ++v)
+    {
+      const int i = static_cast<int>(v);
+      if(c.vertex_faces_begin(i) == c.vertex_faces_end(i))
+        trial.row(v) = x.row(v);
+      else
+        trial.row(v) = x.row(v) + step.segment<3>(3 * state.m_rank[i]).transpose();
+    }
+  }
+
+  int m_iterations;
+  double m_tolerance;
+};
+
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_REFINEMENT_GAUSS_NEWTON_H
