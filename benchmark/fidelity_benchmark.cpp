@@ -7,8 +7,9 @@
 //   fidelity_benchmark [--t T] [--frames N] [--write DIR] [--refinement METHOD[:K] ...]
 //                      [NAME=A.obj,B.obj ...]
 //
-// METHOD is none, wedge or gauss-newton, with K iterations (default: the method's own);
-// repeat --refinement for several configurations (default: none, wedge, gauss-newton).
+// METHOD is none, wedge, gauss-newton or wedge+gauss-newton, with K iterations (default: the
+// method's own); repeat --refinement for several configurations (default: none, wedge,
+// wedge+gauss-newton).
 // Per pair: edge-length error p99 / p99.9 / max (%), dihedral error p99 / p99.9 / max (deg),
 // volume error (%), the energy E, preprocessing (splitting + factorizing) and the median
 // per-frame time of N frames (default 5), each at the same T. Prints a Markdown table.
@@ -124,6 +125,8 @@ int main(int argc, char** argv)
         c.method = SI::Refinement_method::Wedge;
       else if(method == "gauss-newton")
         c.method = SI::Refinement_method::Gauss_newton;
+      else if(method == "wedge+gauss-newton")
+        c.method = SI::Refinement_method::Wedge_then_gauss_newton;
       else if(method != "none")
       {
         std::cerr << "fidelity_benchmark: unknown refinement " << method << std::endl;
@@ -136,7 +139,7 @@ int main(int argc, char** argv)
   }
   if(configurations.empty())
     configurations = {{SI::Refinement_method::None, -1}, {SI::Refinement_method::Wedge, -1},
-                      {SI::Refinement_method::Gauss_newton, -1}};
+                      {SI::Refinement_method::Wedge_then_gauss_newton, -1}};
   std::printf("t = %g, per-frame time = median of %d frames, one thread\n\n", t, frames);
   std::printf("| pair | method | edge p99 %% | p99.9 %% | max %% | dihedral p99 deg | p99.9 deg | max deg | volume %% "
               "| E | preprocessing ms (split + factor) | frame ms | non-finite |\n");

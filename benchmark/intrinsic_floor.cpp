@@ -129,13 +129,15 @@ void run(const Options& o)
   const SI::Multiscale_interpolation<Mesh> interpolation(
     poses, SI::parameters::refinement(SI::Refinement_method::None).random_seed(o.seed));
   const double preprocessing_ms = clock.lap();
-  // Unrefined: the hierarchy's result, or the linear blend where that is better.
-  const SI::Point_matrix best = interpolation.interpolate(o.weights);
+  // Unrefined: the hierarchy's result.
+  const SI::Point_matrix hierarchy = interpolation.interpolate(o.weights);
   const double frame_ms = clock.lap();
   const SI::Point_matrix linear = interpolation.linear_blend(o.weights);
   const SI::internal::Triangle_connectivity& c = interpolation.connectivity();
   const SI::Intrinsic_targets targets = interpolation.targets(o.weights);
-  const bool from_hierarchy = o.start == "best" && !(best.array() == linear.array()).all();
+  const double hierarchy_energy = SI::intrinsic_energy(c, targets, hierarchy);
+  const double linear_energy = SI::intrinsic_energy(c, targets, linear);
+  const bool from_hierarchy = o.start == "best" && hierarchy_energy <= linear_energy;
 
   const SI::Gauss_newton_refinement refinement(o.iterations);
   clock.lap();
@@ -150,12 +152,11 @@ void run(const Options& o)
               "%ld stored entries)\n",
               preprocessing_ms, frame_ms, prepare_ms, static_cast<long>(state.number_of_unknowns()),
               static_cast<long>(state.number_of_stored_entries()));
-  std::printf("E of the unrefined result %.6g, of the linear blend %.6g; start: %s\n\n",
-              SI::intrinsic_energy(c, targets, best), SI::intrinsic_energy(c, targets, linear),
-              from_hierarchy ? "hierarchy" : "linear blend");
+  std::printf("E of the hierarchy's result %.6g, of the linear blend %.6g; start: %s\n\n", hierarchy_energy,
+              linear_energy, from_hierarchy ? "hierarchy" : "linear blend");
   std::printf("| solves | E | edge p99 %% | dihedral p99 deg | elapsed ms |\n|---|---|---|---|---|\n");
 
-  SI::Point_matrix x = from_hierarchy ? best : linear;
+  SI::Point_matrix x = from_hierarchy ? hierarchy : linear;
   print_row("0", SI::intrinsic_errors(interpolation, o.weights, x), 0);
   int solves = 0;
   double elapsed_ms = 0; // refinement time, without the time spent on the reported errors

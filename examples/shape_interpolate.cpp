@@ -50,7 +50,7 @@ const char* const usage =
   "  --seed S              hierarchy seed (default 0)\n"
   "  --patches M           patches per node (default 6)\n"
   "  --sweeps K            registration sweeps (default 4)\n"
-  "  --refinement R        none, wedge or gauss-newton (default wedge)\n"
+  "  --refinement R        none, wedge, gauss-newton or wedge+gauss-newton (default)\n"
   "  --refinement-iterations K\n"
   "                        refinement iterations (default: the method's own)\n"
   "  --timings             print one JSON object on stdout: stage times (ms) and, per\n"
@@ -99,10 +99,10 @@ long parse_integer(const std::string& option, const std::string& text, long lo, 
 SI::Refinement_method parse_refinement(const std::string& option, const std::string& text)
 {
   for(SI::Refinement_method m : {SI::Refinement_method::None, SI::Refinement_method::Wedge,
-                                 SI::Refinement_method::Gauss_newton})
+                                 SI::Refinement_method::Gauss_newton, SI::Refinement_method::Wedge_then_gauss_newton})
     if(text == SI::refinement_method_name(m))
       return m;
-  throw Usage_error(option + " expects none, wedge or gauss-newton, got '" + text + "'");
+  throw Usage_error(option + " expects none, wedge, gauss-newton or wedge+gauss-newton, got '" + text + "'");
 }
 
 Options parse(int argc, char** argv)

@@ -37,7 +37,7 @@ typedef SI::Point_matrix Point_matrix;
 typedef SI::Gauss_newton_refinement Refinement;
 
 /// The interpolation of `poses` without refinement: `interpolate()` gives the hierarchy's
-/// result (or the linear blend where that is better), the start refinement improves on.
+/// result, the start refinement improves on.
 Interpolation unrefined(const std::vector<Mesh>& poses)
 {
   return Interpolation(poses, SI::parameters::refinement(SI::Refinement_method::None));

@@ -36,8 +36,8 @@ typedef SI::Wedge_local_global_refinement Refinement;
 
 const std::vector<double> half{0.5, 0.5};
 
-/// The interpolation without refinement: `interpolate()` gives the hierarchy's result (or
-/// the linear blend where that has the lower E), the start the refinement is tested from.
+/// The interpolation without refinement: `interpolate()` gives the hierarchy's result, the
+/// start the refinement is tested from.
 Interpolation unrefined(const std::vector<Mesh>& poses)
 {
   return Interpolation(poses, SIP::refinement(SI::Refinement_method::None));

@@ -11,13 +11,13 @@
 /// E(x) = (sum_e ((l_e(x) - l*_e) / l*_e)^2 + 0.25 sum_interior wrap(theta_e(x) - theta*_e)^2) / #edges.
 /// `Multiscale_interpolation` prepares it once per connectivity and calls it once per frame:
 /// the hierarchy's result and the linear blend of the poses each get one iteration, and the
-/// start of lower energy gets the remaining `iterations() - 1`. A policy with
+/// start of lower energy then gets `iterations()` more. A policy with
 /// `iterations() == 0` leaves the hierarchy's result as it is.
 ///
-/// \cgalHasModel `Shape_interpolation::Wedge_local_global_refinement` (the default method)
+/// \cgalHasModel `Shape_interpolation::Wedge_local_global_refinement`
 /// \cgalHasModel `Shape_interpolation::Gauss_newton_refinement`
 /// \cgalHasModel `Shape_interpolation::Selectable_refinement` (the default policy: one of
-///               the two, or none, chosen at run time)
+///               the two, both in turn, or none, chosen at run time)
 class Refinement
 {
 public:

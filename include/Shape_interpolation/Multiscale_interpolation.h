@@ -71,7 +71,7 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
 /// refinement is `Refinement_method::None`, the result and the linear blend of the poses
 /// (always a valid candidate) then each get one refinement iteration towards the minimum
 /// of the intrinsic energy (`intrinsic_energy()`), and the one of lower energy gets the
-/// remaining iterations.
+/// full refinement.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` whose faces
 ///         are triangles (checked), e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`.
@@ -141,12 +141,13 @@ public:
   ///   \cgalParamNBegin{refinement}
   ///     \cgalParamDescription{refinement after the hierarchy (default refinement policy only)}
   ///     \cgalParamType{`Refinement_method`}
-  ///     \cgalParamDefault{`Refinement_method::Wedge`}
+  ///     \cgalParamDefault{`Refinement_method::Wedge_then_gauss_newton`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{refinement_iterations}
   ///     \cgalParamDescription{iterations of the refinement (default refinement policy only)}
   ///     \cgalParamType{`int`, at least 0}
-  ///     \cgalParamDefault{the method's default}
+  ///     \cgalParamDefault{the method's default: 20 for the combined method (20 wedge iterations,
+  ///                       then up to 10 Gauss-Newton solves), 10 for the wedge, 5 for Gauss-Newton}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///

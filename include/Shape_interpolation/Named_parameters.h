@@ -82,7 +82,7 @@ SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::patches_per_node_t, patches_per_nod
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::registration_sweeps_t, registration_sweeps)
 /// Start of the registration (`Registration_start`, default `Spanning_tree`).
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::registration_start_t, registration_start)
-/// Refinement after the hierarchy (`Refinement_method`, default `Wedge`; default
+/// Refinement after the hierarchy (`Refinement_method`, default `Wedge_then_gauss_newton`; default
 /// refinement policy only).
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::refinement_t, refinement)
 /// Iterations of the refinement (`int`, at least 0; default: the method's own default).

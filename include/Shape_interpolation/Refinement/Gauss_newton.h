@@ -414,9 +414,12 @@ public:
         for(Eigen::Index u = 0; u < size; ++u)
           mean += diagonal[u] = values[state.m_diagonal[u]];
         mean /= static_cast<double>(size);
-        if(!(mean > 0) || converged(gradient, diagonal, energy * edges))
+        // Isotropic damping per vertex (the mean of its three diagonal entries), so that
+        // the steps do not depend on the orientation of the mesh in space.
+        for(Eigen::Index u = 0; u < size; u += 3)
+          damping.segment<3>(u).setConstant(diagonal.segment<3>(u).sum() / 3 + 1e-12 * mean);
+        if(!(mean > 0) || converged(gradient, damping, energy * edges))
           return;
-        damping = diagonal.array() + 1e-12 * mean;
         assembled = true;
       }
       for(Eigen::Index u = 0; u < size; ++u)

@@ -5,7 +5,8 @@
 #define SHAPE_INTERPOLATION_REFINEMENT_SELECTABLE_REFINEMENT_H
 
 /// \file Selectable_refinement.h
-/// The default refinement policy: none, wedge local/global or Gauss-Newton, chosen at run time.
+/// The default refinement policy: none, wedge local/global, Gauss-Newton, or the wedge
+/// followed by Gauss-Newton, chosen at run time.
 
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
@@ -13,6 +14,8 @@
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
 #include <Shape_interpolation/internal/Triangle_connectivity.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <optional>
 
 namespace Shape_interpolation {
@@ -21,33 +24,50 @@ namespace Shape_interpolation {
 /// The refinements `Selectable_refinement` can run after the hierarchy.
 enum class Refinement_method
 {
-  None,        ///< the hierarchy's result (after the start safeguard) is final
-  Wedge,       ///< `Wedge_local_global_refinement` (the default)
-  Gauss_newton ///< `Gauss_newton_refinement`
+  None,                   ///< the hierarchy's result is final (the paper's method)
+  Wedge,                  ///< `Wedge_local_global_refinement`
+  Gauss_newton,           ///< `Gauss_newton_refinement`
+  Wedge_then_gauss_newton ///< the wedge, then Gauss-Newton on meshes small enough (the default)
 };
 
 /// \ingroup PkgShapeInterpolationRefinement
 /// Name of a refinement method as the command-line program spells it: "none", "wedge",
-/// "gauss-newton".
+/// "gauss-newton", "wedge+gauss-newton".
 inline const char* refinement_method_name(Refinement_method method)
 {
   switch(method)
   {
   case Refinement_method::None: return "none";
   case Refinement_method::Wedge: return "wedge";
-  default: return "gauss-newton";
+  case Refinement_method::Gauss_newton: return "gauss-newton";
+  default: return "wedge+gauss-newton";
   }
 }
 
 /// \ingroup PkgShapeInterpolationRefinement
-/// Refinement policy (a model of `Refinement`) that runs the method chosen at run time with
-/// its iteration count; the default policy of `Multiscale_interpolation`, configured by the
-/// named parameters `refinement` and `refinement_iterations`.
+/// Refinement policy (a model of `Refinement`, see doc/Concepts/Refinement.h) that runs the
+/// method chosen at run time with its iteration count; the default policy of
+/// `Multiscale_interpolation`, configured by the named parameters `refinement` and
+/// `refinement_iterations`.
+///
+/// `Refinement_method::Wedge_then_gauss_newton` with K iterations runs K wedge iterations
+/// (cheap, and robust from poor starts), then up to ceil(K / 2) Levenberg-Marquardt solves
+/// (which converge onto the minimum of the energy), stopping once a solve lowers the energy
+/// by less than `combined_tolerance` times its value. Each of those solves factors a sparse
+/// matrix whose fill grows faster than the mesh: meshes of more than
+/// `gauss_newton_vertex_limit` vertices get the wedge iterations only.
 class Selectable_refinement
 {
 public:
   /// The method used when none is given.
-  static constexpr Refinement_method default_method = Refinement_method::Wedge;
+  static constexpr Refinement_method default_method = Refinement_method::Wedge_then_gauss_newton;
+  /// Default iterations of the combined method.
+  static constexpr int combined_iterations = 20;
+  /// Relative energy decrease below which the combined method's Gauss-Newton solves stop.
+  static constexpr double combined_tolerance = 1e-3;
+  /// Largest mesh (vertices) on which the combined method runs Gauss-Newton solves (one
+  /// solve takes about 0.3 s at 8k vertices and 6 s at 42k vertices on one core).
+  static constexpr std::size_t gauss_newton_vertex_limit = 20000;
 
   /// The preprocessed data of the chosen method.
   class State
@@ -61,32 +81,37 @@ public:
   /// \param method the refinement to run.
   /// \param iterations its iteration count; negative selects the method's default.
   explicit Selectable_refinement(Refinement_method method = default_method, int iterations = -1)
-    : m_method(method),
-      m_wedge(iterations < 0 ? Wedge_local_global_refinement() : Wedge_local_global_refinement(iterations)),
-      m_gauss_newton(iterations < 0 ? Gauss_newton_refinement() : Gauss_newton_refinement(iterations))
+    : m_method(method), m_wedge(wedge_iterations(method, iterations)),
+      m_gauss_newton(gauss_newton_iterations(method, iterations),
+                     method == Refinement_method::Wedge_then_gauss_newton ? combined_tolerance
+                                                                          : Gauss_newton_refinement::default_tolerance)
   {
   }
 
   Refinement_method method() const { return m_method; }
 
-  /// Iterations of the chosen method (0 for `Refinement_method::None`).
+  /// Iterations of the chosen method (0 for `Refinement_method::None`); for the combined
+  /// method wedge iterations plus Gauss-Newton solves.
   int iterations() const
   {
     switch(m_method)
     {
     case Refinement_method::None: return 0;
     case Refinement_method::Wedge: return m_wedge.iterations();
-    default: return m_gauss_newton.iterations();
+    case Refinement_method::Gauss_newton: return m_gauss_newton.iterations();
+    default: return m_wedge.iterations() + m_gauss_newton.iterations();
     }
   }
 
-  /// Prepares the chosen method only.
+  /// Prepares what the chosen method runs on `c`.
   State prepare(const internal::Triangle_connectivity& c) const
   {
     State s;
-    if(m_method == Refinement_method::Wedge)
+    if(m_method == Refinement_method::Wedge || m_method == Refinement_method::Wedge_then_gauss_newton)
       s.m_wedge.emplace(m_wedge.prepare(c));
-    else if(m_method == Refinement_method::Gauss_newton)
+    if(m_method == Refinement_method::Gauss_newton ||
+       (m_method == Refinement_method::Wedge_then_gauss_newton && m_gauss_newton.iterations() > 0 &&
+        c.number_of_vertices() <= gauss_newton_vertex_limit))
       s.m_gauss_newton.emplace(m_gauss_newton.prepare(c));
     return s;
   }
@@ -98,17 +123,42 @@ public:
     refine(s, c, targets, x, iterations());
   }
 
-  /// Runs the chosen method on `x` with at most `iterations` iterations.
+  /// Runs the chosen method on `x` with at most `iterations` iterations; the combined
+  /// method spends them on wedge iterations first.
   void refine(const State& s, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int iterations) const
   {
+    int wedge = 0, gauss_newton = 0;
     if(m_method == Refinement_method::Wedge)
-      m_wedge.refine(*s.m_wedge, c, targets, x, iterations);
+      wedge = iterations;
     else if(m_method == Refinement_method::Gauss_newton)
-      m_gauss_newton.refine(*s.m_gauss_newton, c, targets, x, iterations);
+      gauss_newton = iterations;
+    else if(m_method == Refinement_method::Wedge_then_gauss_newton)
+    {
+      wedge = (std::min)(iterations, m_wedge.iterations());
+      gauss_newton = iterations - wedge;
+    }
+    if(wedge > 0)
+      m_wedge.refine(*s.m_wedge, c, targets, x, wedge);
+    if(gauss_newton > 0 && s.m_gauss_newton)
+      m_gauss_newton.refine(*s.m_gauss_newton, c, targets, x, gauss_newton);
   }
 
 private:
+  static int wedge_iterations(Refinement_method method, int iterations)
+  {
+    if(method == Refinement_method::Wedge_then_gauss_newton)
+      return iterations < 0 ? combined_iterations : iterations;
+    return iterations < 0 ? Wedge_local_global_refinement().iterations() : iterations;
+  }
+
+  static int gauss_newton_iterations(Refinement_method method, int iterations)
+  {
+    if(method == Refinement_method::Wedge_then_gauss_newton)
+      return (wedge_iterations(method, iterations) + 1) / 2;
+    return iterations < 0 ? Gauss_newton_refinement().iterations() : iterations;
+  }
+
   Refinement_method m_method;
   Wedge_local_global_refinement m_wedge;
   Gauss_newton_refinement m_gauss_newton;

@@ -96,6 +96,9 @@ public:
   {
     Stopwatch clock;
     m_intrinsic = Intrinsic_coordinates(m_connectivity, m_poses);
+    m_aligned_poses.push_back(m_poses[0]);
+    for(std::size_t p = 1; p < m_poses.size(); ++p)
+      m_aligned_poses.push_back(best_rigid_motion(m_poses[p], m_poses[0]).transformed(m_poses[p]));
     m_hierarchy = Patch_hierarchy(m_connectivity, patches_per_node, seed);
     const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
     m_slot.assign(nodes.size(), -1);
@@ -193,7 +196,7 @@ public:
         out.row(v) /= count[v];
     t.blending_ms += clock.lap();
 
-    refine_from_the_better_start(targets, linear, out);
+    refine_from_the_better_start(targets, weights, out);
     t.refinement_ms = clock.lap();
     t.total_ms = total.lap();
     if(timings != nullptr)
@@ -201,22 +204,26 @@ public:
   }
 
 private:
-  // Start safeguard: the linear blend is always a valid candidate. Both starts get one
-  // refinement iteration (an unrefined start can look better than it refines), and the
-  // one of lower energy then gets the remaining iterations. Without refinement the
-  // hierarchy's result is returned as it is.
-  void refine_from_the_better_start(const Intrinsic_targets& targets, const Point_matrix& linear,
+  // Start safeguard: the linear blend is always a valid candidate. It blends the poses
+  // rigidly aligned onto the first one, so that moving a pose rigidly does not change the
+  // result's shape, and is itself aligned onto x. Both starts get one refinement iteration
+  // (an unrefined start can look better than it refines), and the one of lower energy then
+  // gets the full refinement. Without refinement the hierarchy's result is returned as it is.
+  void refine_from_the_better_start(const Intrinsic_targets& targets, const std::vector<double>& weights,
                                     Point_matrix& x) const
   {
     const int iterations = m_refinement.iterations();
     if(iterations <= 0)
       return;
-    Point_matrix from_linear = linear;
+    Point_matrix from_linear = Point_matrix::Zero(x.rows(), 3);
+    for(std::size_t p = 0; p < m_aligned_poses.size(); ++p)
+      from_linear += weights[p] * m_aligned_poses[p];
+    from_linear = best_rigid_motion(from_linear, x).transformed(from_linear);
     m_refinement.refine(m_refinement_state, m_connectivity, targets, x, 1);
     m_refinement.refine(m_refinement_state, m_connectivity, targets, from_linear, 1);
     if(intrinsic_energy(m_connectivity, targets, from_linear) < intrinsic_energy(m_connectivity, targets, x))
       x.swap(from_linear);
-    m_refinement.refine(m_refinement_state, m_connectivity, targets, x, iterations - 1);
+    m_refinement.refine(m_refinement_state, m_connectivity, targets, x, iterations);
   }
 
   static int local_index(const std::vector<int>& sorted, int global)
@@ -367,6 +374,7 @@ private:
 
   Triangle_connectivity m_connectivity;
   std::vector<Point_matrix> m_poses;
+  std::vector<Point_matrix> m_aligned_poses; // each pose rigidly aligned onto the first
   Registration m_registration;
   Blending m_blending;
   Refinement m_refinement;
