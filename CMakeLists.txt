@@ -5,6 +5,7 @@ project(Shape_interpolation VERSION 0.1.0 LANGUAGES CXX)
 option(SHAPE_INTERPOLATION_BUILD_EXAMPLES "Build the examples and the shape_interpolate program" ON)
 option(SHAPE_INTERPOLATION_BUILD_TESTS "Build the test suite" ON)
 option(SHAPE_INTERPOLATION_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(SHAPE_INTERPOLATION_SANITIZE "Build our programs with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -24,8 +25,14 @@ target_compile_features(Shape_interpolation INTERFACE cxx_std_17)
 target_link_libraries(Shape_interpolation INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 
 # Warnings for the project's own programs.
+# Warnings for our own targets, and the sanitizers when SHAPE_INTERPOLATION_SANITIZE is on.
 function(shape_interpolation_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
+  if(SHAPE_INTERPOLATION_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
+                                             -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
 endfunction()
 
 include(GNUInstallDirs)
