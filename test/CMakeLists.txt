@@ -19,6 +19,7 @@ add_test(NAME multiple_poses COMMAND test_shape_interpolation --run_test=multipl
 add_test(NAME determinism COMMAND test_shape_interpolation --run_test=determinism)
 add_test(NAME bad_input COMMAND test_shape_interpolation --run_test=bad_input)
 add_test(NAME rigid_motion COMMAND test_shape_interpolation --run_test=rigid_motion)
+add_test(NAME degenerate_geometry COMMAND test_shape_interpolation --run_test=degenerate_geometry)
 add_test(NAME gauss_newton_refinement COMMAND test_shape_interpolation --run_test=gauss_newton_refinement)
 add_test(NAME wedge_refinement COMMAND test_shape_interpolation --run_test=wedge_refinement)
 

@@ -725,3 +725,79 @@ BOOST_AUTO_TEST_CASE(degenerate_covariances_give_rotations)
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(degenerate_geometry)
+
+const std::vector<double> degenerate_times{0, 0.5, 1, 2, -1};
+
+/// Interpolates `poses` at every time of `degenerate_times`; every result must be finite.
+std::vector<Point_matrix> finite_frames(const std::vector<Mesh>& poses, const char* label)
+{
+  const Interpolation interp(poses);
+  std::vector<Point_matrix> frames;
+  for(double t : degenerate_times)
+  {
+    frames.push_back(interp.interpolate({1 - t, t}));
+    BOOST_TEST(frames.back().allFinite(), label << ", t = " << t);
+  }
+  return frames;
+}
+
+/// `mesh` with every point p moved to s p + (d, d, d).
+Mesh scaled(Mesh mesh, double s, double d)
+{
+  for(Mesh::Vertex_index v : mesh.vertices())
+  {
+    const Point& p = mesh.point(v);
+    mesh.point(v) = Point(s * p.x() + d, s * p.y() + d, s * p.z() + d);
+  }
+  return mesh;
+}
+
+// Scaling and translating both poses moves every frame the same way: the pipeline has no
+// absolute length scale (coordinates 1e-6 and 1e6, translations by 1e6).
+BOOST_AUTO_TEST_CASE(scaled_and_translated_poses)
+{
+  const std::vector<Mesh> poses = tube_pair(tube(8, 30, 0), 1);
+  const std::vector<Point_matrix> reference = finite_frames(poses, "unscaled");
+  const double d = diagonal(reference[0]);
+  for(const std::array<double, 2>& st : {std::array<double, 2>{1e-6, 0}, std::array<double, 2>{1e6, 0},
+                                         std::array<double, 2>{1, 1e6}})
+  {
+    const std::vector<Point_matrix> frames =
+      finite_frames({scaled(poses[0], st[0], st[1]), scaled(poses[1], st[0], st[1])}, "scaled");
+    for(std::size_t f = 0; f < frames.size(); ++f)
+    {
+      const Point_matrix back = (frames[f].array() - st[1]) / st[0];
+      BOOST_TEST(max_distance(back, reference[f]) <= 1e-6 * d,
+                 "scale " << st[0] << ", shift " << st[1] << ", t = " << degenerate_times[f] << ": "
+                          << max_distance(back, reference[f]) / d);
+    }
+  }
+}
+
+// Degenerate second poses: a pose collapsed to a point, a pose flattened onto a line, two
+// vertices at one position (zero-length edges, zero-area faces), a third of the vertices
+// flattened into a plane (needles and folds). Every frame is finite.
+BOOST_AUTO_TEST_CASE(degenerate_poses_give_finite_frames)
+{
+  const std::vector<Mesh> poses = tube_pair(tube(8, 30, 0), 1);
+  Mesh point = scaled(poses[1], 0, 0.5);
+  Mesh line = poses[1], duplicate = poses[1], flattened = poses[1];
+  for(Mesh::Vertex_index v : line.vertices())
+    line.point(v) = Point(line.point(v).x(), 0, 0);
+  duplicate.point(Mesh::Vertex_index(1)) = duplicate.point(Mesh::Vertex_index(0));
+  for(Mesh::Vertex_index v : flattened.vertices())
+    if(v.idx() % 3 == 0)
+      flattened.point(v) = Point(flattened.point(v).x(), flattened.point(v).y(), 0);
+  finite_frames({poses[0], point}, "pose collapsed to a point");
+  finite_frames({poses[0], line}, "pose on a line");
+  finite_frames({poses[0], duplicate}, "duplicate vertex positions");
+  finite_frames({poses[0], flattened}, "flattened vertices");
+  const std::vector<Point_matrix> same = finite_frames({poses[0], poses[0]}, "coincident poses");
+  for(const Point_matrix& x : same)
+    BOOST_TEST(max_distance(x, same[0]) <= 1e-9 * diagonal(same[0]));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
