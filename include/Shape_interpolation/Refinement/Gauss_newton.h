@@ -22,8 +22,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <memory>
-#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>

@@ -28,8 +28,9 @@ namespace Shape_interpolation {
 /// matrix A assembled from the correspondences. With t_1 = 0 the translations are
 /// eliminated: tr(R M R^T), M = A_rr - A_rt A_tt^-1 A_tr. R_1 stays the identity; a
 /// sweep sets each other R_i to the rotation maximising tr(R_i (-C_i)),
-/// C_i = sum_{j != i} M_ij R_j^T (a 3 x 3 SVD, reflections fixed by negating the last
-/// column); sweeps stop early when the rotations no longer change. The translations are recovered from the rotations at the end.
+/// C_i = sum_{j != i} M_ij R_j^T (`closest_rotation_maximizing_trace()`, always a proper
+/// rotation); sweeps stop early when the rotations no longer change. The translations are
+/// recovered from the rotations at the end.
 ///
 /// The sweeps start from pairwise Kabsch alignments along a maximum-overlap spanning tree
 /// of the patches (`Registration_start::Spanning_tree`, default) or from identity

@@ -12,9 +12,9 @@
 #include <CGAL/Eigen_solver_traits.h>
 
 #include <cmath>
-#include <type_traits>
 #include <map>
 #include <memory>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
