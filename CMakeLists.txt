@@ -24,7 +24,22 @@ target_include_directories(Shape_interpolation INTERFACE
 target_compile_features(Shape_interpolation INTERFACE cxx_std_17)
 target_link_libraries(Shape_interpolation INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 
-# Warnings for the project's own programs.
+# CHOLMOD (SuiteSparse), optional: Cholmod_solver_traits.h in the tests and benchmarks.
+option(SHAPE_INTERPOLATION_WITH_CHOLMOD "Test and benchmark CHOLMOD as a solver when SuiteSparse is found" ON)
+if(SHAPE_INTERPOLATION_WITH_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+  if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+    message(STATUS "CHOLMOD: ${CHOLMOD_LIBRARY}")
+    add_library(shape_interpolation_cholmod INTERFACE)
+    target_include_directories(shape_interpolation_cholmod INTERFACE ${CHOLMOD_INCLUDE_DIR})
+    target_link_libraries(shape_interpolation_cholmod INTERFACE ${CHOLMOD_LIBRARY})
+    target_compile_definitions(shape_interpolation_cholmod INTERFACE SHAPE_INTERPOLATION_HAS_CHOLMOD)
+  else()
+    message(STATUS "CHOLMOD: not found (install libsuitesparse-dev); Cholmod_solver_traits is not tested")
+  endif()
+endif()
+
 # Warnings for our own targets, and the sanitizers when SHAPE_INTERPOLATION_SANITIZE is on.
 function(shape_interpolation_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
@@ -32,6 +47,9 @@ function(shape_interpolation_warnings target)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
                                              -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+  if(TARGET shape_interpolation_cholmod)
+    target_link_libraries(${target} PRIVATE shape_interpolation_cholmod)
   endif()
 endfunction()
 

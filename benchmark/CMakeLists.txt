@@ -6,3 +6,7 @@ shape_interpolation_warnings(fidelity_benchmark)
 add_executable(intrinsic_floor intrinsic_floor.cpp)
 target_link_libraries(intrinsic_floor PRIVATE Shape_interpolation::Shape_interpolation)
 shape_interpolation_warnings(intrinsic_floor)
+
+add_executable(ablation ablation.cpp)
+target_link_libraries(ablation PRIVATE Shape_interpolation::Shape_interpolation)
+shape_interpolation_warnings(ablation)

@@ -14,13 +14,10 @@
 // volume error (%), the energy E, preprocessing (splitting + factorizing) and the median
 // per-frame time of N frames (default 5), each at the same T. Prints a Markdown table.
 
-#include <Shape_interpolation/Generators.h>
+#include "Benchmark_inputs.h"
+
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
-
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -29,8 +26,8 @@
 #include <vector>
 
 namespace SI = Shape_interpolation;
-typedef CGAL::Simple_cartesian<double> Kernel;
-typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+typedef benchmark::Kernel Kernel;
+typedef benchmark::Mesh Mesh;
 
 namespace {
 
@@ -66,7 +63,6 @@ void run(const std::string& name, const std::vector<Mesh>& poses, double t, int 
       x = interpolation.interpolate(w, &timings);
       totals.push_back(timings.total_ms);
     }
-    std::sort(totals.begin(), totals.end());
     const SI::Intrinsic_errors ours = SI::intrinsic_errors(interpolation, w, x);
     const SI::Preprocessing_timings& p = interpolation.preprocessing_timings();
     const std::string method = std::string(SI::refinement_method_name(configuration.method)) +
@@ -76,7 +72,7 @@ void run(const std::string& name, const std::vector<Mesh>& poses, double t, int 
     std::printf("| %-16s ", name.c_str());
     print_errors(method, ours);
     std::printf(" %8.0f (%0.0f + %0.0f) | %8.1f | %zu |\n", preprocessing, p.splitting_ms, p.factorizing_ms,
-                totals[totals.size() / 2], ours.nonfinite_coordinates);
+                benchmark::median(totals), ours.nonfinite_coordinates);
     std::fflush(stdout);
     if(!write_dir.empty())
     {
@@ -146,23 +142,12 @@ int main(int argc, char** argv)
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   try
   {
-    std::vector<Mesh> tube(2);
-    SI::Tube_parameters p;
-    SI::make_tube(tube[0], p);
-    p.helix_turns = 3;
-    SI::make_tube(tube[1], p);
-    run("tube-helix", tube, t, frames, configurations, write_dir);
+    const benchmark::Named_pair tube = benchmark::tube_helix_pair();
+    run(tube.name, tube.poses, t, frames, configurations, write_dir);
     for(const std::string& spec : pairs)
     {
-      const std::size_t eq = spec.find('='), comma = spec.find(',');
-      if(eq == std::string::npos || comma == std::string::npos || comma < eq)
-        throw SI::Invalid_input(spec + ": expected NAME=A.obj,B.obj");
-      std::vector<Mesh> poses(2);
-      const std::string files[2] = {spec.substr(eq + 1, comma - eq - 1), spec.substr(comma + 1)};
-      for(int k = 0; k < 2; ++k)
-        if(!CGAL::IO::read_polygon_mesh(files[k], poses[k]))
-          throw SI::Invalid_input(files[k] + ": cannot be read");
-      run(spec.substr(0, eq), poses, t, frames, configurations, write_dir);
+      const benchmark::Named_pair pair = benchmark::read_pair(spec);
+      run(pair.name, pair.poses, t, frames, configurations, write_dir);
     }
   }
   catch(const std::exception& e)

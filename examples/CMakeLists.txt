@@ -4,3 +4,7 @@ target_link_libraries(shape_interpolate PRIVATE Shape_interpolation::Shape_inter
 shape_interpolation_warnings(shape_interpolate)
 set_target_properties(shape_interpolate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 install(TARGETS shape_interpolate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(custom_registration custom_registration.cpp)
+target_link_libraries(custom_registration PRIVATE Shape_interpolation::Shape_interpolation)
+shape_interpolation_warnings(custom_registration)

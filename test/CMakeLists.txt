@@ -4,7 +4,7 @@
 find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 
 add_executable(test_shape_interpolation test_main.cpp test_interpolation.cpp test_gauss_newton.cpp
-  test_wedge_refinement.cpp)
+  test_wedge_refinement.cpp test_policies.cpp)
 target_link_libraries(test_shape_interpolation PRIVATE
   Shape_interpolation::Shape_interpolation Boost::unit_test_framework)
 target_compile_definitions(test_shape_interpolation PRIVATE BOOST_TEST_DYN_LINK)
@@ -22,6 +22,11 @@ add_test(NAME rigid_motion COMMAND test_shape_interpolation --run_test=rigid_mot
 add_test(NAME degenerate_geometry COMMAND test_shape_interpolation --run_test=degenerate_geometry)
 add_test(NAME gauss_newton_refinement COMMAND test_shape_interpolation --run_test=gauss_newton_refinement)
 add_test(NAME wedge_refinement COMMAND test_shape_interpolation --run_test=wedge_refinement)
+add_test(NAME policies COMMAND test_shape_interpolation --run_test=policies)
+add_test(NAME concept_archetypes COMMAND test_shape_interpolation --run_test=concept_archetypes)
+if(TARGET shape_interpolation_cholmod)
+  add_test(NAME cholmod_solver COMMAND test_shape_interpolation --run_test=cholmod_solver)
+endif()
 
 # CLI and install tests
 if(TARGET shape_interpolate)
@@ -69,6 +74,12 @@ if(TARGET shape_interpolate)
   cli_test(cli_bad_extension FAIL ERROR "must end in"
            ARGS -o ${out}/x.stl ${data}/strip_a.off ${data}/strip_b.off)
   cli_test(cli_one_pose FAIL ERROR "at least two pose files" ARGS -o ${out}/one.off ${data}/strip_a.off)
+endif()
+
+# Examples: a smoke test each, on their generated default input.
+if(TARGET custom_registration)
+  add_test(NAME example_custom_registration COMMAND custom_registration)
+  set_tests_properties(example_custom_registration PROPERTIES PASS_REGULAR_EXPRESSION "incremental \\(custom\\)")
 endif()
 
 add_test(NAME install_and_find_package

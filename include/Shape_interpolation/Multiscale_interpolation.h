@@ -13,6 +13,7 @@
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Patch_hierarchy.h>
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
+#include <Shape_interpolation/Registration/Alternating_procrustes.h>
 #include <Shape_interpolation/Registration/Williams_bennamoun.h>
 #include <Shape_interpolation/internal/Face_graph_io.h>
 #include <Shape_interpolation/internal/Multiscale_pipeline.h>
@@ -75,8 +76,10 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` whose faces
 ///         are triangles (checked), e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`.
-/// \tparam Registration registration policy; `Default` is `Williams_bennamoun_registration`.
-/// \tparam Blending blending policy; `Default` is `Length_preserving_blending<SolverTraits>`.
+/// \tparam Registration a model of `MultiRegistration`; `Default` is `Williams_bennamoun_registration`
+///         (also: `Sequential_procrustes_registration`, `Alternating_procrustes_registration`).
+/// \tparam Blending a model of `Blending`; `Default` is `Length_preserving_blending<SolverTraits>`
+///         (also: `Edge_least_squares_blending<SolverTraits>`, `Vertex_averaging_blending`).
 /// \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`; `Default` is
 ///         `Default_solver_traits`. One object is default-constructed per node.
 /// \tparam VertexPointMap vertex point map of the poses; `Default` is the internal one.
@@ -129,7 +132,7 @@ public:
   ///     \cgalParamDefault{0}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{registration_sweeps}
-  ///     \cgalParamDescription{Williams-Bennamoun sweeps (default registration only)}
+  ///     \cgalParamDescription{sweeps of `Williams_bennamoun_registration` or `Alternating_procrustes_registration`}
   ///     \cgalParamType{`int`, at least 0}
   ///     \cgalParamDefault{4}
   ///   \cgalParamNEnd
@@ -137,6 +140,17 @@ public:
   ///     \cgalParamDescription{start of the registration (default registration only)}
   ///     \cgalParamType{`Registration_start`}
   ///     \cgalParamDefault{`Registration_start::Spanning_tree`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{registration_policy}
+  ///     \cgalParamDescription{the registration policy object (overrides `registration_sweeps` and `registration_start`)}
+  ///     \cgalParamType{`Registration_policy`}
+  ///     \cgalParamDefault{built from `registration_sweeps` and `registration_start` for the library's
+  ///                       models, else default-constructed}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{blending_policy}
+  ///     \cgalParamDescription{the blending policy object}
+  ///     \cgalParamType{`Blending_policy`}
+  ///     \cgalParamDefault{`Blending_policy()`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{refinement}
   ///     \cgalParamDescription{refinement after the hierarchy (default refinement policy only)}
@@ -255,7 +269,8 @@ private:
       throw Invalid_input("patches_per_node must be at least 2, got " + std::to_string(m));
     const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
     internal::Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces0));
-    return Pipeline(std::move(connectivity), std::move(points), m, seed, make_registration(np), Blending_policy(),
+    return Pipeline(std::move(connectivity), std::move(points), m, seed, make_registration(np),
+                    choose_parameter(get_parameter(np, internal_np::blending_policy), Blending_policy()),
                     make_refinement(np));
   }
 
@@ -285,10 +300,14 @@ private:
   {
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
-    if constexpr(std::is_same<Registration_policy, Williams_bennamoun_registration>::value)
+    const int sweeps = choose_parameter(get_parameter(np, internal_np::registration_sweeps), 4);
+    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::registration_policy_t>::value)
+      return get_parameter(np, internal_np::registration_policy);
+    else if constexpr(std::is_same<Registration_policy, Williams_bennamoun_registration>::value)
       return Williams_bennamoun_registration(
-        choose_parameter(get_parameter(np, internal_np::registration_sweeps), 4),
-        choose_parameter(get_parameter(np, internal_np::registration_start), Registration_start::Spanning_tree));
+        sweeps, choose_parameter(get_parameter(np, internal_np::registration_start), Registration_start::Spanning_tree));
+    else if constexpr(std::is_same<Registration_policy, Alternating_procrustes_registration>::value)
+      return Alternating_procrustes_registration(sweeps);
     else
       return Registration_policy();
   }

@@ -37,6 +37,8 @@ enum registration_sweeps_t { registration_sweeps };
 enum registration_start_t { registration_start };
 enum refinement_t { refinement };
 enum refinement_iterations_t { refinement_iterations };
+enum registration_policy_t { registration_policy };
+enum blending_policy_t { blending_policy };
 } // namespace internal_np
 
 /// A pack of named parameters (a `CGAL::Named_function_parameters`) whose members also
@@ -61,6 +63,8 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::registration_start_t, registration_start)
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::refinement_t, refinement)
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::refinement_iterations_t, refinement_iterations)
+  SHAPE_INTERPOLATION_NP_MEMBER(internal_np::registration_policy_t, registration_policy)
+  SHAPE_INTERPOLATION_NP_MEMBER(internal_np::blending_policy_t, blending_policy)
   SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::random_seed_t, random_seed)
   SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::vertex_point_t, vertex_point_map)
   SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::geom_traits_t, geom_traits)
@@ -78,7 +82,7 @@ namespace parameters {
   }
 /// Number of seed patches a node is split into (`int`, default 6, at least 2).
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::patches_per_node_t, patches_per_node)
-/// Williams-Bennamoun sweeps per registration (`int`, default 4, at least 0).
+/// Sweeps per registration (`int`, default 4, at least 0; Williams-Bennamoun and alternating Procrustes).
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::registration_sweeps_t, registration_sweeps)
 /// Start of the registration (`Registration_start`, default `Spanning_tree`).
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::registration_start_t, registration_start)
@@ -87,6 +91,11 @@ SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::registration_start_t, registration_
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::refinement_t, refinement)
 /// Iterations of the refinement (`int`, at least 0; default: the method's own default).
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::refinement_iterations_t, refinement_iterations)
+/// A configured registration policy object (default: built from `registration_sweeps` and
+/// `registration_start`, or default-constructed).
+SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::registration_policy_t, registration_policy)
+/// A configured blending policy object (default: default-constructed).
+SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::blending_policy_t, blending_policy)
 /// Seed of the random seed faces of the hierarchy (`unsigned int`, default 0).
 SHAPE_INTERPOLATION_NP_FUNCTION(CGAL::internal_np::random_seed_t, random_seed)
 /// Vertex point map of the meshes (default `get(CGAL::vertex_point, mesh)`).

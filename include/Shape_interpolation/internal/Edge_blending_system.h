@@ -14,6 +14,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -28,6 +29,26 @@ struct Is_eigen_solver_traits : std::false_type
 
 template <class EigenSolver>
 struct Is_eigen_solver_traits<CGAL::Eigen_solver_traits<EigenSolver> > : std::true_type
+{
+};
+
+/// Whether concurrent back-substitutions are safe: Eigen's simplicial Cholesky solvers only
+/// read their factorization. Solves of any other solver are serialised, across all nodes
+/// and interpolators: CHOLMOD keeps workspace in its solver object and calls a BLAS that
+/// need not be thread-safe (OpenBLAS's serial build is not), and a user's traits may do
+/// anything.
+template <class T>
+struct Solver_is_reentrant : std::false_type
+{
+};
+
+template <class Matrix, int UpLo, class Ordering>
+struct Solver_is_reentrant<CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Matrix, UpLo, Ordering> > > : std::true_type
+{
+};
+
+template <class Matrix, int UpLo, class Ordering>
+struct Solver_is_reentrant<CGAL::Eigen_solver_traits<Eigen::SimplicialLLT<Matrix, UpLo, Ordering> > > : std::true_type
 {
 };
 
@@ -82,6 +103,9 @@ public:
       out.row(row.j) -= e;
     }
     auto b = out.bottomRows(m_unknowns);
+    std::unique_lock<std::mutex> lock;
+    if constexpr(!Solver_is_reentrant<SolverTraits>::value)
+      lock = std::unique_lock<std::mutex>(solve_mutex());
     if constexpr(Is_eigen_solver_traits<SolverTraits>::value)
     {
       // One solve for the three coordinates at once, in place.
@@ -106,6 +130,12 @@ public:
   }
 
 private:
+  static std::mutex& solve_mutex()
+  {
+    static std::mutex mutex; // one per solver type, see Solver_is_reentrant
+    return mutex;
+  }
+
   mutable SolverTraits m_solver; // back-substitution only reads the factorization
   std::unique_ptr<Matrix> m_matrix; // kept alive: the solver traits may refer to it
   int m_unknowns;
@@ -125,6 +155,30 @@ inline Eigen::RowVector3d blending_edge_vector(const Blending_row& row, const st
   const double len = d.norm();
   return len > 0 ? Eigen::RowVector3d(d.transpose() * (target_lengths[row.edge] / len)) : Eigen::RowVector3d(d.transpose());
 }
+
+/// The blending of eqs. (1) and (3): one pre-factored `Edge_blending_system` per node whose
+/// right-hand side holds the child edge vectors of `blending_edge_vector()`.
+template <class SolverTraits, bool PreserveLength>
+class Edge_vector_blending
+{
+public:
+  /// The pre-factored system of one node.
+  typedef Edge_blending_system<SolverTraits> Node_system;
+
+  /// Builds and factors the system of one node (with a default-constructed `SolverTraits`).
+  Node_system prepare(const Blending_stencil& stencil) const { return Node_system(stencil); }
+
+  /// Blends the children (`patches[k]`, child-local rows, moved by `motions[k]`) into
+  /// node coordinates (one row per node vertex).
+  void blend(const Node_system& system, const Blending_stencil& stencil, const std::vector<const Point_matrix*>& patches,
+             const std::vector<Rigid_motion>& motions, const std::vector<double>& target_lengths,
+             Point_matrix& out) const
+  {
+    system.solve(stencil, [&](const Blending_row& row) {
+      return blending_edge_vector(row, patches, motions, target_lengths, PreserveLength);
+    }, out);
+  }
+};
 
 } // namespace internal
 } // namespace Shape_interpolation

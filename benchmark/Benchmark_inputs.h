@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+//
+// Inputs shared by the benchmark programs: the generated tube -> 3-turn helix pair and
+// pose pairs given on the command line as NAME=A.obj,B.obj.
+
+#ifndef SHAPE_INTERPOLATION_BENCHMARK_INPUTS_H
+#define SHAPE_INTERPOLATION_BENCHMARK_INPUTS_H
+
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Generators.h>
+
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace benchmark {
+
+typedef CGAL::Simple_cartesian<double> Kernel;
+typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+
+struct Named_pair
+{
+  std::string name;
+  std::vector<Mesh> poses;
+};
+
+/// The default tube wound into a 3-turn helix.
+inline Named_pair tube_helix_pair()
+{
+  Named_pair pair{"tube-helix", std::vector<Mesh>(2)};
+  Shape_interpolation::Tube_parameters p;
+  Shape_interpolation::make_tube(pair.poses[0], p);
+  p.helix_turns = 3;
+  Shape_interpolation::make_tube(pair.poses[1], p);
+  return pair;
+}
+
+/// Reads NAME=A.obj,B.obj. \throws Shape_interpolation::Invalid_input if malformed or unreadable.
+inline Named_pair read_pair(const std::string& spec)
+{
+  const std::size_t eq = spec.find('='), comma = spec.find(',');
+  if(eq == std::string::npos || comma == std::string::npos || comma < eq)
+    throw Shape_interpolation::Invalid_input(spec + ": expected NAME=A.obj,B.obj");
+  Named_pair pair{spec.substr(0, eq), std::vector<Mesh>(2)};
+  const std::string files[2] = {spec.substr(eq + 1, comma - eq - 1), spec.substr(comma + 1)};
+  for(int k = 0; k < 2; ++k)
+    if(!CGAL::IO::read_polygon_mesh(files[k], pair.poses[k]))
+      throw Shape_interpolation::Invalid_input(files[k] + ": cannot be read");
+  return pair;
+}
+
+/// The median of `values` (the upper one of an even count).
+inline double median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  return values.empty() ? 0. : values[values.size() / 2];
+}
+
+} // namespace benchmark
+
+#endif // SHAPE_INTERPOLATION_BENCHMARK_INPUTS_H

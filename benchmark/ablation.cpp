@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+//
+// ablation: the hierarchy (no refinement) with its stages swapped, on the built-in
+// tube -> 3-turn helix and on pose pairs given by path.
+//
+//   ablation [--t T] [--frames N] [--markdown FILE] [--csv FILE] [NAME=A.obj,B.obj ...]
+//
+// Studies per pair, at weight T (default 0.5):
+//   policies   every registration x blending model (m = 6, 4 sweeps, spanning-tree start);
+//   m          patches per node in {4, 6, 8, 10} (default policies);
+//   sweeps     Williams-Bennamoun sweeps in {1, 2, 4, 8, 16}, from the spanning-tree start and
+//              from the identity (the paper's start);
+//   solver     Eigen's SimplicialLDLT against CHOLMOD's supernodal LL^T (when built with it).
+// Per run: edge-length error p99 / p99.9 / max (%), dihedral error p99 / p99.9 / max (deg),
+// volume error (%), the energy E, preprocessing ms and the median per-frame ms of N frames
+// (default 5), one thread. Writes a Markdown table (stdout, or FILE) and a CSV.
+
+#include "Benchmark_inputs.h"
+
+#include <Shape_interpolation/Blending/Edge_least_squares.h>
+#include <Shape_interpolation/Blending/Length_preserving.h>
+#include <Shape_interpolation/Blending/Vertex_averaging.h>
+#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Named_parameters.h>
+#include <Shape_interpolation/Registration/Alternating_procrustes.h>
+#include <Shape_interpolation/Registration/Sequential_procrustes.h>
+#include <Shape_interpolation/Registration/Williams_bennamoun.h>
+#ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
+#include <Shape_interpolation/Cholmod_solver_traits.h>
+#endif
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace SI = Shape_interpolation;
+namespace SIP = Shape_interpolation::parameters;
+typedef benchmark::Mesh Mesh;
+typedef SI::Default_solver_traits Ldlt;
+
+namespace {
+
+struct Row
+{
+  std::string pair, study, registration, blending, solver, start;
+  int m = 6, sweeps = 4;
+  SI::Intrinsic_errors errors;
+  double preprocessing_ms = 0, frame_ms = 0;
+};
+
+struct Settings
+{
+  double t = 0.5;
+  int frames = 5;
+};
+
+template <class Registration, class Blending, class Solver>
+Row measure(const benchmark::Named_pair& pair, const Settings& settings, Row row)
+{
+  const std::vector<double> w{1 - settings.t, settings.t};
+  const SI::Registration_start start =
+    row.start == "identity" ? SI::Registration_start::Identity : SI::Registration_start::Spanning_tree;
+  SI::internal::Stopwatch clock;
+  const SI::Multiscale_interpolation<Mesh, Registration, Blending, Solver> interpolation(
+    pair.poses, SIP::refinement(SI::Refinement_method::None)
+                  .patches_per_node(row.m)
+                  .registration_sweeps(row.sweeps)
+                  .registration_start(start));
+  row.preprocessing_ms = clock.lap();
+  std::vector<double> totals;
+  SI::Point_matrix x;
+  for(int f = 0; f < settings.frames; ++f)
+  {
+    SI::Frame_timings timings;
+    x = interpolation.interpolate(w, &timings);
+    totals.push_back(timings.total_ms);
+  }
+  row.frame_ms = benchmark::median(totals);
+  row.errors = SI::intrinsic_errors(interpolation, w, x);
+  row.pair = pair.name;
+  return row;
+}
+
+Row with(const std::string& study, const std::string& registration, const std::string& blending, int m, int sweeps,
+         const std::string& start = "spanning-tree", const std::string& solver = "SimplicialLDLT")
+{
+  Row row;
+  row.study = study;
+  row.registration = registration;
+  row.blending = blending;
+  row.m = m;
+  row.sweeps = sweeps;
+  row.start = start;
+  row.solver = solver;
+  return row;
+}
+
+template <class Registration>
+void all_blendings(const benchmark::Named_pair& pair, const Settings& s, const std::string& name, int sweeps,
+                   std::vector<Row>& rows)
+{
+  rows.push_back(measure<Registration, SI::Length_preserving_blending<Ldlt>, Ldlt>(
+    pair, s, with("policies", name, "length-preserving (eq. 3)", 6, sweeps)));
+  rows.push_back(measure<Registration, SI::Edge_least_squares_blending<Ldlt>, Ldlt>(
+    pair, s, with("policies", name, "edge least squares (eq. 1)", 6, sweeps)));
+  rows.push_back(measure<Registration, SI::Vertex_averaging_blending, Ldlt>(
+    pair, s, with("policies", name, "vertex averaging", 6, sweeps)));
+}
+
+void run_pair(const benchmark::Named_pair& pair, const Settings& s, std::vector<Row>& rows)
+{
+  typedef SI::Williams_bennamoun_registration Wb;
+  typedef SI::Length_preserving_blending<Ldlt> Eq3;
+  all_blendings<Wb>(pair, s, "Williams-Bennamoun", 4, rows);
+  all_blendings<SI::Sequential_procrustes_registration>(pair, s, "sequential Procrustes", 0, rows);
+  all_blendings<SI::Alternating_procrustes_registration>(pair, s, "alternating Procrustes", 4, rows);
+  for(int m : {4, 6, 8, 10})
+    rows.push_back(measure<Wb, Eq3, Ldlt>(pair, s, with("m", "Williams-Bennamoun", "length-preserving (eq. 3)", m, 4)));
+  for(const char* start : {"spanning-tree", "identity"})
+    for(int sweeps : {1, 2, 4, 8, 16})
+      rows.push_back(
+        measure<Wb, Eq3, Ldlt>(pair, s, with("sweeps", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, sweeps, start)));
+  rows.push_back(measure<Wb, Eq3, Ldlt>(pair, s, with("solver", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, 4)));
+#ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
+  typedef SI::Cholmod_solver_traits Cholmod;
+  rows.push_back(measure<Wb, SI::Length_preserving_blending<Cholmod>, Cholmod>(
+    pair, s, with("solver", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, 4, "spanning-tree", "CHOLMOD supernodal")));
+#endif
+}
+
+std::string markdown(const std::vector<Row>& rows)
+{
+  std::ostringstream out;
+  out << "| pair | study | registration | blending | m | sweeps | start | solver | edge p99 % | p99.9 % | max % "
+         "| dihedral p99 deg | p99.9 deg | max deg | volume % | E | preprocessing ms | frame ms |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  char buffer[512];
+  for(const Row& r : rows)
+  {
+    const SI::Intrinsic_errors& e = r.errors;
+    std::snprintf(buffer, sizeof buffer,
+                  "| %s | %s | %s | %s | %d | %d | %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.3f | %.3g "
+                  "| %.0f | %.1f |\n",
+                  r.pair.c_str(), r.study.c_str(), r.registration.c_str(), r.blending.c_str(), r.m, r.sweeps,
+                  r.start.c_str(), r.solver.c_str(), 100 * e.edge_length.p99, 100 * e.edge_length.p999,
+                  100 * e.edge_length.max, e.dihedral_degrees.p99, e.dihedral_degrees.p999, e.dihedral_degrees.max,
+                  100 * e.volume_relative, e.energy, r.preprocessing_ms, r.frame_ms);
+    out << buffer;
+  }
+  return out.str();
+}
+
+std::string csv(const std::vector<Row>& rows)
+{
+  std::ostringstream out;
+  out.precision(9);
+  out << "pair,study,registration,blending,m,sweeps,start,solver,edge_p99,edge_p999,edge_max,dihedral_p99_deg,"
+         "dihedral_p999_deg,dihedral_max_deg,volume_relative,energy,preprocessing_ms,frame_ms\n";
+  for(const Row& r : rows)
+  {
+    const SI::Intrinsic_errors& e = r.errors;
+    out << r.pair << ',' << r.study << ",\"" << r.registration << "\",\"" << r.blending << "\"," << r.m << ','
+        << r.sweeps << ',' << r.start << ',' << r.solver << ',' << e.edge_length.p99 << ',' << e.edge_length.p999
+        << ',' << e.edge_length.max << ',' << e.dihedral_degrees.p99 << ',' << e.dihedral_degrees.p999 << ','
+        << e.dihedral_degrees.max << ',' << e.volume_relative << ',' << e.energy << ',' << r.preprocessing_ms << ','
+        << r.frame_ms << '\n';
+  }
+  return out.str();
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Settings settings;
+  std::string markdown_file, csv_file;
+  std::vector<std::string> pairs;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if(a == "--t" && i + 1 < argc)
+      settings.t = std::stod(argv[++i]);
+    else if(a == "--frames" && i + 1 < argc)
+      settings.frames = std::max(1, std::stoi(argv[++i]));
+    else if(a == "--markdown" && i + 1 < argc)
+      markdown_file = argv[++i];
+    else if(a == "--csv" && i + 1 < argc)
+      csv_file = argv[++i];
+    else if(a.rfind("--", 0) == 0)
+    {
+      std::cerr << "usage: ablation [--t T] [--frames N] [--markdown FILE] [--csv FILE] [NAME=A.obj,B.obj ...]\n";
+      return 2;
+    }
+    else
+      pairs.push_back(a);
+  }
+  try
+  {
+    std::vector<Row> rows;
+    run_pair(benchmark::tube_helix_pair(), settings, rows);
+    std::cerr << "ablation: tube-helix done" << std::endl;
+    for(const std::string& spec : pairs)
+    {
+      run_pair(benchmark::read_pair(spec), settings, rows);
+      std::cerr << "ablation: " << spec << " done" << std::endl;
+    }
+    const std::string table = markdown(rows);
+    if(markdown_file.empty())
+      std::cout << table;
+    else
+      std::ofstream(markdown_file) << table;
+    if(!csv_file.empty())
+      std::ofstream(csv_file) << csv(rows);
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "ablation: error: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}

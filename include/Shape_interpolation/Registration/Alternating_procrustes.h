@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_REGISTRATION_ALTERNATING_PROCRUSTES_H
+#define SHAPE_INTERPOLATION_REGISTRATION_ALTERNATING_PROCRUSTES_H
+
+/// \file Alternating_procrustes.h
+/// Multi-view registration by fitting each patch in turn onto all its neighbours.
+
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Patch_hierarchy.h>
+#include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/internal/Overlap_moments.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <vector>
+
+namespace Shape_interpolation {
+
+/// \ingroup PkgShapeInterpolationRegistration
+/// Registration policy: alternating Procrustes, the "one view against all others" scheme of
+/// the N-view methods compared by Cunnington and Stoddart (the paper's reference [10]).
+/// Starting from the sequential spanning-tree fit (`Sequential_procrustes_registration`),
+/// a sweep visits patches 1, ..., m-1 and replaces the rigid motion of each by the
+/// closed-form (Kabsch) fit of all its shared vertices onto their copies in the other
+/// patches, as those currently lie. Patch 0 stays fixed. Each fit minimises the same energy
+/// as `Williams_bennamoun_registration` over one patch's rotation and translation, so the
+/// energy never increases; sweeps stop early when the motions no longer change.
+class Alternating_procrustes_registration
+{
+public:
+  /// Sweeps stop early once no rotation entry or relative translation changed by more than this.
+  static constexpr double convergence_tolerance = 1e-6;
+
+  /// \param sweeps number of sweeps after the spanning-tree start (at least 0).
+  explicit Alternating_procrustes_registration(int sweeps = 4) : m_sweeps(sweeps)
+  {
+    if(sweeps < 0)
+      throw Invalid_input("the number of registration sweeps must not be negative");
+  }
+
+  int sweeps() const { return m_sweeps; }
+
+  /// Computes one rigid motion per patch (see `Williams_bennamoun_registration`).
+  /// \throws Numerical_failure if the overlaps do not connect the patches.
+  void operator()(const std::vector<const Point_matrix*>& patches, const std::vector<Patch_overlap>& overlaps,
+                  std::vector<Rigid_motion>& motions) const
+  {
+    const int m = static_cast<int>(patches.size());
+    motions.assign(m, Rigid_motion());
+    if(m < 2)
+      return;
+    const std::vector<internal::Overlap_moments> moments = internal::overlap_moments(patches, overlaps);
+    internal::spanning_tree_registration(overlaps, moments, motions);
+    for(int sweep = 0; sweep < m_sweeps; ++sweep)
+    {
+      double change = 0;
+      for(int i = 1; i < m; ++i)
+      {
+        // Moments of patch i's shared vertices p and their partners' current positions q.
+        Eigen::Matrix3d Spq = Eigen::Matrix3d::Zero(); // sum p q^T
+        Eigen::Vector3d sp = Eigen::Vector3d::Zero(), sq = Eigen::Vector3d::Zero();
+        double count = 0;
+        for(std::size_t k = 0; k < overlaps.size(); ++k)
+        {
+          const internal::Overlap_moments& o = moments[k];
+          const bool first = overlaps[k].first == i;
+          if(!first && overlaps[k].second != i)
+            continue;
+          const Rigid_motion& partner = motions[first ? overlaps[k].second : overlaps[k].first];
+          const Eigen::Matrix3d Sp_partner = first ? o.Sab : Eigen::Matrix3d(o.Sab.transpose()); // sum p r^T
+          const Eigen::Vector3d& p_sum = first ? o.sa : o.sb;
+          const Eigen::Vector3d& r_sum = first ? o.sb : o.sa;
+          // q = R r + t: sum p q^T = (sum p r^T) R^T + (sum p) t^T.
+          Spq += Sp_partner * partner.rotation.transpose() + p_sum * partner.translation.transpose();
+          sp += p_sum;
+          sq += partner.rotation * r_sum + o.count * partner.translation;
+          count += o.count;
+        }
+        const Eigen::Vector3d cp = sp / count, cq = sq / count;
+        Rigid_motion fit;
+        fit.rotation = closest_rotation_maximizing_trace(Spq - count * cp * cq.transpose());
+        fit.translation = cq - fit.rotation * cp;
+        const double scale = (std::max)(1.0, cq.norm());
+        change = (std::max)({change, (fit.rotation - motions[i].rotation).cwiseAbs().maxCoeff(),
+                             (fit.translation - motions[i].translation).cwiseAbs().maxCoeff() / scale});
+        motions[i] = fit;
+      }
+      if(change <= convergence_tolerance)
+        break;
+    }
+  }
+
+private:
+  int m_sweeps;
+};
+
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_REGISTRATION_ALTERNATING_PROCRUSTES_H

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_INTERNAL_OVERLAP_MOMENTS_H
+#define SHAPE_INTERPOLATION_INTERNAL_OVERLAP_MOMENTS_H
+
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Patch_hierarchy.h>
+#include <Shape_interpolation/Rigid_motion.h>
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <vector>
+
+namespace Shape_interpolation {
+namespace internal {
+
+/// Zeroth, first and second moments of the corresponding vertices of two patches a, b of
+/// one overlap: everything a least-squares registration needs of their coordinates.
+struct Overlap_moments
+{
+  Eigen::Matrix3d Saa, Sbb, Sab; // sum p_a p_a^T, sum p_b p_b^T, sum p_a p_b^T
+  Eigen::Vector3d sa, sb;        // sum p_a, sum p_b
+  double count = 0;
+
+  Overlap_moments() = default;
+  Overlap_moments(const Point_matrix& a, const Point_matrix& b, const Patch_overlap& o)
+  {
+    // Plain scalar sums: the distinct entries of Saa and Sbb, all of Sab, sa and sb.
+    double m[27] = {0};
+    for(const std::array<int, 2>& p : o.vertex_pairs)
+    {
+      const double ax = a(p[0], 0), ay = a(p[0], 1), az = a(p[0], 2);
+      const double bx = b(p[1], 0), by = b(p[1], 1), bz = b(p[1], 2);
+      m[0] += ax * ax, m[1] += ax * ay, m[2] += ax * az, m[3] += ay * ay, m[4] += ay * az, m[5] += az * az;
+      m[6] += bx * bx, m[7] += bx * by, m[8] += bx * bz, m[9] += by * by, m[10] += by * bz, m[11] += bz * bz;
+      m[12] += ax * bx, m[13] += ax * by, m[14] += ax * bz;
+      m[15] += ay * bx, m[16] += ay * by, m[17] += ay * bz;
+      m[18] += az * bx, m[19] += az * by, m[20] += az * bz;
+      m[21] += ax, m[22] += ay, m[23] += az, m[24] += bx, m[25] += by, m[26] += bz;
+    }
+    Saa << m[0], m[1], m[2], m[1], m[3], m[4], m[2], m[4], m[5];
+    Sbb << m[6], m[7], m[8], m[7], m[9], m[10], m[8], m[10], m[11];
+    Sab << m[12], m[13], m[14], m[15], m[16], m[17], m[18], m[19], m[20];
+    sa << m[21], m[22], m[23];
+    sb << m[24], m[25], m[26];
+    count = static_cast<double>(o.vertex_pairs.size());
+  }
+};
+
+/// The moments of every overlap of one node.
+inline std::vector<Overlap_moments> overlap_moments(const std::vector<const Point_matrix*>& patches,
+                                                    const std::vector<Patch_overlap>& overlaps)
+{
+  std::vector<Overlap_moments> moments(overlaps.size());
+  for(std::size_t o = 0; o < overlaps.size(); ++o)
+    moments[o] = Overlap_moments(*patches[overlaps[o].first], *patches[overlaps[o].second], overlaps[o]);
+  return moments;
+}
+
+/// Sequential pairwise registration: starting from patch 0 (fixed), the patch sharing the
+/// most vertices with the placed ones is Kabsch-fitted onto its placed partner, until all
+/// are placed (Prim's maximum spanning tree of the overlap graph).
+/// \throws Numerical_failure if the overlap graph is not connected.
+inline void spanning_tree_registration(const std::vector<Patch_overlap>& overlaps,
+                                       const std::vector<Overlap_moments>& moments, std::vector<Rigid_motion>& motions)
+{
+  const int m = static_cast<int>(motions.size());
+  std::vector<char> placed(m, 0);
+  placed[0] = 1;
+  for(int added = 1; added < m; ++added)
+  {
+    int best = -1;
+    for(std::size_t k = 0; k < overlaps.size(); ++k)
+      if(placed[overlaps[k].first] != placed[overlaps[k].second] &&
+         (best == -1 || moments[k].count > moments[best].count))
+        best = static_cast<int>(k);
+    if(best == -1)
+      throw Numerical_failure("registration: the overlap graph of a node is not connected");
+    const Overlap_moments& o = moments[best];
+    // Kabsch of the moving patch's copies onto the placed patch's (already moved) ones:
+    // H = sum (from - cf)(to - ct)^T, from the moments of the pair.
+    const bool forward = placed[overlaps[best].first] != 0; // first is placed, second is new
+    const int fixed = forward ? overlaps[best].first : overlaps[best].second;
+    const int moving = forward ? overlaps[best].second : overlaps[best].first;
+    const Eigen::Vector3d cf = (forward ? o.sb : o.sa) / o.count, ct = (forward ? o.sa : o.sb) / o.count;
+    const Eigen::Matrix3d H = (forward ? Eigen::Matrix3d(o.Sab.transpose()) : o.Sab) - o.count * cf * ct.transpose();
+    // The placed patch moves by (Rf, tf): fit onto Rf to + tf, i.e. H' = H Rf^T.
+    const Rigid_motion& placed_motion = motions[fixed];
+    Rigid_motion& motion = motions[moving];
+    motion.rotation = closest_rotation_maximizing_trace(H * placed_motion.rotation.transpose());
+    motion.translation = placed_motion.rotation * ct + placed_motion.translation - motion.rotation * cf;
+    placed[moving] = 1;
+  }
+}
+
+} // namespace internal
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_INTERNAL_OVERLAP_MOMENTS_H
