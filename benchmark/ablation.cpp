@@ -116,6 +116,7 @@ void run_pair(const benchmark::Named_pair& pair, const Settings& s, std::vector<
 {
   typedef SI::Williams_bennamoun_registration Wb;
   typedef SI::Length_preserving_blending<Ldlt> Eq3;
+  measure<Wb, Eq3, Ldlt>(pair, s, with("warm-up", "", "", 6, 4)); // first runs pay page faults: discarded
   all_blendings<Wb>(pair, s, "Williams-Bennamoun", 4, rows);
   all_blendings<SI::Sequential_procrustes_registration>(pair, s, "sequential Procrustes", 0, rows);
   all_blendings<SI::Alternating_procrustes_registration>(pair, s, "alternating Procrustes", 4, rows);
