@@ -9,6 +9,7 @@
 
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/Intrinsic_coordinates.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Simple_cartesian.h>
@@ -40,18 +41,31 @@ inline Named_pair tube_helix_pair()
   return pair;
 }
 
+/// Reads one mesh. \throws Shape_interpolation::Invalid_input if unreadable.
+inline Mesh read_mesh(const std::string& file)
+{
+  Mesh mesh;
+  if(!CGAL::IO::read_polygon_mesh(file, mesh))
+    throw Shape_interpolation::Invalid_input(file + ": cannot be read");
+  return mesh;
+}
+
+/// The vertex positions of `mesh`, one row per vertex in index order.
+inline Shape_interpolation::Point_matrix points_of(const Mesh& mesh)
+{
+  Shape_interpolation::Point_matrix x(static_cast<Eigen::Index>(num_vertices(mesh)), 3);
+  for(Mesh::Vertex_index v : vertices(mesh))
+    x.row(v.idx()) << mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z();
+  return x;
+}
+
 /// Reads NAME=A.obj,B.obj. \throws Shape_interpolation::Invalid_input if malformed or unreadable.
 inline Named_pair read_pair(const std::string& spec)
 {
   const std::size_t eq = spec.find('='), comma = spec.find(',');
   if(eq == std::string::npos || comma == std::string::npos || comma < eq)
     throw Shape_interpolation::Invalid_input(spec + ": expected NAME=A.obj,B.obj");
-  Named_pair pair{spec.substr(0, eq), std::vector<Mesh>(2)};
-  const std::string files[2] = {spec.substr(eq + 1, comma - eq - 1), spec.substr(comma + 1)};
-  for(int k = 0; k < 2; ++k)
-    if(!CGAL::IO::read_polygon_mesh(files[k], pair.poses[k]))
-      throw Shape_interpolation::Invalid_input(files[k] + ": cannot be read");
-  return pair;
+  return Named_pair{spec.substr(0, eq), {read_mesh(spec.substr(eq + 1, comma - eq - 1)), read_mesh(spec.substr(comma + 1))}};
 }
 
 /// The median of `values` (the upper one of an even count).

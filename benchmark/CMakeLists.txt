@@ -10,3 +10,7 @@ shape_interpolation_warnings(intrinsic_floor)
 add_executable(ablation ablation.cpp)
 target_link_libraries(ablation PRIVATE Shape_interpolation::Shape_interpolation)
 shape_interpolation_warnings(ablation)
+
+add_executable(table1 table1.cpp)
+target_link_libraries(table1 PRIVATE Shape_interpolation::Shape_interpolation)
+shape_interpolation_warnings(table1)

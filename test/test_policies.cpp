@@ -2,8 +2,8 @@
 // Copyright (c) 2026 Shape_interpolation contributors
 //
 // Suites `policies` (every registration and blending model), `concept_archetypes` (the
-// pipeline instantiated with policies that have only what the concepts require) and
-// `cholmod_solver` (when built with CHOLMOD).
+// pipeline instantiated with policies that have only what the concepts require),
+// `parallel_execution` (the concurrency tag) and `cholmod_solver` (when built with CHOLMOD).
 
 #include <boost/test/unit_test.hpp>
 
@@ -392,6 +392,45 @@ BOOST_AUTO_TEST_CASE(solver_archetype_matches_the_default_solver)
   const double diag = diagonal_of(reference.pose_points()[0]);
   for(double t : {0., 0.3, 1.})
     BOOST_TEST(max_distance(dense.interpolate({1 - t, t}), reference.interpolate({1 - t, t})) <= 1e-9 * diag);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(parallel_execution)
+
+// CGAL::Parallel_tag (TBB when linked, else sequential) gives the sequential frames bit for
+// bit, for single frames and for interpolate_frames(), with and without refinement.
+BOOST_AUTO_TEST_CASE(parallel_frames_equal_sequential_frames)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  for(SI::Refinement_method method : {SI::Refinement_method::None, SI::Refinement_method::Wedge_then_gauss_newton})
+  {
+    const auto np = SIP::refinement(method);
+    const SI::Multiscale_interpolation<Mesh> sequential(poses, np);
+    const SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default,
+                                       CGAL::Parallel_tag>
+      parallel(poses, np);
+    BOOST_TEST(parallel.hierarchy().nodes().size() == sequential.hierarchy().nodes().size());
+    std::vector<std::vector<double> > weights;
+    for(double t : {-0.25, 0., 0.3, 0.5, 1., 1.25})
+      weights.push_back({1 - t, t});
+    const std::vector<Point_matrix> frames = parallel.interpolate_frames(weights);
+    BOOST_TEST(frames.size() == weights.size());
+    for(std::size_t i = 0; i < weights.size(); ++i)
+    {
+      const Point_matrix expected = sequential.interpolate(weights[i]);
+      BOOST_TEST(max_distance(parallel.interpolate(weights[i]), expected) == 0);
+      BOOST_TEST(max_distance(frames[i], expected) == 0);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(interpolate_frames_checks_every_weight_vector_first)
+{
+  const SI::Multiscale_interpolation<Mesh> interp(tube_and_helix(), SIP::refinement(SI::Refinement_method::None));
+  BOOST_CHECK_THROW(interp.interpolate_frames({{0.5, 0.5}, {0.5, 0.6}}), SI::Invalid_input);
+  BOOST_TEST(interp.interpolate_frames({}).empty());
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -86,6 +86,11 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
 /// \tparam Refinement refinement policy; `Default` is `Selectable_refinement`, configured by
 ///         the named parameters `refinement` and `refinement_iterations`; any other policy
 ///         is default-constructed.
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
+///         `CGAL::Parallel_if_available_tag`. In parallel (TBB; link `CGAL::TBB_support`),
+///         the leaves, the nodes of each level and the per-node preprocessing run
+///         concurrently, and `interpolate_frames()` runs its frames concurrently. The results
+///         are the same.
 ///
 /// Numerics run in `double`: points of any CGAL kernel (inexact, exact, float) are
 /// converted with `CGAL::to_double` and written back through the point type's
@@ -95,7 +100,7 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
 /// from several threads at once.
 template <class TriangleMesh, class Registration = CGAL::Default, class Blending = CGAL::Default,
           class SolverTraits = CGAL::Default, class VertexPointMap = CGAL::Default,
-          class Refinement = CGAL::Default>
+          class Refinement = CGAL::Default, class ConcurrencyTag = CGAL::Sequential_tag>
 class Multiscale_interpolation
 {
 public:
@@ -218,6 +223,19 @@ public:
                            x);
   }
 
+  /// The frames of several weight vectors, in order (in parallel with a parallel
+  /// `ConcurrencyTag`). \throws Invalid_input as `interpolate()`, before any frame is made.
+  std::vector<Point_matrix> interpolate_frames(const std::vector<std::vector<double> >& weights) const
+  {
+    for(const std::vector<double>& w : weights)
+      check_weights(w, number_of_poses());
+    std::vector<Point_matrix> frames(weights.size());
+    internal::for_each_index<ConcurrencyTag>(weights.size(), [&](std::size_t i) {
+      m_pipeline.interpolate(weights[i], frames[i], nullptr);
+    });
+    return frames;
+  }
+
   /// The linear blend of the poses' vertex positions (a reference and a fallback).
   Point_matrix linear_blend(const std::vector<double>& weights) const
   {
@@ -240,7 +258,8 @@ public:
   const std::vector<Point_matrix>& pose_points() const { return m_pipeline.poses(); }
 
 private:
-  typedef internal::Multiscale_pipeline<Registration_policy, Blending_policy, Refinement_policy> Pipeline;
+  typedef internal::Multiscale_pipeline<Registration_policy, Blending_policy, Refinement_policy, ConcurrencyTag>
+    Pipeline;
 
   template <class PoseRange, class NamedParameters>
   static Pipeline make_pipeline(const PoseRange& poses, const NamedParameters& np)

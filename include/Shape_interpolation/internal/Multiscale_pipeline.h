@@ -11,11 +11,20 @@
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/internal/Triangle_connectivity.h>
 
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -59,6 +68,25 @@ private:
   std::chrono::steady_clock::time_point m_start;
 };
 
+/// Calls `f(i)` for i = 0, ..., n - 1: in parallel with TBB when `ConcurrencyTag` is
+/// `CGAL::Parallel_tag` and CGAL is linked with TBB, otherwise in order.
+template <class ConcurrencyTag, class Function>
+void for_each_index(std::size_t n, const Function& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+  {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
+      for(std::size_t i = r.begin(); i != r.end(); ++i)
+        f(i);
+    });
+    return;
+  }
+#endif
+  for(std::size_t i = 0; i < n; ++i)
+    f(i);
+}
+
 /// Greedy construction of one leaf (paper section 3.3): the first triangle from its three
 /// lengths, every next one across an edge of a placed triangle from its two other lengths and
 /// the dihedral angle at that edge, breadth first. Vertex indices are node-local.
@@ -75,8 +103,10 @@ struct Leaf_plan
   std::vector<Step> steps;
 };
 
-/// The mesh-independent pipeline: connectivity, poses, hierarchy, per-node data.
-template <class Registration, class Blending, class Refinement>
+/// The mesh-independent pipeline: connectivity, poses, hierarchy, per-node data. With
+/// `ConcurrencyTag` = `CGAL::Parallel_tag` (and TBB) the nodes of one level, the leaves,
+/// and the per-node preprocessing run in parallel; results do not depend on it.
+template <class Registration, class Blending, class Refinement, class ConcurrencyTag = CGAL::Sequential_tag>
 class Multiscale_pipeline
 {
   typedef typename Blending::Node_system Node_system;
@@ -104,21 +134,27 @@ public:
     m_slot.assign(nodes.size(), -1);
     for(std::size_t n = 0; n < nodes.size(); ++n)
     {
-      if(nodes[n].children.empty())
+      const Patch_node& node = nodes[n];
+      std::vector<int>& list = node.children.empty() ? m_leaf_nodes : m_inner_nodes;
+      m_slot[n] = static_cast<int>(list.size());
+      list.push_back(static_cast<int>(n));
+      if(!node.children.empty())
       {
-        m_slot[n] = static_cast<int>(m_leaves.size());
-        m_leaves.push_back(make_leaf_plan(nodes[n]));
-      }
-      else
-      {
-        m_slot[n] = static_cast<int>(m_inner.size());
-        m_inner.push_back(make_inner_node(nodes, nodes[n]));
+        if(m_levels.size() <= static_cast<std::size_t>(node.level))
+          m_levels.resize(node.level + 1);
+        m_levels[node.level].push_back(static_cast<int>(n));
       }
     }
+    m_leaves.resize(m_leaf_nodes.size());
+    for_each_index<ConcurrencyTag>(m_leaf_nodes.size(),
+                                   [&](std::size_t i) { m_leaves[i] = make_leaf_plan(nodes[m_leaf_nodes[i]]); });
+    m_inner.resize(m_inner_nodes.size());
+    for_each_index<ConcurrencyTag>(m_inner_nodes.size(),
+                                   [&](std::size_t i) { m_inner[i] = make_inner_node(nodes, nodes[m_inner_nodes[i]]); });
     m_timings.splitting_ms = clock.lap();
-    m_systems.reserve(m_inner.size());
-    for(const Inner_node& inner : m_inner)
-      m_systems.push_back(m_blending.prepare(inner.stencil));
+    m_systems.resize(m_inner.size());
+    for_each_index<ConcurrencyTag>(m_inner.size(),
+                                   [&](std::size_t i) { m_systems[i].emplace(m_blending.prepare(m_inner[i].stencil)); });
     m_refinement_state = m_refinement.prepare(m_connectivity);
     m_timings.factorizing_ms = clock.lap();
   }
@@ -148,27 +184,33 @@ public:
 
     const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
     std::vector<Point_matrix> coordinates(nodes.size());
-    for(std::size_t n = 0; n < nodes.size(); ++n)
-      if(nodes[n].children.empty())
-        build_leaf(m_leaves[m_slot[n]], targets, coordinates[n]);
+    for_each_index<ConcurrencyTag>(m_leaf_nodes.size(), [&](std::size_t i) {
+      build_leaf(m_leaves[i], targets, coordinates[m_leaf_nodes[i]]);
+    });
     t.interpolation_ms = clock.lap();
 
-    std::vector<const Point_matrix*> patches;
-    std::vector<Rigid_motion> motions;
-    for(std::size_t n = nodes.size(); n-- > 0;)
+    // Bottom-up, one level at a time: the nodes of a level are independent.
+    for(std::size_t l = m_levels.size(); l-- > 0;)
     {
-      const Patch_node& node = nodes[n];
-      if(node.children.empty())
-        continue;
-      patches.clear();
-      for(int c : node.children)
-        patches.push_back(&coordinates[c]);
-      m_registration(patches, m_inner[m_slot[n]].overlaps, motions);
+      const std::vector<int>& level = m_levels[l];
+      auto children_of = [&](int n) {
+        std::vector<const Point_matrix*> patches;
+        for(int c : nodes[n].children)
+          patches.push_back(&coordinates[c]);
+        return patches;
+      };
+      std::vector<std::vector<Rigid_motion> > motions(level.size());
+      for_each_index<ConcurrencyTag>(level.size(), [&](std::size_t i) {
+        m_registration(children_of(level[i]), m_inner[m_slot[level[i]]].overlaps, motions[i]);
+      });
       t.registration_ms += clock.lap();
-      m_blending.blend(m_systems[m_slot[n]], m_inner[m_slot[n]].stencil, patches, motions,
-                       targets.edge_lengths, coordinates[n]);
-      for(int c : node.children)
-        coordinates[c] = Point_matrix();
+      for_each_index<ConcurrencyTag>(level.size(), [&](std::size_t i) {
+        const int n = level[i];
+        m_blending.blend(*m_systems[m_slot[n]], m_inner[m_slot[n]].stencil, children_of(n), motions[i],
+                         targets.edge_lengths, coordinates[n]);
+        for(int c : nodes[n].children)
+          coordinates[c] = Point_matrix();
+      });
       t.blending_ms += clock.lap();
     }
 
@@ -381,10 +423,13 @@ private:
   typename Refinement::State m_refinement_state;
   Intrinsic_coordinates m_intrinsic;
   Patch_hierarchy m_hierarchy;
-  std::vector<int> m_slot; // index into m_leaves or m_inner
+  std::vector<int> m_slot;        // index into m_leaves or m_inner
+  std::vector<int> m_leaf_nodes;  // node of every leaf plan
+  std::vector<int> m_inner_nodes; // node of every inner node
+  std::vector<std::vector<int> > m_levels; // inner nodes by level
   std::vector<Leaf_plan> m_leaves;
   std::vector<Inner_node> m_inner;
-  std::vector<Node_system> m_systems;
+  std::vector<std::optional<Node_system> > m_systems; // built in place, in parallel when enabled
   Preprocessing_timings m_timings;
 };
 
