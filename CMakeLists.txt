@@ -6,6 +6,14 @@ option(SHAPE_INTERPOLATION_BUILD_EXAMPLES "Build the examples and the shape_inte
 option(SHAPE_INTERPOLATION_BUILD_TESTS "Build the test suite" ON)
 option(SHAPE_INTERPOLATION_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(SHAPE_INTERPOLATION_SANITIZE "Build our programs with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHAPE_INTERPOLATION_SANITIZE_THREAD "Build our programs with ThreadSanitizer" OFF)
+option(SHAPE_INTERPOLATION_BUILD_FUZZER "Build the libFuzzer harness test/fuzz (Clang only)" OFF)
+if(SHAPE_INTERPOLATION_SANITIZE AND SHAPE_INTERPOLATION_SANITIZE_THREAD)
+  message(FATAL_ERROR "SHAPE_INTERPOLATION_SANITIZE and SHAPE_INTERPOLATION_SANITIZE_THREAD exclude each other")
+endif()
+if(SHAPE_INTERPOLATION_BUILD_FUZZER AND SHAPE_INTERPOLATION_SANITIZE_THREAD)
+  message(FATAL_ERROR "the fuzzer runs under AddressSanitizer: turn SHAPE_INTERPOLATION_SANITIZE_THREAD off")
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -40,7 +48,21 @@ if(SHAPE_INTERPOLATION_WITH_CHOLMOD)
   endif()
 endif()
 
-# Warnings for our own targets, and the sanitizers when SHAPE_INTERPOLATION_SANITIZE is on.
+# TBB, optional: the tests, examples and benchmarks can then run in parallel
+# (ConcurrencyTag = CGAL::Parallel_tag). Users enable it by linking CGAL::TBB_support.
+option(SHAPE_INTERPOLATION_WITH_TBB "Link the project's programs with TBB when found" ON)
+if(SHAPE_INTERPOLATION_WITH_TBB)
+  find_package(TBB QUIET)
+  include(CGAL_TBB_support)
+  if(TARGET CGAL::TBB_support)
+    message(STATUS "TBB: found, parallel execution is tested and benchmarked")
+  else()
+    message(STATUS "TBB: not found (install libtbb-dev); everything runs sequentially")
+  endif()
+endif()
+
+# Warnings for our own targets, and the sanitizers when SHAPE_INTERPOLATION_SANITIZE or
+# SHAPE_INTERPOLATION_SANITIZE_THREAD is on.
 function(shape_interpolation_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   if(SHAPE_INTERPOLATION_SANITIZE)
@@ -48,8 +70,18 @@ function(shape_interpolation_warnings target)
                                              -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
+  if(SHAPE_INTERPOLATION_SANITIZE_THREAD)
+    # GCC 12 reports a spurious -Wfree-nonheap-object on a plain std::vector copy
+    # (Metrics.h, quantile()) in TSan-instrumented code only.
+    target_compile_options(${target} PRIVATE -fsanitize=thread -fno-omit-frame-pointer
+                                             $<$<CXX_COMPILER_ID:GNU>:-Wno-free-nonheap-object>)
+    target_link_options(${target} PRIVATE -fsanitize=thread)
+  endif()
   if(TARGET shape_interpolation_cholmod)
     target_link_libraries(${target} PRIVATE shape_interpolation_cholmod)
+  endif()
+  if(TARGET CGAL::TBB_support)
+    target_link_libraries(${target} PRIVATE CGAL::TBB_support)
   endif()
 endfunction()
 
@@ -77,4 +109,7 @@ endif()
 if(SHAPE_INTERPOLATION_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+if(SHAPE_INTERPOLATION_BUILD_FUZZER)
+  add_subdirectory(test/fuzz)
 endif()

@@ -11,7 +11,7 @@
 // CGAL's Subdivision_method_3, both poses alike), preprocessing (splitting, factorizing) and
 // per frame interpolation, registration, blending, refinement and total (median of N frames,
 // default 5, at t = 0.1, 0.3, 0.5, 0.7, 0.9, ...), peak resident memory of the
-// preprocessing and frames (VmHWM, reset before each mesh), and the per-frame times of the
+// preprocessing and then of the frames (VmHWM, reset before each), and the per-frame times of the
 // linear-blend and deformation-gradient peers measured in the same run, and the same with
 // CGAL::Parallel_if_available_tag (TBB): preprocessing, one frame, and interpolate_frames()
 // over the N frames. The pipeline runs with refinement METHOD (default none: the paper's
@@ -30,6 +30,8 @@
 #include <Shape_interpolation/Multiscale_interpolation.h>
 
 #include <CGAL/subdivision_method_3.h>
+
+#include <malloc.h>
 
 #include <cstdio>
 #include <fstream>
@@ -59,8 +61,10 @@ double peak_resident_mib()
   return 0;
 }
 
+// Returns freed heap memory to the system first, so that earlier meshes do not count.
 void reset_peak_resident()
 {
+  malloc_trim(0);
   std::ofstream("/proc/self/clear_refs") << "5";
 }
 
@@ -70,7 +74,7 @@ struct Timing_row
   std::size_t vertices = 0, faces = 0;
   SI::Preprocessing_timings preprocessing;
   SI::Frame_timings frame; // medians
-  double peak_mib = 0;
+  double peak_preprocessing_mib = 0, peak_mib = 0; // after preprocessing; then while making frames
   double linear_ms = 0, dg_preprocessing_ms = 0, dg_ms = 0;
   // With CGAL::Parallel_if_available_tag: preprocessing, one frame (median), and the time per
   // frame of interpolate_frames() over all frames at once.
@@ -125,6 +129,8 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
   {
     const Interpolation interpolation(poses, SIP::refinement(method));
     row.preprocessing = interpolation.preprocessing_timings();
+    row.peak_preprocessing_mib = peak_resident_mib();
+    reset_peak_resident();
     std::vector<double> interp, reg, blend, refine, total, linear, dg;
     for(int f = 0; f < frames; ++f)
     {
@@ -180,18 +186,18 @@ std::string markdown(const std::vector<Timing_row>& rows, SI::Refinement_method 
   std::ostringstream out;
   out << "Refinement: " << SI::refinement_method_name(method) << "\n\n"
       << "| mesh | vertices | faces | splitting ms | factorizing ms | interpolation ms | registration ms | blending ms "
-         "| refinement ms | frame ms | peak MiB | linear ms | deformation gradient ms (pre) | frame / DG "
+         "| refinement ms | frame ms | peak MiB (preprocessing, frames) | linear ms | deformation gradient ms (pre) | frame / DG "
          "| parallel: preprocessing ms, frame ms, batch ms per frame |\n"
       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char buffer[512];
   for(const Timing_row& r : rows)
   {
     std::snprintf(buffer, sizeof buffer,
-                  "| %s | %zu | %zu | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f | %.2f | %.1f (%.0f) | %.1f "
+                  "| %s | %zu | %zu | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f, %.0f | %.2f | %.1f (%.0f) | %.1f "
                   "| %.0f, %.1f, %.1f |\n",
                   r.mesh.c_str(), r.vertices, r.faces, r.preprocessing.splitting_ms, r.preprocessing.factorizing_ms,
                   r.frame.interpolation_ms, r.frame.registration_ms, r.frame.blending_ms, r.frame.refinement_ms,
-                  r.frame.total_ms, r.peak_mib, r.linear_ms, r.dg_ms, r.dg_preprocessing_ms, r.frame.total_ms / r.dg_ms,
+                  r.frame.total_ms, r.peak_preprocessing_mib, r.peak_mib, r.linear_ms, r.dg_ms, r.dg_preprocessing_ms, r.frame.total_ms / r.dg_ms,
                   r.parallel_preprocessing_ms, r.parallel_frame_ms, r.parallel_batch_ms);
     out << buffer;
   }
@@ -210,7 +216,8 @@ std::string json(const std::vector<Timing_row>& rows, SI::Refinement_method meth
         << ", \"factorizing_ms\": " << r.preprocessing.factorizing_ms
         << ", \"interpolation_ms\": " << r.frame.interpolation_ms << ", \"registration_ms\": " << r.frame.registration_ms
         << ", \"blending_ms\": " << r.frame.blending_ms << ", \"refinement_ms\": " << r.frame.refinement_ms
-        << ", \"frame_ms\": " << r.frame.total_ms << ", \"peak_mib\": " << r.peak_mib
+        << ", \"frame_ms\": " << r.frame.total_ms << ", \"peak_preprocessing_mib\": " << r.peak_preprocessing_mib
+        << ", \"peak_frames_mib\": " << r.peak_mib
         << ", \"linear_ms\": " << r.linear_ms << ", \"deformation_gradient_ms\": " << r.dg_ms
         << ", \"deformation_gradient_preprocessing_ms\": " << r.dg_preprocessing_ms
         << ", \"parallel_preprocessing_ms\": " << r.parallel_preprocessing_ms
@@ -341,9 +348,6 @@ int main(int argc, char** argv)
       inputs.push_back(benchmark::read_pair(spec));
     if(!envelope_file.empty() && !inputs.empty())
       std::ofstream(envelope_file) << envelopes(inputs.front());
-    std::string text;
-    if(!horse_dir.empty())
-      text += "Ground truth (horse-gallop, RMS after rigid alignment / bbox diagonal)\n\n" + ground_truth(horse_dir) + "\n";
     std::vector<Timing_row> rows;
     for(const benchmark::Named_pair& pair : inputs)
       rows.push_back(time_pair(pair.name, pair.poses, frames, method));
@@ -356,7 +360,9 @@ int main(int argc, char** argv)
         rows.push_back(time_pair(inputs.back().name + " x" + std::to_string(s), poses, frames, method));
       }
     }
-    text += markdown(rows, method);
+    std::string text = markdown(rows, method);
+    if(!horse_dir.empty())
+      text += "\nGround truth (horse-gallop, RMS after rigid alignment / bbox diagonal)\n\n" + ground_truth(horse_dir);
     write_or_print(markdown_file, text);
     if(!json_file.empty())
       std::ofstream(json_file) << json(rows, method);

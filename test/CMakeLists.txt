@@ -4,11 +4,26 @@
 find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 
 add_executable(test_shape_interpolation test_main.cpp test_interpolation.cpp test_gauss_newton.cpp
-  test_wedge_refinement.cpp test_policies.cpp)
+  test_wedge_refinement.cpp test_policies.cpp test_robustness.cpp test_metrics.cpp
+  test_genericity.cpp)
 target_link_libraries(test_shape_interpolation PRIVATE
   Shape_interpolation::Shape_interpolation Boost::unit_test_framework)
-target_compile_definitions(test_shape_interpolation PRIVATE BOOST_TEST_DYN_LINK)
+target_compile_definitions(test_shape_interpolation PRIVATE BOOST_TEST_DYN_LINK
+  SHAPE_INTERPOLATION_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
 shape_interpolation_warnings(test_shape_interpolation)
+
+# OpenMesh, optional: the genericity suite then also runs on OpenMesh's TriMesh.
+option(SHAPE_INTERPOLATION_WITH_OPENMESH "Test on OpenMesh's TriMesh when OpenMesh is found" ON)
+if(SHAPE_INTERPOLATION_WITH_OPENMESH)
+  find_package(OpenMesh QUIET)
+  if(TARGET OpenMeshCore)
+    message(STATUS "OpenMesh: found, tested through CGAL's graph adapter")
+    target_link_libraries(test_shape_interpolation PRIVATE OpenMeshCore)
+    target_compile_definitions(test_shape_interpolation PRIVATE SHAPE_INTERPOLATION_HAS_OPENMESH)
+  else()
+    message(STATUS "OpenMesh: not found (install libopenmesh-dev); not tested")
+  endif()
+endif()
 
 add_test(NAME reproduction COMMAND test_shape_interpolation --run_test=reproduction)
 add_test(NAME rigid_invariance COMMAND test_shape_interpolation --run_test=rigid_invariance)
@@ -24,6 +39,11 @@ add_test(NAME gauss_newton_refinement COMMAND test_shape_interpolation --run_tes
 add_test(NAME wedge_refinement COMMAND test_shape_interpolation --run_test=wedge_refinement)
 add_test(NAME policies COMMAND test_shape_interpolation --run_test=policies)
 add_test(NAME concept_archetypes COMMAND test_shape_interpolation --run_test=concept_archetypes)
+add_test(NAME fuzz_regressions COMMAND test_shape_interpolation --run_test=fuzz_regressions)
+add_test(NAME concurrency COMMAND test_shape_interpolation --run_test=concurrency)
+add_test(NAME metrics COMMAND test_shape_interpolation --run_test=metrics)
+add_test(NAME genericity COMMAND test_shape_interpolation --run_test=genericity)
+add_test(NAME parallel_execution COMMAND test_shape_interpolation --run_test=parallel_execution)
 if(TARGET shape_interpolation_cholmod)
   add_test(NAME cholmod_solver COMMAND test_shape_interpolation --run_test=cholmod_solver)
 endif()

@@ -800,4 +800,31 @@ BOOST_AUTO_TEST_CASE(degenerate_poses_give_finite_frames)
     BOOST_TEST(max_distance(x, same[0]) <= 1e-9 * diagonal(same[0]));
 }
 
+// Degenerate triangles in both poses: a zero-area face (a vertex on the line of two
+// neighbours), a needle (a vertex 1e-9 of the diagonal from a neighbour), a vertex in no
+// face. Every frame is finite, weights (1, 0) still return pose 1, and the free vertex
+// follows the linear blend. An edge of zero length in both poses is rejected.
+BOOST_AUTO_TEST_CASE(degenerate_triangles_in_every_pose)
+{
+  std::vector<Mesh> poses = tube_pair(tube(8, 30, 0), 1);
+  Mesh::Vertex_index free_vertex;
+  for(Mesh& pose : poses)
+  {
+    const Point a = pose.point(Mesh::Vertex_index(0)), b = pose.point(Mesh::Vertex_index(1));
+    pose.point(Mesh::Vertex_index(8)) = Point((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, (a.z() + b.z()) / 2);
+    const Point c = pose.point(Mesh::Vertex_index(20));
+    pose.point(Mesh::Vertex_index(21)) = Point(c.x() + 1e-9, c.y(), c.z());
+    free_vertex = pose.add_vertex(Point(&pose == &poses[0] ? 0. : 4., 1, 2));
+  }
+  const std::vector<Point_matrix> frames = finite_frames(poses, "degenerate triangles");
+  std::vector<Mesh> zero_edge = poses; // vertices 0 and 1 share an edge: zero length in both poses
+  for(Mesh& pose : zero_edge)
+    pose.point(Mesh::Vertex_index(1)) = pose.point(Mesh::Vertex_index(0));
+  BOOST_CHECK_THROW(Interpolation{zero_edge}, SI::Invalid_input);
+  const Point_matrix p1 = points_of(poses[0]);
+  BOOST_TEST(max_distance(frames[0], p1) <= 1e-6 * diagonal(p1));
+  for(std::size_t f = 0; f < frames.size(); ++f)
+    BOOST_TEST(frames[f](free_vertex.idx(), 0) == 4 * degenerate_times[f], boost::test_tools::tolerance(1e-12));
+}
+
 BOOST_AUTO_TEST_SUITE_END()

@@ -15,8 +15,9 @@ namespace Shape_interpolation {
 /// \ingroup PkgShapeInterpolationRef
 /// Thrown when the input violates a documented precondition: fewer than two poses,
 /// poses with different combinatorics, a non-triangle face, an empty mesh, a non-finite
-/// coordinate, a non-manifold or inconsistently oriented edge, weights that do not match
-/// the poses or do not sum to one, or an invalid parameter value.
+/// coordinate or one of magnitude above 1e50, a non-manifold or inconsistently oriented
+/// edge, weights that do not match the poses or do not sum to one, or an invalid parameter
+/// value.
 /// These checks are made in release builds too.
 class Invalid_input : public std::invalid_argument
 {

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace Shape_interpolation {
@@ -79,6 +80,8 @@ public:
   /// Computes lengths and angles of every pose. Angles of every pose are unwrapped
   /// relative to pose 0: the representative within pi of pose 0's angle is kept, so a
   /// fold going from +179 to -179 degrees does not blend through 0.
+  /// \throws Invalid_input if an edge has zero length in every pose (no relative length
+  ///         error, and no target length, can be defined for it).
   Intrinsic_coordinates(const internal::Triangle_connectivity& connectivity,
                         const std::vector<Point_matrix>& poses)
   {
@@ -93,6 +96,16 @@ public:
       if(p > 0)
         for(std::size_t a = 0; a < ni; ++a)
           m_angles[p][a] = m_angles[0][a] + wrap_angle(m_angles[p][a] - m_angles[0][a]);
+    }
+    for(std::size_t e = 0; e < ne; ++e)
+    {
+      bool positive = false;
+      for(std::size_t p = 0; p < poses.size() && !positive; ++p)
+        positive = m_lengths[p][e] > 0;
+      if(!positive && !poses.empty())
+        throw Invalid_input("edge (" + std::to_string(connectivity.edge(static_cast<int>(e))[0]) + ", " +
+                            std::to_string(connectivity.edge(static_cast<int>(e))[1]) +
+                            ") has zero length in every pose");
     }
   }
 

@@ -35,6 +35,17 @@
 
 namespace Shape_interpolation {
 
+namespace internal {
+
+// The mesh's internal vertex point map type, only named when no other map is given.
+template <class TriangleMesh>
+struct Const_vertex_point_map
+{
+  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type type;
+};
+
+} // namespace internal
+
 /// \ingroup PkgShapeInterpolationRef
 /// The default sparse solver: Eigen's `SimplicialLDLT` behind CGAL's
 /// `SparseLinearAlgebraWithFactorTraits_d` interface.
@@ -75,7 +86,14 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
 /// full refinement.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` whose faces
-///         are triangles (checked), e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`.
+///         are triangles (checked), e.g. `CGAL::Surface_mesh`, `CGAL::Polyhedron_3` or
+///         OpenMesh's `TriMesh_ArrayKernelT` through CGAL's adapter. Of these concepts the
+///         library uses only `vertices(g)`, `num_vertices(g)`, `faces(g)` (ranges with
+///         `first`/`second`, as `CGAL::Iterator_range`), `halfedge(f, g)`, `next(h, g)`,
+///         `target(h, g)`, the vertex index map of `CGAL::get_initialized_vertex_index_map()`,
+///         and, unless point maps are given, the internal `CGAL::vertex_point` map; the test
+///         suite `genericity` runs on a structure that has nothing else. Writing a frame into
+///         a mesh also needs a writable point map.
 /// \tparam Registration a model of `MultiRegistration`; `Default` is `Williams_bennamoun_registration`
 ///         (also: `Sequential_procrustes_registration`, `Alternating_procrustes_registration`).
 /// \tparam Blending a model of `Blending`; `Default` is `Length_preserving_blending<SolverTraits>`
@@ -94,7 +112,10 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
 ///
 /// Numerics run in `double`: points of any CGAL kernel (inexact, exact, float) are
 /// converted with `CGAL::to_double` and written back through the point type's
-/// (x, y, z) constructor.
+/// (x, y, z) constructor. So the frames of `Simple_cartesian<float>` poses equal those of
+/// double poses with the same values, and writing them into float points rounds them by
+/// at most a float's relative precision (6e-8); `Epeck` results are written back exactly
+/// (test suite `genericity`).
 ///
 /// Thread safety: after construction every member function is `const` and may be called
 /// from several threads at once.
@@ -111,8 +132,7 @@ public:
   typedef typename CGAL::Default::Get<Registration, Williams_bennamoun_registration>::type Registration_policy;
   typedef typename CGAL::Default::Get<Blending, Length_preserving_blending<Solver_traits> >::type Blending_policy;
   typedef typename CGAL::Default::Get<Refinement, Selectable_refinement>::type Refinement_policy;
-  typedef typename CGAL::Default::Get<
-    VertexPointMap, typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::type
+  typedef typename CGAL::Default::Lazy_get<VertexPointMap, internal::Const_vertex_point_map<TriangleMesh> >::type
     Vertex_point_map;
   typedef typename boost::property_traits<Vertex_point_map>::value_type Point_3;
   /// @}
@@ -171,13 +191,26 @@ public:
   /// \cgalNamedParamsEnd
   ///
   /// \throws Invalid_input for fewer than two poses, an empty mesh, a non-triangle face,
-  ///         a non-finite coordinate, poses with different combinatorics, a non-manifold or
-  ///         inconsistently oriented edge, or an invalid parameter value.
+  ///         a non-finite coordinate or one of magnitude above 1e50, poses with different
+  ///         combinatorics, a non-manifold or inconsistently oriented edge, an edge of zero
+  ///         length in every pose, or an invalid parameter value.
   /// \throws Numerical_failure if a node system cannot be factored.
   template <class PoseRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Multiscale_interpolation(const PoseRange& poses,
                                     const NamedParameters& np = CGAL::parameters::default_values())
     : m_pipeline(make_pipeline(poses, np))
+  {
+  }
+
+  /// Preprocesses the poses given as several vertex point maps of one mesh (a user whose
+  /// poses are position properties of one mesh): pose p is `mesh` with the points of
+  /// `pose_maps[p]`. Named parameters as for the other constructor, except
+  /// `vertex_point_map`, which is not used.
+  /// \throws Invalid_input for fewer than two maps, and as the other constructor.
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Multiscale_interpolation(const TriangleMesh& mesh, const std::vector<Vertex_point_map>& pose_maps,
+                           const NamedParameters& np = CGAL::parameters::default_values())
+    : m_pipeline(make_pipeline_from_maps(mesh, pose_maps, np))
   {
   }
 
@@ -276,18 +309,42 @@ private:
     for(const TriangleMesh& pose : poses)
     {
       const Vertex_point_map vpm =
-        choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pose));
+        choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                         CGAL::get_const_property_map(CGAL::vertex_point, pose));
       const std::string name = "pose " + std::to_string(p + 1);
       internal::read_face_graph(pose, vpm, name, p == 0 ? faces0 : faces, points[p]);
       if(p > 0)
         check_same_combinatorics(faces0, faces, points[0].rows(), points[p].rows(), name);
       ++p;
     }
+    return assemble(std::move(points), std::move(faces0), np);
+  }
+
+  template <class NamedParameters>
+  static Pipeline make_pipeline_from_maps(const TriangleMesh& mesh, const std::vector<Vertex_point_map>& pose_maps,
+                                          const NamedParameters& np)
+  {
+    if(pose_maps.size() < 2)
+      throw Invalid_input("at least two vertex point maps are needed, got " + std::to_string(pose_maps.size()));
+    std::vector<Point_matrix> points(pose_maps.size());
+    std::vector<std::array<int, 3> > faces;
+    for(std::size_t p = 0; p < pose_maps.size(); ++p)
+      internal::read_face_graph(mesh, pose_maps[p], "pose " + std::to_string(p + 1), faces, points[p]);
+    return assemble(std::move(points), std::move(faces), np);
+  }
+
+  // The pipeline of poses read into `points` (one matrix per pose) with faces `faces`.
+  template <class NamedParameters>
+  static Pipeline assemble(std::vector<Point_matrix> points, std::vector<std::array<int, 3> > faces,
+                           const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
     const int m = choose_parameter(get_parameter(np, internal_np::patches_per_node), 6);
     if(m < 2)
       throw Invalid_input("patches_per_node must be at least 2, got " + std::to_string(m));
     const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
-    internal::Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces0));
+    internal::Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces));
     return Pipeline(std::move(connectivity), std::move(points), m, seed, make_registration(np),
                     choose_parameter(get_parameter(np, internal_np::blending_policy), Blending_policy()),
                     make_refinement(np));

@@ -53,8 +53,16 @@ inline Eigen::Matrix3d rotation_by_svd(const Eigen::Matrix3d& K)
 /// exact for rank-deficient K (planar point sets) and several times cheaper than an SVD,
 /// which remains the fallback when the largest eigenvalue is (nearly) double: then the
 /// rotation is (nearly) undetermined, as for collinear points.
-inline Eigen::Matrix3d closest_rotation_maximizing_trace(const Eigen::Matrix3d& K)
+inline Eigen::Matrix3d closest_rotation_maximizing_trace(const Eigen::Matrix3d& K_in)
 {
+  // The rotation does not depend on the scale of K, but the quartic does: its terms grow
+  // as |K|^4 and would overflow (or underflow) for point sets of large (or tiny) extent.
+  // K is scaled by a power of two so that its largest entry is in [1, 2): exact, so
+  // the result is bit for bit the one of the unscaled computation whenever that one is finite.
+  const double largest_entry = K_in.cwiseAbs().maxCoeff();
+  if(!(largest_entry > 0) || !std::isfinite(largest_entry))
+    return Eigen::Matrix3d::Identity(); // K = 0: every rotation is optimal
+  const Eigen::Matrix3d K = K_in * std::ldexp(1., -std::ilogb(largest_entry));
   const double xx = K(0, 0), xy = K(0, 1), xz = K(0, 2), yx = K(1, 0), yy = K(1, 1), yz = K(1, 2),
                zx = K(2, 0), zy = K(2, 1), zz = K(2, 2);
   Eigen::Matrix4d N;

@@ -7,11 +7,11 @@
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -20,8 +20,14 @@
 namespace Shape_interpolation {
 namespace internal {
 
+/// Largest magnitude of a pose coordinate. The dihedral angles multiply four coordinate
+/// differences; beyond about 1e77 they overflow to non-finite values.
+constexpr double max_coordinate_magnitude = 1e50;
+
 /// Reads the faces (as vertex indices, in the order of `faces(tm)`) and the points (in the
 /// order of `vertices(tm)`) of a FaceListGraph, checking the documented preconditions.
+/// Uses only `vertices`, `num_vertices`, `faces`, `halfedge(f)`, `next`, `target` and the
+/// vertex index map of `CGAL::get_initialized_vertex_index_map()`.
 template <class TriangleMesh, class VertexPointMap>
 void read_face_graph(const TriangleMesh& tm, VertexPointMap vpm, const std::string& name,
                      std::vector<std::array<int, 3> >& faces_out, Point_matrix& points)
@@ -42,6 +48,8 @@ void read_face_graph(const TriangleMesh& tm, VertexPointMap vpm, const std::stri
     const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y()), z = CGAL::to_double(p.z());
     if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
       throw Invalid_input(name + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+    if(!(std::max({std::abs(x), std::abs(y), std::abs(z)}) <= max_coordinate_magnitude))
+      throw Invalid_input(name + ": vertex " + std::to_string(i) + " has a coordinate of magnitude above 1e50");
     points.row(static_cast<Eigen::Index>(i)) << x, y, z;
   }
   faces_out.clear();
@@ -49,12 +57,15 @@ void read_face_graph(const TriangleMesh& tm, VertexPointMap vpm, const std::stri
   {
     std::array<int, 3> tri;
     std::size_t k = 0;
-    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+    const halfedge_descriptor first = halfedge(f, tm);
+    halfedge_descriptor h = first;
+    do
     {
       if(k == 3)
         throw Invalid_input(name + ": face " + std::to_string(faces_out.size()) + " is not a triangle");
       tri[k++] = static_cast<int>(get(vim, target(h, tm)));
-    }
+      h = next(h, tm);
+    } while(h != first);
     if(k != 3)
       throw Invalid_input(name + ": face " + std::to_string(faces_out.size()) + " is not a triangle");
     faces_out.push_back(tri);

@@ -129,6 +129,13 @@ public:
     m_aligned_poses.push_back(m_poses[0]);
     for(std::size_t p = 1; p < m_poses.size(); ++p)
       m_aligned_poses.push_back(best_rigid_motion(m_poses[p], m_poses[0]).transformed(m_poses[p]));
+    std::vector<char> in_a_face(m_connectivity.number_of_vertices(), 0);
+    for(const std::array<int, 3>& f : m_connectivity.faces())
+      for(int v : f)
+        in_a_face[v] = 1;
+    for(std::size_t v = 0; v < in_a_face.size(); ++v)
+      if(!in_a_face[v])
+        m_free_vertices.push_back(static_cast<int>(v));
     m_hierarchy = Patch_hierarchy(m_connectivity, patches_per_node, seed);
     const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
     m_slot.assign(nodes.size(), -1);
@@ -264,7 +271,11 @@ private:
     m_refinement.refine(m_refinement_state, m_connectivity, targets, x, 1);
     m_refinement.refine(m_refinement_state, m_connectivity, targets, from_linear, 1);
     if(intrinsic_energy(m_connectivity, targets, from_linear) < intrinsic_energy(m_connectivity, targets, x))
+    {
+      for(int v : m_free_vertices) // they keep the linear blend of the unaligned poses
+        from_linear.row(v) = x.row(v);
       x.swap(from_linear);
+    }
     m_refinement.refine(m_refinement_state, m_connectivity, targets, x, iterations);
   }
 
@@ -417,6 +428,7 @@ private:
   Triangle_connectivity m_connectivity;
   std::vector<Point_matrix> m_poses;
   std::vector<Point_matrix> m_aligned_poses; // each pose rigidly aligned onto the first
+  std::vector<int> m_free_vertices;          // vertices in no face
   Registration m_registration;
   Blending m_blending;
   Refinement m_refinement;

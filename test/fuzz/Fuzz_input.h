@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+//
+// The input decoding and the run of the fuzz harness (fuzz_interpolation.cpp), shared with
+// the fuzz_regressions suite (test_robustness.cpp), which replays the corpus.
+//
+// Input layout:
+//   byte 0       options: bits 0-1 the refinement (None, Wedge, Gauss_newton,
+//                Wedge_then_gauss_newton), bits 2-3 its iterations (0, 1, 2 or the method's
+//                default), bits 4-5 patches_per_node - 2, bits 6-7 registration_sweeps
+//   byte 1       the weight t of the second pose (weights 1 - t, t): weight_table[b % 16],
+//                or, for b == 0xff, the next 8 bytes as a double (native byte order,
+//                finite and |t| <= 1e6, else the input is rejected)
+//   the rest     two mesh texts split at the first `separator`; a text whose first word is
+//                "OFF" is read as OFF, any other as OBJ. (So the OFF variants with colours
+//                or textures, COFF, STOFF..., are not fuzzed: CGAL 5.5's OFF scanner reads
+//                their entries out of bounds on short vertex lines, File_scanner_OFF.h,
+//                scan_color() and scan_texture(). Upstream's bug; the program has it too.)
+// The meshes are read as the shape_interpolate program reads its files: a polygon soup
+// turned into a Surface_mesh without reordering. The checks it makes before the library
+// sees the soup (indices in range, an oriented manifold soup, every vertex in a face) are
+// made here too; non-triangle faces and non-finite points are left to the library. CGAL's
+// OFF reader allocates what the text announces: the header's counts and each face's size
+// are capped first. An exception from the reader (a CGAL assertion, a face too large),
+// which the program would report as an error, rejects the input too.
+
+#ifndef SHAPE_INTERPOLATION_TEST_FUZZ_INPUT_H
+#define SHAPE_INTERPOLATION_TEST_FUZZ_INPUT_H
+
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Named_parameters.h>
+
+#include <CGAL/IO/OBJ.h>
+#include <CGAL/IO/OFF.h>
+#include <CGAL/IO/OFF/File_header_OFF.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace Shape_interpolation {
+namespace fuzz {
+
+typedef CGAL::Simple_cartesian<double>::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+
+/// Inputs of more bytes are rejected, and so are meshes of more vertices: each run stays fast.
+constexpr std::size_t max_input_size = 4096;
+constexpr std::size_t max_vertices = 300;
+/// Separates the two mesh texts.
+constexpr const char* separator = "\n===\n";
+/// Raw weights beyond this magnitude are rejected: (1 - t) + t must still round to 1.
+constexpr double max_weight = 1e6;
+/// The weights t selected by byte 1: ordinary, extrapolating, huge and tiny ones.
+constexpr std::array<double, 16> weight_table{0.5,  0,     1,      0.25,   -0.5, 1.5,  2,    -1,
+                                              1e6,  -1e6,  1e-300, -1e-300, 1e-9, 1 - 1e-16, 10, -1e3};
+
+/// A face of the soup. CGAL's OFF reader resizes it to the vertex count written in the
+/// text: counts beyond `max_input_size` throw instead of allocating.
+struct Face : std::vector<std::size_t>
+{
+  void resize(std::size_t n)
+  {
+    if(n > max_input_size)
+      throw std::length_error("a face of " + std::to_string(n) + " vertices");
+    std::vector<std::size_t>::resize(n);
+  }
+};
+
+/// The decoded input of one run.
+struct Input
+{
+  Refinement_method refinement = Refinement_method::None;
+  int refinement_iterations = 0;
+  int patches_per_node = 2;
+  int registration_sweeps = 0;
+  double t = 0.5;
+  std::array<std::string, 2> texts;
+};
+
+/// What one run ended with. `Bad_result` is a finding; the others are acceptable.
+enum class Outcome
+{
+  Rejected,          ///< not decodable, or a text the reader (or a size cap) rejects
+  Invalid_input,     ///< the library threw Shape_interpolation::Invalid_input
+  Numerical_failure, ///< the library threw Shape_interpolation::Numerical_failure
+  Interpolated,      ///< a finite frame
+  Bad_result         ///< a frame with a non-finite coordinate or the wrong number of rows
+};
+
+inline const char* outcome_name(Outcome o)
+{
+  switch(o)
+  {
+  case Outcome::Rejected: return "rejected";
+  case Outcome::Invalid_input: return "Invalid_input";
+  case Outcome::Numerical_failure: return "Numerical_failure";
+  case Outcome::Interpolated: return "interpolated";
+  default: return "bad result";
+  }
+}
+
+/// Splits `data` into options, weight and texts (see the layout above).
+inline std::optional<Input> decode(const std::uint8_t* data, std::size_t size)
+{
+  if(size < 2 || size > max_input_size)
+    return std::nullopt;
+  Input in;
+  const unsigned options = data[0];
+  const Refinement_method methods[] = {Refinement_method::None, Refinement_method::Wedge,
+                                       Refinement_method::Gauss_newton, Refinement_method::Wedge_then_gauss_newton};
+  in.refinement = methods[options & 3u];
+  const unsigned iterations = (options >> 2) & 3u;
+  in.refinement_iterations =
+    iterations < 3 ? static_cast<int>(iterations) : Selectable_refinement(in.refinement).iterations();
+  in.patches_per_node = 2 + static_cast<int>((options >> 4) & 3u);
+  in.registration_sweeps = static_cast<int>(options >> 6);
+
+  std::size_t begin = 2;
+  if(data[1] == 0xff)
+  {
+    if(size < 10)
+      return std::nullopt;
+    std::memcpy(&in.t, data + 2, sizeof(double));
+    if(!std::isfinite(in.t) || std::abs(in.t) > max_weight)
+      return std::nullopt;
+    begin = 10;
+  }
+  else
+    in.t = weight_table[data[1] % weight_table.size()];
+
+  const std::string text(reinterpret_cast<const char*>(data) + begin, size - begin);
+  const std::size_t split = text.find(separator);
+  if(split == std::string::npos)
+    return std::nullopt;
+  in.texts[0] = text.substr(0, split);
+  in.texts[1] = text.substr(split + std::strlen(separator));
+  return in;
+}
+
+/// Reads one mesh text as shape_interpolate reads a file; nothing if the reader rejects it.
+inline std::optional<Mesh> read_mesh(const std::string& text)
+{
+  std::string first_word;
+  std::istringstream(text) >> first_word;
+  const bool off = first_word == "OFF";
+  if(off)
+  {
+    // CGAL's OFF reader sizes its arrays from the header's counts: cap them first.
+    std::istringstream is(text);
+    CGAL::File_header_OFF header(false);
+    is >> header;
+    if(!is || header.size_of_vertices() > max_vertices || header.size_of_facets() > max_input_size)
+      return std::nullopt;
+  }
+  std::vector<Point> points;
+  std::vector<Face> polygons;
+  std::istringstream is(text);
+  try
+  {
+    const bool read = off ? CGAL::IO::read_OFF(is, points, polygons, CGAL::parameters::verbose(false))
+                          : CGAL::IO::read_OBJ(is, points, polygons, CGAL::parameters::verbose(false));
+    if(!read)
+      return std::nullopt;
+  }
+  catch(const std::exception&) // a CGAL assertion, or a Face too large
+  {
+    return std::nullopt;
+  }
+  if(points.empty() || polygons.empty() || points.size() > max_vertices)
+    return std::nullopt;
+  for(const Face& polygon : polygons)
+    for(std::size_t v : polygon)
+      if(v >= points.size())
+        return std::nullopt;
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
+    return std::nullopt;
+  Mesh mesh;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  if(num_vertices(mesh) != points.size())
+    return std::nullopt;
+  return mesh;
+}
+
+/// Decodes `data`, preprocesses the two poses and interpolates the frame of (1 - t, t).
+/// Exceptions other than the library's documented ones propagate.
+inline Outcome run(const std::uint8_t* data, std::size_t size)
+{
+  const std::optional<Input> in = decode(data, size);
+  if(!in)
+    return Outcome::Rejected;
+  std::vector<Mesh> poses;
+  for(const std::string& text : in->texts)
+  {
+    std::optional<Mesh> mesh = read_mesh(text);
+    if(!mesh)
+      return Outcome::Rejected;
+    poses.push_back(std::move(*mesh));
+  }
+  try
+  {
+    const Multiscale_interpolation<Mesh> interpolation(
+      poses, parameters::patches_per_node(in->patches_per_node)
+               .registration_sweeps(in->registration_sweeps)
+               .refinement(in->refinement)
+               .refinement_iterations(in->refinement_iterations));
+    const Point_matrix x = interpolation.interpolate({1 - in->t, in->t});
+    return x.rows() == static_cast<Eigen::Index>(num_vertices(poses[0])) && x.allFinite()
+             ? Outcome::Interpolated
+             : Outcome::Bad_result;
+  }
+  catch(const Shape_interpolation::Invalid_input&)
+  {
+    return Outcome::Invalid_input;
+  }
+  catch(const Shape_interpolation::Numerical_failure&)
+  {
+    return Outcome::Numerical_failure;
+  }
+}
+
+} // namespace fuzz
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_TEST_FUZZ_INPUT_H
