@@ -1,16 +1,6 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
-add_executable(fidelity_benchmark fidelity_benchmark.cpp)
-target_link_libraries(fidelity_benchmark PRIVATE Shape_interpolation::Shape_interpolation)
-shape_interpolation_warnings(fidelity_benchmark)
-
-add_executable(intrinsic_floor intrinsic_floor.cpp)
-target_link_libraries(intrinsic_floor PRIVATE Shape_interpolation::Shape_interpolation)
-shape_interpolation_warnings(intrinsic_floor)
-
-add_executable(ablation ablation.cpp)
-target_link_libraries(ablation PRIVATE Shape_interpolation::Shape_interpolation)
-shape_interpolation_warnings(ablation)
-
-add_executable(table1 table1.cpp)
-target_link_libraries(table1 PRIVATE Shape_interpolation::Shape_interpolation)
-shape_interpolation_warnings(table1)
+foreach(program fidelity_benchmark intrinsic_floor ablation table1)
+  add_executable(${program} ${program}.cpp)
+  target_link_libraries(${program} PRIVATE Shape_interpolation::Shape_interpolation)
+  shape_interpolation_warnings(${program})
+endforeach()

@@ -94,6 +94,11 @@ if(TARGET shape_interpolate)
   cli_test(cli_bad_extension FAIL ERROR "must end in"
            ARGS -o ${out}/x.stl ${data}/strip_a.off ${data}/strip_b.off)
   cli_test(cli_one_pose FAIL ERROR "at least two pose files" ARGS -o ${out}/one.off ${data}/strip_a.off)
+  # Surfaces that are not oriented manifolds: a clear error, no output.
+  foreach(bad nonmanifold_edge nonmanifold_vertex repeated_vertex moebius)
+    cli_test(cli_${bad} FAIL ERROR "${bad}.off: not an oriented manifold surface"
+             ARGS -o ${out}/${bad}.off ${data}/${bad}.off ${data}/${bad}.off OUTPUT ${out}/${bad}.off ABSENT)
+  endforeach()
 endif()
 
 # Examples: a smoke test each, on their generated default input.

@@ -8,6 +8,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "Test_helpers.h"
+
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 
@@ -42,20 +44,10 @@ typedef CGAL::Simple_cartesian<double> K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef SI::Point_matrix Point_matrix;
 
-double max_distance(const Point_matrix& a, const Point_matrix& b) { return (a - b).rowwise().norm().maxCoeff(); }
-double diagonal_of(const Point_matrix& x) { return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm(); }
+using test_helpers::diagonal_of;
+using test_helpers::max_distance;
 
-std::vector<Mesh> tube_and_helix()
-{
-  std::vector<Mesh> poses(2);
-  SI::Tube_parameters p;
-  p.segments = 10;
-  p.rings = 30;
-  SI::make_tube(poses[0], p);
-  p.helix_turns = 1;
-  SI::make_tube(poses[1], p);
-  return poses;
-}
+std::vector<Mesh> tube_and_helix() { return test_helpers::tube_and_helix<Mesh>(10, 30); }
 
 std::vector<std::array<int, 3> > faces_of(const Mesh& mesh)
 {
@@ -95,15 +87,27 @@ void check_agrees(const Interpolation& interp, const std::vector<Point_matrix>& 
   }
 }
 
-// Copies the faces and points of a Surface_mesh into any mesh built by `add_vertex(point)`
-// and `add_face(a, b, c)` callbacks.
-template <class AddVertex, class AddFace>
-void copy_mesh(const Mesh& from, AddVertex add_vertex, AddFace add_face)
+// The poses copied into meshes of type Target: `point(q)` converts a point and
+// `add_face(mesh, f)` adds a face of three vertex indices.
+template <class Target, class ConvertPoint, class AddFace>
+std::vector<Target> converted(const std::vector<Mesh>& poses, ConvertPoint point, AddFace add_face)
 {
-  for(Mesh::Vertex_index v : vertices(from))
-    add_vertex(from.point(v));
-  for(const std::array<int, 3>& f : faces_of(from))
-    add_face(f);
+  std::vector<Target> out(poses.size());
+  for(std::size_t p = 0; p < poses.size(); ++p)
+  {
+    for(Mesh::Vertex_index v : vertices(poses[p]))
+      out[p].add_vertex(point(poses[p].point(v)));
+    for(const std::array<int, 3>& f : faces_of(poses[p]))
+      add_face(out[p], f);
+  }
+  return out;
+}
+
+template <class SurfaceMesh>
+void add_surface_mesh_face(SurfaceMesh& mesh, const std::array<int, 3>& f)
+{
+  typedef typename SurfaceMesh::Vertex_index V;
+  mesh.add_face(V(f[0]), V(f[1]), V(f[2]));
 }
 
 } // namespace
@@ -231,21 +235,14 @@ BOOST_AUTO_TEST_CASE(float_kernel)
   typedef CGAL::Simple_cartesian<float> Kf;
   typedef CGAL::Surface_mesh<Kf::Point_3> Float_mesh;
   std::vector<Mesh> poses = tube_and_helix();
-  std::vector<Float_mesh> float_poses(2);
+  const std::vector<Float_mesh> float_poses = converted<Float_mesh>(
+    poses, [](const K::Point_3& q) { return Kf::Point_3(q.x(), q.y(), q.z()); }, add_surface_mesh_face<Float_mesh>);
   for(int p = 0; p < 2; ++p)
-  {
-    copy_mesh(
-      poses[p], [&](const K::Point_3& q) { float_poses[p].add_vertex(Kf::Point_3(q.x(), q.y(), q.z())); },
-      [&](const std::array<int, 3>& f) {
-        float_poses[p].add_face(Float_mesh::Vertex_index(f[0]), Float_mesh::Vertex_index(f[1]),
-                                Float_mesh::Vertex_index(f[2]));
-      });
     for(Mesh::Vertex_index v : vertices(poses[p])) // the double poses get the float values
     {
       const Kf::Point_3& q = float_poses[p].point(Float_mesh::Vertex_index(v.idx()));
       poses[p].point(v) = K::Point_3(q.x(), q.y(), q.z());
     }
-  }
   const SI::Multiscale_interpolation<Float_mesh> interp(float_poses);
   const std::vector<Point_matrix> reference = reference_frames(poses);
   check_agrees(interp, reference, 1e-12, "float kernel");
@@ -263,14 +260,8 @@ BOOST_AUTO_TEST_CASE(exact_kernel)
   typedef CGAL::Exact_predicates_exact_constructions_kernel Ke;
   typedef CGAL::Surface_mesh<Ke::Point_3> Exact_mesh;
   const std::vector<Mesh> poses = tube_and_helix();
-  std::vector<Exact_mesh> exact_poses(2);
-  for(int p = 0; p < 2; ++p)
-    copy_mesh(
-      poses[p], [&](const K::Point_3& q) { exact_poses[p].add_vertex(Ke::Point_3(q.x(), q.y(), q.z())); },
-      [&](const std::array<int, 3>& f) {
-        exact_poses[p].add_face(Exact_mesh::Vertex_index(f[0]), Exact_mesh::Vertex_index(f[1]),
-                                Exact_mesh::Vertex_index(f[2]));
-      });
+  const std::vector<Exact_mesh> exact_poses = converted<Exact_mesh>(
+    poses, [](const K::Point_3& q) { return Ke::Point_3(q.x(), q.y(), q.z()); }, add_surface_mesh_face<Exact_mesh>);
   const SI::Multiscale_interpolation<Exact_mesh> interp(exact_poses);
   const std::vector<Point_matrix> reference = reference_frames(poses);
   check_agrees(interp, reference, 0, "exact kernel");
@@ -299,14 +290,11 @@ BOOST_AUTO_TEST_CASE(openmesh_trimesh)
   };
   typedef OpenMesh::TriMesh_ArrayKernelT<Double_traits> Open_mesh;
   const std::vector<Mesh> poses = tube_and_helix();
-  std::vector<Open_mesh> open_poses(2);
-  for(int p = 0; p < 2; ++p)
-    copy_mesh(
-      poses[p], [&](const K::Point_3& q) { open_poses[p].add_vertex(OpenMesh::Vec3d(q.x(), q.y(), q.z())); },
-      [&](const std::array<int, 3>& f) {
-        open_poses[p].add_face(OpenMesh::VertexHandle(f[0]), OpenMesh::VertexHandle(f[1]),
-                               OpenMesh::VertexHandle(f[2]));
-      });
+  const std::vector<Open_mesh> open_poses = converted<Open_mesh>(
+    poses, [](const K::Point_3& q) { return OpenMesh::Vec3d(q.x(), q.y(), q.z()); },
+    [](Open_mesh& mesh, const std::array<int, 3>& f) {
+      mesh.add_face(OpenMesh::VertexHandle(f[0]), OpenMesh::VertexHandle(f[1]), OpenMesh::VertexHandle(f[2]));
+    });
   const SI::Multiscale_interpolation<Open_mesh> interp(open_poses);
   check_agrees(interp, reference_frames(poses), 1e-12, "OpenMesh");
 }

@@ -7,6 +7,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "Test_helpers.h"
+
 #include <Shape_interpolation/Blending/Edge_least_squares.h>
 #include <Shape_interpolation/Blending/Length_preserving.h>
 #include <Shape_interpolation/Blending/Vertex_averaging.h>
@@ -43,21 +45,10 @@ typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef SI::Point_matrix Point_matrix;
 typedef SI::Default_solver_traits Solver;
 
-double diagonal_of(const Point_matrix& x) { return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm(); }
+using test_helpers::diagonal_of;
+using test_helpers::max_distance;
 
-double max_distance(const Point_matrix& a, const Point_matrix& b) { return (a - b).rowwise().norm().maxCoeff(); }
-
-std::vector<Mesh> tube_and_helix()
-{
-  std::vector<Mesh> poses(2);
-  SI::Tube_parameters p;
-  p.segments = 12;
-  p.rings = 40;
-  SI::make_tube(poses[0], p);
-  p.helix_turns = 1;
-  SI::make_tube(poses[1], p);
-  return poses;
-}
+std::vector<Mesh> tube_and_helix() { return test_helpers::tube_and_helix<Mesh>(); }
 
 // ---------------------------------------------------------------------------------------
 // Registration on synthetic nodes: m patches, each a rigidly moved, optionally noisy copy

@@ -7,6 +7,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "Test_helpers.h"
 #include "fuzz/Fuzz_input.h"
 
 #include <Shape_interpolation/Generators.h>
@@ -177,17 +178,7 @@ BOOST_AUTO_TEST_SUITE(concurrency)
 
 namespace {
 
-std::vector<Mesh> tube_and_helix()
-{
-  std::vector<Mesh> poses(2);
-  SI::Tube_parameters p;
-  p.segments = 12;
-  p.rings = 40;
-  SI::make_tube(poses[0], p);
-  p.helix_turns = 1;
-  SI::make_tube(poses[1], p);
-  return poses;
-}
+std::vector<Mesh> tube_and_helix() { return test_helpers::tube_and_helix<Mesh>(); }
 
 // Four threads interpolate two weights each with one interpolation, at the same time; the
 // frames equal those of sequential calls bit for bit.

@@ -50,11 +50,7 @@ public:
                   std::vector<Rigid_motion>& motions) const
   {
     const int m = static_cast<int>(patches.size());
-    motions.assign(m, Rigid_motion());
-    if(m < 2)
-      return;
-    const std::vector<internal::Overlap_moments> moments = internal::overlap_moments(patches, overlaps);
-    internal::spanning_tree_registration(overlaps, moments, motions);
+    const std::vector<internal::Overlap_moments> moments = internal::start_registration(patches, overlaps, true, motions);
     for(int sweep = 0; sweep < m_sweeps; ++sweep)
     {
       double change = 0;

@@ -31,10 +31,7 @@ public:
   void operator()(const std::vector<const Point_matrix*>& patches, const std::vector<Patch_overlap>& overlaps,
                   std::vector<Rigid_motion>& motions) const
   {
-    motions.assign(patches.size(), Rigid_motion());
-    if(patches.size() < 2)
-      return;
-    internal::spanning_tree_registration(overlaps, internal::overlap_moments(patches, overlaps), motions);
+    internal::start_registration(patches, overlaps, true, motions);
   }
 };
 

@@ -63,12 +63,10 @@ public:
                   std::vector<Rigid_motion>& motions) const
   {
     const int m = static_cast<int>(patches.size());
-    motions.assign(m, Rigid_motion());
+    const std::vector<internal::Overlap_moments> moments =
+      internal::start_registration(patches, overlaps, m_start == Registration_start::Spanning_tree, motions);
     if(m < 2)
       return;
-    const std::vector<internal::Overlap_moments> moments = internal::overlap_moments(patches, overlaps);
-    if(m_start == Registration_start::Spanning_tree)
-      internal::spanning_tree_registration(overlaps, moments, motions);
 
     // The default 6 patches get fixed-size matrices; other small nodes use stack matrices
     // of bounded size; larger ones fall back to the heap.

@@ -96,6 +96,22 @@ inline void spanning_tree_registration(const std::vector<Patch_overlap>& overlap
   }
 }
 
+/// The start of every registration: `motions` becomes one identity per patch; for two or
+/// more patches, returns the moments of every overlap, after the sequential spanning-tree
+/// fit of the motions when `spanning_tree_start`. (Fewer patches: nothing to register.)
+inline std::vector<Overlap_moments> start_registration(const std::vector<const Point_matrix*>& patches,
+                                                       const std::vector<Patch_overlap>& overlaps,
+                                                       bool spanning_tree_start, std::vector<Rigid_motion>& motions)
+{
+  motions.assign(patches.size(), Rigid_motion());
+  if(patches.size() < 2)
+    return {};
+  std::vector<Overlap_moments> moments = overlap_moments(patches, overlaps);
+  if(spanning_tree_start)
+    spanning_tree_registration(overlaps, moments, motions);
+  return moments;
+}
+
 } // namespace internal
 } // namespace Shape_interpolation
 
