@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 //
-// Helpers shared by the test suites: the generated tube -> helix pair and distances
-// between point matrices.
+// Helpers shared by the test suites: the mesh types, the generated tube -> helix pair and
+// distances between point matrices.
 
 #ifndef SHAPE_INTERPOLATION_TEST_HELPERS_H
 #define SHAPE_INTERPOLATION_TEST_HELPERS_H
@@ -10,9 +10,17 @@
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
 #include <vector>
 
 namespace test_helpers {
+
+/// The kernel and mesh most suites run on.
+typedef CGAL::Simple_cartesian<double> K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef Shape_interpolation::Point_matrix Point_matrix;
 
 /// Bounding-box diagonal of the rows of `x`.
 inline double diagonal_of(const Shape_interpolation::Point_matrix& x)

@@ -6,6 +6,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "Test_helpers.h"
+
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Metrics.h>
@@ -69,14 +71,7 @@ std::vector<Mesh> torus_pair(double bend1, double bend2)
 /// A straight tube and the same tube wound into `turns` helix turns.
 std::vector<Mesh> tube_pair(int segments, int rings, double turns)
 {
-  std::vector<Mesh> poses(2);
-  SI::Tube_parameters p;
-  p.segments = segments;
-  p.rings = rings;
-  SI::make_tube(poses[0], p);
-  p.helix_turns = turns;
-  SI::make_tube(poses[1], p);
-  return poses;
+  return test_helpers::tube_and_helix<Mesh>(segments, rings, turns);
 }
 
 /// The dense Jacobian of `intrinsic_residuals()` from the analytic gradients.

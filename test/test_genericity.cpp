@@ -40,12 +40,11 @@ namespace SIP = Shape_interpolation::parameters;
 
 namespace {
 
-typedef CGAL::Simple_cartesian<double> K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-typedef SI::Point_matrix Point_matrix;
-
 using test_helpers::diagonal_of;
+using test_helpers::K;
 using test_helpers::max_distance;
+using test_helpers::Mesh;
+using test_helpers::Point_matrix;
 
 std::vector<Mesh> tube_and_helix() { return test_helpers::tube_and_helix<Mesh>(10, 30); }
 

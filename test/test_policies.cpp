@@ -23,9 +23,6 @@
 #include <Shape_interpolation/Cholmod_solver_traits.h>
 #endif
 
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
-
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
@@ -40,13 +37,12 @@ namespace SIP = Shape_interpolation::parameters;
 
 namespace {
 
-typedef CGAL::Simple_cartesian<double> K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-typedef SI::Point_matrix Point_matrix;
 typedef SI::Default_solver_traits Solver;
 
 using test_helpers::diagonal_of;
 using test_helpers::max_distance;
+using test_helpers::Mesh;
+using test_helpers::Point_matrix;
 
 std::vector<Mesh> tube_and_helix() { return test_helpers::tube_and_helix<Mesh>(); }
 

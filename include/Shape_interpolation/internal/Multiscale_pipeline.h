@@ -139,10 +139,11 @@ public:
     m_hierarchy = Patch_hierarchy(m_connectivity, patches_per_node, seed);
     const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
     m_slot.assign(nodes.size(), -1);
+    std::vector<int> inner_nodes; // node of every inner node
     for(std::size_t n = 0; n < nodes.size(); ++n)
     {
       const Patch_node& node = nodes[n];
-      std::vector<int>& list = node.children.empty() ? m_leaf_nodes : m_inner_nodes;
+      std::vector<int>& list = node.children.empty() ? m_leaf_nodes : inner_nodes;
       m_slot[n] = static_cast<int>(list.size());
       list.push_back(static_cast<int>(n));
       if(!node.children.empty())
@@ -155,9 +156,9 @@ public:
     m_leaves.resize(m_leaf_nodes.size());
     for_each_index<ConcurrencyTag>(m_leaf_nodes.size(),
                                    [&](std::size_t i) { m_leaves[i] = make_leaf_plan(nodes[m_leaf_nodes[i]]); });
-    m_inner.resize(m_inner_nodes.size());
-    for_each_index<ConcurrencyTag>(m_inner_nodes.size(),
-                                   [&](std::size_t i) { m_inner[i] = make_inner_node(nodes, nodes[m_inner_nodes[i]]); });
+    m_inner.resize(inner_nodes.size());
+    for_each_index<ConcurrencyTag>(inner_nodes.size(),
+                                   [&](std::size_t i) { m_inner[i] = make_inner_node(nodes, nodes[inner_nodes[i]]); });
     m_timings.splitting_ms = clock.lap();
     m_systems.resize(m_inner.size());
     for_each_index<ConcurrencyTag>(m_inner.size(),
@@ -437,7 +438,6 @@ private:
   Patch_hierarchy m_hierarchy;
   std::vector<int> m_slot;        // index into m_leaves or m_inner
   std::vector<int> m_leaf_nodes;  // node of every leaf plan
-  std::vector<int> m_inner_nodes; // node of every inner node
   std::vector<std::vector<int> > m_levels; // inner nodes by level
   std::vector<Leaf_plan> m_leaves;
   std::vector<Inner_node> m_inner;
