@@ -61,6 +61,21 @@ if(SHAPE_INTERPOLATION_WITH_TBB)
   endif()
 endif()
 
+# TinyGLTF, optional: IO/Write_gltf.h (animated .glb export) in shape_interpolate and the
+# tests. Debian's libtinygltf-dev is a shared library holding the implementation.
+option(SHAPE_INTERPOLATION_WITH_TINYGLTF "Build the glTF (.glb) export when TinyGLTF is found" ON)
+if(SHAPE_INTERPOLATION_WITH_TINYGLTF)
+  find_package(TinyGLTF QUIET)
+  if(TARGET TinyGLTF::TinyGLTF)
+    message(STATUS "TinyGLTF: found, .glb export is built and tested")
+    add_library(shape_interpolation_tinygltf INTERFACE)
+    target_link_libraries(shape_interpolation_tinygltf INTERFACE TinyGLTF::TinyGLTF)
+    target_compile_definitions(shape_interpolation_tinygltf INTERFACE SHAPE_INTERPOLATION_HAS_TINYGLTF)
+  else()
+    message(STATUS "TinyGLTF: not found (install libtinygltf-dev); no .glb export")
+  endif()
+endif()
+
 # Warnings for our own targets, and the sanitizers when SHAPE_INTERPOLATION_SANITIZE or
 # SHAPE_INTERPOLATION_SANITIZE_THREAD is on.
 function(shape_interpolation_warnings target)
@@ -112,4 +127,10 @@ if(SHAPE_INTERPOLATION_BUILD_TESTS)
 endif()
 if(SHAPE_INTERPOLATION_BUILD_FUZZER)
   add_subdirectory(test/fuzz)
+endif()
+
+# The Doxygen manual (target doc, not built by default; needs doxygen and graphviz).
+option(SHAPE_INTERPOLATION_BUILD_DOC "Add the target doc, the Doxygen manual, when Doxygen is found" ON)
+if(SHAPE_INTERPOLATION_BUILD_DOC)
+  add_subdirectory(doc)
 endif()

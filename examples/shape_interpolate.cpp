@@ -3,11 +3,16 @@
 //
 // shape_interpolate: the command-line front end of Shape_interpolation.
 // Reads k >= 2 poses (OBJ, OFF, PLY) with identical combinatorics, writes interpolated
-// frames; `--demo DIR` runs the built-in tube -> 3-turn helix example without input files.
+// frames, optionally along a key-frame path (`--keys`) and as one animated glTF binary
+// (`--glb`); `--demo DIR` runs the built-in tube -> 3-turn helix example without input files.
 
 #include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/Key_frame_path.h>
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+#include <Shape_interpolation/IO/Write_gltf.h>
+#endif
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -17,12 +22,14 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -45,8 +52,16 @@ const char* const usage =
   "       shape_interpolate --demo DIR\n"
   "  --t T                 two poses: weights (1-T, T); T outside [0,1] extrapolates\n"
   "  --weights w1,...,wk   any number of poses (sum 1)\n"
-  "  --frames N            N frames with T = 0, 1/(N-1), ..., 1 (two poses)\n"
-  "  -o OUT                output file (.off/.obj/.ply); with --frames a pattern with %d\n"
+  "  --frames N            N frames with T = 0, 1/(N-1), ..., 1 (two poses); with --keys\n"
+  "                        N frames evenly spaced over the key times (default 30)\n"
+  "  --keys FILE           frames along a key-frame path, one key per line:\n"
+  "                        'time w1 ... wk' (k poses; whitespace or commas, # comments)\n"
+  "  --key-interpolation M linear or catmull-rom (default) between the keys\n"
+  "  -o OUT                output file (.off/.obj/.ply); with --frames or --keys a\n"
+  "                        pattern with %d\n"
+  "  --glb FILE.glb        also write the frames as one animated glTF 2.0 binary (morph\n"
+  "                        targets, a step animation; frame times from the keys, else\n"
+  "                        1/24 s apart); -o is then optional\n"
   "  --seed S              hierarchy seed (default 0)\n"
   "  --patches M           patches per node (default 6)\n"
   "  --sweeps K            registration sweeps (default 4)\n"
@@ -55,20 +70,27 @@ const char* const usage =
   "                        refinement iterations (default: the method's own)\n"
   "  --timings             print one JSON object on stdout: stage times (ms) and, per\n"
   "                        frame, the intrinsic energy E and error quantiles\n"
-  "  --demo DIR            tube -> 3-turn helix demo: frames and an error table\n"
+  "  --demo DIR            tube -> 3-turn helix demo: frames, an error table and, with\n"
+  "                        TinyGLTF, DIR/helix.glb\n"
   "  -h, --help            this text\n";
 
 struct Options
 {
   std::vector<std::string> poses;
   std::vector<double> weights;
-  bool has_t = false, has_weights = false, timings = false;
+  bool has_t = false, has_weights = false, timings = false, has_key_interpolation = false;
   double t = 0.5;
   int frames = 0, patches = 6, sweeps = 4, refinement_iterations = -1;
   SI::Refinement_method refinement = SI::Selectable_refinement::default_method;
+  SI::Key_interpolation key_interpolation = SI::Key_interpolation::Catmull_rom;
   unsigned int seed = 0;
-  std::string output, demo;
+  std::string output, demo, keys, glb;
 };
+
+// Frames made along --keys without --frames.
+const int default_key_frames = 30;
+// Seconds between frames in --glb without --keys.
+const double glb_frames_per_second = 24;
 
 double parse_number(const std::string& option, const std::string& text)
 {
@@ -103,6 +125,14 @@ SI::Refinement_method parse_refinement(const std::string& option, const std::str
     if(text == SI::refinement_method_name(m))
       return m;
   throw Usage_error(option + " expects none, wedge, gauss-newton or wedge+gauss-newton, got '" + text + "'");
+}
+
+SI::Key_interpolation parse_key_interpolation(const std::string& option, const std::string& text)
+{
+  for(SI::Key_interpolation m : {SI::Key_interpolation::Linear, SI::Key_interpolation::Catmull_rom})
+    if(text == SI::key_interpolation_name(m))
+      return m;
+  throw Usage_error(option + " expects linear or catmull-rom, got '" + text + "'");
 }
 
 Options parse(int argc, char** argv)
@@ -150,6 +180,15 @@ Options parse(int argc, char** argv)
       o.refinement_iterations = static_cast<int>(parse_integer(a, value(i), 0, 1000000));
     else if(a == "--timings")
       o.timings = true;
+    else if(a == "--keys")
+      o.keys = value(i);
+    else if(a == "--key-interpolation")
+    {
+      o.key_interpolation = parse_key_interpolation(a, value(i));
+      o.has_key_interpolation = true;
+    }
+    else if(a == "--glb")
+      o.glb = value(i);
     else if(a == "--demo")
       o.demo = value(i);
     else if(!a.empty() && a[0] == '-' && a.size() > 1)
@@ -165,15 +204,26 @@ Options parse(int argc, char** argv)
   }
   if(o.poses.size() < 2)
     throw Usage_error("at least two pose files are needed");
-  if(o.has_t + o.has_weights + (o.frames > 0) > 1)
-    throw Usage_error("--t, --weights and --frames exclude each other");
-  if((o.has_t || o.frames > 0) && o.poses.size() != 2)
-    throw Usage_error("--t and --frames need exactly two poses; use --weights");
+  const bool has_keys = !o.keys.empty();
+  if(o.has_t + o.has_weights + has_keys > 1 || (o.frames > 0 && (o.has_t || o.has_weights)))
+    throw Usage_error("--t, --weights, --frames and --keys exclude each other (except --frames with --keys)");
+  if((o.has_t || (o.frames > 0 && !has_keys)) && o.poses.size() != 2)
+    throw Usage_error("--t and --frames need exactly two poses; use --weights or --keys");
+  if(o.has_key_interpolation && !has_keys)
+    throw Usage_error("--key-interpolation needs --keys");
+  if(!o.glb.empty())
+  {
+#ifndef SHAPE_INTERPOLATION_HAS_TINYGLTF
+    throw Usage_error("--glb: this shape_interpolate was built without TinyGLTF (libtinygltf-dev)");
+#endif
+    if(fs::path(o.glb).extension() != ".glb")
+      throw Usage_error(o.glb + ": the --glb output must end in .glb");
+  }
   if(o.has_weights && o.weights.size() != o.poses.size())
     throw Usage_error("--weights has " + std::to_string(o.weights.size()) + " values for " +
                       std::to_string(o.poses.size()) + " poses");
-  if(o.output.empty() && !o.timings)
-    throw Usage_error("nothing to do: give -o OUT or --timings");
+  if(o.output.empty() && !o.timings && o.glb.empty())
+    throw Usage_error("nothing to do: give -o OUT, --glb FILE.glb or --timings");
   return o;
 }
 
@@ -249,7 +299,7 @@ void check_frame_pattern(const std::string& pattern)
     i = j;
   }
   if(conversions != 1 || pattern.size() > 4000)
-    throw Usage_error(pattern + ": with --frames, -o must contain exactly one %d");
+    throw Usage_error(pattern + ": with --frames or --keys, -o must contain exactly one %d");
 }
 
 // Writes all frames to temporary files beside their targets, then renames them: on any
@@ -267,16 +317,31 @@ public:
   }
   void add(const Mesh& mesh, const std::string& path)
   {
-    const fs::path target(path);
-    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    std::error_code ec;
-    if(!fs::is_directory(dir, ec))
-      throw SI::Invalid_input(path + ": the output folder does not exist");
-    const std::string tmp = (dir / (".tmp-" + target.filename().string() + target.extension().string())).string();
-    m_pending.push_back({tmp, path});
+    const std::string tmp = temporary(path);
     if(!CGAL::IO::write_polygon_mesh(tmp, mesh, CGAL::parameters::stream_precision(17)))
       throw SI::Invalid_input(path + ": cannot be written");
   }
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+  // One animated .glb of `frames` at `times` (seconds).
+  void add_glb(const std::vector<std::array<int, 3> >& faces, const std::vector<SI::Point_matrix>& frames,
+               const std::vector<double>& times, const std::string& path)
+  {
+    std::ofstream out(temporary(path), std::ios::out | std::ios::binary | std::ios::trunc);
+    if(!out)
+      throw SI::Invalid_input(path + ": cannot be written");
+    try
+    {
+      SI::write_glb(out, faces, frames, times);
+    }
+    catch(const SI::Invalid_input& e)
+    {
+      throw SI::Invalid_input(path + ": " + e.what());
+    }
+    out.close();
+    if(!out)
+      throw SI::Invalid_input(path + ": cannot be written");
+  }
+#endif
   void commit()
   {
     for(const auto& f : m_pending)
@@ -290,6 +355,19 @@ public:
   }
 
 private:
+  // The temporary file written for `path`, registered for the rename or the clean-up.
+  std::string temporary(const std::string& path)
+  {
+    const fs::path target(path);
+    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    std::error_code ec;
+    if(!fs::is_directory(dir, ec))
+      throw SI::Invalid_input(path + ": the output folder does not exist");
+    const std::string tmp = (dir / (".tmp-" + target.filename().string() + target.extension().string())).string();
+    m_pending.push_back({tmp, path});
+    return tmp;
+  }
+
   std::vector<std::pair<std::string, std::string> > m_pending;
 };
 
@@ -369,10 +447,12 @@ int run_demo(const Options& o)
   writer.add(poses[0], (fs::path(o.demo) / "pose_tube.obj").string());
   writer.add(poses[1], (fs::path(o.demo) / "pose_helix.obj").string());
   int index = 0;
+  std::vector<SI::Point_matrix> frames;
   for(double t : {0.0, 0.25, 0.5, 0.75, 1.0})
   {
     const std::vector<double> w{1 - t, t};
     const SI::Point_matrix x = interpolation.interpolate(w);
+    frames.push_back(x);
     Mesh frame = poses[0];
     for(Mesh::Vertex_index v : vertices(frame))
       frame.point(v) = Point(x(v.idx(), 0), x(v.idx(), 1), x(v.idx(), 2));
@@ -380,8 +460,16 @@ int run_demo(const Options& o)
               SI::intrinsic_errors(interpolation, w, interpolation.linear_blend(w)));
     writer.add(frame, frame_path((fs::path(o.demo) / "frame_%d.obj").string(), index++));
   }
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+  // The same frames as one animation, 0.5 s each.
+  writer.add_glb(interpolation.connectivity().faces(), frames, {0.0, 0.5, 1.0, 1.5, 2.0},
+                 (fs::path(o.demo) / "helix.glb").string());
+#endif
   writer.commit();
   std::printf("Frames written to %s/frame_0.obj .. frame_4.obj (t = 0, 0.25, 0.5, 0.75, 1)\n", o.demo.c_str());
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+  std::printf("Animation (glTF 2.0, 0.5 s per frame) written to %s/helix.glb\n", o.demo.c_str());
+#endif
   return 0;
 }
 
@@ -390,14 +478,35 @@ int run(const Options& o)
   if(!o.output.empty())
   {
     check_output_extension(o.output);
-    if(o.frames > 0)
+    if(o.frames > 0 || !o.keys.empty())
       check_frame_pattern(o.output);
   }
+  // The key file first: its errors name a line and cost no interpolation.
+  std::unique_ptr<SI::Key_frame_path> path;
+  std::vector<double> times; // seconds of the frames in the .glb
+  if(!o.keys.empty())
+  {
+    std::error_code ec;
+    if(!fs::is_regular_file(o.keys, ec))
+      throw SI::Invalid_input(o.keys + ": no such file");
+    path.reset(new SI::Key_frame_path(SI::read_key_frame_path(o.keys, o.key_interpolation)));
+    if(path->number_of_weights() != o.poses.size())
+      throw SI::Invalid_input(o.keys + ": the keys have " + std::to_string(path->number_of_weights()) +
+                              " weights for " + std::to_string(o.poses.size()) + " poses");
+    if(!o.glb.empty() && path->first_time() < 0)
+      throw SI::Invalid_input(o.keys + ": the first key time is negative; --glb needs times >= 0 (seconds)");
+  }
   std::vector<Mesh> poses;
-  for(const std::string& path : o.poses)
-    poses.push_back(read_pose(path));
+  for(const std::string& p : o.poses)
+    poses.push_back(read_pose(p));
   std::vector<std::vector<double> > frames;
-  if(o.frames > 0)
+  if(path)
+  {
+    const std::size_t n = static_cast<std::size_t>(o.frames > 0 ? o.frames : default_key_frames);
+    times = path->sample_times(n);
+    frames = path->sample(n);
+  }
+  else if(o.frames > 0)
     for(int i = 0; i < o.frames; ++i)
     {
       const double t = static_cast<double>(i) / (o.frames - 1);
@@ -432,6 +541,7 @@ int run(const Options& o)
   Frame_writer writer;
   std::vector<SI::Frame_timings> timings;
   std::vector<std::string> errors;
+  std::vector<SI::Point_matrix> points; // the frames, for --glb
   for(std::size_t f = 0; f < frames.size(); ++f)
   {
     Mesh frame = poses[0];
@@ -443,8 +553,15 @@ int run(const Options& o)
     if(o.timings)
       errors.push_back(json_errors(SI::intrinsic_errors(*interpolation, frames[f], x)));
     if(!o.output.empty())
-      writer.add(frame, o.frames > 0 ? frame_path(o.output, static_cast<int>(f)) : o.output);
+      writer.add(frame, o.frames > 0 || path ? frame_path(o.output, static_cast<int>(f)) : o.output);
+    if(!o.glb.empty())
+      points.push_back(x);
   }
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+  if(!o.glb.empty())
+    writer.add_glb(interpolation->connectivity().faces(), points,
+                   path ? times : SI::evenly_spaced_frame_times(points.size(), glb_frames_per_second), o.glb);
+#endif
   writer.commit();
   if(o.timings)
   {

@@ -5,12 +5,15 @@ find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 
 add_executable(test_shape_interpolation test_main.cpp test_interpolation.cpp test_gauss_newton.cpp
   test_wedge_refinement.cpp test_policies.cpp test_robustness.cpp test_metrics.cpp
-  test_genericity.cpp)
+  test_genericity.cpp test_shape_space.cpp test_animation.cpp)
 target_link_libraries(test_shape_interpolation PRIVATE
   Shape_interpolation::Shape_interpolation Boost::unit_test_framework)
 target_compile_definitions(test_shape_interpolation PRIVATE BOOST_TEST_DYN_LINK
   SHAPE_INTERPOLATION_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
 shape_interpolation_warnings(test_shape_interpolation)
+if(TARGET shape_interpolation_tinygltf)
+  target_link_libraries(test_shape_interpolation PRIVATE shape_interpolation_tinygltf) # suite gltf_export
+endif()
 
 # OpenMesh, optional: the genericity suite then also runs on OpenMesh's TriMesh.
 option(SHAPE_INTERPOLATION_WITH_OPENMESH "Test on OpenMesh's TriMesh when OpenMesh is found" ON)
@@ -44,6 +47,13 @@ add_test(NAME concurrency COMMAND test_shape_interpolation --run_test=concurrenc
 add_test(NAME metrics COMMAND test_shape_interpolation --run_test=metrics)
 add_test(NAME genericity COMMAND test_shape_interpolation --run_test=genericity)
 add_test(NAME parallel_execution COMMAND test_shape_interpolation --run_test=parallel_execution)
+add_test(NAME extrapolation COMMAND test_shape_interpolation --run_test=extrapolation)
+add_test(NAME edge_length_scale COMMAND test_shape_interpolation --run_test=edge_length_scale)
+add_test(NAME control_polygon COMMAND test_shape_interpolation --run_test=control_polygon)
+add_test(NAME key_frames COMMAND test_shape_interpolation --run_test=key_frames)
+if(TARGET shape_interpolation_tinygltf)
+  add_test(NAME gltf_export COMMAND test_shape_interpolation --run_test=gltf_export)
+endif()
 if(TARGET shape_interpolation_cholmod)
   add_test(NAME cholmod_solver COMMAND test_shape_interpolation --run_test=cholmod_solver)
 endif()
@@ -94,6 +104,35 @@ if(TARGET shape_interpolate)
   cli_test(cli_bad_extension FAIL ERROR "must end in"
            ARGS -o ${out}/x.stl ${data}/strip_a.off ${data}/strip_b.off)
   cli_test(cli_one_pose FAIL ERROR "at least two pose files" ARGS -o ${out}/one.off ${data}/strip_a.off)
+  # Key-frame paths (--keys) and the animated glTF export (--glb).
+  cli_test(cli_keys ARGS --keys ${data}/strip.keys --frames 5 -o ${out}/key_%d.obj ${data}/strip_a.off
+           ${data}/strip_b.off OUTPUT ${out}/key_4.obj)
+  cli_test(cli_keys_default_frames ARGS --keys ${data}/strip.keys --key-interpolation linear -o ${out}/keyd_%02d.off
+           ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/keyd_29.off)
+  cli_test(cli_bad_keys FAIL ERROR "bad_line.keys: line 4: 3 weights, but the key on line 2 has 2"
+           ARGS --keys ${data}/bad_line.keys -o ${out}/badkeys_%d.off ${data}/strip_a.off ${data}/strip_b.off
+           OUTPUT ${out}/badkeys_0.off ABSENT)
+  cli_test(cli_keys_pose_count FAIL ERROR "strip.keys: the keys have 2 weights for 3 poses"
+           ARGS --keys ${data}/strip.keys -o ${out}/kpc_%d.off ${data}/strip_a.off ${data}/strip_b.off
+           ${data}/strip_a.off OUTPUT ${out}/kpc_0.off ABSENT)
+  cli_test(cli_bad_key_interpolation FAIL ERROR "linear or catmull-rom"
+           ARGS --keys ${data}/strip.keys --key-interpolation cubic -o ${out}/bki_%d.off ${data}/strip_a.off
+           ${data}/strip_b.off)
+  if(TARGET shape_interpolation_tinygltf)
+    cli_test(cli_glb_keys ARGS --keys ${data}/strip.keys --glb ${out}/strip_keys.glb ${data}/strip_a.off
+             ${data}/strip_b.off OUTPUT ${out}/strip_keys.glb)
+    cli_test(cli_glb_frames ARGS --frames 4 --glb ${out}/strip_frames.glb -o ${out}/glbf_%d.off ${data}/strip_a.off
+             ${data}/strip_b.off OUTPUT ${out}/strip_frames.glb)
+    cli_test(cli_glb_extension FAIL ERROR "must end in .glb"
+             ARGS --frames 4 --glb ${out}/strip.gltf ${data}/strip_a.off ${data}/strip_b.off)
+    cli_test(cli_glb_bad_keys FAIL ERROR "bad_line.keys: line 4"
+             ARGS --keys ${data}/bad_line.keys --glb ${out}/bad_keys.glb ${data}/strip_a.off ${data}/strip_b.off
+             OUTPUT ${out}/bad_keys.glb ABSENT)
+    cli_test(cli_demo_glb ARGS --demo ${out}/demo_glb OUTPUT ${out}/demo_glb/helix.glb)
+  else()
+    cli_test(cli_glb_unavailable FAIL ERROR "without TinyGLTF"
+             ARGS --frames 4 --glb ${out}/strip.glb ${data}/strip_a.off ${data}/strip_b.off)
+  endif()
   # Surfaces that are not oriented manifolds: a clear error, no output.
   foreach(bad nonmanifold_edge nonmanifold_vertex repeated_vertex moebius)
     cli_test(cli_${bad} FAIL ERROR "${bad}.off: not an oriented manifold surface"
@@ -101,10 +140,45 @@ if(TARGET shape_interpolate)
   endforeach()
 endif()
 
+# render_filmstrip: a picture of two meshes (2 rows of 64 x 48 tiles, a 2-pixel separator), and
+# errors without a picture.
+if(TARGET render_filmstrip)
+  set(render_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set(render_out ${CMAKE_CURRENT_BINARY_DIR}/render_output)
+  function(render_test name)
+    cmake_parse_arguments(T "FAIL" "ERROR;SIZE;OUTPUT" "ARGS" ${ARGN})
+    string(REPLACE ";" "|" args "${T_ARGS}")
+    set(defs -DPROGRAM=$<TARGET_FILE:render_filmstrip> "-DARGS=${args}" -DOUTPUT=${T_OUTPUT} -DEXPECT_FAIL=${T_FAIL})
+    if(T_ERROR)
+      list(APPEND defs "-DEXPECT_ERROR=${T_ERROR}")
+    endif()
+    if(T_SIZE)
+      list(APPEND defs -DEXPECT_SIZE=${T_SIZE})
+    endif()
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_render_filmstrip.cmake)
+  endfunction()
+  render_test(render_filmstrip_strips SIZE 64x98 OUTPUT ${render_out}/strips.png
+              ARGS --width 64 --height 48 --columns 1 --view 20,30 --labels a,b -o ${render_out}/strips.png
+                   ${render_data}/strip_a.off ${render_data}/strip_b.off)
+  render_test(render_filmstrip_missing_file FAIL ERROR "missing.off: no such file" OUTPUT ${render_out}/missing.png
+              ARGS -o ${render_out}/missing.png ${render_data}/strip_a.off ${render_data}/missing.off)
+  render_test(render_filmstrip_bad_view FAIL ERROR "--view expects" OUTPUT ${render_out}/bad_view.png
+              ARGS --view 30 -o ${render_out}/bad_view.png ${render_data}/strip_a.off)
+endif()
+
 # Examples: a smoke test each, on their generated default input.
 if(TARGET custom_registration)
   add_test(NAME example_custom_registration COMMAND custom_registration)
   set_tests_properties(example_custom_registration PROPERTIES PASS_REGULAR_EXPRESSION "incremental \\(custom\\)")
+endif()
+if(TARGET shape_space)
+  add_test(NAME example_shape_space COMMAND shape_space --grid 4 -o ${CMAKE_CURRENT_BINARY_DIR}/shape_space_output)
+  set_tests_properties(example_shape_space PROPERTIES PASS_REGULAR_EXPRESSION "shape space of 4 poses")
+endif()
+if(TARGET constrained_scaling)
+  add_test(NAME example_constrained_scaling
+           COMMAND constrained_scaling -o ${CMAKE_CURRENT_BINARY_DIR}/constrained_scaling_output)
+  set_tests_properties(example_constrained_scaling PROPERTIES PASS_REGULAR_EXPRESSION "t = 1.00: factor 2.00")
 endif()
 
 add_test(NAME install_and_find_package

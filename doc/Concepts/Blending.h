@@ -31,10 +31,13 @@ public:
 
   /// Writes the node's coordinates into `out`, one row per node vertex
   /// (`stencil.number_of_vertices` rows, any frame).
+  /// \param system what `prepare()` returned for this node.
+  /// \param stencil the node's connectivity, the one given to `prepare()`.
   /// \param patches the children's coordinates, as given to the registration.
   /// \param motions the registration's rigid motion of every child.
   /// \param target_lengths the blended length of every edge of the mesh, by global edge
   ///        index (`Blending_row::edge`).
+  /// \param out output: the node's coordinates, one row per node vertex.
   void blend(const Node_system& system, const Shape_interpolation::Blending_stencil& stencil,
              const std::vector<const Shape_interpolation::Point_matrix*>& patches,
              const std::vector<Shape_interpolation::Rigid_motion>& motions,

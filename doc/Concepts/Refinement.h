@@ -8,7 +8,8 @@
 ///
 /// A refinement policy improves the positions the hierarchy produced towards the minimum
 /// of the intrinsic energy `intrinsic_energy()`:
-/// E(x) = (sum_e ((l_e(x) - l*_e) / l*_e)^2 + 0.25 sum_interior wrap(theta_e(x) - theta*_e)^2) / #edges.
+/// E(x) = (sum_e ((l_e(x) - l*_e) / l*_e)^2 + 0.25 sum_interior wrap(theta_e(x) - theta*_e)^2)
+/// / \#edges.
 /// `Multiscale_interpolation` prepares it once per connectivity and calls it once per frame:
 /// the hierarchy's result and the linear blend of the poses each get one iteration, and the
 /// start of lower energy then gets `iterations()` more. A policy with

@@ -4,6 +4,7 @@
 // Documentation only: this header is never included.
 
 /// \ingroup PkgShapeInterpolationConcepts
+/// \cgalConcept
 ///
 /// The sparse solver of `Length_preserving_blending` and `Edge_least_squares_blending` (the
 /// `SolverTraits` parameter of `Multiscale_interpolation`) is a model of CGAL's concept
@@ -21,10 +22,12 @@
 /// right-hand sides are solved in one call. Back-substitutions run concurrently only for
 /// Eigen's `SimplicialLDLT` and `SimplicialLLT`; any other solver's solves are serialised.
 ///
-/// Models: `Shape_interpolation::Default_solver_traits` (Eigen's `SimplicialLDLT`, default),
-/// `Shape_interpolation::Cholmod_solver_traits` (CHOLMOD's supernodal LL^T; needs
-/// SuiteSparse), any `CGAL::Eigen_solver_traits` of a direct Eigen solver. The test
-/// `concept_archetypes` plugs in a dense solver with only the members above.
+/// The test `concept_archetypes` plugs in a dense solver with only the members above.
+///
+/// \cgalHasModel `Shape_interpolation::Default_solver_traits` (Eigen's `SimplicialLDLT`, default)
+/// \cgalHasModel `Shape_interpolation::Cholmod_solver_traits` (CHOLMOD's supernodal LL^T; needs
+///               SuiteSparse)
+/// \cgalHasModel any `CGAL::Eigen_solver_traits` of a direct Eigen solver
 class SparseLinearSolver
 {
 };

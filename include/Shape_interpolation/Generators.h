@@ -26,12 +26,12 @@ namespace Shape_interpolation {
 /// turns, with the same arc length, so both poses have the same rest lengths along the axis.
 struct Tube_parameters
 {
-  int segments = 12;
-  int rings = 100;
-  double length = 10;
-  double radius = 0.1;
-  double helix_turns = 0;
-  double helix_radius = 0.4;
+  int segments = 12;         ///< vertices around the tube (at least 3)
+  int rings = 100;           ///< vertex rings along the axis (at least 2)
+  double length = 10;        ///< arc length of the axis
+  double radius = 0.1;       ///< radius of the tube
+  double helix_turns = 0;    ///< full turns of the helix; 0 for a straight tube
+  double helix_radius = 0.4; ///< radius of the helix the axis follows
 };
 
 namespace internal {

@@ -61,13 +61,27 @@ struct Intrinsic_targets
   /// Blended edge lengths, positive (see `Intrinsic_coordinates::blend()`).
   std::vector<double> edge_lengths;
   /// Blended signed dihedral angles in radians, one per interior edge. Poses are unwrapped
-  /// relative to the first pose, so the blend may leave (-pi, pi] when extrapolating.
+  /// relative to the first pose, so the blend may leave (-pi, pi] as far as the poses'
+  /// unwrapped angles do (see `Intrinsic_coordinates` for the extrapolation rule).
   std::vector<double> dihedral_angles;
 };
 
 /// \ingroup PkgShapeInterpolationRef
 /// Edge lengths and unwrapped signed dihedral angles of k poses sharing one connectivity,
 /// and their weighted blend (paper sections 3, 3.4 and 3.5).
+///
+/// Extrapolation (weights outside [0, 1], section 3.5) can produce blended values that no
+/// triangle mesh has. They are repaired by one rule, so that every frame is finite:
+/// - a blended length below `length_floor` times the edge's largest pose length is raised
+///   to it (`blend()`), so every target length is positive;
+/// - a blended dihedral angle beyond pi (or -pi) that is also beyond every pose's unwrapped
+///   angle is clamped to pi (or -pi): the wedge folds flat instead of passing through
+///   itself (`blend()`). Angles within the poses' own range are kept, so weights
+///   (0, ..., 1, ..., 0) give back every pose's angles and interpolation (weights in [0, 1])
+///   is never clamped;
+/// - three target lengths of a triangle that break the triangle inequality are repaired
+///   where a triangle is built from them, by `repaired_triangle()` (leaves, rest wedges).
+///   The targets themselves, and the energy measured against them, are left as blended.
 class Intrinsic_coordinates
 {
 public:
@@ -97,6 +111,11 @@ public:
         for(std::size_t a = 0; a < ni; ++a)
           m_angles[p][a] = m_angles[0][a] + wrap_angle(m_angles[p][a] - m_angles[0][a]);
     }
+    m_angle_range.assign(ni, {-M_PI, M_PI});
+    for(std::size_t p = 0; p < poses.size(); ++p)
+      for(std::size_t a = 0; a < ni; ++a)
+        m_angle_range[a] = {(std::min)(m_angle_range[a][0], m_angles[p][a]),
+                            (std::max)(m_angle_range[a][1], m_angles[p][a])};
     for(std::size_t e = 0; e < ne; ++e)
     {
       bool positive = false;
@@ -109,6 +128,7 @@ public:
     }
   }
 
+  /// Number of poses.
   std::size_t number_of_poses() const { return m_lengths.size(); }
   /// Edge lengths of pose `p`.
   const std::vector<double>& pose_lengths(std::size_t p) const { return m_lengths[p]; }
@@ -116,8 +136,9 @@ public:
   const std::vector<double>& pose_angles(std::size_t p) const { return m_angles[p]; }
 
   /// Blends lengths and angles with `weights` (one per pose, any real values; the caller
-  /// checks that they sum to 1). A blended length below `length_floor` times the edge's
-  /// largest pose length is raised to it, so lengths stay positive when extrapolating.
+  /// checks that they sum to 1), with the extrapolation repairs of the class description:
+  /// a blended length below `length_floor` times the edge's largest pose length is raised
+  /// to it, and a blended angle beyond +-pi and beyond every pose's angle is clamped to +-pi.
   void blend(const std::vector<double>& weights, Intrinsic_targets& out) const
   {
     const std::size_t ne = m_lengths.empty() ? 0 : m_lengths[0].size();
@@ -141,6 +162,8 @@ public:
       if(!(out.edge_lengths[e] >= floor))
         out.edge_lengths[e] = floor;
     }
+    for(std::size_t a = 0; a < ni; ++a)
+      out.dihedral_angles[a] = std::clamp(out.dihedral_angles[a], m_angle_range[a][0], m_angle_range[a][1]);
   }
 
   /// Edge lengths of positions `x`.
@@ -183,6 +206,7 @@ public:
 private:
   std::vector<std::vector<double> > m_lengths;
   std::vector<std::vector<double> > m_angles;
+  std::vector<std::array<double, 2> > m_angle_range; // [min(-pi, poses), max(pi, poses)]
 };
 
 /// \ingroup PkgShapeInterpolationRef
@@ -191,7 +215,7 @@ constexpr double dihedral_energy_weight = 0.25;
 
 /// \ingroup PkgShapeInterpolationRef
 /// The intrinsic energy of positions `x` against `targets`:
-/// E = (sum_e ((l_e - l*_e) / l*_e)^2 + 0.25 sum_interior (wrap(theta_e - theta*_e))^2) / #edges,
+/// E = (sum_e ((l_e - l*_e) / l*_e)^2 + 0.25 sum_interior (wrap(theta_e - theta*_e))^2) / \#edges,
 /// with l* and theta* the target lengths and angles. Its minimum over x is the best any
 /// interpolation of these targets can reach.
 inline double intrinsic_energy(const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,

@@ -5,7 +5,7 @@
 #define SHAPE_INTERPOLATION_METRICS_H
 
 /// \file Metrics.h
-/// Fidelity of a result against the blended intrinsic targets (paper Figs. 7-9).
+/// Fidelity of a result against the blended intrinsic targets (the paper's figures 7-9).
 
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Rigid_motion.h>
@@ -106,7 +106,7 @@ inline Intrinsic_errors intrinsic_errors(const internal::Triangle_connectivity& 
 }
 
 /// \ingroup PkgShapeInterpolationMetrics
-/// Errors of positions `x` (e.g. `interpolation.interpolate(weights)`) against the targets
+/// Errors of positions `x` (such as `interpolation.interpolate(weights)`) against the targets
 /// of `weights` for a `Multiscale_interpolation`.
 template <class Interpolation>
 Intrinsic_errors intrinsic_errors(const Interpolation& interpolation, const std::vector<double>& weights,

@@ -5,7 +5,7 @@
 #define SHAPE_INTERPOLATION_MULTISCALE_INTERPOLATION_H
 
 /// \file Multiscale_interpolation.h
-/// The multi-scale interpolation pipeline (Winkler et al. 2010) and its one-shot function.
+/// The multi-scale interpolation pipeline (Winkler, Drieseberg, Alexa and Hormann 2010) and its one-shot function.
 
 #include <Shape_interpolation/Blending/Length_preserving.h>
 #include <Shape_interpolation/Errors.h>
@@ -13,6 +13,7 @@
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Patch_hierarchy.h>
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
+#include <Shape_interpolation/Timings.h>
 #include <Shape_interpolation/Registration/Alternating_procrustes.h>
 #include <Shape_interpolation/Registration/Williams_bennamoun.h>
 #include <Shape_interpolation/internal/Face_graph_io.h>
@@ -127,13 +128,20 @@ class Multiscale_interpolation
 public:
   /// \name Types
   /// @{
+  /// The mesh type of the poses.
   typedef TriangleMesh Triangle_mesh;
+  /// The sparse solver (`SolverTraits`, or `Default_solver_traits`).
   typedef typename CGAL::Default::Get<SolverTraits, Default_solver_traits>::type Solver_traits;
+  /// The registration policy (`Registration`, or `Williams_bennamoun_registration`).
   typedef typename CGAL::Default::Get<Registration, Williams_bennamoun_registration>::type Registration_policy;
+  /// The blending policy (`Blending`, or `Length_preserving_blending<Solver_traits>`).
   typedef typename CGAL::Default::Get<Blending, Length_preserving_blending<Solver_traits> >::type Blending_policy;
+  /// The refinement policy (`Refinement`, or `Selectable_refinement`).
   typedef typename CGAL::Default::Get<Refinement, Selectable_refinement>::type Refinement_policy;
+  /// The vertex point map of the poses (`VertexPointMap`, or the mesh's internal one).
   typedef typename CGAL::Default::Lazy_get<VertexPointMap, internal::Const_vertex_point_map<TriangleMesh> >::type
     Vertex_point_map;
+  /// The point type of the poses.
   typedef typename boost::property_traits<Vertex_point_map>::value_type Point_3;
   /// @}
 
@@ -231,8 +239,41 @@ public:
   {
     check_weights(weights, number_of_poses());
     Point_matrix out;
-    m_pipeline.interpolate(weights, out, timings);
+    m_pipeline.interpolate(weights, {}, out, timings);
     return out;
+  }
+
+  /// The interpolated positions of a constrained frame (paper section 3.2 and figure 12): the
+  /// blended target length of edge e is multiplied by `edge_length_scales[e]` before the
+  /// frame is built, so a region whose edges all get the factor s grows by s while the
+  /// rest keeps its blended lengths. The factors may depend on the weights (e.g. 1 + t);
+  /// `edge_length_scales()` makes them from a property map on a mesh's edges.
+  /// \param weights one weight per pose, summing to 1, as for `interpolate()`.
+  /// \param edge_length_scales one positive, finite factor per edge, indexed as
+  ///        `connectivity()` numbers edges.
+  /// \param timings if not null, receives the times of the frame's stages.
+  /// \throws Invalid_input as `interpolate()`, or if there is not one positive, finite
+  ///         factor per edge.
+  Point_matrix interpolate_scaled(const std::vector<double>& weights, const std::vector<double>& edge_length_scales,
+                                  Frame_timings* timings = nullptr) const
+  {
+    check_weights(weights, number_of_poses());
+    check_edge_length_scales(edge_length_scales);
+    Point_matrix out;
+    m_pipeline.interpolate(weights, edge_length_scales, out, timings);
+    return out;
+  }
+
+  /// The values of `edge_scale_map` (a readable property map from the edge descriptors of
+  /// `mesh` to values convertible to `double`) indexed as `connectivity()` numbers edges,
+  /// for `interpolate_scaled()` and `targets()`. `mesh` must have the poses' faces in the
+  /// order of the first pose (typically it is a copy of it); it needs `edge(h, mesh)`
+  /// besides the graph functions listed in the class description.
+  /// \throws Invalid_input if `mesh`'s faces differ from the poses'.
+  template <class FaceGraph, class EdgeScaleMap>
+  std::vector<double> edge_length_scales(const FaceGraph& mesh, EdgeScaleMap edge_scale_map) const
+  {
+    return internal::read_edge_values(mesh, edge_scale_map, connectivity(), "the scaled mesh");
   }
 
   /// Writes the interpolated positions into `out`, which must have the poses' vertices
@@ -242,14 +283,25 @@ public:
   ///     \cgalParamDescription{the point map of `out` written to}
   ///     \cgalParamDefault{`get(CGAL::vertex_point, out)`}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{edge_length_scale}
+  ///     \cgalParamDescription{a factor per edge of `out` multiplying its blended target length
+  ///                           (see `interpolate_scaled()`); `out` must then have the poses' faces}
+  ///     \cgalParamType{a readable property map from `edge_descriptor` of `OutputMesh` to a positive `double`}
+  ///     \cgalParamDefault{no scaling}
+  ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
-  /// \throws Invalid_input as the other overload, or if `out` has another vertex count.
+  /// \throws Invalid_input as the other overloads, or if `out` has another vertex count.
   template <class OutputMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
   void interpolate(const std::vector<double>& weights, OutputMesh& out,
                    const NamedParameters& np = CGAL::parameters::default_values(),
                    Frame_timings* timings = nullptr) const
   {
-    const Point_matrix x = interpolate(weights, timings);
+    Point_matrix x;
+    if constexpr(CGAL::parameters::is_default_parameter<NamedParameters, internal_np::edge_length_scale_t>::value)
+      x = interpolate(weights, timings);
+    else
+      x = interpolate_scaled(
+        weights, edge_length_scales(out, CGAL::parameters::get_parameter(np, internal_np::edge_length_scale)), timings);
     internal::write_points(out, CGAL::parameters::choose_parameter(
                                   CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                   get(CGAL::vertex_point, out)),
@@ -264,7 +316,7 @@ public:
       check_weights(w, number_of_poses());
     std::vector<Point_matrix> frames(weights.size());
     internal::for_each_index<ConcurrencyTag>(weights.size(), [&](std::size_t i) {
-      m_pipeline.interpolate(weights[i], frames[i], nullptr);
+      m_pipeline.interpolate(weights[i], {}, frames[i], nullptr);
     });
     return frames;
   }
@@ -280,9 +332,16 @@ public:
   Intrinsic_targets targets(const std::vector<double>& weights) const
   {
     check_weights(weights, number_of_poses());
-    Intrinsic_targets t;
-    m_pipeline.intrinsic_coordinates().blend(weights, t);
-    return t;
+    return m_pipeline.targets(weights, {});
+  }
+
+  /// The targets of the constrained frame of `interpolate_scaled()`: the blended lengths
+  /// multiplied by `edge_length_scales`. \throws Invalid_input as `interpolate_scaled()`.
+  Intrinsic_targets targets(const std::vector<double>& weights, const std::vector<double>& edge_length_scales) const
+  {
+    check_weights(weights, number_of_poses());
+    check_edge_length_scales(edge_length_scales);
+    return m_pipeline.targets(weights, edge_length_scales);
   }
 
   /// The indexed connectivity the pipeline runs on.
@@ -386,6 +445,16 @@ private:
       return Alternating_procrustes_registration(sweeps);
     else
       return Registration_policy();
+  }
+
+  void check_edge_length_scales(const std::vector<double>& scales) const
+  {
+    if(scales.size() != connectivity().number_of_edges())
+      throw Invalid_input("got " + std::to_string(scales.size()) + " edge length scales for " +
+                          std::to_string(connectivity().number_of_edges()) + " edges");
+    for(std::size_t e = 0; e < scales.size(); ++e)
+      if(!(std::isfinite(scales[e]) && scales[e] > 0))
+        throw Invalid_input("the length scale of edge " + std::to_string(e) + " is not positive and finite");
   }
 
   static void check_same_combinatorics(const std::vector<std::array<int, 3> >& a,

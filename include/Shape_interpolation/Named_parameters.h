@@ -39,6 +39,7 @@ enum refinement_t { refinement };
 enum refinement_iterations_t { refinement_iterations };
 enum registration_policy_t { registration_policy };
 enum blending_policy_t { blending_policy };
+enum edge_length_scale_t { edge_length_scale };
 } // namespace internal_np
 
 /// A pack of named parameters (a `CGAL::Named_function_parameters`) whose members also
@@ -46,11 +47,20 @@ enum blending_policy_t { blending_policy };
 template <class T, class Tag, class Base = CGAL::internal_np::No_property>
 struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
+  /// The CGAL pack this one is.
   typedef CGAL::Named_function_parameters<T, Tag, Base> Cgal_pack;
+  /// This pack.
   typedef Named_function_parameters<T, Tag, Base> Self;
 
+  /// A pack of one parameter.
   Named_function_parameters(const T& v) : Cgal_pack(v) {}
+  /// The parameter `v` chained before the pack `b`.
   Named_function_parameters(const T& v, const Base& b) : Cgal_pack(v, b) {}
+
+  /// \name Chaining
+  /// Each member returns this pack with one more parameter, of the same name and meaning
+  /// as the function of `Shape_interpolation::parameters` that starts a chain.
+  /// @{
 
 #define SHAPE_INTERPOLATION_NP_MEMBER(TAG, NAME)                                   \
   template <class K>                                                               \
@@ -65,9 +75,10 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::refinement_iterations_t, refinement_iterations)
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::registration_policy_t, registration_policy)
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::blending_policy_t, blending_policy)
+  SHAPE_INTERPOLATION_NP_MEMBER(internal_np::edge_length_scale_t, edge_length_scale)
   SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::random_seed_t, random_seed)
   SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::vertex_point_t, vertex_point_map)
-  SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::geom_traits_t, geom_traits)
+  /// @}
 #undef SHAPE_INTERPOLATION_NP_MEMBER
 };
 
@@ -96,12 +107,15 @@ SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::refinement_iterations_t, refinement
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::registration_policy_t, registration_policy)
 /// A configured blending policy object (default: default-constructed).
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::blending_policy_t, blending_policy)
+/// Per-edge factors multiplying the blended target lengths of a frame (constrained
+/// interpolation, paper section 3.2 and figure 12): a readable property map from the output
+/// mesh's `edge_descriptor` to a positive, finite `double` (default: no scaling; frame
+/// functions only).
+SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::edge_length_scale_t, edge_length_scale)
 /// Seed of the random seed faces of the hierarchy (`unsigned int`, default 0).
 SHAPE_INTERPOLATION_NP_FUNCTION(CGAL::internal_np::random_seed_t, random_seed)
 /// Vertex point map of the meshes (default `get(CGAL::vertex_point, mesh)`).
 SHAPE_INTERPOLATION_NP_FUNCTION(CGAL::internal_np::vertex_point_t, vertex_point_map)
-/// Geometric traits: a CGAL kernel (default the kernel of the points).
-SHAPE_INTERPOLATION_NP_FUNCTION(CGAL::internal_np::geom_traits_t, geom_traits)
 #undef SHAPE_INTERPOLATION_NP_FUNCTION
 
 /// The empty pack: every parameter at its default.

@@ -40,8 +40,9 @@ struct Patch_node
 /// (index in `first`'s vertex list, index in `second`'s vertex list).
 struct Patch_overlap
 {
-  int first = 0;
-  int second = 0;
+  int first = 0;  ///< the first child (index among the node's children), smaller than `second`
+  int second = 0; ///< the second child
+  /// For every shared vertex: (index in `first`'s vertex list, index in `second`'s).
   std::vector<std::array<int, 2> > vertex_pairs;
 };
 
@@ -84,6 +85,8 @@ public:
     m_c = nullptr;
   }
 
+  /// All nodes, parents before children (`Patch_node::children` and `Patch_node::parent`
+  /// index this vector).
   const std::vector<Patch_node>& nodes() const { return m_nodes; }
   /// One root per face-connected component, in order of the components.
   const std::vector<int>& roots() const { return m_roots; }

@@ -18,8 +18,8 @@ namespace Shape_interpolation {
 /// A rigid motion x -> rotation * x + translation (a proper rotation, det = +1).
 struct Rigid_motion
 {
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity(); ///< the rotation, identity by default
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();   ///< the translation, zero by default
 
   /// Applies the motion to every row of `points` (one point per row).
   template <class Matrix>

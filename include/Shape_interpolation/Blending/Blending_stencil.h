@@ -17,20 +17,31 @@ namespace Shape_interpolation {
 /// edge's global index, which selects its target length.
 struct Blending_row
 {
+  ///@{
+  /// The vertices of the node edge (node-local indices).
   int i, j;
+  ///@}
+  /// The child holding the edge (its index among the node's children).
   int patch;
+  ///@{
+  /// Vertices `i` and `j` in child `patch` (child-local indices).
   int pi, pj;
+  ///@}
+  /// The global index of the edge: the index of its target length in
+  /// `Intrinsic_targets::edge_lengths`.
   int edge;
 };
 
 /// \ingroup PkgShapeInterpolationBlending
-/// All edge occurrences of one node: what eq. (1) and eq. (3) of the paper constrain.
+/// All edge occurrences of one node: what equations (1) and (3) of the paper constrain.
 /// The matrix built from it depends on connectivity only.
 struct Blending_stencil
 {
+  /// Number of vertices of the node (the rows of the blended coordinates).
   int number_of_vertices = 0;
   /// Node-local index of each child vertex: `to_node[k][pi]` for child k.
   std::vector<std::vector<int> > to_node;
+  /// Every occurrence of every node edge in every child.
   std::vector<Blending_row> rows;
 };
 

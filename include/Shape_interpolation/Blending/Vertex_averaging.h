@@ -27,6 +27,7 @@ public:
   /// What is prepared per node: one over the number of copies of every node vertex.
   struct Node_system
   {
+    /// One over the number of children holding each node vertex.
     std::vector<double> inverse_copies;
   };
 

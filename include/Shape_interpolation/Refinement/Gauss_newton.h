@@ -32,7 +32,7 @@ namespace Shape_interpolation {
 /// Refinement policy: Levenberg-Marquardt minimisation of `intrinsic_energy()`.
 ///
 /// The residuals are r_e = (l_e - l*_e) / l*_e for every edge and
-/// r_k = wrap(theta_k - theta*_k) / 2 for every interior edge, so that |r|^2 / #edges is
+/// r_k = wrap(theta_k - theta*_k) / 2 for every interior edge, so that |r|^2 / \#edges is
 /// the energy. Each iteration solves (J^T J + lambda D) dx = -J^T r, with J the analytic
 /// Jacobian (see `Intrinsic_energy_derivatives.h`) and D the diagonal of J^T J averaged
 /// over each vertex's three coordinates (so that steps do not depend on the mesh's

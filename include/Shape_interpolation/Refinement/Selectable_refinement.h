@@ -66,7 +66,7 @@ public:
   /// Relative energy decrease below which the combined method's Gauss-Newton solves stop.
   static constexpr double combined_tolerance = 1e-3;
   /// Largest mesh (vertices) on which the combined method runs Gauss-Newton solves (one
-  /// solve takes about 0.3 s at 8k vertices and 6 s at 42k vertices on one core).
+  /// solve takes about 0.3 s at 8k vertices and 10 s at 42k vertices on one core).
   static constexpr std::size_t gauss_newton_vertex_limit = 20000;
 
   /// The preprocessed data of the chosen method.
@@ -88,6 +88,7 @@ public:
   {
   }
 
+  /// The chosen method.
   Refinement_method method() const { return m_method; }
 
   /// Iterations of the chosen method (0 for `Refinement_method::None`); for the combined

@@ -42,6 +42,7 @@ public:
       throw Invalid_input("the number of registration sweeps must not be negative");
   }
 
+  /// The number of sweeps after the spanning-tree start.
   int sweeps() const { return m_sweeps; }
 
   /// Computes one rigid motion per patch (see `Williams_bennamoun_registration`).

@@ -52,7 +52,9 @@ public:
       throw Invalid_input("the number of registration sweeps must not be negative");
   }
 
+  /// The largest number of sweeps over the rotations.
   int sweeps() const { return m_sweeps; }
+  /// How the rotations are initialised.
   Registration_start start() const { return m_start; }
 
   /// Computes one rigid motion per patch. `patches[k]` holds the local coordinates of

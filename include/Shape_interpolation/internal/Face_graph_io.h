@@ -6,6 +6,7 @@
 
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/internal/Triangle_connectivity.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
@@ -70,6 +71,44 @@ void read_face_graph(const TriangleMesh& tm, VertexPointMap vpm, const std::stri
       throw Invalid_input(name + ": face " + std::to_string(faces_out.size()) + " is not a triangle");
     faces_out.push_back(tri);
   }
+}
+
+/// The values of `edge_map` (a readable property map keyed by the edge descriptors of `tm`)
+/// for the edges of `connectivity`, which must be the connectivity of `tm`'s faces (as read
+/// by `read_face_graph()`). Uses `edge(h, tm)` besides what `read_face_graph()` uses.
+template <class TriangleMesh, class EdgeMap>
+std::vector<double> read_edge_values(const TriangleMesh& tm, EdgeMap edge_map,
+                                     const Triangle_connectivity& connectivity, const std::string& name)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+  std::vector<double> values(connectivity.number_of_edges(), 0.);
+  int f = 0;
+  for(auto fd : faces(tm))
+  {
+    if(static_cast<std::size_t>(f) == connectivity.number_of_faces())
+      throw Invalid_input(name + " has more faces than the poses");
+    const std::array<int, 3>& face = connectivity.face(f);
+    const halfedge_descriptor first = halfedge(fd, tm);
+    halfedge_descriptor h = first;
+    int from = -1;
+    for(int k = 0; k < 4; ++k, h = next(h, tm)) // the first halfedge twice: its source is known then
+    {
+      const int to = static_cast<int>(get(vim, target(h, tm)));
+      if(k > 0)
+      {
+        const int side = static_cast<int>(std::find(face.begin(), face.end(), from) - face.begin());
+        if(side == 3 || face[(side + 1) % 3] != to)
+          throw Invalid_input(name + ": face " + std::to_string(f) + " differs from the poses' face");
+        values[connectivity.face_edge(f, side)] = static_cast<double>(get(edge_map, edge(h, tm)));
+      }
+      from = to;
+    }
+    ++f;
+  }
+  if(static_cast<std::size_t>(f) != connectivity.number_of_faces())
+    throw Invalid_input(name + " has fewer faces than the poses");
+  return values;
 }
 
 /// Writes `points` (one row per vertex, in the order of `vertices(tm)`) into `tm`.

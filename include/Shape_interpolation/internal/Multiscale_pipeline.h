@@ -9,6 +9,7 @@
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Patch_hierarchy.h>
 #include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/Timings.h>
 #include <Shape_interpolation/internal/Triangle_connectivity.h>
 
 #include <CGAL/tags.h>
@@ -29,25 +30,6 @@
 #include <vector>
 
 namespace Shape_interpolation {
-
-/// \ingroup PkgShapeInterpolationRef
-/// Wall-clock times of preprocessing, in milliseconds (paper Table 1).
-struct Preprocessing_timings
-{
-  double splitting_ms = 0;   ///< hierarchy, leaf plans, correspondences
-  double factorizing_ms = 0; ///< factorization of every node's blending system and the refinement's
-};
-
-/// \ingroup PkgShapeInterpolationRef
-/// Wall-clock times of one frame, in milliseconds (paper Table 1).
-struct Frame_timings
-{
-  double interpolation_ms = 0; ///< blending lengths and angles, building the leaves
-  double registration_ms = 0;  ///< multi-registration at every inner node
-  double blending_ms = 0;      ///< least-squares blending at every inner node, final placement
-  double refinement_ms = 0;    ///< start safeguard and refinement
-  double total_ms = 0;         ///< the whole frame
-};
 
 namespace internal {
 
@@ -182,13 +164,25 @@ public:
     return x;
   }
 
-  /// One frame. `weights` are already validated.
-  void interpolate(const std::vector<double>& weights, Point_matrix& out, Frame_timings* timings) const
+  /// The blended targets of `weights`, each length multiplied by `length_scales[e]`
+  /// unless `length_scales` is empty.
+  Intrinsic_targets targets(const std::vector<double>& weights, const std::vector<double>& length_scales) const
+  {
+    Intrinsic_targets targets;
+    m_intrinsic.blend(weights, targets);
+    for(std::size_t e = 0; e < length_scales.size(); ++e)
+      targets.edge_lengths[e] *= length_scales[e];
+    return targets;
+  }
+
+  /// One frame. `weights` and `length_scales` (empty, or one positive factor per edge)
+  /// are already validated.
+  void interpolate(const std::vector<double>& weights, const std::vector<double>& length_scales, Point_matrix& out,
+                   Frame_timings* timings) const
   {
     Stopwatch total, clock;
     Frame_timings t;
-    Intrinsic_targets targets;
-    m_intrinsic.blend(weights, targets);
+    const Intrinsic_targets targets = this->targets(weights, length_scales);
 
     const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
     std::vector<Point_matrix> coordinates(nodes.size());

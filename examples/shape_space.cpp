@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+//
+// shape_space: the shape space of k >= 3 poses (paper section 3.4, Fig. 5). The poses sit
+// at the corners of a regular k-gon; every point of a grid inside the polygon gets its
+// mean value coordinates as pose weights, and its frame is written.
+//
+//   shape_space [--grid N] [-o DIR] [POSE1 POSE2 POSE3 ...]
+//
+// Without poses it uses four generated ones: a tube, and the tube wound into helices of
+// half a turn, one turn and one and a half turns. It writes DIR/frame_I_J.obj for the grid
+// points (I, J) inside the polygon and DIR/weights.csv (grid point, position, weights).
+
+#include <Shape_interpolation/Control_polygon.h>
+#include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/Multiscale_interpolation.h>
+
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace SI = Shape_interpolation;
+typedef CGAL::Simple_cartesian<double> Kernel;
+typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+typedef SI::Control_polygon<Kernel> Control_polygon;
+
+namespace {
+
+std::vector<Mesh> generated_poses()
+{
+  std::vector<Mesh> poses(4);
+  SI::Tube_parameters p;
+  for(std::size_t i = 0; i < poses.size(); ++i)
+  {
+    p.helix_turns = 0.5 * static_cast<double>(i);
+    SI::make_tube(poses[i], p);
+  }
+  return poses;
+}
+
+// The corners of a regular k-gon on the unit circle, the first at the top.
+std::vector<Kernel::Point_2> regular_polygon(std::size_t k)
+{
+  std::vector<Kernel::Point_2> corners;
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    const double a = M_PI / 2 + 2 * M_PI * static_cast<double>(i) / static_cast<double>(k);
+    corners.emplace_back(std::cos(a), std::sin(a));
+  }
+  return corners;
+}
+
+int run(int grid, const std::filesystem::path& dir, std::vector<Mesh> poses)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const SI::Multiscale_interpolation<Mesh> interpolation(poses);
+  const Control_polygon polygon(regular_polygon(poses.size()));
+  const double preprocessing =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::filesystem::create_directories(dir);
+  std::ofstream csv(dir / "weights.csv");
+  csv << "i,j,x,y";
+  for(std::size_t p = 0; p < poses.size(); ++p)
+    csv << ",w" << p + 1;
+  csv << "\n";
+  Mesh frame = poses.front();
+  int written = 0;
+  const auto frames_start = std::chrono::steady_clock::now();
+  for(int i = 0; i < grid; ++i)
+    for(int j = 0; j < grid; ++j)
+    {
+      const Kernel::Point_2 q(-1 + 2. * i / (grid - 1), -1 + 2. * j / (grid - 1));
+      if(!polygon.contains(q))
+        continue;
+      const std::vector<double> w = polygon.weights(q);
+      interpolation.interpolate(w, frame);
+      const std::filesystem::path file = dir / ("frame_" + std::to_string(i) + "_" + std::to_string(j) + ".obj");
+      if(!CGAL::IO::write_polygon_mesh(file.string(), frame, CGAL::parameters::stream_precision(10)))
+        throw std::runtime_error("cannot write " + file.string());
+      csv << i << "," << j << "," << q.x() << "," << q.y();
+      for(double wp : w)
+        csv << "," << wp;
+      csv << "\n";
+      ++written;
+    }
+  const double frames = std::chrono::duration<double>(std::chrono::steady_clock::now() - frames_start).count();
+  std::cout << "shape space of " << poses.size() << " poses (" << num_vertices(poses.front()) << " vertices): "
+            << written << " frames of a " << grid << " x " << grid << " grid inside the polygon written to "
+            << dir.string() << "; preprocessing " << preprocessing << " s, " << frames / written
+            << " s per frame" << std::endl;
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  int grid = 5;
+  std::filesystem::path dir = "shape_space_output";
+  std::vector<std::string> files;
+  for(int a = 1; a < argc; ++a)
+  {
+    const std::string arg = argv[a];
+    if(arg == "--grid" && a + 1 < argc)
+      grid = std::atoi(argv[++a]);
+    else if(arg == "-o" && a + 1 < argc)
+      dir = argv[++a];
+    else if(!arg.empty() && arg[0] == '-')
+    {
+      std::cerr << "usage: shape_space [--grid N] [-o DIR] [POSE1 POSE2 POSE3 ...]" << std::endl;
+      return 2;
+    }
+    else
+      files.push_back(arg);
+  }
+  if(grid < 2 || (!files.empty() && files.size() < 3))
+  {
+    std::cerr << "shape_space: need --grid of at least 2 and at least 3 poses (or none)" << std::endl;
+    return 2;
+  }
+  try
+  {
+    std::vector<Mesh> poses;
+    if(files.empty())
+      poses = generated_poses();
+    for(const std::string& f : files)
+    {
+      poses.emplace_back();
+      if(!CGAL::IO::read_polygon_mesh(f, poses.back()))
+        throw std::runtime_error("cannot read " + f);
+    }
+    return run(grid, dir, std::move(poses));
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "shape_space: error: " << e.what() << std::endl;
+    return 1;
+  }
+}

@@ -1,0 +1,555 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+//
+// Suites `key_frames` (Key_frame_path.h: linear and Catmull-Rom paths through shape space,
+// the key-file parser) and, when TinyGLTF is available, `gltf_export` (IO/Write_gltf.h:
+// animated .glb files read back with TinyGLTF).
+
+#include <boost/test/unit_test.hpp>
+
+#include "Test_helpers.h"
+
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Key_frame_path.h>
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+#include <Shape_interpolation/IO/Write_gltf.h>
+#include <Shape_interpolation/Multiscale_interpolation.h>
+#endif
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace SI = Shape_interpolation;
+namespace fs = std::filesystem;
+
+namespace {
+
+SI::Key_frame key(double time, std::vector<double> weights)
+{
+  SI::Key_frame k;
+  k.time = time;
+  k.weights = std::move(weights);
+  return k;
+}
+
+// Four keys of three weights at non-uniform times.
+std::vector<SI::Key_frame> four_keys()
+{
+  return {key(0, {1, 0, 0}), key(0.5, {0.2, 0.8, 0}), key(2, {0, 0.3, 0.7}), key(2.25, {0.5, -0.25, 0.75})};
+}
+
+double sum(const std::vector<double>& w)
+{
+  double s = 0;
+  for(double x : w)
+    s += x;
+  return s;
+}
+
+std::vector<SI::Key_frame> parse(const std::string& text)
+{
+  std::istringstream in(text);
+  return SI::parse_key_frames(in, "test.keys");
+}
+
+// The message of the Invalid_input thrown by parsing `text` (empty if none is thrown).
+std::string parse_error(const std::string& text)
+{
+  try
+  {
+    parse(text);
+  }
+  catch(const SI::Invalid_input& e)
+  {
+    return e.what();
+  }
+  return std::string();
+}
+
+bool throws_invalid_input(const std::vector<SI::Key_frame>& keys)
+{
+  try
+  {
+    SI::Key_frame_path path(keys);
+  }
+  catch(const SI::Invalid_input&)
+  {
+    return true;
+  }
+  return false;
+}
+
+// A file name in the temporary folder unique to this process.
+std::string temporary_path(const std::string& name)
+{
+  return (fs::temp_directory_path() / ("shape_interpolation_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(key_frames)
+
+BOOST_AUTO_TEST_CASE(both_modes_reproduce_the_keys)
+{
+  for(SI::Key_interpolation mode : {SI::Key_interpolation::Linear, SI::Key_interpolation::Catmull_rom})
+  {
+    const SI::Key_frame_path path(four_keys(), mode);
+    BOOST_TEST(path.number_of_keys() == 4u);
+    BOOST_TEST(path.number_of_weights() == 3u);
+    BOOST_TEST(path.first_time() == 0.);
+    BOOST_TEST(path.last_time() == 2.25);
+    for(const SI::Key_frame& k : four_keys())
+    {
+      const std::vector<double> w = path.weights_at(k.time);
+      BOOST_TEST(w == k.weights, boost::test_tools::per_element());
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(weights_sum_to_one_everywhere)
+{
+  for(SI::Key_interpolation mode : {SI::Key_interpolation::Linear, SI::Key_interpolation::Catmull_rom})
+  {
+    const SI::Key_frame_path path(four_keys(), mode);
+    for(int i = 0; i <= 1000; ++i)
+    {
+      const double t = -0.5 + 3.25 * i / 1000.0;
+      const std::vector<double> w = path.weights_at(t);
+      BOOST_TEST(w.size() == 3u);
+      BOOST_TEST(std::abs(sum(w) - 1) < 1e-12);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(linear_values_between_keys)
+{
+  const SI::Key_frame_path path({key(0, {1, 0}), key(2, {0, 1}), key(3, {0.5, 0.5})}, SI::Key_interpolation::Linear);
+  BOOST_TEST((path.interpolation() == SI::Key_interpolation::Linear));
+  std::vector<double> w = path.weights_at(0.5);
+  BOOST_TEST(w[0] == 0.75, boost::test_tools::tolerance(1e-15));
+  BOOST_TEST(w[1] == 0.25, boost::test_tools::tolerance(1e-15));
+  w = path.weights_at(2.5); // midpoint of the second segment
+  BOOST_TEST(w[0] == 0.25, boost::test_tools::tolerance(1e-15));
+  BOOST_TEST(w[1] == 0.75, boost::test_tools::tolerance(1e-15));
+}
+
+// Keys (0: 1,0), (1: 0,1), (2: 1,0): tangents of the second weight 1, 0, -1; at t = 0.5
+// h00 = h01 = 0.5, h10 = 0.125, h11 = -0.125, so w = 0.125 + 0.5 = 0.625.
+BOOST_AUTO_TEST_CASE(catmull_rom_known_value)
+{
+  const SI::Key_frame_path path({key(0, {1, 0}), key(1, {0, 1}), key(2, {1, 0})});
+  BOOST_TEST((path.interpolation() == SI::Key_interpolation::Catmull_rom));
+  const std::vector<double> w = path.weights_at(0.5);
+  BOOST_TEST(w[1] == 0.625, boost::test_tools::tolerance(1e-15));
+  BOOST_TEST(w[0] == 0.375, boost::test_tools::tolerance(1e-15));
+  // Symmetric about t = 1.
+  BOOST_TEST(path.weights_at(1.5)[1] == 0.625, boost::test_tools::tolerance(1e-15));
+}
+
+BOOST_AUTO_TEST_CASE(catmull_rom_on_collinear_keys_is_linear)
+{
+  // Weights linear in t at non-uniform key times: w(t) = (1 - t/4, t/4 - 0.5, 0.5).
+  std::vector<SI::Key_frame> keys;
+  for(double t : {0.0, 1.0, 1.25, 3.0, 4.0})
+    keys.push_back(key(t, {1 - t / 4, t / 4 - 0.5, 0.5}));
+  const SI::Key_frame_path cubic(keys, SI::Key_interpolation::Catmull_rom);
+  const SI::Key_frame_path linear(keys, SI::Key_interpolation::Linear);
+  for(int i = 0; i <= 400; ++i)
+  {
+    const double t = 4.0 * i / 400;
+    const std::vector<double> a = cubic.weights_at(t), b = linear.weights_at(t);
+    for(int j = 0; j < 3; ++j)
+      BOOST_TEST(std::abs(a[j] - b[j]) < 1e-14);
+    BOOST_TEST(std::abs(b[0] - (1 - t / 4)) < 1e-14);
+  }
+  // Two keys: Catmull-Rom is linear too.
+  const SI::Key_frame_path two({key(1, {1, 0}), key(3, {0, 1})});
+  BOOST_TEST(two.weights_at(1.5)[1] == 0.25, boost::test_tools::tolerance(1e-14));
+}
+
+BOOST_AUTO_TEST_CASE(times_are_clamped)
+{
+  for(SI::Key_interpolation mode : {SI::Key_interpolation::Linear, SI::Key_interpolation::Catmull_rom})
+  {
+    const SI::Key_frame_path path(four_keys(), mode);
+    BOOST_TEST(path.weights_at(-10) == four_keys().front().weights, boost::test_tools::per_element());
+    BOOST_TEST(path.weights_at(1e300) == four_keys().back().weights, boost::test_tools::per_element());
+    BOOST_CHECK_THROW(path.weights_at(std::numeric_limits<double>::quiet_NaN()), SI::Invalid_input);
+    BOOST_CHECK_THROW(path.weights_at(std::numeric_limits<double>::infinity()), SI::Invalid_input);
+  }
+  const SI::Key_frame_path constant({key(5, {0.25, 0.75})});
+  BOOST_TEST(constant.weights_at(0)[1] == 0.75);
+  BOOST_TEST(constant.weights_at(7)[1] == 0.75);
+  BOOST_TEST(constant.sample(3).size() == 3u);
+}
+
+BOOST_AUTO_TEST_CASE(sampling_is_even_over_the_keys)
+{
+  SI::Key_frame_path path({key(1, {1, 0}), key(2, {0.5, 0.5}), key(3, {0, 1})}, SI::Key_interpolation::Linear);
+  const std::vector<double> times = path.sample_times(5);
+  BOOST_TEST(times.size() == 5u);
+  BOOST_TEST(times.front() == 1.);
+  BOOST_TEST(times.back() == 3.);
+  for(int i = 0; i < 5; ++i)
+    BOOST_TEST(times[i] == 1 + 0.5 * i, boost::test_tools::tolerance(1e-15));
+  const std::vector<std::vector<double> > frames = path.sample(5);
+  BOOST_TEST(frames.size() == 5u);
+  BOOST_TEST(frames[1][1] == 0.25, boost::test_tools::tolerance(1e-15));
+  BOOST_TEST(frames[4][1] == 1.);
+  BOOST_TEST(path.sample_times(1).size() == 1u);
+  BOOST_CHECK_THROW(path.sample(0), SI::Invalid_input);
+  path.set_interpolation(SI::Key_interpolation::Catmull_rom);
+  BOOST_TEST((path.interpolation() == SI::Key_interpolation::Catmull_rom));
+  BOOST_TEST(std::string(SI::key_interpolation_name(SI::Key_interpolation::Catmull_rom)) == "catmull-rom");
+  BOOST_TEST(std::string(SI::key_interpolation_name(SI::Key_interpolation::Linear)) == "linear");
+}
+
+BOOST_AUTO_TEST_CASE(parser_accepts_comments_blank_lines_and_commas)
+{
+  const std::vector<SI::Key_frame> keys = parse("# time tube helix\n"
+                                                "\n"
+                                                "0 1 0   # start\n"
+                                                "   \t\n"
+                                                "0.5, 0.75,0.25\r\n"
+                                                "+1e0\t0 , 1\n"
+                                                "#  the end");
+  BOOST_TEST(keys.size() == 3u);
+  BOOST_TEST(keys[1].time == 0.5);
+  BOOST_TEST(keys[1].weights[0] == 0.75);
+  BOOST_TEST(keys[1].weights[1] == 0.25);
+  BOOST_TEST(keys[2].time == 1.);
+  BOOST_TEST(keys[2].weights[1] == 1.);
+  // Three poses.
+  BOOST_TEST(parse("0 0.2 0.3 0.5\n2 0 0 1\n")[0].weights.size() == 3u);
+}
+
+BOOST_AUTO_TEST_CASE(parser_names_the_bad_line)
+{
+  const struct
+  {
+    const char* text;
+    const char* message;
+  } cases[] = {
+    {"0 1 0\n\n1 abc 0\n", "test.keys: line 3: 'abc' is not a number"},
+    {"# c\n0 1 0\n1 0.5\n", "test.keys: line 3: expected a time and at least 2 weights, got 2 numbers"},
+    {"0 1\n", "test.keys: line 1: expected a time and at least 2 weights, got 2 numbers"},
+    {"0 1 0\n1 0.5 0.6\n", "test.keys: line 2: the weights sum to"},
+    {"0 1 0\n# x\n1 0 0 1\n", "test.keys: line 3: 3 weights, but the key on line 1 has 2"},
+    {"0 1 0\n1 0 1\n1 0.5 0.5\n", "test.keys: line 3: time 1 is not after the previous key's time 1"},
+    {"0 1 0\n2 0 1\n1 0.5 0.5\n", "test.keys: line 3: time 1 is not after"},
+    {"0 nan 1\n", "test.keys: line 1: 'nan' is not a finite number"},
+    {"0 1 0\n1 0 inf\n", "test.keys: line 2: 'inf' is not a finite number"},
+    {"1e999 1 0\n", "test.keys: line 1: '1e999' is out of range"},
+    {"0 1 0\n1 0;1\n", "test.keys: line 2: '0;1' is not a number"},
+    {"0 1 0\n1 0 1 x\n", "test.keys: line 2: 'x' is not a number"},
+    {"# only comments\n\n", "test.keys: no keys"},
+    {"", "test.keys: no keys"},
+  };
+  for(const auto& c : cases)
+  {
+    const std::string message = parse_error(c.text);
+    BOOST_TEST_INFO("input: " << c.text);
+    BOOST_TEST(message.find(c.message) == 0, "'" << message << "' does not start with '" << c.message << "'");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(key_files)
+{
+  const std::string file = temporary_path("path.keys");
+  {
+    std::ofstream out(file);
+    out << "# test\n0 1 0\n1 0 1\n";
+  }
+  const SI::Key_frame_path path = SI::read_key_frame_path(file, SI::Key_interpolation::Linear);
+  BOOST_TEST(path.number_of_keys() == 2u);
+  BOOST_TEST(path.weights_at(0.25)[1] == 0.25);
+  {
+    std::ofstream out(file);
+    out << "0 1 0\n1 0 x\n";
+  }
+  try
+  {
+    SI::read_key_frame_path(file);
+    BOOST_ERROR("a bad key file was accepted");
+  }
+  catch(const SI::Invalid_input& e)
+  {
+    BOOST_TEST(std::string(e.what()).find(file + ": line 2: 'x'") == 0);
+  }
+  fs::remove(file);
+  BOOST_CHECK_THROW(SI::read_key_frame_path(file), SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(bad_keys_throw)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  BOOST_TEST(throws_invalid_input({}));
+  BOOST_TEST(throws_invalid_input({key(0, {1})}));                       // one weight
+  BOOST_TEST(throws_invalid_input({key(0, {1, 0}), key(1, {0, 0, 1})})); // sizes differ
+  BOOST_TEST(throws_invalid_input({key(0, {0.5, 0.6})}));                // sum 1.1
+  BOOST_TEST(throws_invalid_input({key(0, {1, 0}), key(0, {0, 1})}));    // equal times
+  BOOST_TEST(throws_invalid_input({key(1, {1, 0}), key(0, {0, 1})}));    // decreasing
+  BOOST_TEST(throws_invalid_input({key(nan, {1, 0})}));
+  BOOST_TEST(throws_invalid_input({key(0, {nan, 1})}));
+  BOOST_TEST(throws_invalid_input({key(-1e308, {1, 0}), key(1e308, {0, 1})})); // span overflows
+  BOOST_TEST(!throws_invalid_input({key(0, {0.1, 0.2, 0.7}), key(1, {1.5, -0.5, 0})}));
+  try
+  {
+    SI::Key_frame_path path({key(0, {1, 0}), key(1, {0, 1}), key(1, {0, 1})});
+    BOOST_ERROR("equal times were accepted");
+  }
+  catch(const SI::Invalid_input& e)
+  {
+    BOOST_TEST(std::string(e.what()).find("key 3:") == 0);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+
+namespace {
+
+// The float values of a float accessor, tightly packed or strided.
+std::vector<float> accessor_floats(const tinygltf::Model& model, int index)
+{
+  const tinygltf::Accessor& a = model.accessors.at(static_cast<std::size_t>(index));
+  BOOST_REQUIRE(a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT);
+  const int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
+  const tinygltf::BufferView& view = model.bufferViews.at(static_cast<std::size_t>(a.bufferView));
+  const tinygltf::Buffer& buffer = model.buffers.at(static_cast<std::size_t>(view.buffer));
+  const std::size_t stride = view.byteStride ? view.byteStride : 4u * static_cast<std::size_t>(components);
+  std::vector<float> out;
+  for(std::size_t i = 0; i < a.count; ++i)
+    for(int c = 0; c < components; ++c)
+    {
+      const std::size_t offset = view.byteOffset + a.byteOffset + i * stride + 4u * static_cast<std::size_t>(c);
+      BOOST_REQUIRE(offset + 4 <= buffer.data.size());
+      float f;
+      std::memcpy(&f, buffer.data.data() + offset, 4);
+      out.push_back(f);
+    }
+  return out;
+}
+
+tinygltf::Model load(const std::string& file)
+{
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string error, warning;
+  const bool ok = loader.LoadBinaryFromFile(&model, &error, &warning, file, tinygltf::REQUIRE_ALL);
+  BOOST_TEST(error.empty(), error);
+  BOOST_TEST(warning.empty(), warning);
+  BOOST_REQUIRE(ok);
+  return model;
+}
+
+// Five frames of a small tube -> helix interpolation.
+struct Five_frames
+{
+  Five_frames()
+  {
+    const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 16, 1);
+    const SI::Multiscale_interpolation<test_helpers::Mesh> interpolation(poses);
+    faces = interpolation.connectivity().faces();
+    const SI::Key_frame_path path({key(0, {1, 0}), key(2, {0, 1})});
+    times = path.sample_times(5);
+    frames = interpolation.interpolate_frames(path.sample(5));
+  }
+  std::vector<std::array<int, 3> > faces;
+  std::vector<SI::Point_matrix> frames;
+  std::vector<double> times;
+};
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(gltf_export)
+
+BOOST_AUTO_TEST_CASE(frames_read_back_as_morph_targets)
+{
+  const Five_frames data;
+  const std::size_t nf = data.frames.size(), nv = static_cast<std::size_t>(data.frames[0].rows());
+  const std::string file = temporary_path("frames.glb");
+  SI::write_glb(file, data.faces, data.frames, data.times);
+  const tinygltf::Model model = load(file);
+  fs::remove(file);
+
+  BOOST_TEST(model.asset.version == "2.0");
+  BOOST_REQUIRE(model.scenes.size() == 1u);
+  BOOST_REQUIRE(model.nodes.size() == 1u);
+  BOOST_TEST(model.nodes[0].mesh == 0);
+  BOOST_REQUIRE(model.meshes.size() == 1u);
+  const tinygltf::Mesh& mesh = model.meshes[0];
+  BOOST_REQUIRE(mesh.primitives.size() == 1u);
+  const tinygltf::Primitive& primitive = mesh.primitives[0];
+  BOOST_TEST(primitive.mode == TINYGLTF_MODE_TRIANGLES);
+
+  // Indices.
+  const tinygltf::Accessor& indices = model.accessors.at(static_cast<std::size_t>(primitive.indices));
+  BOOST_TEST(indices.count == 3 * data.faces.size());
+  BOOST_TEST(indices.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+  {
+    const tinygltf::BufferView& view = model.bufferViews.at(static_cast<std::size_t>(indices.bufferView));
+    const tinygltf::Buffer& buffer = model.buffers.at(static_cast<std::size_t>(view.buffer));
+    for(std::size_t i = 0; i < indices.count; ++i)
+    {
+      std::uint32_t v;
+      std::memcpy(&v, buffer.data.data() + view.byteOffset + indices.byteOffset + 4 * i, 4);
+      BOOST_REQUIRE(v == static_cast<std::uint32_t>(data.faces[i / 3][i % 3]));
+    }
+  }
+
+  // Base positions with exact bounds, unit normals.
+  const int position = primitive.attributes.at("POSITION");
+  const tinygltf::Accessor& base_accessor = model.accessors.at(static_cast<std::size_t>(position));
+  BOOST_TEST(base_accessor.count == nv);
+  BOOST_TEST(base_accessor.type == TINYGLTF_TYPE_VEC3);
+  const std::vector<float> base = accessor_floats(model, position);
+  BOOST_REQUIRE(base_accessor.minValues.size() == 3u);
+  BOOST_REQUIRE(base_accessor.maxValues.size() == 3u);
+  for(int c = 0; c < 3; ++c)
+  {
+    float lo = base[static_cast<std::size_t>(c)], hi = lo;
+    for(std::size_t v = 0; v < nv; ++v)
+    {
+      lo = std::min(lo, base[3 * v + static_cast<std::size_t>(c)]);
+      hi = std::max(hi, base[3 * v + static_cast<std::size_t>(c)]);
+    }
+    BOOST_TEST(base_accessor.minValues[static_cast<std::size_t>(c)] == static_cast<double>(lo));
+    BOOST_TEST(base_accessor.maxValues[static_cast<std::size_t>(c)] == static_cast<double>(hi));
+  }
+  const std::vector<float> normals = accessor_floats(model, primitive.attributes.at("NORMAL"));
+  BOOST_REQUIRE(normals.size() == 3 * nv);
+  for(std::size_t v = 0; v < nv; ++v)
+    BOOST_TEST(std::abs(std::hypot(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]) - 1) < 1e-6);
+
+  // One morph target per frame after the first: base + displacement = the frame.
+  BOOST_REQUIRE(primitive.targets.size() == nf - 1);
+  BOOST_REQUIRE(mesh.weights.size() == nf - 1);
+  for(double w : mesh.weights)
+    BOOST_TEST(w == 0.);
+  const double scale = data.frames[0].cwiseAbs().maxCoeff() + data.frames.back().cwiseAbs().maxCoeff();
+  for(std::size_t t = 0; t + 1 < nf; ++t)
+  {
+    BOOST_REQUIRE(primitive.targets[t].count("POSITION") == 1u);
+    BOOST_TEST(primitive.targets[t].count("NORMAL") == 1u);
+    const tinygltf::Accessor& a = model.accessors.at(static_cast<std::size_t>(primitive.targets[t].at("POSITION")));
+    BOOST_TEST(a.count == nv);
+    BOOST_TEST(a.minValues.size() == 3u);
+    BOOST_TEST(a.maxValues.size() == 3u);
+    const std::vector<float> d = accessor_floats(model, primitive.targets[t].at("POSITION"));
+    double error = 0;
+    for(std::size_t v = 0; v < nv; ++v)
+      for(int c = 0; c < 3; ++c)
+      {
+        const std::size_t i = 3 * v + static_cast<std::size_t>(c);
+        BOOST_REQUIRE(d[i] >= a.minValues[static_cast<std::size_t>(c)]);
+        BOOST_REQUIRE(d[i] <= a.maxValues[static_cast<std::size_t>(c)]);
+        const float shown = base[i] + d[i];
+        error = std::max(error, std::abs(static_cast<double>(shown) - data.frames[t + 1](static_cast<Eigen::Index>(v), c)));
+      }
+    BOOST_TEST(error <= 4 * std::numeric_limits<float>::epsilon() * scale, "target " << t << ": error " << error);
+  }
+
+  // The STEP animation of the node's weights: frame i shows target i - 1 alone.
+  BOOST_REQUIRE(model.animations.size() == 1u);
+  const tinygltf::Animation& animation = model.animations[0];
+  BOOST_REQUIRE(animation.channels.size() == 1u);
+  BOOST_REQUIRE(animation.samplers.size() == 1u);
+  BOOST_TEST(animation.channels[0].target_node == 0);
+  BOOST_TEST(animation.channels[0].target_path == "weights");
+  const tinygltf::AnimationSampler& sampler = animation.samplers[static_cast<std::size_t>(animation.channels[0].sampler)];
+  BOOST_TEST(sampler.interpolation == "STEP");
+  const tinygltf::Accessor& input = model.accessors.at(static_cast<std::size_t>(sampler.input));
+  const tinygltf::Accessor& output = model.accessors.at(static_cast<std::size_t>(sampler.output));
+  BOOST_TEST(input.count == nf);
+  BOOST_TEST(output.count == nf * (nf - 1));
+  BOOST_TEST(input.minValues.size() == 1u);
+  BOOST_TEST(input.maxValues.size() == 1u);
+  const std::vector<float> times = accessor_floats(model, sampler.input);
+  for(std::size_t i = 0; i < nf; ++i)
+    BOOST_TEST(times[i] == static_cast<float>(data.times[i]));
+  BOOST_TEST(input.maxValues[0] == 2.);
+  const std::vector<float> weights = accessor_floats(model, sampler.output);
+  for(std::size_t i = 0; i < nf; ++i)
+    for(std::size_t t = 0; t + 1 < nf; ++t)
+      BOOST_TEST(weights[i * (nf - 1) + t] == (i >= 1 && t == i - 1 ? 1.f : 0.f));
+}
+
+BOOST_AUTO_TEST_CASE(one_frame_is_a_static_mesh)
+{
+  const Five_frames data;
+  std::ostringstream out(std::ios::out | std::ios::binary);
+  SI::Gltf_animation_options options;
+  options.normals = false;
+  SI::write_glb(out, data.faces, {data.frames[2]}, {0.0}, options);
+  const std::string bytes = out.str();
+  BOOST_REQUIRE(bytes.size() > 12u);
+  BOOST_TEST(bytes.compare(0, 4, "glTF") == 0);
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string error, warning;
+  BOOST_REQUIRE(loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                            reinterpret_cast<const unsigned char*>(bytes.data()),
+                                            static_cast<unsigned int>(bytes.size())));
+  BOOST_REQUIRE(model.meshes.size() == 1u);
+  BOOST_TEST(model.meshes[0].primitives[0].targets.empty());
+  BOOST_TEST(model.meshes[0].primitives[0].attributes.count("NORMAL") == 0u);
+  BOOST_TEST(model.animations.empty());
+  const std::vector<float> p = accessor_floats(model, model.meshes[0].primitives[0].attributes.at("POSITION"));
+  BOOST_TEST(p[3] == static_cast<float>(data.frames[2](1, 0)));
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_throws)
+{
+  const Five_frames data;
+  const std::vector<std::array<int, 3> >& faces = data.faces;
+  const std::vector<SI::Point_matrix>& frames = data.frames;
+  const std::vector<double>& times = data.times;
+  const std::string file = temporary_path("bad.glb");
+  auto expect_throw = [&](const std::vector<std::array<int, 3> >& f, const std::vector<SI::Point_matrix>& x,
+                          const std::vector<double>& t) {
+    BOOST_CHECK_THROW(SI::write_glb(file, f, x, t), SI::Invalid_input);
+    BOOST_TEST(!fs::exists(file));
+  };
+  expect_throw(faces, {}, {});                                 // no frames
+  expect_throw({}, frames, times);                             // no faces
+  expect_throw(faces, frames, {0, 1, 2});                      // times and frames differ in number
+  expect_throw(faces, frames, {0, 1, 1, 2, 3});                // times not increasing
+  expect_throw(faces, frames, {0, 1, 0.5, 2, 3});              // decreasing
+  expect_throw(faces, frames, {-1, 0, 1, 2, 3});               // negative
+  expect_throw(faces, frames, {0, 1, 2, 3, std::nan("")});     // not finite
+  expect_throw(faces, frames, {0, 1, 2, 3, 3 + 1e-12});        // equal as floats
+  std::vector<SI::Point_matrix> bad = frames;
+  bad[3] = bad[3].topRows(bad[3].rows() - 1);
+  expect_throw(faces, bad, times); // vertex counts differ
+  bad = frames;
+  bad[2](5, 1) = std::numeric_limits<double>::quiet_NaN();
+  expect_throw(faces, bad, times);
+  bad = frames;
+  bad[0](0, 0) = 1e39; // beyond float
+  expect_throw(faces, bad, times);
+  std::vector<std::array<int, 3> > bad_faces = faces;
+  bad_faces[4][2] = static_cast<int>(frames[0].rows());
+  expect_throw(bad_faces, frames, times);
+  bad_faces[4][2] = -1;
+  expect_throw(bad_faces, frames, times);
+  expect_throw(faces, {SI::Point_matrix(0, 3)}, {0.0});
+  // An unwritable path.
+  BOOST_CHECK_THROW(SI::write_glb(temporary_path("missing_folder/x.glb"), faces, frames, times), SI::Invalid_input);
+  BOOST_CHECK_THROW(SI::evenly_spaced_frame_times(3, 0), SI::Invalid_input);
+  const std::vector<double> t24 = SI::evenly_spaced_frame_times(3);
+  BOOST_TEST(t24[2] == 2.0 / 24);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+#endif // SHAPE_INTERPOLATION_HAS_TINYGLTF
