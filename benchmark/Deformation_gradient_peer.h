@@ -12,7 +12,7 @@
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Rigid_motion.h>
-#include <Shape_interpolation/internal/Triangle_connectivity.h>
+#include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
@@ -29,7 +29,7 @@ class Deformation_gradient_peer
 public:
   /// Preprocesses two poses of connectivity `c`: gradients, polar decompositions, and the
   /// factorization of the cotangent-weighted Poisson matrix of pose 1.
-  Deformation_gradient_peer(const Shape_interpolation::internal::Triangle_connectivity& c,
+  Deformation_gradient_peer(const Shape_interpolation::Triangle_connectivity& c,
                             const Shape_interpolation::Point_matrix& pose1, const Shape_interpolation::Point_matrix& pose2)
     : m_faces(c.number_of_faces()), m_pose1(pose1), m_pose2(pose2)
   {

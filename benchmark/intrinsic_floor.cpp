@@ -133,7 +133,7 @@ void run(const Options& o)
   const SI::Point_matrix hierarchy = interpolation.interpolate(o.weights);
   const double frame_ms = clock.lap();
   const SI::Point_matrix linear = interpolation.linear_blend(o.weights);
-  const SI::internal::Triangle_connectivity& c = interpolation.connectivity();
+  const SI::Triangle_connectivity& c = interpolation.connectivity();
   const SI::Intrinsic_targets targets = interpolation.targets(o.weights);
   const double hierarchy_energy = SI::intrinsic_energy(c, targets, hierarchy);
   const double linear_energy = SI::intrinsic_energy(c, targets, linear);

@@ -67,7 +67,7 @@ Point parse_point(const std::string& text)
 void report(const SI::Multiscale_interpolation<Mesh>& interpolation, const std::vector<double>& weight, double t,
             const SI::Point_matrix& x)
 {
-  const SI::internal::Triangle_connectivity& c = interpolation.connectivity();
+  const SI::Triangle_connectivity& c = interpolation.connectivity();
   std::vector<char> near_change(weight.size(), 0); // a vertex with a neighbour of another weight
   for(std::size_t e = 0; e < c.number_of_edges(); ++e)
   {

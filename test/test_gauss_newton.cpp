@@ -75,7 +75,7 @@ std::vector<Mesh> tube_pair(int segments, int rings, double turns)
 }
 
 /// The dense Jacobian of `intrinsic_residuals()` from the analytic gradients.
-Eigen::MatrixXd analytic_jacobian(const SI::internal::Triangle_connectivity& c, const SI::Intrinsic_targets& t,
+Eigen::MatrixXd analytic_jacobian(const SI::Triangle_connectivity& c, const SI::Intrinsic_targets& t,
                                   const Point_matrix& x)
 {
   const Eigen::Index ne = static_cast<Eigen::Index>(c.number_of_edges());
@@ -90,7 +90,7 @@ Eigen::MatrixXd analytic_jacobian(const SI::internal::Triangle_connectivity& c, 
       }
     },
     [&](int k, double, const std::array<Eigen::Vector3d, 4>& g) {
-      const SI::internal::Interior_edge& ie = c.interior_edges()[k];
+      const SI::Interior_edge& ie = c.interior_edges()[k];
       const int v[4] = {ie.i, ie.j, ie.k1, ie.k2};
       for(int p = 0; p < 4; ++p)
         for(int d = 0; d < 3; ++d)
@@ -103,7 +103,7 @@ Eigen::MatrixXd analytic_jacobian(const SI::internal::Triangle_connectivity& c, 
 /// largest Jacobian entry, separately for the edge rows and the interior-edge rows.
 std::array<double, 2> jacobian_errors(const Interpolation& interp, const Point_matrix& x)
 {
-  const SI::internal::Triangle_connectivity& c = interp.connectivity();
+  const SI::Triangle_connectivity& c = interp.connectivity();
   // Targets of x itself: residuals near 0, far from the wrap-around of the angles.
   SI::Intrinsic_targets t;
   t.edge_lengths = SI::Intrinsic_coordinates::edge_lengths(c, x);
@@ -131,7 +131,7 @@ std::array<double, 2> jacobian_errors(const Interpolation& interp, const Point_m
 /// Refines `x` with `refinement`, checking that the energy passed to the observer never
 /// increases and ends at the returned value, below the start's energy.
 double refine_checked(const Refinement& refinement, const Refinement::State& state,
-                      const SI::internal::Triangle_connectivity& c, const SI::Intrinsic_targets& t, Point_matrix& x,
+                      const SI::Triangle_connectivity& c, const SI::Intrinsic_targets& t, Point_matrix& x,
                       const std::string& name)
 {
   const double before = SI::intrinsic_energy(c, t, x);
@@ -257,7 +257,7 @@ BOOST_AUTO_TEST_CASE(same_optimum_from_both_starts)
   for(const std::vector<Mesh>& poses : pairs)
   {
     const Interpolation interp = unrefined(poses);
-    const SI::internal::Triangle_connectivity& c = interp.connectivity();
+    const SI::Triangle_connectivity& c = interp.connectivity();
     const Refinement::State state = converge.prepare(c);
     const std::vector<double> w{0.5, 0.5};
     const SI::Intrinsic_targets t = interp.targets(w);
@@ -283,7 +283,7 @@ BOOST_AUTO_TEST_CASE(embedding_targets_converge_to_zero)
   for(const std::vector<Mesh>& poses : pairs)
   {
     const Interpolation interp = unrefined(poses);
-    const SI::internal::Triangle_connectivity& c = interp.connectivity();
+    const SI::Triangle_connectivity& c = interp.connectivity();
     const Refinement::State state = converge.prepare(c);
     const SI::Intrinsic_targets t = interp.targets({1, 0});
     const Point_matrix pose = interp.pose_points()[0];
@@ -318,7 +318,7 @@ BOOST_AUTO_TEST_CASE(small_and_irregular_meshes)
   for(const std::vector<Mesh>& poses : pairs)
   {
     const Interpolation interp = unrefined(poses);
-    const SI::internal::Triangle_connectivity& c = interp.connectivity();
+    const SI::Triangle_connectivity& c = interp.connectivity();
     const Refinement::State state = refinement.prepare(c);
     const std::vector<double> w{0.5, 0.5};
     const SI::Intrinsic_targets t = interp.targets(w);
@@ -328,7 +328,7 @@ BOOST_AUTO_TEST_CASE(small_and_irregular_meshes)
 
   // Two components and a vertex in no face, built as connectivity directly.
   std::vector<std::array<int, 3> > faces{{0, 1, 2}, {0, 2, 3}, {4, 5, 6}};
-  const SI::internal::Triangle_connectivity c(8, faces);
+  const SI::Triangle_connectivity c(8, faces);
   BOOST_TEST(c.number_of_components() == 2);
   Point_matrix pose(8, 3), start(8, 3);
   pose << 0, 0, 0, 1, 0, 0, 1, 1, 0.3, 0, 1, 0, 3, 0, 0, 4, 0, 0, 3, 2, 0, 7, 7, 7;
@@ -349,7 +349,7 @@ BOOST_AUTO_TEST_CASE(concurrent_calls_match_sequential_ones)
 {
   const std::vector<Mesh> poses = tube_pair(8, 40, 2);
   const Interpolation interp = unrefined(poses);
-  const SI::internal::Triangle_connectivity& c = interp.connectivity();
+  const SI::Triangle_connectivity& c = interp.connectivity();
   const Refinement refinement(6);
   const Refinement::State state = refinement.prepare(c);
   const std::vector<double> w{0.5, 0.5};
@@ -411,7 +411,7 @@ BOOST_AUTO_TEST_CASE(invalid_input)
 
   const std::vector<Mesh> poses = torus_pair(0.0, 0.3);
   const Interpolation interp = unrefined(poses);
-  const SI::internal::Triangle_connectivity& c = interp.connectivity();
+  const SI::Triangle_connectivity& c = interp.connectivity();
   const SI::Intrinsic_targets t = interp.targets({0.5, 0.5});
   const Point_matrix start = interp.linear_blend({0.5, 0.5});
 

@@ -247,8 +247,8 @@ struct Refinement_archetype
   {
   };
   int iterations() const { return 1; }
-  State prepare(const SI::internal::Triangle_connectivity&) const { return State(); }
-  void refine(const State&, const SI::internal::Triangle_connectivity&, const SI::Intrinsic_targets&, Point_matrix&,
+  State prepare(const SI::Triangle_connectivity&) const { return State(); }
+  void refine(const State&, const SI::Triangle_connectivity&, const SI::Intrinsic_targets&, Point_matrix&,
               int) const
   {
   }

@@ -92,7 +92,7 @@ BOOST_AUTO_TEST_CASE(repair_rule)
     x << 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -apex * std::cos(a), -apex * std::sin(a);
     return x;
   };
-  const SI::internal::Triangle_connectivity c(4, {{0, 1, 2}, {1, 0, 3}});
+  const SI::Triangle_connectivity c(4, {{0, 1, 2}, {1, 0, 3}});
   const SI::Intrinsic_coordinates ic(c, {wedge(170, 1), wedge(-170, 3)});
   BOOST_TEST_REQUIRE(c.interior_edges().size() == 1u);
   const double angle0 = ic.pose_angles(0)[0], angle1 = ic.pose_angles(1)[0];

@@ -79,7 +79,7 @@ Point_matrix with_noise(const Point_matrix& x, double sigma, unsigned seed)
 }
 
 /// Refines a copy of `x` and returns it.
-Point_matrix refined(const Refinement& r, const Refinement::State& state, const SI::internal::Triangle_connectivity& c,
+Point_matrix refined(const Refinement& r, const Refinement::State& state, const SI::Triangle_connectivity& c,
                      const SI::Intrinsic_targets& targets, Point_matrix x)
 {
   r.refine(state, c, targets, x);
@@ -114,7 +114,7 @@ std::vector<int> all_vertices(std::size_t n)
 
 /// Refines `x` with `iterations` and checks: finite, E not increased, rows of vertices in
 /// no face untouched. Returns (E before, E after).
-std::array<double, 2> check_refinement(const SI::internal::Triangle_connectivity& c,
+std::array<double, 2> check_refinement(const SI::Triangle_connectivity& c,
                                        const SI::Intrinsic_targets& targets, const Point_matrix& x,
                                        int iterations, Point_matrix* out = nullptr)
 {
@@ -180,9 +180,9 @@ BOOST_AUTO_TEST_CASE(rest_wedges_have_the_target_lengths_and_angle)
   SI::make_torus(torus, 12, 8, 1, 0.3, 0.4);
   const Interpolation interp = unrefined(std::vector<Mesh>{torus, torus});
   const SI::Intrinsic_targets t = interp.targets({1, 0});
-  const SI::internal::Triangle_connectivity& c = interp.connectivity();
+  const SI::Triangle_connectivity& c = interp.connectivity();
   const Point_matrix& x = interp.pose_points()[0];
-  for(const SI::internal::Interior_edge& ie : c.interior_edges())
+  for(const SI::Interior_edge& ie : c.interior_edges())
   {
     auto length = [&](int a, int b) { return (row(x, a) - row(x, b)).norm(); };
     check_rest_wedge({length(ie.i, ie.j), length(ie.i, ie.k1), length(ie.j, ie.k1), length(ie.i, ie.k2),
@@ -223,7 +223,7 @@ BOOST_AUTO_TEST_CASE(interface_and_bad_arguments)
 
   const std::vector<Mesh> poses = tube_pair(8, 10, 1);
   const Interpolation interp = unrefined(poses);
-  const SI::internal::Triangle_connectivity& c = interp.connectivity();
+  const SI::Triangle_connectivity& c = interp.connectivity();
   const Refinement r;
   const Refinement::State state = r.prepare(c);
   // One wedge per interior edge and one triangle per face on one of the two border rings.
@@ -291,7 +291,7 @@ BOOST_AUTO_TEST_CASE(real_embedding_is_recovered)
   {
     std::vector<Mesh> poses = shape == 0 ? torus_pair() : tube_pair(12, 40, 1);
     const Interpolation interp = unrefined(poses);
-    const SI::internal::Triangle_connectivity& c = interp.connectivity();
+    const SI::Triangle_connectivity& c = interp.connectivity();
     const SI::Intrinsic_targets t = interp.targets({1, 0});
     const Point_matrix& pose = interp.pose_points()[0];
     const double mean_edge = [&] {
@@ -319,7 +319,7 @@ BOOST_AUTO_TEST_CASE(real_embedding_is_recovered)
 BOOST_AUTO_TEST_CASE(tube_to_three_turn_helix)
 {
   const Interpolation interp = unrefined(tube_pair(12, 100, 3));
-  const SI::internal::Triangle_connectivity& c = interp.connectivity();
+  const SI::Triangle_connectivity& c = interp.connectivity();
   const SI::Intrinsic_targets t = interp.targets(half);
   const Point_matrix x = interp.interpolate(half);
   const SI::Intrinsic_errors start = SI::intrinsic_errors(interp, half, x);
@@ -357,7 +357,7 @@ BOOST_AUTO_TEST_CASE(tube_to_three_turn_helix)
 BOOST_AUTO_TEST_CASE(single_triangle)
 {
   // Targets of another triangle; a vertex in no face (index 3).
-  const SI::internal::Triangle_connectivity c(4, std::vector<std::array<int, 3> >{{{0, 1, 2}}});
+  const SI::Triangle_connectivity c(4, std::vector<std::array<int, 3> >{{{0, 1, 2}}});
   SI::Intrinsic_targets t;
   t.edge_lengths = {1.5, 1.2, 0.9};
   Point_matrix x(4, 3);
@@ -372,7 +372,7 @@ BOOST_AUTO_TEST_CASE(single_triangle)
 BOOST_AUTO_TEST_CASE(two_triangles_sharing_only_a_vertex)
 {
   // Two face-connected components joined at vertex 0: one gauge (one pinned vertex).
-  const SI::internal::Triangle_connectivity c(5, std::vector<std::array<int, 3> >{{{0, 1, 2}}, {{0, 3, 4}}});
+  const SI::Triangle_connectivity c(5, std::vector<std::array<int, 3> >{{{0, 1, 2}}, {{0, 3, 4}}});
   BOOST_TEST_REQUIRE(c.number_of_components() == 2);
   BOOST_TEST(Refinement().prepare(c).number_of_components() == 1u);
   Point_matrix target(5, 3), x(5, 3);
@@ -439,7 +439,7 @@ BOOST_AUTO_TEST_CASE(two_components_and_a_lone_vertex)
         faces.push_back({f[0] + shift, f[1] + shift, f[2] + shift});
     }
   }
-  const SI::internal::Triangle_connectivity c(static_cast<std::size_t>(poses[0].rows()), faces);
+  const SI::Triangle_connectivity c(static_cast<std::size_t>(poses[0].rows()), faces);
   BOOST_TEST_REQUIRE(c.number_of_components() == 2);
   const SI::Intrinsic_coordinates coordinates(c, poses);
   SI::Intrinsic_targets t;
@@ -464,7 +464,7 @@ BOOST_AUTO_TEST_CASE(two_components_and_a_lone_vertex)
 BOOST_AUTO_TEST_CASE(two_threads_share_one_state)
 {
   const Interpolation interp = unrefined(torus_pair());
-  const SI::internal::Triangle_connectivity& c = interp.connectivity();
+  const SI::Triangle_connectivity& c = interp.connectivity();
   const Refinement r(5);
   const Refinement::State state = r.prepare(c);
   const std::vector<double> w1{0.7, 0.3}, w2{0.2, 0.8};

@@ -30,13 +30,13 @@ public:
   int iterations() const;
 
   /// Builds the state for `c` (preprocessing: analyse and factor what can be).
-  State prepare(const Shape_interpolation::internal::Triangle_connectivity& c) const;
+  State prepare(const Shape_interpolation::Triangle_connectivity& c) const;
 
   /// Improves `x` (one row per vertex of `c`) in place with at most `iterations` iterations
   /// (`iterations <= 0`: no change). Postconditions: `intrinsic_energy(c, targets, x)` did
   /// not increase, `x` is finite, rows of vertices in no face are unchanged. Must be safe
   /// to call concurrently from several threads with the same `state`.
-  void refine(const State& state, const Shape_interpolation::internal::Triangle_connectivity& c,
+  void refine(const State& state, const Shape_interpolation::Triangle_connectivity& c,
               const Shape_interpolation::Intrinsic_targets& targets, Shape_interpolation::Point_matrix& x,
               int iterations) const;
 };

@@ -8,7 +8,7 @@
 /// Edge lengths and signed dihedral angles of poses, their weighted blend and its repair.
 
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/internal/Triangle_connectivity.h>
+#include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <Eigen/Dense>
 
@@ -55,7 +55,7 @@ inline double wrap_angle(double a)
 
 /// \ingroup PkgShapeInterpolationRef
 /// The intrinsic targets of one frame: a blended length per edge and a blended dihedral
-/// angle per interior edge (indexed as `internal::Triangle_connectivity` numbers them).
+/// angle per interior edge (indexed as `Triangle_connectivity` numbers them).
 struct Intrinsic_targets
 {
   /// Blended edge lengths, positive (see `Intrinsic_coordinates::blend()`).
@@ -96,7 +96,7 @@ public:
   /// fold going from +179 to -179 degrees does not blend through 0.
   /// \throws Invalid_input if an edge has zero length in every pose (no relative length
   ///         error, and no target length, can be defined for it).
-  Intrinsic_coordinates(const internal::Triangle_connectivity& connectivity,
+  Intrinsic_coordinates(const Triangle_connectivity& connectivity,
                         const std::vector<Point_matrix>& poses)
   {
     const std::size_t ne = connectivity.number_of_edges();
@@ -167,7 +167,7 @@ public:
   }
 
   /// Edge lengths of positions `x`.
-  static std::vector<double> edge_lengths(const internal::Triangle_connectivity& c,
+  static std::vector<double> edge_lengths(const Triangle_connectivity& c,
                                           const Point_matrix& x)
   {
     std::vector<double> l(c.number_of_edges());
@@ -177,13 +177,13 @@ public:
   }
 
   /// Signed dihedral angles of positions `x` at the interior edges, in (-pi, pi].
-  static std::vector<double> dihedral_angles(const internal::Triangle_connectivity& c,
+  static std::vector<double> dihedral_angles(const Triangle_connectivity& c,
                                              const Point_matrix& x)
   {
     std::vector<double> a(c.interior_edges().size());
     for(std::size_t k = 0; k < a.size(); ++k)
     {
-      const internal::Interior_edge& ie = c.interior_edges()[k];
+      const Interior_edge& ie = c.interior_edges()[k];
       a[k] = signed_dihedral_angle(x.row(ie.i).transpose(), x.row(ie.j).transpose(),
                                    x.row(ie.k1).transpose(), x.row(ie.k2).transpose());
     }
@@ -218,7 +218,7 @@ constexpr double dihedral_energy_weight = 0.25;
 /// E = (sum_e ((l_e - l*_e) / l*_e)^2 + 0.25 sum_interior (wrap(theta_e - theta*_e))^2) / \#edges,
 /// with l* and theta* the target lengths and angles. Its minimum over x is the best any
 /// interpolation of these targets can reach.
-inline double intrinsic_energy(const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+inline double intrinsic_energy(const Triangle_connectivity& c, const Intrinsic_targets& targets,
                                const Point_matrix& x)
 {
   if(c.number_of_edges() == 0)
@@ -232,7 +232,7 @@ inline double intrinsic_energy(const internal::Triangle_connectivity& c, const I
   }
   for(std::size_t k = 0; k < c.interior_edges().size(); ++k)
   {
-    const internal::Interior_edge& ie = c.interior_edges()[k];
+    const Interior_edge& ie = c.interior_edges()[k];
     const double d = wrap_angle(signed_dihedral_angle(x.row(ie.i).transpose(), x.row(ie.j).transpose(),
                                                       x.row(ie.k1).transpose(), x.row(ie.k2).transpose()) -
                                 targets.dihedral_angles[k]);

@@ -257,6 +257,7 @@ private:
 /// 1.5     0.5,  0.5
 /// 3       0     1
 /// \endcode
+/// \param in the text to read.
 /// \param source names the input in messages (a file name, say).
 /// \throws Invalid_input naming `source` and the line number (from 1) of the first bad
 ///         line ("keys.txt: line 3: 'abc' is not a number"), or if there is no key.

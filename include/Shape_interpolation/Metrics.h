@@ -9,7 +9,7 @@
 
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Rigid_motion.h>
-#include <Shape_interpolation/internal/Triangle_connectivity.h>
+#include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <algorithm>
 #include <cmath>
@@ -73,7 +73,7 @@ inline Error_quantiles error_quantiles(const std::vector<double>& values)
 
 /// \ingroup PkgShapeInterpolationMetrics
 /// Signed volume enclosed by the faces (sum of a . (b x c) / 6).
-inline double signed_volume(const internal::Triangle_connectivity& c, const Point_matrix& x)
+inline double signed_volume(const Triangle_connectivity& c, const Point_matrix& x)
 {
   double v = 0;
   for(const std::array<int, 3>& f : c.faces())
@@ -83,7 +83,7 @@ inline double signed_volume(const internal::Triangle_connectivity& c, const Poin
 
 /// \ingroup PkgShapeInterpolationMetrics
 /// Errors of positions `x` against `targets` and the target volume.
-inline Intrinsic_errors intrinsic_errors(const internal::Triangle_connectivity& c,
+inline Intrinsic_errors intrinsic_errors(const Triangle_connectivity& c,
                                          const Intrinsic_targets& targets, double target_volume,
                                          const Point_matrix& x)
 {

@@ -345,7 +345,7 @@ public:
   }
 
   /// The indexed connectivity the pipeline runs on.
-  const internal::Triangle_connectivity& connectivity() const { return m_pipeline.connectivity(); }
+  const Triangle_connectivity& connectivity() const { return m_pipeline.connectivity(); }
   /// The poses' positions, one matrix per pose.
   const std::vector<Point_matrix>& pose_points() const { return m_pipeline.poses(); }
 
@@ -403,7 +403,7 @@ private:
     if(m < 2)
       throw Invalid_input("patches_per_node must be at least 2, got " + std::to_string(m));
     const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
-    internal::Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces));
+    Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces));
     return Pipeline(std::move(connectivity), std::move(points), m, seed, make_registration(np),
                     choose_parameter(get_parameter(np, internal_np::blending_policy), Blending_policy()),
                     make_refinement(np));

@@ -57,10 +57,8 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   /// The parameter `v` chained before the pack `b`.
   Named_function_parameters(const T& v, const Base& b) : Cgal_pack(v, b) {}
 
-  /// \name Chaining
-  /// Each member returns this pack with one more parameter, of the same name and meaning
-  /// as the function of `Shape_interpolation::parameters` that starts a chain.
-  /// @{
+  // Each member returns this pack with one more parameter, of the same name and meaning
+  // as the function of `Shape_interpolation::parameters` that starts a chain.
 
 #define SHAPE_INTERPOLATION_NP_MEMBER(TAG, NAME)                                   \
   template <class K>                                                               \
@@ -68,17 +66,26 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   {                                                                                \
     return Named_function_parameters<K, TAG, Self>(k, *this);                      \
   }
+  /// This pack and `patches_per_node`: see `parameters::patches_per_node()`.
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::patches_per_node_t, patches_per_node)
+  /// This pack and `registration_sweeps`: see `parameters::registration_sweeps()`.
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::registration_sweeps_t, registration_sweeps)
+  /// This pack and `registration_start`: see `parameters::registration_start()`.
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::registration_start_t, registration_start)
+  /// This pack and `refinement`: see `parameters::refinement()`.
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::refinement_t, refinement)
+  /// This pack and `refinement_iterations`: see `parameters::refinement_iterations()`.
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::refinement_iterations_t, refinement_iterations)
+  /// This pack and `registration_policy`: see `parameters::registration_policy()`.
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::registration_policy_t, registration_policy)
+  /// This pack and `blending_policy`: see `parameters::blending_policy()`.
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::blending_policy_t, blending_policy)
+  /// This pack and `edge_length_scale`: see `parameters::edge_length_scale()`.
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::edge_length_scale_t, edge_length_scale)
+  /// This pack and `random_seed`: see `parameters::random_seed()`.
   SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::random_seed_t, random_seed)
+  /// This pack and `vertex_point_map`: see `parameters::vertex_point_map()`.
   SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::vertex_point_t, vertex_point_map)
-  /// @}
 #undef SHAPE_INTERPOLATION_NP_MEMBER
 };
 

@@ -8,7 +8,7 @@
 /// The hierarchy of overlapping patches (paper section 3.3), built from connectivity only.
 
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/internal/Triangle_connectivity.h>
+#include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <CGAL/Random.h>
 
@@ -23,7 +23,7 @@ namespace Shape_interpolation {
 /// One patch of the hierarchy.
 struct Patch_node
 {
-  /// Faces of the patch (indices of `internal::Triangle_connectivity`), increasing.
+  /// Faces of the patch (indices of `Triangle_connectivity`), increasing.
   std::vector<int> faces;
   /// Vertices of the patch, increasing; a vertex's position in this list is its local index.
   std::vector<int> vertices;
@@ -63,7 +63,7 @@ public:
   Patch_hierarchy() = default;
 
   /// Builds the hierarchy. \pre `patches_per_node >= 2`.
-  Patch_hierarchy(const internal::Triangle_connectivity& c, int patches_per_node, unsigned int seed)
+  Patch_hierarchy(const Triangle_connectivity& c, int patches_per_node, unsigned int seed)
     : m_c(&c), m_m(patches_per_node), m_random(seed)
   {
     if(patches_per_node < 2)
@@ -227,7 +227,7 @@ private:
     return child;
   }
 
-  const internal::Triangle_connectivity* m_c = nullptr;
+  const Triangle_connectivity* m_c = nullptr;
   int m_m = 6;
   CGAL::Random m_random;
   std::vector<Patch_node> m_nodes;

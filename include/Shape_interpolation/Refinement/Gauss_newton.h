@@ -13,7 +13,7 @@
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/internal/Analysed_solver_pool.h>
 #include <Shape_interpolation/internal/Intrinsic_energy_derivatives.h>
-#include <Shape_interpolation/internal/Triangle_connectivity.h>
+#include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
@@ -137,7 +137,7 @@ public:
 
   /// Builds the sparsity pattern of J^T J for `c`, its fill-reducing ordering and value
   /// slots, and analyses one solver on it.
-  State prepare(const internal::Triangle_connectivity& c) const
+  State prepare(const Triangle_connectivity& c) const
   {
     State s;
     const int n = static_cast<int>(c.number_of_vertices());
@@ -151,7 +151,7 @@ public:
     pairs.reserve(s.m_edges + s.m_interior);
     for(std::size_t e = 0; e < s.m_edges; ++e)
       pairs.emplace_back(c.edge(static_cast<int>(e))[0], c.edge(static_cast<int>(e))[1]);
-    for(const internal::Interior_edge& ie : c.interior_edges())
+    for(const Interior_edge& ie : c.interior_edges())
       if(ie.k1 != ie.k2)
         pairs.emplace_back((std::min)(ie.k1, ie.k2), (std::max)(ie.k1, ie.k2));
     std::sort(pairs.begin(), pairs.end());
@@ -222,7 +222,7 @@ public:
       s.m_edge_slots.push_back(slot(ab[0], ab[1]));
     }
     s.m_hinge_slots.reserve(10 * s.m_interior);
-    for(const internal::Interior_edge& ie : c.interior_edges())
+    for(const Interior_edge& ie : c.interior_edges())
     {
       const int v[4] = {ie.i, ie.j, ie.k1, ie.k2};
       for(int p = 0; p < 4; ++p)
@@ -247,7 +247,7 @@ public:
   /// \throws Invalid_input if `state`, `targets` or `x` do not match `c`, if a target
   ///         length is not positive or if `x` is not finite.
   /// \throws Numerical_failure if the damped system cannot be factorized at all.
-  void refine(const State& state, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+  void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x) const
   {
     refine(state, c, targets, x, m_iterations);
@@ -255,7 +255,7 @@ public:
 
   /// As the other overload, with at most `iterations` linear solves instead of `iterations()`.
   /// \throws Invalid_input also if `iterations < 0`.
-  void refine(const State& state, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+  void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int iterations) const
   {
     refine(state, c, targets, x, iterations, [](int, double, const Point_matrix&) {});
@@ -265,7 +265,7 @@ public:
   /// `observer(solves, energy, x)` after every linear solve, with the number of solves so
   /// far, the energy of the best iterate and that iterate (the current `x`).
   template <class Observer>
-  void refine(const State& state, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+  void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int iterations, Observer&& observer) const
   {
     if(iterations < 0)
@@ -389,7 +389,7 @@ private:
     return rank;
   }
 
-  static void check(const State& state, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+  static void check(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
                     const Point_matrix& x)
   {
     if(state.m_rank.size() != c.number_of_vertices() || state.m_edges != c.number_of_edges() ||
@@ -413,7 +413,7 @@ private:
 
   // Fills the upper triangle of J^T J into `values` (zeroed) and J^T r into `gradient`,
   // both in the solver's order.
-  static void assemble(const State& state, const internal::Triangle_connectivity& c,
+  static void assemble(const State& state, const Triangle_connectivity& c,
                        const Intrinsic_targets& targets, const Point_matrix& x, double* values,
                        Eigen::VectorXd& gradient)
   {
@@ -440,7 +440,7 @@ private:
         add(s[2], g, g, -1);
       },
       [&](int k, double r, std::array<Eigen::Vector3d, 4>& g) {
-        const internal::Interior_edge& ie = c.interior_edges()[k];
+        const Interior_edge& ie = c.interior_edges()[k];
         if(ie.k1 == ie.k2) // both tips are one vertex: it gets the sum of their gradients
         {
           g[2] += g[3];
@@ -467,7 +467,7 @@ private:
   }
 
   // trial = x + step (step in solver order); vertices in no face stay where they are.
-  static void apply(const State& state, const internal::Triangle_connectivity& c, const Point_matrix& x,
+  static void apply(const State& state, const Triangle_connectivity& c, const Point_matrix& x,
                     const Eigen::VectorXd& step, Point_matrix& trial)
   {
     for(Eigen::Index v = 0; v < x.rows(); ++v)

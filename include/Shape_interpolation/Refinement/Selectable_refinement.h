@@ -12,7 +12,7 @@
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Refinement/Gauss_newton.h>
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
-#include <Shape_interpolation/internal/Triangle_connectivity.h>
+#include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -105,7 +105,7 @@ public:
   }
 
   /// Prepares what the chosen method runs on `c`.
-  State prepare(const internal::Triangle_connectivity& c) const
+  State prepare(const Triangle_connectivity& c) const
   {
     State s;
     if(m_method == Refinement_method::Wedge || m_method == Refinement_method::Wedge_then_gauss_newton)
@@ -118,7 +118,7 @@ public:
   }
 
   /// Runs the chosen method on `x` with `iterations()` iterations.
-  void refine(const State& s, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+  void refine(const State& s, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x) const
   {
     refine(s, c, targets, x, iterations());
@@ -126,7 +126,7 @@ public:
 
   /// Runs the chosen method on `x` with at most `iterations` iterations; the combined
   /// method spends them on wedge iterations first.
-  void refine(const State& s, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+  void refine(const State& s, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int iterations) const
   {
     int wedge = 0, gauss_newton = 0;

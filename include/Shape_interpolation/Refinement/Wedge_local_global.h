@@ -12,7 +12,7 @@
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/internal/Rest_wedges.h>
 #include <Shape_interpolation/Rigid_motion.h>
-#include <Shape_interpolation/internal/Triangle_connectivity.h>
+#include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
@@ -106,7 +106,7 @@ public:
 
   /// Builds the elements of `c`, numbers the unknowns and factors the matrix of the global step.
   /// \throws Numerical_failure if the factorization fails.
-  State prepare(const internal::Triangle_connectivity& c) const
+  State prepare(const Triangle_connectivity& c) const
   {
     State state;
     const int n = static_cast<int>(c.number_of_vertices());
@@ -115,7 +115,7 @@ public:
     state.m_edges = c.number_of_edges();
 
     state.m_elements.reserve(c.interior_edges().size());
-    for(const internal::Interior_edge& ie : c.interior_edges())
+    for(const Interior_edge& ie : c.interior_edges())
     {
       internal::Refinement_element el;
       el.vertices = {ie.i, ie.j, ie.k1, ie.k2};
@@ -207,14 +207,14 @@ public:
   /// no face are not touched, and the mesh keeps its place (see the class description).
   /// \throws Invalid_input if `state` was not prepared for `c`, or `targets` or `x` do not
   ///         match `c`.
-  void refine(const State& state, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+  void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x) const
   {
     refine(state, c, targets, x, m_iterations);
   }
 
   /// As the other overload, with at most `iterations` iterations instead of `iterations()`.
-  void refine(const State& state, const internal::Triangle_connectivity& c, const Intrinsic_targets& targets,
+  void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int iterations) const
   {
     if(state.m_vertices != c.number_of_vertices() || state.m_faces != c.number_of_faces() ||

@@ -10,7 +10,7 @@
 /// discrete-shells formulas.
 
 #include <Shape_interpolation/Intrinsic_coordinates.h>
-#include <Shape_interpolation/internal/Triangle_connectivity.h>
+#include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <Eigen/Dense>
 

@@ -10,7 +10,7 @@
 #include <Shape_interpolation/Patch_hierarchy.h>
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/Timings.h>
-#include <Shape_interpolation/internal/Triangle_connectivity.h>
+#include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <CGAL/tags.h>
 

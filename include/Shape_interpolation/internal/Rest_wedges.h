@@ -5,7 +5,7 @@
 #define SHAPE_INTERPOLATION_INTERNAL_REST_WEDGES_H
 
 #include <Shape_interpolation/Intrinsic_coordinates.h>
-#include <Shape_interpolation/internal/Triangle_connectivity.h>
+#include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <Eigen/Dense>
 
