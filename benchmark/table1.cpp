@@ -4,7 +4,7 @@
 // table1: the paper's Table 1 on real meshes, with the peers timed in the same process,
 // the horse-gallop ground truth, and the data of Figs. 7-9.
 //
-//   table1 [--frames N] [--subdivide K] [--refinement METHOD] [--json FILE] [--markdown FILE]
+//   table1 [--frames N] [--subdivide K] [--refinement METHOD] [--leaf-faces F] [--json FILE] [--markdown FILE]
 //          [--horse-gallop DIR] [--envelopes FILE.csv] [NAME=A.obj,B.obj ...]
 //
 // Timing: for each pair, and for the last pair Loop-subdivided 1..K times (default K = 2;
@@ -15,7 +15,8 @@
 // linear-blend and deformation-gradient peers measured in the same run, and the same with
 // CGAL::Parallel_if_available_tag (TBB): preprocessing, one frame, and interpolate_frames()
 // over the N frames. The pipeline runs with refinement METHOD (default none: the paper's
-// method; also wedge, gauss-newton, wedge+gauss-newton).
+// method; also wedge, gauss-newton, wedge+gauss-newton) and the named parameter leaf_faces F
+// (default 0: leaves of fewer than m faces, as in the paper).
 // Ground truth (--horse-gallop DIR): for k = 1..20, frames k and k+4 at t = 0.5 against
 // frame k+2: RMS distance after rigid alignment / bounding-box diagonal of frame k+2, for
 // ours (hierarchy only and default refinement) and both peers.
@@ -99,10 +100,11 @@ std::vector<double> frame_weights(int f)
   return {1 - t, t};
 }
 
-void measure_parallel(const std::vector<Mesh>& poses, int frames, SI::Refinement_method method, Timing_row& row)
+void measure_parallel(const std::vector<Mesh>& poses, int frames, SI::Refinement_method method, int leaf_faces,
+                      Timing_row& row)
 {
   SI::internal::Stopwatch clock;
-  const Parallel_interpolation interpolation(poses, SIP::refinement(method));
+  const Parallel_interpolation interpolation(poses, SIP::refinement(method).leaf_faces(leaf_faces));
   row.parallel_preprocessing_ms = clock.lap();
   std::vector<double> totals;
   std::vector<std::vector<double> > weights;
@@ -119,7 +121,8 @@ void measure_parallel(const std::vector<Mesh>& poses, int frames, SI::Refinement
   row.parallel_batch_ms = clock.lap() / frames;
 }
 
-Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, int frames, SI::Refinement_method method)
+Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, int frames, SI::Refinement_method method,
+                     int leaf_faces)
 {
   Timing_row row;
   row.mesh = name;
@@ -127,7 +130,7 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
   row.faces = num_faces(poses[0]);
   reset_peak_resident();
   {
-    const Interpolation interpolation(poses, SIP::refinement(method));
+    const Interpolation interpolation(poses, SIP::refinement(method).leaf_faces(leaf_faces));
     row.preprocessing = interpolation.preprocessing_timings();
     row.peak_preprocessing_mib = peak_resident_mib();
     reset_peak_resident();
@@ -168,7 +171,7 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
   row.dg_ms = benchmark::median(dg);
   }
   if(row.faces <= parallel_face_limit) // two interpolators of the largest mesh need too much memory
-    measure_parallel(poses, frames, method, row);
+    measure_parallel(poses, frames, method, leaf_faces, row);
   std::cerr << "table1: " << name << " done" << std::endl;
   return row;
 }
@@ -311,7 +314,7 @@ void write_or_print(const std::string& file, const std::string& text)
 
 int main(int argc, char** argv)
 {
-  int frames = 5, subdivisions = 2;
+  int frames = 5, subdivisions = 2, leaf_faces = 0;
   SI::Refinement_method method = SI::Refinement_method::None;
   std::string json_file, markdown_file, horse_dir, envelope_file;
   std::vector<std::string> pairs;
@@ -327,6 +330,8 @@ int main(int argc, char** argv)
         subdivisions = std::max(0, std::stoi(argv[++i]));
       else if(a == "--refinement" && has_value)
         method = parse_refinement(argv[++i]);
+      else if(a == "--leaf-faces" && has_value)
+        leaf_faces = std::stoi(argv[++i]);
       else if(a == "--json" && has_value)
         json_file = argv[++i];
       else if(a == "--markdown" && has_value)
@@ -350,14 +355,14 @@ int main(int argc, char** argv)
       std::ofstream(envelope_file) << envelopes(inputs.front());
     std::vector<Timing_row> rows;
     for(const benchmark::Named_pair& pair : inputs)
-      rows.push_back(time_pair(pair.name, pair.poses, frames, method));
+      rows.push_back(time_pair(pair.name, pair.poses, frames, method, leaf_faces));
     if(!inputs.empty())
     {
       std::vector<Mesh> poses = inputs.back().poses;
       for(int s = 1; s <= subdivisions; ++s)
       {
         poses = subdivided(poses);
-        rows.push_back(time_pair(inputs.back().name + " x" + std::to_string(s), poses, frames, method));
+        rows.push_back(time_pair(inputs.back().name + " x" + std::to_string(s), poses, frames, method, leaf_faces));
       }
     }
     std::string text = markdown(rows, method);

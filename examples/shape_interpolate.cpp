@@ -64,6 +64,8 @@ const char* const usage =
   "                        1/24 s apart); -o is then optional\n"
   "  --seed S              hierarchy seed (default 0)\n"
   "  --patches M           patches per node (default 6)\n"
+  "  --leaf-faces F        patches of fewer than F faces are leaves (default 0: fewer\n"
+  "                        than M); larger leaves give faster frames\n"
   "  --sweeps K            registration sweeps (default 4)\n"
   "  --refinement R        none, wedge, gauss-newton or wedge+gauss-newton (default)\n"
   "  --refinement-iterations K\n"
@@ -80,7 +82,7 @@ struct Options
   std::vector<double> weights;
   bool has_t = false, has_weights = false, timings = false, has_key_interpolation = false;
   double t = 0.5;
-  int frames = 0, patches = 6, sweeps = 4, refinement_iterations = -1;
+  int frames = 0, patches = 6, leaf_faces = 0, sweeps = 4, refinement_iterations = -1;
   SI::Refinement_method refinement = SI::Selectable_refinement::default_method;
   SI::Key_interpolation key_interpolation = SI::Key_interpolation::Catmull_rom;
   unsigned int seed = 0;
@@ -172,6 +174,8 @@ Options parse(int argc, char** argv)
       o.seed = static_cast<unsigned int>(parse_integer(a, value(i), 0, 4294967295L));
     else if(a == "--patches")
       o.patches = static_cast<int>(parse_integer(a, value(i), 2, 1000));
+    else if(a == "--leaf-faces")
+      o.leaf_faces = static_cast<int>(parse_integer(a, value(i), 0, 1000000000));
     else if(a == "--sweeps")
       o.sweeps = static_cast<int>(parse_integer(a, value(i), 0, 100000));
     else if(a == "--refinement")
@@ -407,7 +411,11 @@ void print_row(double t, const SI::Intrinsic_errors& e, const SI::Intrinsic_erro
 
 auto named_parameters(const Options& o)
 {
-  auto np = SI::parameters::random_seed(o.seed).patches_per_node(o.patches).registration_sweeps(o.sweeps).refinement(o.refinement);
+  auto np = SI::parameters::random_seed(o.seed)
+              .patches_per_node(o.patches)
+              .leaf_faces(o.leaf_faces)
+              .registration_sweeps(o.sweeps)
+              .refinement(o.refinement);
   return np.refinement_iterations(o.refinement_iterations >= 0 ? o.refinement_iterations
                                                                : SI::Selectable_refinement(o.refinement).iterations());
 }

@@ -229,6 +229,29 @@ BOOST_AUTO_TEST_CASE(bent_tori)
   check_reproduces_both_poses(poses);
 }
 
+// Larger leaves (named parameter leaf_faces): fewer nodes, the poses still reproduced, and
+// the hierarchy alone still within the helix bounds of `helix_fidelity`.
+BOOST_AUTO_TEST_CASE(larger_leaves)
+{
+  const std::vector<Mesh> poses = tube_pair(SI::Tube_parameters(), 3);
+  const Interpolation paper(poses, SIP::refinement(SI::Refinement_method::None));
+  const Interpolation larger(poses, SIP::refinement(SI::Refinement_method::None).leaf_faces(48));
+  BOOST_TEST(larger.hierarchy().nodes().size() * 4 < paper.hierarchy().nodes().size());
+  for(const SI::Patch_node& node : larger.hierarchy().nodes())
+    if(node.children.empty() && node.parent >= 0)
+      BOOST_TEST(node.faces.size() < 48u);
+  for(std::size_t p = 0; p < 2; ++p)
+  {
+    const std::vector<double> w = p == 0 ? std::vector<double>{1, 0} : std::vector<double>{0, 1};
+    const Point_matrix ref = points_of(poses[p]);
+    BOOST_TEST(max_distance(larger.interpolate(w), ref) <= 1e-9 * diagonal(ref));
+  }
+  const std::vector<double> w{0.5, 0.5};
+  const SI::Intrinsic_errors e = SI::intrinsic_errors(larger, w, larger.interpolate(w));
+  BOOST_TEST(e.edge_length.p99 <= 0.005, "edge-length p99 " << e.edge_length.p99);
+  BOOST_TEST(e.dihedral_degrees.p99 <= 0.5, "dihedral p99 (degrees) " << e.dihedral_degrees.p99);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 // =======================================================================================
@@ -673,6 +696,7 @@ BOOST_AUTO_TEST_CASE(invalid_parameters)
   BOOST_CHECK_THROW(Interpolation(poses, SIP::patches_per_node(0)), SI::Invalid_input);
   BOOST_CHECK_THROW(Interpolation(poses, SIP::registration_sweeps(-1)), SI::Invalid_input);
   BOOST_CHECK_THROW(Interpolation(poses, SIP::refinement_iterations(-1)), SI::Invalid_input);
+  BOOST_CHECK_THROW(Interpolation(poses, SIP::leaf_faces(-1)), SI::Invalid_input);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -159,6 +159,13 @@ public:
   ///     \cgalParamType{`int`, at least 2}
   ///     \cgalParamDefault{6}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{leaf_faces}
+  ///     \cgalParamDescription{patches of fewer faces than this (or than `patches_per_node`) are
+  ///                           leaves; larger leaves mean fewer nodes and faster frames, and the
+  ///                           refinement recovers the quality (see `doc/benchmarks.md`)}
+  ///     \cgalParamType{`int`, at least 0}
+  ///     \cgalParamDefault{0 (leaves of fewer than `patches_per_node` faces, as in the paper)}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{random_seed}
   ///     \cgalParamDescription{seed of the random seed faces; equal seeds give bit-identical results}
   ///     \cgalParamType{`unsigned int`}
@@ -402,9 +409,12 @@ private:
     const int m = choose_parameter(get_parameter(np, internal_np::patches_per_node), 6);
     if(m < 2)
       throw Invalid_input("patches_per_node must be at least 2, got " + std::to_string(m));
+    const int leaf_faces = choose_parameter(get_parameter(np, internal_np::leaf_faces), 0);
+    if(leaf_faces < 0)
+      throw Invalid_input("leaf_faces must be at least 0, got " + std::to_string(leaf_faces));
     const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
     Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces));
-    return Pipeline(std::move(connectivity), std::move(points), m, seed, make_registration(np),
+    return Pipeline(std::move(connectivity), std::move(points), m, leaf_faces, seed, make_registration(np),
                     choose_parameter(get_parameter(np, internal_np::blending_policy), Blending_policy()),
                     make_refinement(np));
   }

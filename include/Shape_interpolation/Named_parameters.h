@@ -33,6 +33,7 @@ enum class Registration_start
 
 namespace internal_np {
 enum patches_per_node_t { patches_per_node };
+enum leaf_faces_t { leaf_faces };
 enum registration_sweeps_t { registration_sweeps };
 enum registration_start_t { registration_start };
 enum refinement_t { refinement };
@@ -68,6 +69,8 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   }
   /// This pack and `patches_per_node`: see `parameters::patches_per_node()`.
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::patches_per_node_t, patches_per_node)
+  /// This pack and `leaf_faces`: see `parameters::leaf_faces()`.
+  SHAPE_INTERPOLATION_NP_MEMBER(internal_np::leaf_faces_t, leaf_faces)
   /// This pack and `registration_sweeps`: see `parameters::registration_sweeps()`.
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::registration_sweeps_t, registration_sweeps)
   /// This pack and `registration_start`: see `parameters::registration_start()`.
@@ -100,6 +103,8 @@ namespace parameters {
   }
 /// Number of seed patches a node is split into (`int`, default 6, at least 2).
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::patches_per_node_t, patches_per_node)
+/// Patches of fewer faces than this (or than `patches_per_node`) are leaves (`int`, default 0).
+SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::leaf_faces_t, leaf_faces)
 /// Sweeps per registration (`int`, default 4, at least 0; Williams-Bennamoun and alternating Procrustes).
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::registration_sweeps_t, registration_sweeps)
 /// Start of the registration (`Registration_start`, default `Spanning_tree`).

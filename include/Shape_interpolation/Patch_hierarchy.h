@@ -48,7 +48,8 @@ struct Patch_overlap
 
 /// \ingroup PkgShapeInterpolationRef
 /// Recursive split of every face-connected component into `m` overlapping, connected
-/// patches (paper section 3.3). A patch of fewer than `m` faces is a leaf. Otherwise `m`
+/// patches (paper section 3.3). A patch of fewer than `m` faces (or of fewer than
+/// `leaf_faces`, if that is larger) is a leaf. Otherwise `m`
 /// seed faces are chosen: the first at random, each next one farthest (in face steps) from
 /// those chosen so far, which gives compact children of similar size; regions grow simultaneously (breadth first over
 /// the edge-adjacent faces of the patch) until they meet, and each region is widened by one
@@ -56,18 +57,22 @@ struct Patch_overlap
 /// overlap by a strip of faces (at least the two faces at every shared region edge). If a
 /// child would not be smaller than its parent, the patch stays a leaf. Identical children are merged.
 /// Nodes are stored parents before children; the result is a function of the
-/// connectivity, `m` and the seed only.
+/// connectivity, `m`, `leaf_faces` and the seed only.
 class Patch_hierarchy
 {
 public:
   Patch_hierarchy() = default;
 
-  /// Builds the hierarchy. \pre `patches_per_node >= 2`.
-  Patch_hierarchy(const Triangle_connectivity& c, int patches_per_node, unsigned int seed)
-    : m_c(&c), m_m(patches_per_node), m_random(seed)
+  /// Builds the hierarchy: patches of fewer than max(`patches_per_node`, `leaf_faces`)
+  /// faces are leaves.
+  /// \throws Invalid_input if `patches_per_node < 2` or `leaf_faces < 0`.
+  Patch_hierarchy(const Triangle_connectivity& c, int patches_per_node, unsigned int seed, int leaf_faces = 0)
+    : m_c(&c), m_m(patches_per_node), m_leaf_faces((std::max)(patches_per_node, leaf_faces)), m_random(seed)
   {
     if(patches_per_node < 2)
       throw Invalid_input("patches per node must be at least 2");
+    if(leaf_faces < 0)
+      throw Invalid_input("leaf_faces must be at least 0");
     const int nf = static_cast<int>(c.number_of_faces());
     m_mark.assign(nf, 0);
     m_label.assign(nf, -1);
@@ -121,7 +126,7 @@ private:
   {
     const std::vector<int> faces = m_nodes[n].faces; // copy: m_nodes grows below
     const int size = static_cast<int>(faces.size());
-    if(size < m_m)
+    if(size < m_leaf_faces)
       return;
 
     const int in_patch = new_stamp();
@@ -229,6 +234,7 @@ private:
 
   const Triangle_connectivity* m_c = nullptr;
   int m_m = 6;
+  int m_leaf_faces = 6; // patches of fewer faces are leaves
   CGAL::Random m_random;
   std::vector<Patch_node> m_nodes;
   std::vector<int> m_roots;

@@ -12,7 +12,6 @@
 #include <CGAL/Eigen_solver_traits.h>
 
 #include <cmath>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <type_traits>
@@ -68,23 +67,21 @@ public:
   {
     if(m_unknowns < 1)
       throw Invalid_input("blending: a node needs at least two vertices");
-    std::map<std::pair<int, int>, double> entries;
+    // add_coef() appends a triplet; repeated entries are summed when the matrix is built.
+    m_matrix.reset(new Matrix(m_unknowns, m_unknowns));
     for(const Blending_row& r : stencil.rows)
     {
       const int i = r.i - 1, j = r.j - 1; // vertex 0 is pinned
       if(i >= 0)
-        entries[{i, i}] += 1;
+        m_matrix->add_coef(i, i, 1);
       if(j >= 0)
-        entries[{j, j}] += 1;
+        m_matrix->add_coef(j, j, 1);
       if(i >= 0 && j >= 0)
       {
-        entries[{i, j}] -= 1;
-        entries[{j, i}] -= 1;
+        m_matrix->add_coef(i, j, -1);
+        m_matrix->add_coef(j, i, -1);
       }
     }
-    m_matrix.reset(new Matrix(m_unknowns, m_unknowns));
-    for(const auto& entry : entries)
-      m_matrix->set_coef(entry.first.first, entry.first.second, entry.second, true);
     NT denominator;
     if(!m_solver.factor(*m_matrix, denominator))
       throw Numerical_failure("blending: factorization of a node system failed");

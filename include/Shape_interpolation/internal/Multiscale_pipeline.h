@@ -101,7 +101,7 @@ class Multiscale_pipeline
 
 public:
   Multiscale_pipeline(Triangle_connectivity connectivity, std::vector<Point_matrix> poses,
-                      int patches_per_node, unsigned int seed, const Registration& registration,
+                      int patches_per_node, int leaf_faces, unsigned int seed, const Registration& registration,
                       const Blending& blending, const Refinement& refinement)
     : m_connectivity(std::move(connectivity)), m_poses(std::move(poses)),
       m_registration(registration), m_blending(blending), m_refinement(refinement)
@@ -118,7 +118,7 @@ public:
     for(std::size_t v = 0; v < in_a_face.size(); ++v)
       if(!in_a_face[v])
         m_free_vertices.push_back(static_cast<int>(v));
-    m_hierarchy = Patch_hierarchy(m_connectivity, patches_per_node, seed);
+    m_hierarchy = Patch_hierarchy(m_connectivity, patches_per_node, seed, leaf_faces);
     const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
     m_slot.assign(nodes.size(), -1);
     std::vector<int> inner_nodes; // node of every inner node
