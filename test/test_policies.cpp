@@ -223,7 +223,7 @@ struct Solver_archetype
   struct Matrix
   {
     Matrix(int rows, int columns) : values(Eigen::MatrixXd::Zero(rows, columns)) {}
-    void add_coef(int i, int j, double v) { values(i, j) += v; }
+    void set_coef(int i, int j, double v, bool /* new_coef */) { values(i, j) = v; }
     Eigen::MatrixXd values;
   };
   bool factor(const Matrix& A, NT& D)

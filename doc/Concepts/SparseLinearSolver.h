@@ -12,8 +12,7 @@
 ///
 /// - default construction (one object per inner node);
 /// - the types `NT`, `Matrix` and `Vector`;
-/// - `Matrix(n, n)` and `add_coef(i, j, value)` (an entry may be added to several times: the
-///   values sum);
+/// - `Matrix(n, n)` and `set_coef(i, j, value, true)` (each entry is set once);
 /// - `Vector(n)` and `operator[]`, read and written;
 /// - `bool factor(const Matrix& A, NT& D)`, once per node at preprocessing (A is symmetric
 ///   positive definite: a graph Laplacian with one vertex removed);

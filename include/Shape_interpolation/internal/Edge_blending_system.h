@@ -11,6 +11,7 @@
 
 #include <CGAL/Eigen_solver_traits.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -67,19 +68,43 @@ public:
   {
     if(m_unknowns < 1)
       throw Invalid_input("blending: a node needs at least two vertices");
-    // add_coef() appends a triplet; repeated entries are summed when the matrix is built.
-    m_matrix.reset(new Matrix(m_unknowns, m_unknowns));
-    for(const Blending_row& r : stencil.rows)
-    {
-      const int i = r.i - 1, j = r.j - 1; // vertex 0 is pinned
-      if(i >= 0)
-        m_matrix->add_coef(i, i, 1);
-      if(j >= 0)
-        m_matrix->add_coef(j, j, 1);
-      if(i >= 0 && j >= 0)
+    // The matrix entries (j, value) of every row i, bucketed by i, then sorted by j within
+    // their row and summed, and given to the matrix once each (a matrix may keep the
+    // storage of every entry it was given).
+    std::vector<int> row_start(static_cast<std::size_t>(m_unknowns) + 1, 0);
+    auto for_each_entry = [&](auto&& f) {
+      for(const Blending_row& r : stencil.rows)
       {
-        m_matrix->add_coef(i, j, -1);
-        m_matrix->add_coef(j, i, -1);
+        const int i = r.i - 1, j = r.j - 1; // vertex 0 is pinned
+        if(i >= 0)
+          f(i, i, 1.);
+        if(j >= 0)
+          f(j, j, 1.);
+        if(i >= 0 && j >= 0)
+        {
+          f(i, j, -1.);
+          f(j, i, -1.);
+        }
+      }
+    };
+    for_each_entry([&](int i, int, double) { ++row_start[i + 1]; });
+    for(int i = 0; i < m_unknowns; ++i)
+      row_start[i + 1] += row_start[i];
+    std::vector<std::pair<int, double> > entries(static_cast<std::size_t>(row_start.back()));
+    std::vector<int> fill(row_start.begin(), row_start.end() - 1);
+    for_each_entry([&](int i, int j, double v) { entries[fill[i]++] = {j, v}; });
+    m_matrix.reset(new Matrix(m_unknowns, m_unknowns));
+    for(int i = 0; i < m_unknowns; ++i)
+    {
+      const auto begin = entries.begin() + row_start[i], end = entries.begin() + row_start[i + 1];
+      std::sort(begin, end, [](const std::pair<int, double>& x, const std::pair<int, double>& y) { return x.first < y.first; });
+      for(auto e = begin; e != end;)
+      {
+        const int j = e->first;
+        double sum = 0;
+        for(; e != end && e->first == j; ++e)
+          sum += e->second;
+        m_matrix->set_coef(i, j, sum, true);
       }
     }
     NT denominator;
