@@ -5,7 +5,8 @@
 #define SHAPE_INTERPOLATION_MULTISCALE_INTERPOLATION_H
 
 /// \file Multiscale_interpolation.h
-/// The multi-scale interpolation pipeline (Winkler, Drieseberg, Alexa and Hormann 2010) and its one-shot function.
+/// The multi-scale interpolation pipeline (Winkler, Drieseberg, Alexa and Hormann 2010)
+/// and its one-shot function.
 
 #include <Shape_interpolation/Blending/Length_preserving.h>
 #include <Shape_interpolation/Errors.h>
@@ -13,9 +14,9 @@
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Patch_hierarchy.h>
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
-#include <Shape_interpolation/Timings.h>
 #include <Shape_interpolation/Registration/Alternating_procrustes.h>
 #include <Shape_interpolation/Registration/Williams_bennamoun.h>
+#include <Shape_interpolation/Timings.h>
 #include <Shape_interpolation/internal/Face_graph_io.h>
 #include <Shape_interpolation/internal/Multiscale_pipeline.h>
 
