@@ -6,6 +6,8 @@
 // One camera, fitted to all the meshes together, shows every mesh, so the frames are
 // comparable and the motion between them is visible.
 
+#include "Command_line.h"
+
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Simple_cartesian.h>
 
@@ -35,10 +37,9 @@ typedef std::array<double, 3> Vector;
 
 namespace {
 
-struct Usage_error : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
+using command_line::parse_integer;
+using command_line::parse_number;
+using command_line::Usage_error;
 
 const char* const usage =
   "usage: render_filmstrip [options] -o OUT.png MESH1 [MESH2 ...]\n"
@@ -96,32 +97,6 @@ struct Image
   std::vector<unsigned char> rgb; // top row first
 };
 
-double parse_number(const std::string& option, const std::string& text)
-{
-  std::size_t used = 0;
-  double v = 0;
-  try
-  {
-    v = std::stod(text, &used);
-  }
-  catch(const std::exception&)
-  {
-    used = 0;
-  }
-  if(text.empty() || used != text.size() || !std::isfinite(v))
-    throw Usage_error(option + " expects a finite number, got '" + text + "'");
-  return v;
-}
-
-int parse_integer(const std::string& option, const std::string& text, int lo, int hi)
-{
-  const double v = parse_number(option, text);
-  if(v != std::floor(v) || v < lo || v > hi)
-    throw Usage_error(option + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                      "], got '" + text + "'");
-  return static_cast<int>(v);
-}
-
 std::vector<std::string> split(const std::string& text)
 {
   std::vector<std::string> items;
@@ -151,11 +126,11 @@ Options parse(int argc, char** argv)
       std::exit(0);
     }
     else if(a == "--width")
-      o.width = parse_integer(a, value(i), 16, 2048);
+      o.width = static_cast<int>(parse_integer(a, value(i), 16, 2048));
     else if(a == "--height")
-      o.height = parse_integer(a, value(i), 16, 2048);
+      o.height = static_cast<int>(parse_integer(a, value(i), 16, 2048));
     else if(a == "--columns")
-      o.columns = parse_integer(a, value(i), 1, 1000);
+      o.columns = static_cast<int>(parse_integer(a, value(i), 1, 1000));
     else if(a == "--view")
     {
       const std::vector<std::string> angles = split(value(i));

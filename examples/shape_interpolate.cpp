@@ -6,6 +6,8 @@
 // frames, optionally along a key-frame path (`--keys`) and as one animated glTF binary
 // (`--glb`); `--demo DIR` runs the built-in tube -> 3-turn helix example without input files.
 
+#include "Command_line.h"
+
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/Key_frame_path.h>
 #include <Shape_interpolation/Metrics.h>
@@ -42,10 +44,9 @@ typedef CGAL::Surface_mesh<Point> Mesh;
 
 namespace {
 
-struct Usage_error : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
+using command_line::parse_integer;
+using command_line::parse_number;
+using command_line::Usage_error;
 
 const char* const usage =
   "usage: shape_interpolate [options] POSE1 POSE2 [POSE3 ...]\n"
@@ -93,32 +94,6 @@ struct Options
 const int default_key_frames = 30;
 // Seconds between frames in --glb without --keys.
 const double glb_frames_per_second = 24;
-
-double parse_number(const std::string& option, const std::string& text)
-{
-  std::size_t used = 0;
-  double v = 0;
-  try
-  {
-    v = std::stod(text, &used);
-  }
-  catch(const std::exception&)
-  {
-    used = 0;
-  }
-  if(used != text.size() || text.empty() || !std::isfinite(v))
-    throw Usage_error(option + " expects a finite number, got '" + text + "'");
-  return v;
-}
-
-long parse_integer(const std::string& option, const std::string& text, long lo, long hi)
-{
-  const double v = parse_number(option, text);
-  if(v != std::floor(v) || v < lo || v > hi)
-    throw Usage_error(option + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                      "], got '" + text + "'");
-  return static_cast<long>(v);
-}
 
 SI::Refinement_method parse_refinement(const std::string& option, const std::string& text)
 {
