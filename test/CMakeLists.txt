@@ -156,6 +156,8 @@ if(TARGET render_filmstrip)
       list(APPEND defs -DEXPECT_SIZE=${T_SIZE})
     endif()
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_render_filmstrip.cmake)
+    # Mesa's own leaks (see lsan.supp); the environment is inherited by the program.
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
   endfunction()
   render_test(render_filmstrip_strips SIZE 64x98 OUTPUT ${render_out}/strips.png
               ARGS --width 64 --height 48 --columns 1 --view 20,30 --labels a,b -o ${render_out}/strips.png
