@@ -529,7 +529,7 @@ BOOST_AUTO_TEST_CASE(bad_input_throws)
   expect_throw(faces, frames, {0, 1, 2, 3, std::nan("")});     // not finite
   expect_throw(faces, frames, {0, 1, 2, 3, 3 + 1e-12});        // equal as floats
   std::vector<SI::Point_matrix> bad = frames;
-  bad[3] = bad[3].topRows(bad[3].rows() - 1);
+  bad[3].conservativeResize(bad[3].rows() - 1, 3);
   expect_throw(faces, bad, times); // vertex counts differ
   bad = frames;
   bad[2](5, 1) = std::numeric_limits<double>::quiet_NaN();
