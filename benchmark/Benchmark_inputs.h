@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 //
-// Inputs shared by the benchmark programs: the generated tube -> 3-turn helix pair and
-// pose pairs given on the command line as NAME=A.obj,B.obj.
+// Inputs shared by the benchmark programs: the generated tube -> 3-turn helix pair, pose
+// pairs given on the command line as NAME=A.obj,B.obj, and the hierarchy's settings.
 
 #ifndef SHAPE_INTERPOLATION_BENCHMARK_INPUTS_H
 #define SHAPE_INTERPOLATION_BENCHMARK_INPUTS_H
@@ -10,6 +10,8 @@
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Named_parameters.h>
+#include <Shape_interpolation/Refinement/Selectable_refinement.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Simple_cartesian.h>
@@ -23,6 +25,30 @@ namespace benchmark {
 
 typedef CGAL::Simple_cartesian<double> Kernel;
 typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+
+/// The hierarchy's named parameters set by `--patches M` and `--leaf-faces F`.
+struct Hierarchy_settings
+{
+  int patches_per_node = 6;
+  int leaf_faces = 0;
+
+  /// Reads `--patches` or `--leaf-faces` at argv[i] (and its value, advancing i); false for
+  /// any other argument.
+  bool parse(int argc, char** argv, int& i)
+  {
+    const std::string a = argv[i];
+    if(i + 1 >= argc || (a != "--patches" && a != "--leaf-faces"))
+      return false;
+    (a == "--patches" ? patches_per_node : leaf_faces) = std::stoi(argv[++i]);
+    return true;
+  }
+
+  /// The named parameters with `method` as the refinement.
+  auto parameters(Shape_interpolation::Refinement_method method) const
+  {
+    return Shape_interpolation::parameters::refinement(method).patches_per_node(patches_per_node).leaf_faces(leaf_faces);
+  }
+};
 
 struct Named_pair
 {

@@ -13,6 +13,7 @@
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/internal/Three_column_solve.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
@@ -79,7 +80,7 @@ public:
   Shape_interpolation::Point_matrix interpolate(double t) const
   {
     const Shape_interpolation::Point_matrix linear = (1 - t) * m_pose1 + t * m_pose2;
-    Eigen::MatrixXd b = m_pull * linear;
+    Shape_interpolation::Point_matrix x = m_pull * linear;
     for(const Face& face : m_faces)
     {
       const Eigen::AngleAxisd rotation(t * face.log_rotation.angle(), face.log_rotation.axis());
@@ -89,11 +90,11 @@ public:
       {
         const int i = face.vertices[(k + 1) % 3], j = face.vertices[(k + 2) % 3];
         const Eigen::RowVector3d target = face.weights[k] * (A * (m_pose1.row(i) - m_pose1.row(j)).transpose()).transpose();
-        b.row(i) += target;
-        b.row(j) -= target;
+        x.row(i) += target;
+        x.row(j) -= target;
       }
     }
-    Shape_interpolation::Point_matrix x = m_solver.solve(b);
+    Shape_interpolation::internal::solve_three_columns(m_solver, x); // in place: x becomes the solution
     // Rigid placement onto the linear blend, as the multi-scale pipeline does.
     return Shape_interpolation::best_rigid_motion(x, linear).transformed(x);
   }

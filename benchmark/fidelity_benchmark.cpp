@@ -4,7 +4,7 @@
 // fidelity_benchmark: intrinsic errors and times of the multi-scale interpolation against
 // the linear blend, for the built-in tube -> 3-turn helix and for pose pairs given by path.
 //
-//   fidelity_benchmark [--t T] [--frames N] [--write DIR] [--leaf-faces F]
+//   fidelity_benchmark [--t T] [--frames N] [--write DIR] [--patches M] [--leaf-faces F]
 //                      [--refinement METHOD[:K] ...] [NAME=A.obj,B.obj ...]
 //
 // METHOD is none, wedge, gauss-newton or wedge+gauss-newton, with K iterations (default: the
@@ -13,7 +13,8 @@
 // Per pair: edge-length error p99 / p99.9 / max (%), dihedral error p99 / p99.9 / max (deg),
 // volume error (%), the energy E, preprocessing (splitting + factorizing) and the median
 // per-frame time of N frames (default 5), each at the same T. Prints a Markdown table.
-// --leaf-faces F sets the named parameter leaf_faces (default 0: leaves of fewer than m faces).
+// --patches M and --leaf-faces F set the named parameters patches_per_node (default 6) and
+// leaf_faces (default 0: leaves of fewer than M faces).
 
 #include "Benchmark_inputs.h"
 
@@ -45,7 +46,8 @@ struct Configuration
   int iterations; // -1: the method's default
 };
 
-void run(const std::string& name, const std::vector<Mesh>& poses, double t, int frames, int leaf_faces,
+void run(const std::string& name, const std::vector<Mesh>& poses, double t, int frames,
+         const benchmark::Hierarchy_settings& hierarchy,
          const std::vector<Configuration>& configurations, const std::string& write_dir)
 {
   const std::vector<double> w{1 - t, t};
@@ -54,9 +56,7 @@ void run(const std::string& name, const std::vector<Mesh>& poses, double t, int 
     const SI::Selectable_refinement refinement(configuration.method, configuration.iterations);
     SI::internal::Stopwatch clock;
     const SI::Multiscale_interpolation<Mesh> interpolation(
-      poses, SI::parameters::refinement(configuration.method)
-               .refinement_iterations(refinement.iterations())
-               .leaf_faces(leaf_faces));
+      poses, hierarchy.parameters(configuration.method).refinement_iterations(refinement.iterations()));
     const double preprocessing = clock.lap();
     std::vector<double> totals;
     SI::Point_matrix x;
@@ -101,19 +101,19 @@ int main(int argc, char** argv)
 {
   double t = 0.5;
   int frames = 5;
-  int leaf_faces = 0;
+  benchmark::Hierarchy_settings hierarchy;
   std::string write_dir;
   std::vector<std::string> pairs;
   std::vector<Configuration> configurations;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
+    if(hierarchy.parse(argc, argv, i))
+      continue;
     if(a == "--t" && i + 1 < argc)
       t = std::stod(argv[++i]);
     else if(a == "--frames" && i + 1 < argc)
       frames = std::max(1, std::stoi(argv[++i]));
-    else if(a == "--leaf-faces" && i + 1 < argc)
-      leaf_faces = std::stoi(argv[++i]);
     else if(a == "--write" && i + 1 < argc)
       write_dir = argv[++i];
     else if(a == "--refinement" && i + 1 < argc)
@@ -149,11 +149,11 @@ int main(int argc, char** argv)
   try
   {
     const benchmark::Named_pair tube = benchmark::tube_helix_pair();
-    run(tube.name, tube.poses, t, frames, leaf_faces, configurations, write_dir);
+    run(tube.name, tube.poses, t, frames, hierarchy, configurations, write_dir);
     for(const std::string& spec : pairs)
     {
       const benchmark::Named_pair pair = benchmark::read_pair(spec);
-      run(pair.name, pair.poses, t, frames, leaf_faces, configurations, write_dir);
+      run(pair.name, pair.poses, t, frames, hierarchy, configurations, write_dir);
     }
   }
   catch(const std::exception& e)

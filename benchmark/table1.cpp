@@ -4,7 +4,8 @@
 // table1: the paper's Table 1 on real meshes, with the peers timed in the same process,
 // the horse-gallop ground truth, and the data of Figs. 7-9.
 //
-//   table1 [--frames N] [--subdivide K] [--refinement METHOD] [--leaf-faces F] [--json FILE] [--markdown FILE]
+//   table1 [--frames N] [--subdivide K] [--refinement METHOD] [--patches M] [--leaf-faces F] [--json FILE]
+//          [--markdown FILE]
 //          [--horse-gallop DIR] [--envelopes FILE.csv] [NAME=A.obj,B.obj ...]
 //
 // Timing: for each pair, and for the last pair Loop-subdivided 1..K times (default K = 2;
@@ -15,8 +16,9 @@
 // linear-blend and deformation-gradient peers measured in the same run, and the same with
 // CGAL::Parallel_if_available_tag (TBB): preprocessing, one frame, and interpolate_frames()
 // over the N frames. The pipeline runs with refinement METHOD (default none: the paper's
-// method; also wedge, gauss-newton, wedge+gauss-newton) and the named parameter leaf_faces F
-// (default 0: leaves of fewer than m faces, as in the paper).
+// method; also wedge, gauss-newton, wedge+gauss-newton) and the named parameters
+// patches_per_node M (default 6) and leaf_faces F (default 0: leaves of fewer than M faces,
+// as in the paper).
 // Ground truth (--horse-gallop DIR): for k = 1..20, frames k and k+4 at t = 0.5 against
 // frame k+2: RMS distance after rigid alignment / bounding-box diagonal of frame k+2, for
 // ours (hierarchy only and default refinement) and both peers.
@@ -100,11 +102,11 @@ std::vector<double> frame_weights(int f)
   return {1 - t, t};
 }
 
-void measure_parallel(const std::vector<Mesh>& poses, int frames, SI::Refinement_method method, int leaf_faces,
-                      Timing_row& row)
+void measure_parallel(const std::vector<Mesh>& poses, int frames, SI::Refinement_method method,
+                      const benchmark::Hierarchy_settings& hierarchy, Timing_row& row)
 {
   SI::internal::Stopwatch clock;
-  const Parallel_interpolation interpolation(poses, SIP::refinement(method).leaf_faces(leaf_faces));
+  const Parallel_interpolation interpolation(poses, hierarchy.parameters(method));
   row.parallel_preprocessing_ms = clock.lap();
   std::vector<double> totals;
   std::vector<std::vector<double> > weights;
@@ -122,7 +124,7 @@ void measure_parallel(const std::vector<Mesh>& poses, int frames, SI::Refinement
 }
 
 Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, int frames, SI::Refinement_method method,
-                     int leaf_faces)
+                     const benchmark::Hierarchy_settings& hierarchy)
 {
   Timing_row row;
   row.mesh = name;
@@ -130,7 +132,7 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
   row.faces = num_faces(poses[0]);
   reset_peak_resident();
   {
-    const Interpolation interpolation(poses, SIP::refinement(method).leaf_faces(leaf_faces));
+    const Interpolation interpolation(poses, hierarchy.parameters(method));
     row.preprocessing = interpolation.preprocessing_timings();
     row.peak_preprocessing_mib = peak_resident_mib();
     reset_peak_resident();
@@ -171,7 +173,7 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
   row.dg_ms = benchmark::median(dg);
   }
   if(row.faces <= parallel_face_limit) // two interpolators of the largest mesh need too much memory
-    measure_parallel(poses, frames, method, leaf_faces, row);
+    measure_parallel(poses, frames, method, hierarchy, row);
   std::cerr << "table1: " << name << " done" << std::endl;
   return row;
 }
@@ -184,10 +186,12 @@ std::vector<Mesh> subdivided(const std::vector<Mesh>& poses)
   return out;
 }
 
-std::string markdown(const std::vector<Timing_row>& rows, SI::Refinement_method method)
+std::string markdown(const std::vector<Timing_row>& rows, SI::Refinement_method method,
+                     const benchmark::Hierarchy_settings& hierarchy)
 {
   std::ostringstream out;
-  out << "Refinement: " << SI::refinement_method_name(method) << "\n\n"
+  out << "Refinement: " << SI::refinement_method_name(method) << "; patches per node " << hierarchy.patches_per_node
+      << ", leaf faces " << hierarchy.leaf_faces << "\n\n"
       << "| mesh | vertices | faces | splitting ms | factorizing ms | interpolation ms | registration ms | blending ms "
          "| refinement ms | frame ms | peak MiB (preprocessing, frames) | linear ms | deformation gradient ms (pre) | frame / DG "
          "| parallel: preprocessing ms, frame ms, batch ms per frame |\n"
@@ -207,10 +211,12 @@ std::string markdown(const std::vector<Timing_row>& rows, SI::Refinement_method 
   return out.str();
 }
 
-std::string json(const std::vector<Timing_row>& rows, SI::Refinement_method method)
+std::string json(const std::vector<Timing_row>& rows, SI::Refinement_method method,
+                 const benchmark::Hierarchy_settings& hierarchy)
 {
   std::ostringstream out;
-  out << "{\"refinement\": \"" << SI::refinement_method_name(method) << "\", \"meshes\": [";
+  out << "{\"refinement\": \"" << SI::refinement_method_name(method) << "\", \"patches_per_node\": "
+      << hierarchy.patches_per_node << ", \"leaf_faces\": " << hierarchy.leaf_faces << ", \"meshes\": [";
   for(std::size_t i = 0; i < rows.size(); ++i)
   {
     const Timing_row& r = rows[i];
@@ -314,7 +320,8 @@ void write_or_print(const std::string& file, const std::string& text)
 
 int main(int argc, char** argv)
 {
-  int frames = 5, subdivisions = 2, leaf_faces = 0;
+  int frames = 5, subdivisions = 2;
+  benchmark::Hierarchy_settings hierarchy;
   SI::Refinement_method method = SI::Refinement_method::None;
   std::string json_file, markdown_file, horse_dir, envelope_file;
   std::vector<std::string> pairs;
@@ -324,14 +331,14 @@ int main(int argc, char** argv)
     {
       const std::string a = argv[i];
       const bool has_value = i + 1 < argc;
+      if(hierarchy.parse(argc, argv, i))
+        continue;
       if(a == "--frames" && has_value)
         frames = std::max(1, std::stoi(argv[++i]));
       else if(a == "--subdivide" && has_value)
         subdivisions = std::max(0, std::stoi(argv[++i]));
       else if(a == "--refinement" && has_value)
         method = parse_refinement(argv[++i]);
-      else if(a == "--leaf-faces" && has_value)
-        leaf_faces = std::stoi(argv[++i]);
       else if(a == "--json" && has_value)
         json_file = argv[++i];
       else if(a == "--markdown" && has_value)
@@ -355,22 +362,22 @@ int main(int argc, char** argv)
       std::ofstream(envelope_file) << envelopes(inputs.front());
     std::vector<Timing_row> rows;
     for(const benchmark::Named_pair& pair : inputs)
-      rows.push_back(time_pair(pair.name, pair.poses, frames, method, leaf_faces));
+      rows.push_back(time_pair(pair.name, pair.poses, frames, method, hierarchy));
     if(!inputs.empty())
     {
       std::vector<Mesh> poses = inputs.back().poses;
       for(int s = 1; s <= subdivisions; ++s)
       {
         poses = subdivided(poses);
-        rows.push_back(time_pair(inputs.back().name + " x" + std::to_string(s), poses, frames, method, leaf_faces));
+        rows.push_back(time_pair(inputs.back().name + " x" + std::to_string(s), poses, frames, method, hierarchy));
       }
     }
-    std::string text = markdown(rows, method);
+    std::string text = markdown(rows, method, hierarchy);
     if(!horse_dir.empty())
       text += "\nGround truth (horse-gallop, RMS after rigid alignment / bbox diagonal)\n\n" + ground_truth(horse_dir);
     write_or_print(markdown_file, text);
     if(!json_file.empty())
-      std::ofstream(json_file) << json(rows, method);
+      std::ofstream(json_file) << json(rows, method, hierarchy);
   }
   catch(const std::exception& e)
   {

@@ -47,6 +47,7 @@ add_test(NAME concurrency COMMAND test_shape_interpolation --run_test=concurrenc
 add_test(NAME metrics COMMAND test_shape_interpolation --run_test=metrics)
 add_test(NAME genericity COMMAND test_shape_interpolation --run_test=genericity)
 add_test(NAME parallel_execution COMMAND test_shape_interpolation --run_test=parallel_execution)
+add_test(NAME three_column_solve COMMAND test_shape_interpolation --run_test=three_column_solve)
 add_test(NAME extrapolation COMMAND test_shape_interpolation --run_test=extrapolation)
 add_test(NAME edge_length_scale COMMAND test_shape_interpolation --run_test=edge_length_scale)
 add_test(NAME control_polygon COMMAND test_shape_interpolation --run_test=control_polygon)

@@ -3,7 +3,8 @@
 //
 // Suites `policies` (every registration and blending model), `concept_archetypes` (the
 // pipeline instantiated with policies that have only what the concepts require),
-// `parallel_execution` (the concurrency tag) and `cholmod_solver` (when built with CHOLMOD).
+// `parallel_execution` (the concurrency tag), `three_column_solve` (the blending systems'
+// back-substitution) and `cholmod_solver` (when built with CHOLMOD).
 
 #include <boost/test/unit_test.hpp>
 
@@ -19,12 +20,15 @@
 #include <Shape_interpolation/Registration/Alternating_procrustes.h>
 #include <Shape_interpolation/Registration/Sequential_procrustes.h>
 #include <Shape_interpolation/Registration/Williams_bennamoun.h>
+#include <Shape_interpolation/internal/Three_column_solve.h>
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
 #include <Shape_interpolation/Cholmod_solver_traits.h>
 #endif
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
 
 #include <array>
 #include <cmath>
@@ -418,6 +422,80 @@ BOOST_AUTO_TEST_CASE(interpolate_frames_checks_every_weight_vector_first)
   const SI::Multiscale_interpolation<Mesh> interp(tube_and_helix(), SIP::refinement(SI::Refinement_method::None));
   BOOST_CHECK_THROW(interp.interpolate_frames({{0.5, 0.5}, {0.5, 0.6}}), SI::Invalid_input);
   BOOST_TEST(interp.interpolate_frames({}).empty());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(three_column_solve)
+
+// A sparse symmetric positive definite matrix: the graph Laplacian of a torus (a mesh's
+// pattern, whose factor has fill) plus a small diagonal shift.
+Eigen::SparseMatrix<double> torus_laplacian()
+{
+  Mesh torus;
+  SI::make_torus(torus, 20, 10);
+  std::vector<Eigen::Triplet<double> > entries;
+  for(auto e : edges(torus))
+  {
+    const int a = static_cast<int>(source(halfedge(e, torus), torus)), b = static_cast<int>(target(halfedge(e, torus), torus));
+    entries.emplace_back(a, a, 1.);
+    entries.emplace_back(b, b, 1.);
+    entries.emplace_back(a, b, -1.);
+    entries.emplace_back(b, a, -1.);
+  }
+  const int n = static_cast<int>(num_vertices(torus));
+  for(int v = 0; v < n; ++v)
+    entries.emplace_back(v, v, 1e-2 * (1 + v % 3));
+  Eigen::SparseMatrix<double> a(n, n);
+  a.setFromTriplets(entries.begin(), entries.end());
+  return a;
+}
+
+template <class Solver>
+void check_against_eigen(const Eigen::SparseMatrix<double>& a)
+{
+  Solver solver(a);
+  BOOST_TEST_REQUIRE((solver.info() == Eigen::Success));
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  Point_matrix b(a.rows(), 3);
+  for(Eigen::Index i = 0; i < b.size(); ++i)
+    b.data()[i] = uniform(random);
+  const Point_matrix expected = solver.solve(b);
+  // In place, in a block of a taller matrix as the blending systems use it.
+  Point_matrix taller = Point_matrix::Constant(a.rows() + 1, 3, 7.);
+  taller.bottomRows(a.rows()) = b;
+  BOOST_TEST(SI::internal::solve_three_columns(solver, taller.bottomRows(a.rows())));
+  BOOST_TEST((taller.row(0).array() == 7.).all());
+  BOOST_TEST((taller.bottomRows(a.rows()) - expected).cwiseAbs().maxCoeff() <= 1e-12 * expected.cwiseAbs().maxCoeff());
+  BOOST_TEST((a * taller.bottomRows(a.rows()) - b).cwiseAbs().maxCoeff() <= 1e-10);
+}
+
+// The interleaved LDL^T back-substitution solves like Eigen's, with a fill-reducing
+// permutation or none, from either triangle of the matrix.
+BOOST_AUTO_TEST_CASE(matches_eigen_for_every_ordering)
+{
+  const Eigen::SparseMatrix<double> a = torus_laplacian();
+  typedef Eigen::SparseMatrix<double> Matrix;
+  check_against_eigen<Eigen::SimplicialLDLT<Matrix> >(a);
+  check_against_eigen<Eigen::SimplicialLDLT<Matrix, Eigen::Upper> >(a);
+  check_against_eigen<Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::NaturalOrdering<int> > >(a);
+  check_against_eigen<Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::COLAMDOrdering<int> > >(a);
+  check_against_eigen<Eigen::SimplicialLLT<Matrix> >(a); // Eigen's own solve
+}
+
+// A solver without a successful factorization reports failure and leaves b alone.
+BOOST_AUTO_TEST_CASE(reports_a_failed_factorization)
+{
+  Eigen::SparseMatrix<double> singular(2, 2); // zero pivot
+  singular.insert(0, 1) = 1.;
+  singular.insert(1, 0) = 1.;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > solver(singular);
+  BOOST_TEST_REQUIRE((solver.info() != Eigen::Success));
+  Point_matrix b = Point_matrix::Ones(2, 3);
+  BOOST_TEST(!SI::internal::solve_three_columns(solver, b));
+  BOOST_TEST((b.array() == 1.).all());
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -11,6 +11,7 @@
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/internal/Rest_wedges.h>
+#include <Shape_interpolation/internal/Three_column_solve.h>
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
 
@@ -48,7 +49,7 @@ namespace Shape_interpolation {
 /// over the positions x. Every element edge has weight 1, so the matrix (a graph Laplacian
 /// whose entries count how many elements hold an edge) depends on the connectivity only and
 /// `prepare()` factors it once (Eigen `SimplicialLDLT`); an iteration then costs one
-/// assembly of the right-hand side and three back-substitutions. Weights 1/l*^2 would make
+/// assembly of the right-hand side and one back-substitution of its three columns together. Weights 1/l*^2 would make
 /// the energy scale-relative like E, but the matrix would depend on the targets: factored
 /// at every call they lowered the reached E by 10-40 % on scanned meshes at the price of a
 /// factorization per frame (0.4 s on an 85k-face mesh), and a few conjugate-gradient steps
@@ -64,9 +65,9 @@ namespace Shape_interpolation {
 /// E is evaluated after every iteration; `refine()` stops early when E stops decreasing and
 /// returns the iterate of lowest E, the start included, so E never increases.
 ///
-/// Thread safety: `refine()` only reads the `State` (Eigen's `SimplicialLDLT::solve()`
-/// writes no member, its `mutable` flags are written by the factorization only) and keeps
-/// its per-call buffers local, so several threads may refine with one `State`.
+/// Thread safety: `refine()` only reads the `State` (the back-substitution reads the
+/// factorization and writes a buffer of its thread) and keeps its per-call buffers local,
+/// so several threads may refine with one `State`.
 class Wedge_local_global_refinement
 {
 public:
@@ -236,7 +237,8 @@ public:
     for(int it = 0; it < iterations; ++it)
     {
       assemble_right_hand_side(state, rest, current, rhs);
-      solution = state.m_solver->solve(rhs.topRows(state.m_unknowns));
+      solution = rhs.topRows(state.m_unknowns);
+      internal::solve_three_columns(*state.m_solver, solution);
       for(std::size_t v = 0; v < state.m_column.size(); ++v)
       {
         const int col = state.m_column[v];

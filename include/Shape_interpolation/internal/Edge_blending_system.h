@@ -8,6 +8,7 @@
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/internal/Three_column_solve.h>
 
 #include <CGAL/Eigen_solver_traits.h>
 
@@ -131,8 +132,7 @@ public:
     if constexpr(Is_eigen_solver_traits<SolverTraits>::value)
     {
       // One solve for the three coordinates at once, in place.
-      b = m_solver.solver().solve(b);
-      if(m_solver.solver().info() != Eigen::Success)
+      if(!solve_three_columns(m_solver.solver(), b))
         throw Numerical_failure("blending: back-substitution failed");
     }
     else
