@@ -163,7 +163,9 @@ public:
   ///   \cgalParamNBegin{leaf_faces}
   ///     \cgalParamDescription{patches of fewer faces than this (or than `patches_per_node`) are
   ///                           leaves; larger leaves mean fewer nodes and faster frames, and the
-  ///                           refinement recovers the quality (see `doc/benchmarks.md`)}
+  ///                           refinement mostly recovers the quality (`doc/benchmarks.md` has
+  ///                           eight settings on three meshes; `patches_per_node(24)` with
+  ///                           `leaf_faces(384)` is its fast setting)}
   ///     \cgalParamType{`int`, at least 0}
   ///     \cgalParamDefault{0 (leaves of fewer than `patches_per_node` faces, as in the paper)}
   ///   \cgalParamNEnd
