@@ -28,7 +28,7 @@ bool solve_three_columns(const Solver& solver, Three_columns b)
 /// solve for the three columns together. Eigen's own sparse triangular solves go column by
 /// column, reading the factor three times; this interleaves the coordinates of every
 /// unknown instead, about 2.7 x faster on a 42k-vertex mesh Laplacian, where the factor
-/// no longer fits in the cache. The arithmetic is the same as Eigen's, so are the results.
+/// no longer fits in the cache. The results agree with Eigen's to rounding.
 template <class MatrixType, int UpLo, class Ordering>
 bool solve_three_columns(const Eigen::SimplicialLDLT<MatrixType, UpLo, Ordering>& solver, Three_columns b)
 {
