@@ -184,6 +184,20 @@ if(TARGET constrained_scaling)
   set_tests_properties(example_constrained_scaling PROPERTIES PASS_REGULAR_EXPRESSION "t = 1.00: factor 2.00")
 endif()
 
+# Benchmark programs: a smoke test each on tiny inputs (their figures come from real meshes,
+# doc/benchmarks.md): the built-in tube -> helix, and a two-triangle strip subdivided once.
+if(TARGET fidelity_benchmark)
+  add_test(NAME benchmark_fidelity_smoke
+           COMMAND fidelity_benchmark --frames 1 --patches 8 --leaf-faces 24 --refinement none --refinement wedge:2)
+  set_tests_properties(benchmark_fidelity_smoke PROPERTIES PASS_REGULAR_EXPRESSION "tube-helix +\\| wedge x2 ")
+endif()
+if(TARGET table1)
+  add_test(NAME benchmark_table1_smoke
+           COMMAND table1 --frames 1 --subdivide 1 --patches 4 --leaf-faces 4
+                   strip=${CMAKE_CURRENT_SOURCE_DIR}/data/strip_a.off,${CMAKE_CURRENT_SOURCE_DIR}/data/strip_b.off)
+  set_tests_properties(benchmark_table1_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\\| strip x1 \\| 9 \\| 8 \\|")
+endif()
+
 add_test(NAME install_and_find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
