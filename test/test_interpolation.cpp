@@ -748,6 +748,39 @@ BOOST_AUTO_TEST_CASE(degenerate_covariances_give_rotations)
   BOOST_TEST((Rr * reflection).trace() >= 1 - 1e-12); // the best proper rotation reaches 1
 }
 
+// Starting Newton's method from the bound sum |a_i| |b_i| (the wedge refinement's) gives the
+// rotation of the general start: for exact and noisy fits, spatial and planar sets, tight
+// and loose bounds.
+BOOST_AUTO_TEST_CASE(a_trace_bound_gives_the_same_rotation)
+{
+  CGAL::Random random(5);
+  for(int trial = 0; trial < 400; ++trial)
+  {
+    const Eigen::Matrix3d R0 =
+      Eigen::AngleAxisd(random.get_double(-3, 3),
+                        Eigen::Vector3d(random.get_double(-1, 1), random.get_double(-1, 1), random.get_double(0.1, 1)).normalized())
+        .toRotationMatrix();
+    const double noise = (trial % 4) * 0.1, scale = std::pow(10., random.get_int(-4, 5));
+    Eigen::Matrix3d K = Eigen::Matrix3d::Zero();
+    double bound = 0;
+    for(int i = 0; i < 5; ++i)
+    {
+      const Eigen::Vector3d a = scale * Eigen::Vector3d(random.get_double(-1, 1), random.get_double(-1, 1),
+                                                        trial % 3 ? random.get_double(-1, 1) : 0.);
+      const Eigen::Vector3d b =
+        R0 * a + noise * scale * Eigen::Vector3d(random.get_double(-1, 1), random.get_double(-1, 1), random.get_double(-1, 1));
+      K += a * b.transpose();
+      bound += a.norm() * b.norm();
+    }
+    const Eigen::Matrix3d general = SI::closest_rotation_maximizing_trace(K);
+    for(double looseness : {1., 1.5, 100.})
+    {
+      const Eigen::Matrix3d R = SI::internal::closest_rotation_from_trace_bound(K, looseness * bound);
+      BOOST_TEST((R - general).cwiseAbs().maxCoeff() < 1e-10, "trial " << trial << ", bound x " << looseness);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 // =======================================================================================

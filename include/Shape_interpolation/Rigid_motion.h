@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <limits>
 
 namespace Shape_interpolation {
 
@@ -41,19 +42,11 @@ inline Eigen::Matrix3d rotation_by_svd(const Eigen::Matrix3d& K)
   return V * U.transpose();
 }
 
-} // namespace internal
-
-/// \ingroup PkgShapeInterpolationRef
-/// The proper rotation R maximising trace(R K) (for K = sum_i a_i b_i^T, the rotation best
-/// mapping the a_i onto the b_i). Horn's quaternion method: the unit quaternion of R is the
-/// eigenvector of the largest eigenvalue of a symmetric, traceless 4 x 4 matrix N built from
-/// K. That eigenvalue is found by Newton's method on the characteristic polynomial of N,
-/// started above it (all roots are real, so the iteration decreases monotonically onto the
-/// largest one), and the eigenvector is a column of the adjugate of N - lambda I. This is
-/// exact for rank-deficient K (planar point sets) and several times cheaper than an SVD,
-/// which remains the fallback when the largest eigenvalue is (nearly) double: then the
-/// rotation is (nearly) undetermined, as for collinear points.
-inline Eigen::Matrix3d closest_rotation_maximizing_trace(const Eigen::Matrix3d& K_in)
+/// `closest_rotation_maximizing_trace(K_in)` with Newton's method started from the smaller
+/// of the general bound and `trace_bound`, which must bound max_R trace(R K_in) from above
+/// (e.g. sum_i |a_i| |b_i| for K = sum_i a_i b_i^T). A tight bound (a_i nearly fitting the
+/// b_i) saves about half the iterations; one below the maximum could give a wrong rotation.
+inline Eigen::Matrix3d closest_rotation_from_trace_bound(const Eigen::Matrix3d& K_in, double trace_bound)
 {
   // The rotation does not depend on the scale of K, but the quartic does: its terms grow
   // as |K|^4 and would overflow (or underflow) for point sets of large (or tiny) extent.
@@ -76,7 +69,12 @@ inline Eigen::Matrix3d closest_rotation_maximizing_trace(const Eigen::Matrix3d& 
     return Eigen::Matrix3d::Identity(); // K = 0: every rotation is optimal
   // det(N - l I) = l^4 + c2 l^2 + c1 l + c0 for a traceless N.
   const double c2 = -0.5 * t2, c1 = -N2.cwiseProduct(N).sum() / 3, c0 = N.determinant();
-  double lambda = std::sqrt(0.75 * t2); // bound on the largest eigenvalue of a traceless N
+  // Start above the largest eigenvalue: sqrt(3/4 trace(N^2)) bounds it for a traceless N,
+  // and so does the caller's bound, scaled like K and raised a little against rounding.
+  double lambda = std::sqrt(0.75 * t2);
+  const double scaled_bound = trace_bound * std::ldexp(1., -std::ilogb(largest_entry)) * (1 + 1e-12);
+  if(scaled_bound >= 0 && scaled_bound < lambda)
+    lambda = scaled_bound;
   double slope = 0;
   for(int it = 0; it < 100; ++it)
   {
@@ -118,6 +116,23 @@ inline Eigen::Matrix3d closest_rotation_maximizing_trace(const Eigen::Matrix3d& 
   for(int r = 0; r < 4; ++r)
     q[r] = (((column + r) & 1) ? -1 : 1) * minor(others[column], others[r]);
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+}
+
+} // namespace internal
+
+/// \ingroup PkgShapeInterpolationRef
+/// The proper rotation R maximising trace(R K) (for K = sum_i a_i b_i^T, the rotation best
+/// mapping the a_i onto the b_i). Horn's quaternion method: the unit quaternion of R is the
+/// eigenvector of the largest eigenvalue of a symmetric, traceless 4 x 4 matrix N built from
+/// K. That eigenvalue is found by Newton's method on the characteristic polynomial of N,
+/// started above it (all roots are real, so the iteration decreases monotonically onto the
+/// largest one), and the eigenvector is a column of the adjugate of N - lambda I. This is
+/// exact for rank-deficient K (planar point sets) and several times cheaper than an SVD,
+/// which remains the fallback when the largest eigenvalue is (nearly) double: then the
+/// rotation is (nearly) undetermined, as for collinear points.
+inline Eigen::Matrix3d closest_rotation_maximizing_trace(const Eigen::Matrix3d& K)
+{
+  return internal::closest_rotation_from_trace_bound(K, std::numeric_limits<double>::infinity());
 }
 
 /// \ingroup PkgShapeInterpolationRef

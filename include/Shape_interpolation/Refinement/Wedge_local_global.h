@@ -43,8 +43,9 @@ namespace Shape_interpolation {
 /// are rebuilt (in closed form) at every call of `refine()`.
 ///
 /// One iteration: the local step gives every element the rotation R best aligning its rest
-/// edge vectors onto the current ones (Kabsch, `closest_rotation_maximizing_trace()` of
-/// their 3x3 covariance); the global step minimises
+/// edge vectors d onto the current ones e (Kabsch, `closest_rotation_maximizing_trace()` of
+/// their 3x3 covariance, its Newton iteration started from sum |d| |e|, which bounds the
+/// trace and is nearly reached when the element is nearly rigid); the global step minimises
 /// sum_elements sum_element-edges (a, b) |(x_b - x_a) - R (p_b - p_a)|^2
 /// over the positions x. Every element edge has weight 1, so the matrix (a graph Laplacian
 /// whose entries count how many elements hold an edge) depends on the connectivity only and
@@ -306,13 +307,15 @@ private:
       const int ne = el.number_of_edges();
       internal::rest_edge_vectors(rest[k], d);
       Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+      double trace_bound = 0; // sum |d| |e| >= trace(R covariance) for every rotation R
       for(int q = 0; q < ne; ++q)
       {
         e[q] = (x.row(el.vertices[internal::element_edge_ends[q][1]]) -
                 x.row(el.vertices[internal::element_edge_ends[q][0]])).transpose();
         covariance.noalias() += d[q] * e[q].transpose();
+        trace_bound += std::sqrt(d[q].squaredNorm() * e[q].squaredNorm());
       }
-      const Eigen::Matrix3d R = closest_rotation_maximizing_trace(covariance);
+      const Eigen::Matrix3d R = internal::closest_rotation_from_trace_bound(covariance, trace_bound);
       for(int q = 0; q < ne; ++q)
       {
         const Eigen::RowVector3d v = (R * d[q]).transpose();
