@@ -50,11 +50,12 @@ namespace Shape_interpolation {
 /// over the positions x. Every element edge has weight 1, so the matrix (a graph Laplacian
 /// whose entries count how many elements hold an edge) depends on the connectivity only and
 /// `prepare()` factors it once (Eigen `SimplicialLDLT`); an iteration then costs one
-/// assembly of the right-hand side and one back-substitution of its three columns together. Weights 1/l*^2 would make
-/// the energy scale-relative like E, but the matrix would depend on the targets: factored
-/// at every call they lowered the reached E by 10-40 % on scanned meshes at the price of a
-/// factorization per frame (0.4 s on an 85k-face mesh), and a few conjugate-gradient steps
-/// preconditioned by the uniform factorization converged too slowly on irregular meshes.
+/// assembly of the right-hand side and one back-substitution of its three columns
+/// together. Weights 1/l*^2 would make the energy scale-relative like E, but the matrix
+/// would depend on the targets: factored at every call they lowered the reached E by
+/// 10-40 % on scanned meshes at the price of a factorization per frame (0.4 s on an
+/// 85k-face mesh), and a few conjugate-gradient steps preconditioned by the uniform
+/// factorization converged too slowly on irregular meshes.
 ///
 /// Gauge: the energy is invariant under translating a connected piece of the mesh, so
 /// `prepare()` pins one vertex (the smallest index) of every vertex-connected component
