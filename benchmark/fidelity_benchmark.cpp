@@ -7,7 +7,7 @@
 //   fidelity_benchmark [--t T] [--frames N] [--write DIR] [--patches M] [--leaf-faces F]
 //                      [--refinement METHOD[:K] ...] [NAME=A.obj,B.obj ...]
 //
-// METHOD is none, wedge, gauss-newton or wedge+gauss-newton, with K iterations (default: the
+// METHOD is none, wedge, gauss-newton, wedge+gauss-newton or wedge+local-gauss-newton, with K iterations (default: the
 // method's own); repeat --refinement for several configurations (default: none, wedge,
 // wedge+gauss-newton).
 // Per pair: edge-length error p99 / p99.9 / max (%), dihedral error p99 / p99.9 / max (deg),
@@ -122,19 +122,16 @@ int main(int argc, char** argv)
       const std::string spec = argv[++i];
       const std::size_t colon = spec.find(':');
       const std::string method = spec.substr(0, colon);
-      Configuration c{SI::Refinement_method::None, colon == std::string::npos ? -1 : std::stoi(spec.substr(colon + 1))};
-      if(method == "wedge")
-        c.method = SI::Refinement_method::Wedge;
-      else if(method == "gauss-newton")
-        c.method = SI::Refinement_method::Gauss_newton;
-      else if(method == "wedge+gauss-newton")
-        c.method = SI::Refinement_method::Wedge_then_gauss_newton;
-      else if(method != "none")
+      try
       {
-        std::cerr << "fidelity_benchmark: unknown refinement " << method << std::endl;
+        configurations.push_back(Configuration{SI::refinement_method_from_name(method),
+                                               colon == std::string::npos ? -1 : std::stoi(spec.substr(colon + 1))});
+      }
+      catch(const SI::Invalid_input& e)
+      {
+        std::cerr << "fidelity_benchmark: " << e.what() << std::endl;
         return 2;
       }
-      configurations.push_back(c);
     }
     else
       pairs.push_back(a);

@@ -16,7 +16,7 @@
 // linear-blend and deformation-gradient peers measured in the same run, and the same with
 // CGAL::Parallel_if_available_tag (TBB): preprocessing, one frame, and interpolate_frames()
 // over the N frames. The pipeline runs with refinement METHOD (default none: the paper's
-// method; also wedge, gauss-newton, wedge+gauss-newton) and the named parameters
+// method; also wedge, gauss-newton, wedge+gauss-newton, wedge+local-gauss-newton) and the named parameters
 // patches_per_node M (default 6) and leaf_faces F (default 0: leaves of fewer than M faces,
 // as in the paper).
 // Ground truth (--horse-gallop DIR): for k = 1..20, frames k and k+4 at t = 0.5 against
@@ -83,15 +83,6 @@ struct Timing_row
   // frame of interpolate_frames() over all frames at once.
   double parallel_preprocessing_ms = 0, parallel_frame_ms = 0, parallel_batch_ms = 0;
 };
-
-SI::Refinement_method parse_refinement(const std::string& name)
-{
-  for(SI::Refinement_method m : {SI::Refinement_method::None, SI::Refinement_method::Wedge,
-                                 SI::Refinement_method::Gauss_newton, SI::Refinement_method::Wedge_then_gauss_newton})
-    if(name == SI::refinement_method_name(m))
-      return m;
-  throw SI::Invalid_input("unknown refinement " + name);
-}
 
 // Meshes above this many faces are not timed in parallel.
 constexpr std::size_t parallel_face_limit = 500000;
@@ -338,7 +329,7 @@ int main(int argc, char** argv)
       else if(a == "--subdivide" && has_value)
         subdivisions = std::max(0, std::stoi(argv[++i]));
       else if(a == "--refinement" && has_value)
-        method = parse_refinement(argv[++i]);
+        method = SI::refinement_method_from_name(argv[++i]);
       else if(a == "--json" && has_value)
         json_file = argv[++i];
       else if(a == "--markdown" && has_value)

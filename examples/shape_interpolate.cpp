@@ -68,7 +68,8 @@ const char* const usage =
   "  --leaf-faces F        patches of fewer than F faces are leaves (default 0: fewer\n"
   "                        than M); larger leaves give faster frames\n"
   "  --sweeps K            registration sweeps (default 4)\n"
-  "  --refinement R        none, wedge, gauss-newton or wedge+gauss-newton (default)\n"
+  "  --refinement R        none, wedge, gauss-newton, wedge+gauss-newton (default) or\n"
+  "                        wedge+local-gauss-newton\n"
   "  --refinement-iterations K\n"
   "                        refinement iterations (default: the method's own)\n"
   "  --timings             print one JSON object on stdout: stage times (ms) and, per\n"
@@ -97,11 +98,14 @@ const double glb_frames_per_second = 24;
 
 SI::Refinement_method parse_refinement(const std::string& option, const std::string& text)
 {
-  for(SI::Refinement_method m : {SI::Refinement_method::None, SI::Refinement_method::Wedge,
-                                 SI::Refinement_method::Gauss_newton, SI::Refinement_method::Wedge_then_gauss_newton})
-    if(text == SI::refinement_method_name(m))
-      return m;
-  throw Usage_error(option + " expects none, wedge, gauss-newton or wedge+gauss-newton, got '" + text + "'");
+  try
+  {
+    return SI::refinement_method_from_name(text);
+  }
+  catch(const SI::Invalid_input& e)
+  {
+    throw Usage_error(option + ": " + e.what());
+  }
 }
 
 SI::Key_interpolation parse_key_interpolation(const std::string& option, const std::string& text)

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 //
-// Test suite of the Gauss-Newton (Levenberg-Marquardt) refinement policy and of the
-// analytic derivatives of the intrinsic energy. Every mesh is built in memory.
+// Test suites of the Gauss-Newton (Levenberg-Marquardt) refinement policies, whole-mesh and
+// localized, and of the analytic derivatives of the intrinsic energy. Every mesh is built in memory.
 
 #include <boost/test/unit_test.hpp>
 
@@ -14,6 +14,8 @@
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Refinement/Gauss_newton.h>
+#include <Shape_interpolation/Refinement/Localized_gauss_newton.h>
+#include <Shape_interpolation/Refinement/Selectable_refinement.h>
 #include <Shape_interpolation/internal/Intrinsic_energy_derivatives.h>
 
 #include <CGAL/Simple_cartesian.h>
@@ -21,6 +23,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -443,6 +446,176 @@ BOOST_AUTO_TEST_CASE(invalid_input)
   nan(0, 0) = std::nan("");
   BOOST_CHECK_THROW(refinement.refine(state, c, t, nan), SI::Invalid_input);
   BOOST_CHECK_THROW(refinement.refine(Refinement::State(), c, t, x), SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(localized_gauss_newton)
+
+namespace {
+
+typedef SI::Localized_gauss_newton_refinement Localized;
+
+/// The relative difference of `a` and `b`.
+double relative(double a, double b) { return std::abs(a - b) / (std::max)(std::abs(a), std::abs(b)); }
+
+} // namespace
+
+// A state with fixed vertices leaves them bit for bit where they were, reports the energy
+// of the whole mesh, and lowers it; with every vertex movable it is the plain state.
+BOOST_AUTO_TEST_CASE(fixed_vertices_stay)
+{
+  const std::vector<Mesh> poses = torus_pair(0.0, 0.4);
+  const Interpolation interp = unrefined(poses);
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const std::vector<double> w{0.5, 0.5};
+  const SI::Intrinsic_targets t = interp.targets(w);
+  const Point_matrix start = interp.linear_blend(w);
+  const std::size_t n = c.number_of_vertices();
+  std::vector<bool> movable(n, false);
+  for(std::size_t v = 0; v < n / 3; ++v)
+    movable[v] = true;
+
+  const Refinement refinement(6);
+  const Refinement::State global = refinement.prepare(c);
+  const Refinement::State local = refinement.prepare(c, movable);
+  BOOST_TEST(local.number_of_unknowns() == 3 * static_cast<Eigen::Index>(n / 3));
+  BOOST_TEST(local.number_of_stored_entries() < global.number_of_stored_entries());
+
+  Point_matrix x = start;
+  const double before = SI::intrinsic_energy(c, t, x);
+  double previous = before;
+  bool reported_whole_energy = true, monotone = true;
+  refinement.refine(local, c, t, x, refinement.iterations(), [&](int, double energy, const Point_matrix& y) {
+    reported_whole_energy = reported_whole_energy && relative(energy, SI::intrinsic_energy(c, t, y)) < 1e-12;
+    monotone = monotone && energy <= previous;
+    previous = energy;
+  });
+  BOOST_TEST(reported_whole_energy);
+  BOOST_TEST(monotone);
+  const double after = SI::intrinsic_energy(c, t, x);
+  BOOST_TEST(after < before, "E " << before << " -> " << after);
+  bool fixed_unchanged = true, movable_moved = false;
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    const bool same = (x.row(static_cast<Eigen::Index>(v)) == start.row(static_cast<Eigen::Index>(v)));
+    if(movable[v])
+      movable_moved = movable_moved || !same;
+    else
+      fixed_unchanged = fixed_unchanged && same;
+  }
+  BOOST_TEST(fixed_unchanged);
+  BOOST_TEST(movable_moved);
+
+  Point_matrix a = start, b = start;
+  refinement.refine(global, c, t, a);
+  refinement.refine(refinement.prepare(c, std::vector<bool>(n, true)), c, t, b);
+  BOOST_TEST((a == b));
+
+  Point_matrix y = start;
+  refinement.refine(refinement.prepare(c, std::vector<bool>(n, false)), c, t, y);
+  BOOST_TEST((y == start));
+  BOOST_CHECK_THROW(refinement.prepare(c, std::vector<bool>(n - 1, true)), SI::Invalid_input);
+}
+
+// The rounds never increase the energy, are deterministic, and repair a local defect of
+// the optimum as far as Gauss-Newton on the whole mesh does.
+BOOST_AUTO_TEST_CASE(rounds_repair_local_defects)
+{
+  const std::vector<Mesh> poses = torus_pair(0.1, 0.4);
+  const Interpolation interp = unrefined(poses);
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const std::vector<double> w{0.5, 0.5};
+  const SI::Intrinsic_targets t = interp.targets(w);
+  const Localized localized;
+  const Localized::State state = localized.prepare(c);
+
+  Point_matrix x = interp.interpolate(w), again = x;
+  const double before = SI::intrinsic_energy(c, t, x);
+  localized.refine(state, c, t, x);
+  localized.refine(state, c, t, again);
+  const double after = SI::intrinsic_energy(c, t, x);
+  BOOST_TEST(after <= before, "E " << before << " -> " << after);
+  BOOST_TEST((x == again));
+
+  // The optimum, then a few neighbouring vertices pushed off it.
+  const Refinement converge(200);
+  Point_matrix optimum = interp.linear_blend(w);
+  converge.refine(converge.prepare(c), c, t, optimum);
+  const double floor = SI::intrinsic_energy(c, t, optimum);
+  Point_matrix defect = optimum;
+  const double push = 0.02 * diagonal(optimum);
+  for(int v : {0, 1, 24, 25})
+    defect.row(v) += push * Eigen::RowVector3d(0.3, -0.5, 0.8);
+  const double damaged = SI::intrinsic_energy(c, t, defect);
+  BOOST_TEST(damaged > 10 * floor);
+  localized.refine(state, c, t, defect);
+  const double repaired = SI::intrinsic_energy(c, t, defect);
+  BOOST_TEST(repaired <= 1.01 * floor, "floor " << floor << ", damaged " << damaged << ", repaired " << repaired);
+  BOOST_TEST_MESSAGE("  localized: floor " << floor << ", damaged " << damaged << ", repaired " << repaired);
+}
+
+// The combined method with localized rounds ends at most at the energy of its wedge stage.
+BOOST_AUTO_TEST_CASE(combined_method_improves_on_its_wedge)
+{
+  const std::vector<Mesh> poses = tube_pair(12, 100, 3);
+  const std::vector<double> w{0.5, 0.5};
+  const Interpolation wedge(poses, SI::parameters::refinement(SI::Refinement_method::Wedge).refinement_iterations(6));
+  const Interpolation combined(
+    poses, SI::parameters::refinement(SI::Refinement_method::Wedge_then_localized_gauss_newton).refinement_iterations(6));
+  const SI::Intrinsic_targets t = wedge.targets(w);
+  const double e_wedge = SI::intrinsic_energy(wedge.connectivity(), t, wedge.interpolate(w));
+  const double e_combined = SI::intrinsic_energy(combined.connectivity(), t, combined.interpolate(w));
+  BOOST_TEST(e_combined <= e_wedge, "wedge x6 E " << e_wedge << ", then localized rounds " << e_combined);
+  BOOST_TEST(SI::Selectable_refinement(SI::Refinement_method::Wedge_then_localized_gauss_newton, 6).iterations() == 9);
+}
+
+BOOST_AUTO_TEST_CASE(method_names_round_trip)
+{
+  for(SI::Refinement_method m : {SI::Refinement_method::None, SI::Refinement_method::Wedge,
+                                 SI::Refinement_method::Gauss_newton, SI::Refinement_method::Wedge_then_gauss_newton,
+                                 SI::Refinement_method::Wedge_then_localized_gauss_newton})
+    BOOST_TEST((SI::refinement_method_from_name(SI::refinement_method_name(m)) == m));
+  BOOST_CHECK_THROW(SI::refinement_method_from_name("newton"), SI::Invalid_input);
+  BOOST_CHECK_THROW(SI::refinement_method_from_name(""), SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(invalid_input)
+{
+  BOOST_CHECK_THROW(Localized(-1), SI::Invalid_input);
+  BOOST_CHECK_THROW(Localized(5, 0), SI::Invalid_input);
+  BOOST_CHECK_THROW(Localized(5, 3, 0.), SI::Invalid_input);
+  BOOST_CHECK_THROW(Localized(5, 3, 1.5), SI::Invalid_input);
+  BOOST_CHECK_THROW(Localized(5, 3, std::nan("")), SI::Invalid_input);
+  BOOST_CHECK_THROW(Localized(5, 3, 0.01, -1), SI::Invalid_input);
+  BOOST_CHECK_THROW(Localized(5, 3, 0.01, 2, -1.), SI::Invalid_input);
+  const Localized localized;
+  BOOST_TEST(localized.iterations() == Localized::default_rounds);
+  BOOST_TEST(localized.solves_per_round() == Localized::default_solves_per_round);
+
+  const std::vector<Mesh> poses = torus_pair(0.0, 0.3);
+  const Interpolation interp = unrefined(poses);
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const SI::Intrinsic_targets t = interp.targets({0.5, 0.5});
+  const Point_matrix start = interp.linear_blend({0.5, 0.5});
+  const Localized::State state = localized.prepare(c);
+  Point_matrix x = start;
+  localized.refine(state, c, t, x, 0);
+  BOOST_TEST((x == start));
+  BOOST_CHECK_THROW(localized.refine(state, c, t, x, -1), SI::Invalid_input);
+  BOOST_CHECK_THROW(localized.refine(Localized::State(), c, t, x), SI::Invalid_input);
+  Point_matrix fewer = start.topRows(10);
+  BOOST_CHECK_THROW(localized.refine(state, c, t, fewer), SI::Invalid_input);
+  SI::Intrinsic_targets bad = t;
+  bad.edge_lengths[0] = -1;
+  BOOST_CHECK_THROW(localized.refine(state, c, bad, x), SI::Invalid_input);
+  bad = t;
+  bad.dihedral_angles[0] = std::nan("");
+  BOOST_CHECK_THROW(localized.refine(state, c, bad, x), SI::Invalid_input);
+  Point_matrix nan = start;
+  nan(3, 1) = std::nan("");
+  BOOST_CHECK_THROW(localized.refine(state, c, t, nan), SI::Invalid_input);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

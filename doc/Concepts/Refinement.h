@@ -17,8 +17,10 @@
 ///
 /// \cgalHasModel `Shape_interpolation::Wedge_local_global_refinement`
 /// \cgalHasModel `Shape_interpolation::Gauss_newton_refinement`
+/// \cgalHasModel `Shape_interpolation::Localized_gauss_newton_refinement`
 /// \cgalHasModel `Shape_interpolation::Selectable_refinement` (the default policy: one of
-///               the two, both in turn, or none, chosen at run time)
+///               the wedge, Gauss-Newton, the wedge then either Gauss-Newton, or none,
+///               chosen at run time)
 class Refinement
 {
 public:

@@ -213,6 +213,31 @@ private:
 /// Weight of the squared dihedral-angle residuals (radians) in `intrinsic_energy()`.
 constexpr double dihedral_energy_weight = 0.25;
 
+namespace internal {
+
+/// The squared residual of edge `e` in `intrinsic_energy()`: ((l_e - l*_e) / l*_e)^2.
+inline double squared_edge_residual(const Triangle_connectivity& c, const Intrinsic_targets& targets,
+                                    const Point_matrix& x, std::size_t e)
+{
+  const std::array<int, 2>& ij = c.edge(static_cast<int>(e));
+  const double r = ((x.row(ij[0]) - x.row(ij[1])).norm() - targets.edge_lengths[e]) / targets.edge_lengths[e];
+  return r * r;
+}
+
+/// The weighted squared residual of interior edge `k` in `intrinsic_energy()`:
+/// 0.25 wrap(theta_k - theta*_k)^2.
+inline double squared_hinge_residual(const Triangle_connectivity& c, const Intrinsic_targets& targets,
+                                     const Point_matrix& x, std::size_t k)
+{
+  const Interior_edge& ie = c.interior_edges()[k];
+  const double d = wrap_angle(signed_dihedral_angle(x.row(ie.i).transpose(), x.row(ie.j).transpose(),
+                                                    x.row(ie.k1).transpose(), x.row(ie.k2).transpose()) -
+                              targets.dihedral_angles[k]);
+  return dihedral_energy_weight * d * d;
+}
+
+} // namespace internal
+
 /// \ingroup PkgShapeInterpolationRef
 /// The intrinsic energy of positions `x` against `targets`:
 /// E = (sum_e ((l_e - l*_e) / l*_e)^2 + 0.25 sum_interior (wrap(theta_e - theta*_e))^2) / \#edges,
@@ -225,19 +250,9 @@ inline double intrinsic_energy(const Triangle_connectivity& c, const Intrinsic_t
     return 0;
   double sum = 0;
   for(std::size_t e = 0; e < c.number_of_edges(); ++e)
-  {
-    const std::array<int, 2>& ij = c.edge(static_cast<int>(e));
-    const double r = ((x.row(ij[0]) - x.row(ij[1])).norm() - targets.edge_lengths[e]) / targets.edge_lengths[e];
-    sum += r * r;
-  }
+    sum += internal::squared_edge_residual(c, targets, x, e);
   for(std::size_t k = 0; k < c.interior_edges().size(); ++k)
-  {
-    const Interior_edge& ie = c.interior_edges()[k];
-    const double d = wrap_angle(signed_dihedral_angle(x.row(ie.i).transpose(), x.row(ie.j).transpose(),
-                                                      x.row(ie.k1).transpose(), x.row(ie.k2).transpose()) -
-                                targets.dihedral_angles[k]);
-    sum += dihedral_energy_weight * d * d;
-  }
+    sum += internal::squared_hinge_residual(c, targets, x, k);
   return sum / static_cast<double>(c.number_of_edges());
 }
 

@@ -203,8 +203,9 @@ public:
   ///   \cgalParamNBegin{refinement_iterations}
   ///     \cgalParamDescription{iterations of the refinement (default refinement policy only)}
   ///     \cgalParamType{`int`, at least 0}
-  ///     \cgalParamDefault{the method's default: 20 for the combined method (20 wedge iterations,
-  ///                       then up to 10 Gauss-Newton solves), 10 for the wedge, 5 for Gauss-Newton}
+  ///     \cgalParamDefault{the method's default: 20 for the combined methods (20 wedge iterations,
+  ///                       then up to 10 Gauss-Newton solves or localized rounds), 10 for the
+  ///                       wedge, 5 for Gauss-Newton}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///

@@ -51,7 +51,10 @@ namespace Shape_interpolation {
 /// edge and of every interior edge's four-vertex stencil), orders it by approximate
 /// minimum degree on the vertex graph, precomputes where every Jacobian product lands in
 /// the compressed matrix, and analyses one `Solver` on it. `refine()` then only fills
-/// values and factorizes numerically.
+/// values and factorizes numerically. A state prepared for a subset of movable vertices
+/// keeps the others fixed: its system has only their unknowns and only the residuals that
+/// involve them, so that a small region is refined at the cost of its size (see
+/// `Localized_gauss_newton_refinement`).
 ///
 /// Thread safety: `refine()` may be called concurrently with one `State`; each call takes
 /// its own analysed solver from the state's pool (analysing a new one only when all are
@@ -89,18 +92,19 @@ public:
     /// Move-assigns a state.
     State& operator=(State&&) = default;
 
-    /// Number of unknowns (three per vertex).
-    Eigen::Index number_of_unknowns() const { return 3 * static_cast<Eigen::Index>(m_rank.size()); }
+    /// Number of unknowns (three per movable vertex).
+    Eigen::Index number_of_unknowns() const { return 3 * static_cast<Eigen::Index>(m_movable); }
     /// Number of stored entries of the (upper, block-padded) matrix.
     Eigen::Index number_of_stored_entries() const
     {
-      return m_rank.empty() ? 0 : m_pool.pattern().nonZeros();
+      return m_movable == 0 ? 0 : m_pool.pattern().nonZeros();
     }
 
   private:
     friend class Gauss_newton_refinement;
 
-    // Entry (r, c) of the 3 x 3 product g_p g_q^T goes to value base + r row_step + c col_step.
+    // Entry (r, c) of the 3 x 3 product g_p g_q^T goes to value base + r row_step + c col_step;
+    // base < 0 when p or q is fixed.
     struct Slot
     {
       int base;
@@ -110,9 +114,13 @@ public:
 
     std::size_t m_edges = 0;
     std::size_t m_interior = 0;
-    std::vector<int> m_rank;            // block position of every vertex in the solver's order
-    std::vector<Slot> m_edge_slots;     // 3 per edge: pairs (0,0), (1,1), (0,1)
-    std::vector<Slot> m_hinge_slots;    // 10 per interior edge: pairs (p,q), p <= q, of (i,j,k1,k2)
+    std::size_t m_movable = 0;          // number of movable vertices
+    bool m_all_movable = true;          // every vertex in a face is movable
+    std::vector<int> m_rank;            // block position of every vertex in the solver's order, -1 if fixed
+    std::vector<int> m_edge_list;       // the edges with a movable vertex, in increasing order
+    std::vector<int> m_hinge_list;      // the interior edges with a movable vertex, in increasing order
+    std::vector<Slot> m_edge_slots;     // 3 per listed edge: pairs (0,0), (1,1), (0,1)
+    std::vector<Slot> m_hinge_slots;    // 10 per listed interior edge: pairs (p,q), p <= q, of (i,j,k1,k2)
     std::vector<int> m_diagonal;        // value index of the diagonal entry of every unknown
     internal::Analysed_solver_pool<Solver> m_pool;
   };
@@ -136,109 +144,19 @@ public:
   double tolerance() const { return m_tolerance; }
 
   /// Builds the sparsity pattern of J^T J for `c`, its fill-reducing ordering and value
-  /// slots, and analyses one solver on it.
-  State prepare(const Triangle_connectivity& c) const
+  /// slots, and analyses one solver on it. Every vertex in a face is movable.
+  State prepare(const Triangle_connectivity& c) const { return prepare_movable(c, nullptr); }
+
+  /// As `prepare(c)`, for moving only the vertices v with `movable[v]` (and in a face):
+  /// `refine()` leaves the others where they are, and its system holds only the residuals
+  /// of the edges and interior edges with a movable vertex.
+  /// \throws Invalid_input if `movable` does not have one entry per vertex of `c`.
+  State prepare(const Triangle_connectivity& c, const std::vector<bool>& movable) const
   {
-    State s;
-    const int n = static_cast<int>(c.number_of_vertices());
-    s.m_edges = c.number_of_edges();
-    s.m_interior = c.interior_edges().size();
-    if(n == 0)
-      return s;
-
-    // Vertex pairs coupled by a residual, each once as (smaller, larger).
-    std::vector<std::pair<int, int> > pairs;
-    pairs.reserve(s.m_edges + s.m_interior);
-    for(std::size_t e = 0; e < s.m_edges; ++e)
-      pairs.emplace_back(c.edge(static_cast<int>(e))[0], c.edge(static_cast<int>(e))[1]);
-    for(const Interior_edge& ie : c.interior_edges())
-      if(ie.k1 != ie.k2)
-        pairs.emplace_back((std::min)(ie.k1, ie.k2), (std::max)(ie.k1, ie.k2));
-    std::sort(pairs.begin(), pairs.end());
-    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-
-    s.m_rank = vertex_order(n, pairs);
-
-    // Upper block pattern in solver order: block column b holds rows[b] (sorted, ending with b).
-    std::vector<std::vector<int> > rows(n);
-    for(int v = 0; v < n; ++v)
-      rows[s.m_rank[v]].push_back(s.m_rank[v]);
-    for(const std::pair<int, int>& p : pairs)
-    {
-      const int a = s.m_rank[p.first], b = s.m_rank[p.second];
-      rows[(std::max)(a, b)].push_back((std::min)(a, b));
-    }
-    std::vector<int> start(n + 1, 0); // first value of every block column
-    for(int b = 0; b < n; ++b)
-    {
-      std::sort(rows[b].begin(), rows[b].end());
-      start[b + 1] = start[b] + 9 * static_cast<int>(rows[b].size());
-    }
-    const Eigen::Index size = 3 * static_cast<Eigen::Index>(n);
-    std::vector<int> outer(static_cast<std::size_t>(size) + 1), inner(static_cast<std::size_t>(start[n]));
-    for(int b = 0; b < n; ++b)
-      for(int col = 0; col < 3; ++col)
-      {
-        int slot = outer[3 * b + col] = start[b] + 3 * col * static_cast<int>(rows[b].size());
-        for(int a : rows[b])
-          for(int r = 0; r < 3; ++r)
-            inner[slot++] = 3 * a + r;
-      }
-    outer.back() = start[n];
-    const std::vector<double> zeros(inner.size(), 0.);
-    Eigen::SparseMatrix<double> pattern = Eigen::Map<const Eigen::SparseMatrix<double> >(
-      size, size, start[n], outer.data(), inner.data(), zeros.data());
-
-    // Value slot of the block (a, b), a <= b in solver order: base, and the column stride.
-    auto block = [&](int a, int b, int& base, int& stride) {
-      const std::vector<int>& rb = rows[b];
-      base = start[b] + 3 * static_cast<int>(std::lower_bound(rb.begin(), rb.end(), a) - rb.begin());
-      stride = 3 * static_cast<int>(rb.size());
-    };
-    auto slot = [&](int vp, int vq) {
-      const int a = s.m_rank[vp], b = s.m_rank[vq];
-      State::Slot sl;
-      int stride;
-      if(a <= b)
-      {
-        block(a, b, sl.base, stride);
-        sl.row_step = 1;
-        sl.col_step = stride;
-      }
-      else
-      {
-        block(b, a, sl.base, stride);
-        sl.row_step = stride;
-        sl.col_step = 1;
-      }
-      return sl;
-    };
-    s.m_edge_slots.reserve(3 * s.m_edges);
-    for(std::size_t e = 0; e < s.m_edges; ++e)
-    {
-      const std::array<int, 2>& ab = c.edge(static_cast<int>(e));
-      s.m_edge_slots.push_back(slot(ab[0], ab[0]));
-      s.m_edge_slots.push_back(slot(ab[1], ab[1]));
-      s.m_edge_slots.push_back(slot(ab[0], ab[1]));
-    }
-    s.m_hinge_slots.reserve(10 * s.m_interior);
-    for(const Interior_edge& ie : c.interior_edges())
-    {
-      const int v[4] = {ie.i, ie.j, ie.k1, ie.k2};
-      for(int p = 0; p < 4; ++p)
-        for(int q = p; q < 4; ++q)
-          s.m_hinge_slots.push_back(slot(v[p], v[q]));
-    }
-    s.m_diagonal.resize(static_cast<std::size_t>(size));
-    for(int b = 0; b < n; ++b)
-    {
-      int base, stride;
-      block(b, b, base, stride);
-      for(int k = 0; k < 3; ++k)
-        s.m_diagonal[3 * b + k] = base + k + k * stride;
-    }
-    s.m_pool = internal::Analysed_solver_pool<Solver>(std::move(pattern));
-    return s;
+    if(movable.size() != c.number_of_vertices())
+      throw Invalid_input("Gauss-Newton refinement: got " + std::to_string(movable.size()) +
+                          " movable flags for " + std::to_string(c.number_of_vertices()) + " vertices");
+    return prepare_movable(c, &movable);
   }
 
   /// Improves `x` in place towards the minimum of `intrinsic_energy(c, targets, x)` by at
@@ -264,6 +182,9 @@ public:
   /// As the other overloads, with at most `iterations` linear solves, and calls
   /// `observer(solves, energy, x)` after every linear solve, with the number of solves so
   /// far, the energy of the best iterate and that iterate (the current `x`).
+  ///
+  /// With a state of fixed vertices, the relative decrease compared to `tolerance()` is
+  /// that of the energy of the residuals with a movable vertex (the others are constant).
   template <class Observer>
   void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int iterations, Observer&& observer) const
@@ -271,7 +192,7 @@ public:
     if(iterations < 0)
       throw Invalid_input("the number of refinement iterations must be at least 0, got " + std::to_string(iterations));
     check(state, c, targets, x);
-    if(iterations <= 0 || c.number_of_edges() == 0)
+    if(iterations <= 0 || c.number_of_edges() == 0 || state.m_movable == 0)
       return;
     typename internal::Analysed_solver_pool<Solver>::Lease lease = state.m_pool.acquire();
     Eigen::SparseMatrix<double>& matrix = lease.matrix();
@@ -282,8 +203,10 @@ public:
     const double edges = static_cast<double>(c.number_of_edges());
 
     Eigen::VectorXd gradient(size), diagonal(size), damping(size), step(size);
-    Point_matrix trial(x.rows(), 3);
-    double energy = intrinsic_energy(c, targets, x);
+    Point_matrix trial = x; // its fixed rows stay those of x
+    // The energy of the listed residuals; with fixed vertices the others add a constant.
+    double energy = listed_energy(state, c, targets, x);
+    const double constant = state.m_all_movable ? 0. : intrinsic_energy(c, targets, x) - energy;
     double lambda = initial_damping, nu = 2;
     int solves = 0;
     bool assembled = false;
@@ -316,15 +239,15 @@ public:
         step = solver.solve(-gradient);
         if(step.allFinite())
         {
-          apply(state, c, x, step, trial);
-          double candidate = intrinsic_energy(c, targets, trial);
+          apply(state, x, step, trial);
+          double candidate = listed_energy(state, c, targets, trial);
           const bool full_step = candidate < energy;
           // Before giving up this solve, try shorter steps (cheap: energy evaluations only).
           for(int halving = 0; halving < step_halvings && !(candidate < energy); ++halving)
           {
             step *= 0.5;
-            apply(state, c, x, step, trial);
-            candidate = intrinsic_energy(c, targets, trial);
+            apply(state, x, step, trial);
+            candidate = listed_energy(state, c, targets, trial);
           }
           if(candidate < energy)
           {
@@ -346,7 +269,7 @@ public:
             energy = candidate;
             accepted = true;
             assembled = false;
-            observer(solves, energy, static_cast<const Point_matrix&>(x));
+            observer(solves, constant + energy, static_cast<const Point_matrix&>(x));
             if(full_step && decrease < m_tolerance)
               return;
           }
@@ -354,7 +277,7 @@ public:
       }
       if(accepted)
         continue;
-      observer(solves, energy, static_cast<const Point_matrix&>(x));
+      observer(solves, constant + energy, static_cast<const Point_matrix&>(x));
       lambda *= nu;
       nu *= 2;
       if(lambda > 1e16)
@@ -367,6 +290,141 @@ public:
   }
 
 private:
+  State prepare_movable(const Triangle_connectivity& c, const std::vector<bool>* movable) const
+  {
+    State s;
+    const int n = static_cast<int>(c.number_of_vertices());
+    s.m_edges = c.number_of_edges();
+    s.m_interior = c.interior_edges().size();
+    s.m_rank.assign(static_cast<std::size_t>(n), -1);
+    // Movable vertices get consecutive indices first (m_rank), reordered below.
+    int m = 0;
+    for(int v = 0; v < n; ++v)
+    {
+      const bool in_face = c.vertex_faces_begin(v) != c.vertex_faces_end(v);
+      if(in_face && (movable == nullptr || (*movable)[static_cast<std::size_t>(v)]))
+        s.m_rank[static_cast<std::size_t>(v)] = m++;
+      else if(in_face)
+        s.m_all_movable = false;
+    }
+    s.m_movable = static_cast<std::size_t>(m);
+    if(m == 0)
+      return s;
+    auto is_movable = [&](int v) { return s.m_rank[static_cast<std::size_t>(v)] >= 0; };
+
+    // The residuals with a movable vertex, and the movable vertex pairs they couple, each once
+    // as (smaller, larger) index.
+    std::vector<std::pair<int, int> > pairs;
+    auto couple = [&](int a, int b) {
+      if(a != b && is_movable(a) && is_movable(b))
+        pairs.emplace_back((std::min)(s.m_rank[a], s.m_rank[b]), (std::max)(s.m_rank[a], s.m_rank[b]));
+    };
+    for(std::size_t e = 0; e < s.m_edges; ++e)
+    {
+      const std::array<int, 2>& ab = c.edge(static_cast<int>(e));
+      if(is_movable(ab[0]) || is_movable(ab[1]))
+        s.m_edge_list.push_back(static_cast<int>(e));
+      couple(ab[0], ab[1]);
+    }
+    for(std::size_t k = 0; k < s.m_interior; ++k)
+    {
+      const Interior_edge& ie = c.interior_edges()[k];
+      if(is_movable(ie.i) || is_movable(ie.j) || is_movable(ie.k1) || is_movable(ie.k2))
+        s.m_hinge_list.push_back(static_cast<int>(k));
+      couple(ie.k1, ie.k2);
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+
+    const std::vector<int> position = vertex_order(m, pairs);
+    for(int& r : s.m_rank)
+      if(r >= 0)
+        r = position[static_cast<std::size_t>(r)];
+    for(std::pair<int, int>& p : pairs)
+      p = std::make_pair(position[static_cast<std::size_t>(p.first)], position[static_cast<std::size_t>(p.second)]);
+
+    // Upper block pattern in solver order: block column b holds rows[b] (sorted, ending with b).
+    std::vector<std::vector<int> > rows(static_cast<std::size_t>(m));
+    for(int b = 0; b < m; ++b)
+      rows[b].push_back(b);
+    for(const std::pair<int, int>& p : pairs)
+      rows[(std::max)(p.first, p.second)].push_back((std::min)(p.first, p.second));
+    std::vector<int> start(static_cast<std::size_t>(m) + 1, 0); // first value of every block column
+    for(int b = 0; b < m; ++b)
+    {
+      std::sort(rows[b].begin(), rows[b].end());
+      start[b + 1] = start[b] + 9 * static_cast<int>(rows[b].size());
+    }
+    const Eigen::Index size = 3 * static_cast<Eigen::Index>(m);
+    std::vector<int> outer(static_cast<std::size_t>(size) + 1), inner(static_cast<std::size_t>(start[m]));
+    for(int b = 0; b < m; ++b)
+      for(int col = 0; col < 3; ++col)
+      {
+        int slot = outer[3 * b + col] = start[b] + 3 * col * static_cast<int>(rows[b].size());
+        for(int a : rows[b])
+          for(int r = 0; r < 3; ++r)
+            inner[slot++] = 3 * a + r;
+      }
+    outer.back() = start[m];
+    const std::vector<double> zeros(inner.size(), 0.);
+    Eigen::SparseMatrix<double> pattern = Eigen::Map<const Eigen::SparseMatrix<double> >(
+      size, size, start[m], outer.data(), inner.data(), zeros.data());
+
+    // Value slot of the block (a, b), a <= b in solver order: base, and the column stride.
+    auto block = [&](int a, int b, int& base, int& stride) {
+      const std::vector<int>& rb = rows[b];
+      base = start[b] + 3 * static_cast<int>(std::lower_bound(rb.begin(), rb.end(), a) - rb.begin());
+      stride = 3 * static_cast<int>(rb.size());
+    };
+    auto slot = [&](int vp, int vq) {
+      const int a = s.m_rank[vp], b = s.m_rank[vq];
+      State::Slot sl{-1, 0, 0};
+      int stride;
+      if(a < 0 || b < 0)
+        return sl;
+      if(a <= b)
+      {
+        block(a, b, sl.base, stride);
+        sl.row_step = 1;
+        sl.col_step = stride;
+      }
+      else
+      {
+        block(b, a, sl.base, stride);
+        sl.row_step = stride;
+        sl.col_step = 1;
+      }
+      return sl;
+    };
+    s.m_edge_slots.reserve(3 * s.m_edge_list.size());
+    for(int e : s.m_edge_list)
+    {
+      const std::array<int, 2>& ab = c.edge(e);
+      s.m_edge_slots.push_back(slot(ab[0], ab[0]));
+      s.m_edge_slots.push_back(slot(ab[1], ab[1]));
+      s.m_edge_slots.push_back(slot(ab[0], ab[1]));
+    }
+    s.m_hinge_slots.reserve(10 * s.m_hinge_list.size());
+    for(int k : s.m_hinge_list)
+    {
+      const Interior_edge& ie = c.interior_edges()[static_cast<std::size_t>(k)];
+      const int v[4] = {ie.i, ie.j, ie.k1, ie.k2};
+      for(int p = 0; p < 4; ++p)
+        for(int q = p; q < 4; ++q)
+          s.m_hinge_slots.push_back(slot(v[p], v[q]));
+    }
+    s.m_diagonal.resize(static_cast<std::size_t>(size));
+    for(int b = 0; b < m; ++b)
+    {
+      int base, stride;
+      block(b, b, base, stride);
+      for(int k = 0; k < 3; ++k)
+        s.m_diagonal[3 * b + k] = base + k + k * stride;
+    }
+    s.m_pool = internal::Analysed_solver_pool<Solver>(std::move(pattern));
+    return s;
+  }
+
   // Approximate minimum degree ordering of the vertex graph: position of every vertex.
   static std::vector<int> vertex_order(int n, const std::vector<std::pair<int, int> >& pairs)
   {
@@ -395,24 +453,11 @@ private:
     if(state.m_rank.size() != c.number_of_vertices() || state.m_edges != c.number_of_edges() ||
        state.m_interior != c.interior_edges().size())
       throw Invalid_input("Gauss-Newton refinement: the state was prepared for another connectivity");
-    if(targets.edge_lengths.size() != c.number_of_edges() ||
-       targets.dihedral_angles.size() != c.interior_edges().size())
-      throw Invalid_input("Gauss-Newton refinement: the targets do not match the connectivity");
-    if(static_cast<std::size_t>(x.rows()) != c.number_of_vertices())
-      throw Invalid_input("Gauss-Newton refinement: got " + std::to_string(x.rows()) + " points for " +
-                          std::to_string(c.number_of_vertices()) + " vertices");
-    if(!x.allFinite())
-      throw Invalid_input("Gauss-Newton refinement: a coordinate is not finite");
-    for(double l : targets.edge_lengths)
-      if(!(l > 0) || !std::isfinite(l))
-        throw Invalid_input("Gauss-Newton refinement: a target edge length is not positive");
-    for(double a : targets.dihedral_angles)
-      if(!std::isfinite(a))
-        throw Invalid_input("Gauss-Newton refinement: a target dihedral angle is not finite");
+    internal::check_refinement_input("Gauss-Newton refinement", c, targets, x);
   }
 
   // Fills the upper triangle of J^T J into `values` (zeroed) and J^T r into `gradient`,
-  // both in the solver's order.
+  // both in the solver's order, from the listed residuals.
   static void assemble(const State& state, const Triangle_connectivity& c,
                        const Intrinsic_targets& targets, const Point_matrix& x, double* values,
                        Eigen::VectorXd& gradient)
@@ -420,6 +465,8 @@ private:
     gradient.setZero();
     const std::vector<int>& rank = state.m_rank;
     auto add = [values](const State::Slot& s, const Eigen::Vector3d& gp, const Eigen::Vector3d& gq, double sign) {
+      if(s.base < 0)
+        return;
       for(int col = 0; col < 3; ++col)
       {
         const double w = sign * gq[col];
@@ -428,19 +475,26 @@ private:
           v[row * s.row_step] += w * gp[row];
       }
     };
-    internal::visit_intrinsic_residuals(
-      c, targets, x,
+    auto add_gradient = [&](int v, const Eigen::Vector3d& g) {
+      if(rank[v] >= 0)
+        gradient.segment<3>(3 * rank[v]) += g;
+    };
+    const State::Slot* edge_slot = state.m_edge_slots.data();
+    const State::Slot* hinge_slot = state.m_hinge_slots.data();
+    internal::visit_intrinsic_residuals_at(
+      c, targets, x, state.m_edge_list.size(), [&](std::size_t n) { return state.m_edge_list[n]; },
+      state.m_hinge_list.size(), [&](std::size_t n) { return state.m_hinge_list[n]; },
       [&](int e, double r, const Eigen::Vector3d& g) {
         const std::array<int, 2>& ab = c.edge(e);
-        gradient.segment<3>(3 * rank[ab[0]]) += r * g;
-        gradient.segment<3>(3 * rank[ab[1]]) -= r * g;
-        const State::Slot* s = &state.m_edge_slots[3 * static_cast<std::size_t>(e)];
-        add(s[0], g, g, 1);
-        add(s[1], g, g, 1);
-        add(s[2], g, g, -1);
+        add_gradient(ab[0], r * g);
+        add_gradient(ab[1], -r * g);
+        add(edge_slot[0], g, g, 1);
+        add(edge_slot[1], g, g, 1);
+        add(edge_slot[2], g, g, -1);
+        edge_slot += 3;
       },
       [&](int k, double r, std::array<Eigen::Vector3d, 4>& g) {
-        const Interior_edge& ie = c.interior_edges()[k];
+        const Interior_edge& ie = c.interior_edges()[static_cast<std::size_t>(k)];
         if(ie.k1 == ie.k2) // both tips are one vertex: it gets the sum of their gradients
         {
           g[2] += g[3];
@@ -448,12 +502,23 @@ private:
         }
         const int v[4] = {ie.i, ie.j, ie.k1, ie.k2};
         for(int p = 0; p < 4; ++p)
-          gradient.segment<3>(3 * rank[v[p]]) += r * g[p];
-        const State::Slot* s = &state.m_hinge_slots[10 * static_cast<std::size_t>(k)];
+          add_gradient(v[p], r * g[p]);
         for(int p = 0; p < 4; ++p)
           for(int q = p; q < 4; ++q)
-            add(*s++, g[p], g[q], 1);
+            add(*hinge_slot++, g[p], g[q], 1);
       });
+  }
+
+  // The energy of the listed residuals (all of them for a state without fixed vertices).
+  static double listed_energy(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
+                              const Point_matrix& x)
+  {
+    double sum = 0;
+    for(int e : state.m_edge_list)
+      sum += internal::squared_edge_residual(c, targets, x, static_cast<std::size_t>(e));
+    for(int k : state.m_hinge_list)
+      sum += internal::squared_hinge_residual(c, targets, x, static_cast<std::size_t>(k));
+    return sum / static_cast<double>(c.number_of_edges());
   }
 
   // Stationary: every unknown's gradient is negligible against its column norm times |r|.
@@ -466,17 +531,15 @@ private:
     return true;
   }
 
-  // trial = x + step (step in solver order); vertices in no face stay where they are.
-  static void apply(const State& state, const Triangle_connectivity& c, const Point_matrix& x,
-                    const Eigen::VectorXd& step, Point_matrix& trial)
+  // The movable rows of trial = x + step (step in solver order); the fixed rows of trial are
+  // those of x already.
+  static void apply(const State& state, const Point_matrix& x, const Eigen::VectorXd& step, Point_matrix& trial)
   {
     for(Eigen::Index v = 0; v < x.rows(); ++v)
     {
-      const int i = static_cast<int>(v);
-      if(c.vertex_faces_begin(i) == c.vertex_faces_end(i))
-        trial.row(v) = x.row(v);
-      else
-        trial.row(v) = x.row(v) + step.segment<3>(3 * state.m_rank[i]).transpose();
+      const int r = state.m_rank[static_cast<std::size_t>(v)];
+      if(r >= 0)
+        trial.row(v) = x.row(v) + step.segment<3>(3 * r).transpose();
     }
   }
 

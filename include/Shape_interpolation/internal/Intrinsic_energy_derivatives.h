@@ -9,6 +9,7 @@
 /// vertex positions: edge lengths trivially, signed dihedral angles by the
 /// discrete-shells formulas.
 
+#include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
 
@@ -16,6 +17,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace Shape_interpolation {
@@ -77,6 +79,39 @@ inline double dihedral_angle_gradient(const Eigen::Vector3d& i, const Eigen::Vec
   return std::atan2(n1.cross(n2).dot(e) / l, n1.dot(n2));
 }
 
+/// Visits the residuals of edges `edge_at(0)`, ..., `edge_at(edges - 1)` and of interior
+/// edges `hinge_at(0)`, ..., `hinge_at(hinges - 1)` in this order, as
+/// `visit_intrinsic_residuals()` does.
+template <class EdgeIndex, class HingeIndex, class EdgeVisitor, class HingeVisitor>
+void visit_intrinsic_residuals_at(const Triangle_connectivity& c, const Intrinsic_targets& targets,
+                                  const Point_matrix& x, std::size_t edges, EdgeIndex&& edge_at, std::size_t hinges,
+                                  HingeIndex&& hinge_at, EdgeVisitor&& edge, HingeVisitor&& hinge)
+{
+  const double hinge_scale = std::sqrt(dihedral_energy_weight);
+  Eigen::Vector3d g;
+  for(std::size_t n = 0; n < edges; ++n)
+  {
+    const int e = edge_at(n);
+    const std::array<int, 2>& ab = c.edge(e);
+    const double target = targets.edge_lengths[static_cast<std::size_t>(e)];
+    const double l = edge_length_gradient(x.row(ab[0]).transpose(), x.row(ab[1]).transpose(), g);
+    g /= target;
+    edge(e, (l - target) / target, g);
+  }
+  std::array<Eigen::Vector3d, 4> gradient;
+  const std::vector<Interior_edge>& interior = c.interior_edges();
+  for(std::size_t n = 0; n < hinges; ++n)
+  {
+    const int k = hinge_at(n);
+    const Interior_edge& ie = interior[static_cast<std::size_t>(k)];
+    const double theta = dihedral_angle_gradient(x.row(ie.i).transpose(), x.row(ie.j).transpose(),
+                                                 x.row(ie.k1).transpose(), x.row(ie.k2).transpose(), gradient);
+    for(Eigen::Vector3d& v : gradient)
+      v *= hinge_scale;
+    hinge(k, hinge_scale * wrap_angle(theta - targets.dihedral_angles[static_cast<std::size_t>(k)]), gradient);
+  }
+}
+
 /// Visits every residual of `intrinsic_energy(c, targets, x)` with its gradient:
 /// `edge(e, r, g)` for every edge e, with r = (l_e - l*_e) / l*_e and g its gradient with
 /// respect to the edge's first vertex `c.edge(e)[0]` (minus g for the second);
@@ -88,27 +123,32 @@ template <class EdgeVisitor, class HingeVisitor>
 void visit_intrinsic_residuals(const Triangle_connectivity& c, const Intrinsic_targets& targets, const Point_matrix& x,
                                EdgeVisitor&& edge, HingeVisitor&& hinge)
 {
-  const double hinge_scale = std::sqrt(dihedral_energy_weight);
-  Eigen::Vector3d g;
-  for(std::size_t e = 0; e < c.number_of_edges(); ++e)
-  {
-    const std::array<int, 2>& ab = c.edge(static_cast<int>(e));
-    const double target = targets.edge_lengths[e];
-    const double l = edge_length_gradient(x.row(ab[0]).transpose(), x.row(ab[1]).transpose(), g);
-    g /= target;
-    edge(static_cast<int>(e), (l - target) / target, g);
-  }
-  std::array<Eigen::Vector3d, 4> gradient;
-  const std::vector<Interior_edge>& interior = c.interior_edges();
-  for(std::size_t k = 0; k < interior.size(); ++k)
-  {
-    const Interior_edge& ie = interior[k];
-    const double theta = dihedral_angle_gradient(x.row(ie.i).transpose(), x.row(ie.j).transpose(),
-                                                 x.row(ie.k1).transpose(), x.row(ie.k2).transpose(), gradient);
-    for(Eigen::Vector3d& v : gradient)
-      v *= hinge_scale;
-    hinge(static_cast<int>(k), hinge_scale * wrap_angle(theta - targets.dihedral_angles[k]), gradient);
-  }
+  auto identity = [](std::size_t n) { return static_cast<int>(n); };
+  visit_intrinsic_residuals_at(c, targets, x, c.number_of_edges(), identity, c.interior_edges().size(), identity,
+                               edge, hinge);
+}
+
+/// Checks what the derivative-based refinements need of their input.
+/// \throws Invalid_input, its message starting with `who`, if `targets` or `x` do not match
+///         `c`, if a target length is not positive or a target angle not finite, or if `x`
+///         is not finite.
+inline void check_refinement_input(const std::string& who, const Triangle_connectivity& c,
+                                   const Intrinsic_targets& targets, const Point_matrix& x)
+{
+  if(targets.edge_lengths.size() != c.number_of_edges() ||
+     targets.dihedral_angles.size() != c.interior_edges().size())
+    throw Invalid_input(who + ": the targets do not match the connectivity");
+  if(static_cast<std::size_t>(x.rows()) != c.number_of_vertices())
+    throw Invalid_input(who + ": got " + std::to_string(x.rows()) + " points for " +
+                        std::to_string(c.number_of_vertices()) + " vertices");
+  if(!x.allFinite())
+    throw Invalid_input(who + ": a coordinate is not finite");
+  for(double l : targets.edge_lengths)
+    if(!(l > 0) || !std::isfinite(l))
+      throw Invalid_input(who + ": a target edge length is not positive");
+  for(double a : targets.dihedral_angles)
+    if(!std::isfinite(a))
+      throw Invalid_input(who + ": a target dihedral angle is not finite");
 }
 
 /// The residual vector of `intrinsic_energy(c, targets, x)`: the edge residuals in edge
