@@ -106,6 +106,11 @@ if(TARGET shape_interpolate)
   cli_test(cli_bad_extension FAIL ERROR "must end in"
            ARGS -o ${out}/x.stl ${data}/strip_a.off ${data}/strip_b.off)
   cli_test(cli_one_pose FAIL ERROR "at least two pose files" ARGS -o ${out}/one.off ${data}/strip_a.off)
+  cli_test(cli_localized_refinement ARGS --refinement wedge+local-gauss-newton --refinement-iterations 4 --timings
+           -o ${out}/local.off ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/local.off)
+  cli_test(cli_bad_refinement FAIL ERROR "unknown refinement 'newton'"
+           ARGS --refinement newton -o ${out}/badref.off ${data}/strip_a.off ${data}/strip_b.off
+           OUTPUT ${out}/badref.off ABSENT)
   # Key-frame paths (--keys) and the animated glTF export (--glb).
   cli_test(cli_keys ARGS --keys ${data}/strip.keys --frames 5 -o ${out}/key_%d.obj ${data}/strip_a.off
            ${data}/strip_b.off OUTPUT ${out}/key_4.obj)

@@ -218,6 +218,12 @@ BOOST_AUTO_TEST_CASE(wedge)
   check_concurrent_frames(tube_and_helix(), SIP::refinement(SI::Refinement_method::Wedge), "wedge");
 }
 
+BOOST_AUTO_TEST_CASE(localized_rounds)
+{
+  check_concurrent_frames(tube_and_helix(), SIP::refinement(SI::Refinement_method::Wedge_then_localized_gauss_newton),
+                          "wedge+local-gauss-newton");
+}
+
 BOOST_AUTO_TEST_CASE(gauss_newton)
 {
   check_concurrent_frames(tube_and_helix(), SIP::refinement(SI::Refinement_method::Gauss_newton), "gauss-newton");
