@@ -3,13 +3,14 @@
 //
 // intrinsic_floor: how low the intrinsic energy of one frame can go. Starts from the better
 // (lower energy) of the multi-scale result and the linear blend (the unrefined output of
-// Multiscale_interpolation), or from the linear blend, runs Levenberg-Marquardt
+// Multiscale_interpolation), from the linear blend, or from the vertex positions of a mesh
+// file (e.g. a result written by fidelity_benchmark --write), runs Levenberg-Marquardt
 // (Gauss_newton_refinement) until it converges or the iteration budget is spent, and prints
 // the energy E, the edge-length and dihedral p99 and the elapsed time after 0, 1, 2, 5, 10,
 // 20, 50, ... solves and at the end, then the floor with its error quantiles.
 //
 //   intrinsic_floor [--t T | --weights w1,..,wk] [--iterations N] [--seed S]
-//                   [--start best|linear] [--write OUT.obj] POSE1 POSE2 [...]
+//                   [--start best|linear|START.obj] [--write OUT.obj] POSE1 POSE2 [...]
 //
 // --t T gives two poses the weights (1 - T, T) (default 0.5); --iterations caps the number
 // of linear solves (default 1000); --seed is the hierarchy's random seed (default 0).
@@ -53,7 +54,7 @@ struct Options
 {
   throw std::invalid_argument(problem +
                               "\nusage: intrinsic_floor [--t T | --weights w1,..,wk] [--iterations N] [--seed S] "
-                              "[--start best|linear] [--write OUT.obj] POSE1 POSE2 [...]");
+                              "[--start best|linear|START.obj] [--write OUT.obj] POSE1 POSE2 [...]");
 }
 
 Options parse(int argc, char** argv)
@@ -93,8 +94,6 @@ Options parse(int argc, char** argv)
       usage("--t needs exactly two poses; give --weights for more");
     o.weights = {1 - o.t, o.t};
   }
-  if(o.start != "best" && o.start != "linear")
-    usage("--start must be best or linear");
   return o;
 }
 
@@ -138,6 +137,17 @@ void run(const Options& o)
   const double hierarchy_energy = SI::intrinsic_energy(c, targets, hierarchy);
   const double linear_energy = SI::intrinsic_energy(c, targets, linear);
   const bool from_hierarchy = o.start == "best" && hierarchy_energy <= linear_energy;
+  const bool from_file = o.start != "best" && o.start != "linear";
+  SI::Point_matrix x = from_hierarchy ? hierarchy : linear;
+  if(from_file)
+  {
+    Mesh start;
+    if(!CGAL::IO::read_polygon_mesh(o.start, start) || num_vertices(start) != c.number_of_vertices())
+      throw SI::Invalid_input(o.start + ": cannot be read as a mesh of " + std::to_string(c.number_of_vertices()) +
+                              " vertices");
+    for(Mesh::Vertex_index v : vertices(start))
+      x.row(v.idx()) << start.point(v).x(), start.point(v).y(), start.point(v).z();
+  }
 
   const SI::Gauss_newton_refinement refinement(o.iterations);
   clock.lap();
@@ -153,10 +163,9 @@ void run(const Options& o)
               preprocessing_ms, frame_ms, prepare_ms, static_cast<long>(state.number_of_unknowns()),
               static_cast<long>(state.number_of_stored_entries()));
   std::printf("E of the hierarchy's result %.6g, of the linear blend %.6g; start: %s\n\n", hierarchy_energy,
-              linear_energy, from_hierarchy ? "hierarchy" : "linear blend");
+              linear_energy, from_file ? o.start.c_str() : from_hierarchy ? "hierarchy" : "linear blend");
   std::printf("| solves | E | edge p99 %% | dihedral p99 deg | elapsed ms |\n|---|---|---|---|---|\n");
 
-  SI::Point_matrix x = from_hierarchy ? hierarchy : linear;
   print_row("0", SI::intrinsic_errors(interpolation, o.weights, x), 0);
   int solves = 0;
   double elapsed_ms = 0; // refinement time, without the time spent on the reported errors

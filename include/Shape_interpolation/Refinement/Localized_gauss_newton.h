@@ -30,10 +30,10 @@ namespace Shape_interpolation {
 ///
 /// After the hierarchy and a few wedge iterations most of the remaining energy sits in
 /// few places: where the blended lengths and angles admit no embedding (a crumpled region,
-/// a fold), 0.1 % of the residuals hold 70-90 % of the energy on the horse and elephant
+/// a fold), 0.1 % of the residuals hold 86-90 % of the energy on the horse and elephant
 /// gallops. A Levenberg-Marquardt solve on the whole mesh factors a matrix whose cost grows
 /// faster than the mesh (10 s at 42k vertices); restricted to those places it costs their
-/// size only.
+/// size only. Where the energy is spread (lion-poses: 22 %), the rounds help less.
 ///
 /// One round: the `seed_fraction()` of all residuals (edges and interior edges) with the
 /// largest magnitude, at least one, gives its vertices; `rings()` rings of face neighbours
@@ -54,9 +54,9 @@ public:
   /// Default number of linear solves per round.
   static constexpr int default_solves_per_round = 3;
   /// Default share of the residuals that seeds a round.
-  static constexpr double default_seed_fraction = 0.003;
+  static constexpr double default_seed_fraction = 0.01;
   /// Default number of rings of face neighbours added to the seed vertices.
-  static constexpr int default_rings = 2;
+  static constexpr int default_rings = 3;
   /// Default relative energy decrease of a round below which `refine()` stops.
   static constexpr double default_tolerance = 1e-3;
 
