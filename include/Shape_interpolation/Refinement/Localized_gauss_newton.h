@@ -32,8 +32,9 @@ namespace Shape_interpolation {
 /// few places: where the blended lengths and angles admit no embedding (a crumpled region,
 /// a fold), 0.1 % of the residuals hold 86-90 % of the energy on the horse and elephant
 /// gallops. A Levenberg-Marquardt solve on the whole mesh factors a matrix whose cost grows
-/// faster than the mesh (10 s at 42k vertices); restricted to those places it costs their
-/// size only. Where the energy is spread (lion-poses: 22 %), the rounds help less.
+/// faster than the mesh (6-10 s at 42k vertices); restricted to those places it costs their
+/// size only. Where the energy is spread (on lion-poses the 0.1 % hold 22 % of it), the
+/// rounds help less.
 ///
 /// One round: the `seed_fraction()` of all residuals (edges and interior edges) with the
 /// largest magnitude, at least one, gives its vertices; `rings()` rings of face neighbours

@@ -30,8 +30,8 @@ enum class Refinement_method
   None,                   ///< the hierarchy's result is final (the paper's method)
   Wedge,                  ///< `Wedge_local_global_refinement`
   Gauss_newton,           ///< `Gauss_newton_refinement`
-  Wedge_then_gauss_newton, ///< the wedge, then Gauss-Newton on meshes small enough (the default)
-  Wedge_then_localized_gauss_newton ///< the wedge, then `Localized_gauss_newton_refinement`
+  Wedge_then_gauss_newton, ///< the wedge, then Gauss-Newton: on the whole mesh up to `Selectable_refinement::gauss_newton_vertex_limit` vertices, localized above (the default)
+  Wedge_then_localized_gauss_newton ///< the wedge, then `Localized_gauss_newton_refinement` on meshes of any size
 };
 
 /// \ingroup PkgShapeInterpolationRefinement
