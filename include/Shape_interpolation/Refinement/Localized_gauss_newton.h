@@ -76,8 +76,8 @@ public:
   explicit Localized_gauss_newton_refinement(int rounds = default_rounds, int solves_per_round = default_solves_per_round,
                                              double seed_fraction = default_seed_fraction,
                                              int rings = default_rings, double tolerance = default_tolerance)
-    : m_rounds(rounds), m_seed_fraction(seed_fraction), m_rings(rings), m_tolerance(tolerance),
-      m_gauss_newton(solves_per_round < 1 ? 1 : solves_per_round, Gauss_newton_refinement::default_tolerance)
+    : m_rounds(rounds), m_solves_per_round(solves_per_round), m_seed_fraction(seed_fraction), m_rings(rings),
+      m_tolerance(tolerance)
   {
     if(rounds < 0)
       throw Invalid_input("the number of refinement rounds must be at least 0, got " + std::to_string(rounds));
@@ -94,7 +94,7 @@ public:
   /// The maximum number of rounds per `refine()` (a model of `Refinement`: its iterations).
   int iterations() const { return m_rounds; }
   /// The maximum number of linear solves per round.
-  int solves_per_round() const { return m_gauss_newton.iterations(); }
+  int solves_per_round() const { return m_solves_per_round; }
   /// The share of the residuals that seeds a round.
   double seed_fraction() const { return m_seed_fraction; }
   /// The number of rings of face neighbours added to the seed vertices.
@@ -135,12 +135,13 @@ public:
     internal::check_refinement_input("localized Gauss-Newton refinement", c, targets, x);
     if(c.number_of_edges() == 0)
       return;
+    const Gauss_newton_refinement gauss_newton(m_solves_per_round, Gauss_newton_refinement::default_tolerance);
     Eigen::VectorXd residuals = internal::intrinsic_residuals(c, targets, x);
     double energy = residuals.squaredNorm();
     for(int round = 0; round < rounds && energy > 0; ++round)
     {
-      const Gauss_newton_refinement::State local = m_gauss_newton.prepare(c, movable_vertices(c, residuals));
-      m_gauss_newton.refine(local, c, targets, x);
+      const Gauss_newton_refinement::State local = gauss_newton.prepare(c, movable_vertices(c, residuals));
+      gauss_newton.refine(local, c, targets, x);
       residuals = internal::intrinsic_residuals(c, targets, x);
       const double refined = residuals.squaredNorm();
       const bool slow = !(energy - refined > m_tolerance * energy);
@@ -202,10 +203,10 @@ private:
   }
 
   int m_rounds;
+  int m_solves_per_round;
   double m_seed_fraction;
   int m_rings;
   double m_tolerance;
-  Gauss_newton_refinement m_gauss_newton;
 };
 
 } // namespace Shape_interpolation
