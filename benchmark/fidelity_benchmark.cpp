@@ -7,9 +7,10 @@
 //   fidelity_benchmark [--t T] [--frames N] [--write DIR] [--patches M] [--leaf-faces F]
 //                      [--refinement METHOD[:K] ...] [NAME=A.obj,B.obj ...]
 //
-// METHOD is none, wedge, gauss-newton, wedge+gauss-newton or wedge+local-gauss-newton, with K iterations (default: the
-// method's own); repeat --refinement for several configurations (default: none, wedge,
-// wedge+gauss-newton).
+// METHOD is none, wedge, gauss-newton, wedge+gauss-newton or wedge+local-gauss-newton, with
+// K iterations (the named parameter refinement_iterations; default: the method's own); the
+// table names each configuration METHOD:K. Repeat --refinement for several configurations
+// (default: none, wedge, wedge+gauss-newton).
 // Per pair: edge-length error p99 / p99.9 / max (%), dihedral error p99 / p99.9 / max (deg),
 // volume error (%), the energy E, preprocessing (splitting + factorizing) and the median
 // per-frame time of N frames (default 5), each at the same T. Prints a Markdown table.
@@ -53,10 +54,12 @@ void run(const std::string& name, const std::vector<Mesh>& poses, double t, int 
   const std::vector<double> w{1 - t, t};
   for(const Configuration& configuration : configurations)
   {
-    const SI::Selectable_refinement refinement(configuration.method, configuration.iterations);
+    const int iterations = configuration.iterations >= 0
+                             ? configuration.iterations
+                             : SI::Selectable_refinement::default_iterations(configuration.method);
     SI::internal::Stopwatch clock;
     const SI::Multiscale_interpolation<Mesh> interpolation(
-      poses, hierarchy.parameters(configuration.method).refinement_iterations(refinement.iterations()));
+      poses, hierarchy.parameters(configuration.method).refinement_iterations(iterations));
     const double preprocessing = clock.lap();
     std::vector<double> totals;
     SI::Point_matrix x;
@@ -71,7 +74,7 @@ void run(const std::string& name, const std::vector<Mesh>& poses, double t, int 
     const std::string method = std::string(SI::refinement_method_name(configuration.method)) +
                                (configuration.method == SI::Refinement_method::None
                                   ? std::string()
-                                  : " x" + std::to_string(refinement.iterations()));
+                                  : ":" + std::to_string(iterations));
     std::printf("| %-16s ", name.c_str());
     print_errors(method, ours);
     std::printf(" %8.0f (%0.0f + %0.0f) | %8.1f | %zu |\n", preprocessing, p.splitting_ms, p.factorizing_ms,

@@ -396,7 +396,7 @@ auto named_parameters(const Options& o)
               .registration_sweeps(o.sweeps)
               .refinement(o.refinement);
   return np.refinement_iterations(o.refinement_iterations >= 0 ? o.refinement_iterations
-                                                               : SI::Selectable_refinement(o.refinement).iterations());
+                                                               : SI::Selectable_refinement::default_iterations(o.refinement));
 }
 
 std::string json_errors(const SI::Intrinsic_errors& e)

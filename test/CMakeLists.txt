@@ -195,7 +195,7 @@ endif()
 if(TARGET fidelity_benchmark)
   add_test(NAME benchmark_fidelity_smoke
            COMMAND fidelity_benchmark --frames 1 --patches 8 --leaf-faces 24 --refinement none --refinement wedge:2)
-  set_tests_properties(benchmark_fidelity_smoke PROPERTIES PASS_REGULAR_EXPRESSION "tube-helix +\\| wedge x2 ")
+  set_tests_properties(benchmark_fidelity_smoke PROPERTIES PASS_REGULAR_EXPRESSION "tube-helix +\\| wedge:2 ")
 endif()
 if(TARGET table1)
   add_test(NAME benchmark_table1_smoke

@@ -581,6 +581,22 @@ BOOST_AUTO_TEST_CASE(method_names_round_trip)
   BOOST_CHECK_THROW(SI::refinement_method_from_name(""), SI::Invalid_input);
 }
 
+// default_iterations(m) is the K that the method runs with when none is given: passing it
+// gives the same policy, which is what the CLI and the benchmarks pass on.
+BOOST_AUTO_TEST_CASE(default_iterations_rebuild_the_default_policy)
+{
+  for(SI::Refinement_method m : {SI::Refinement_method::None, SI::Refinement_method::Wedge,
+                                 SI::Refinement_method::Gauss_newton, SI::Refinement_method::Wedge_then_gauss_newton,
+                                 SI::Refinement_method::Wedge_then_localized_gauss_newton})
+    BOOST_TEST(SI::Selectable_refinement(m, SI::Selectable_refinement::default_iterations(m)).iterations() ==
+                 SI::Selectable_refinement(m).iterations(),
+               SI::refinement_method_name(m));
+  BOOST_TEST(SI::Selectable_refinement::default_iterations(SI::Refinement_method::Wedge_then_gauss_newton) ==
+             SI::Selectable_refinement::combined_iterations);
+  // The combined method's count covers both stages: 20 wedge iterations and 10 solves.
+  BOOST_TEST(SI::Selectable_refinement().iterations() == 30);
+}
+
 BOOST_AUTO_TEST_CASE(invalid_input)
 {
   BOOST_CHECK_THROW(Localized(-1), SI::Invalid_input);

@@ -115,11 +115,27 @@ public:
   {
   }
 
+  /// The iteration count K that `Selectable_refinement(method)` runs with, the default of
+  /// the named parameter `refinement_iterations`: `combined_iterations` for the combined
+  /// methods, 10 for the wedge, 5 for Gauss-Newton, 0 for `Refinement_method::None`.
+  /// For a combined method this K is not `iterations()`, which counts both stages.
+  static int default_iterations(Refinement_method method)
+  {
+    switch(method)
+    {
+    case Refinement_method::None: return 0;
+    case Refinement_method::Wedge: return Wedge_local_global_refinement().iterations();
+    case Refinement_method::Gauss_newton: return Gauss_newton_refinement::default_iterations;
+    default: return combined_iterations;
+    }
+  }
+
   /// The chosen method.
   Refinement_method method() const { return m_method; }
 
   /// Iterations of the chosen method (0 for `Refinement_method::None`); for the combined
-  /// methods wedge iterations plus Gauss-Newton solves or localized rounds.
+  /// methods wedge iterations plus Gauss-Newton solves or localized rounds, K + ceil(K / 2)
+  /// for the constructor's K (pass K, not this count, to rebuild the same policy).
   int iterations() const
   {
     switch(m_method)
@@ -183,11 +199,16 @@ private:
            method == Refinement_method::Wedge_then_localized_gauss_newton;
   }
 
+  static int given_or_default(Refinement_method method, int iterations)
+  {
+    return iterations < 0 ? default_iterations(method) : iterations;
+  }
+
   static int wedge_iterations(Refinement_method method, int iterations)
   {
-    if(combined(method))
-      return iterations < 0 ? combined_iterations : iterations;
-    return iterations < 0 ? Wedge_local_global_refinement().iterations() : iterations;
+    if(combined(method) || method == Refinement_method::Wedge)
+      return given_or_default(method, iterations);
+    return Wedge_local_global_refinement().iterations(); // not run by the other methods
   }
 
   // Gauss-Newton solves or localized rounds after the wedge of a combined method.
@@ -200,7 +221,9 @@ private:
   {
     if(method == Refinement_method::Wedge_then_gauss_newton)
       return second_stage_iterations(method, iterations);
-    return iterations < 0 ? Gauss_newton_refinement().iterations() : iterations;
+    if(method == Refinement_method::Gauss_newton)
+      return given_or_default(method, iterations);
+    return Gauss_newton_refinement::default_iterations; // not run by the other methods
   }
 
   Refinement_method m_method;
