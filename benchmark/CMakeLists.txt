@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
-foreach(program fidelity_benchmark intrinsic_floor ablation table1)
+foreach(program fidelity_benchmark intrinsic_floor ablation table1 path_benchmark)
   add_executable(${program} ${program}.cpp)
   target_link_libraries(${program} PRIVATE Shape_interpolation::Shape_interpolation)
   shape_interpolation_warnings(${program})

@@ -9,6 +9,7 @@
 #include "Command_line.h"
 
 #include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/Interpolation_path.h>
 #include <Shape_interpolation/Key_frame_path.h>
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
@@ -58,6 +59,8 @@ const char* const usage =
   "  --keys FILE           frames along a key-frame path, one key per line:\n"
   "                        'time w1 ... wk' (k poses; whitespace or commas, # comments)\n"
   "  --key-interpolation M linear or catmull-rom (default) between the keys\n"
+  "  --coherent-path       with --frames or --keys: frames from one coherent path\n"
+  "                        (Interpolation_path) instead of each solved on its own\n"
   "  -o OUT                output file (.off/.obj/.ply); with --frames or --keys a\n"
   "                        pattern with %d\n"
   "  --glb FILE.glb        also write the frames as one animated glTF 2.0 binary (morph\n"
@@ -83,6 +86,7 @@ struct Options
   std::vector<std::string> poses;
   std::vector<double> weights;
   bool has_t = false, has_weights = false, timings = false, has_key_interpolation = false;
+  bool coherent_path = false;
   double t = 0.5;
   int frames = 0, patches = 6, leaf_faces = 0, sweeps = 4, refinement_iterations = -1;
   SI::Refinement_method refinement = SI::Selectable_refinement::default_method;
@@ -172,6 +176,8 @@ Options parse(int argc, char** argv)
     }
     else if(a == "--glb")
       o.glb = value(i);
+    else if(a == "--coherent-path")
+      o.coherent_path = true;
     else if(a == "--demo")
       o.demo = value(i);
     else if(!a.empty() && a[0] == '-' && a.size() > 1)
@@ -194,6 +200,8 @@ Options parse(int argc, char** argv)
     throw Usage_error("--t and --frames need exactly two poses; use --weights or --keys");
   if(o.has_key_interpolation && !has_keys)
     throw Usage_error("--key-interpolation needs --keys");
+  if(o.coherent_path && o.frames == 0 && !has_keys)
+    throw Usage_error("--coherent-path needs --frames or --keys");
   if(!o.glb.empty())
   {
 #ifndef SHAPE_INTERPOLATION_HAS_TINYGLTF
@@ -525,24 +533,47 @@ int run(const Options& o)
     }
     throw SI::Invalid_input(o.poses[0] + ": " + what);
   }
+  // The frames: each solved on its own, or along one coherent path (--coherent-path).
+  std::vector<SI::Point_matrix> points;
+  std::vector<SI::Frame_timings> timings; // independent frames
+  std::vector<double> path_frame_ms;      // frames of the path
+  std::unique_ptr<SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> > > coherent;
+  const bool along_a_path = o.coherent_path && (o.frames > 0 || (path && path->number_of_keys() > 1));
+  if(along_a_path)
+  {
+    const SI::Weight_path weight_path = path ? SI::Weight_path::key_frames(*path) : SI::Weight_path::two_poses();
+    const std::size_t samples = (std::max)(SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> >::default_samples,
+                                           frames.size());
+    coherent.reset(new SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> >(
+      *interpolation, weight_path, SI::parameters::path_samples(samples)));
+    const std::vector<double> parameters =
+      path ? times : coherent->evenly_spaced_parameters(frames.size());
+    for(double s : parameters)
+    {
+      SI::internal::Stopwatch clock;
+      points.push_back(coherent->frame(s));
+      path_frame_ms.push_back(clock.lap());
+    }
+  }
+  else
+    for(const std::vector<double>& w : frames)
+    {
+      SI::Frame_timings t;
+      points.push_back(interpolation->interpolate(w, &t));
+      timings.push_back(t);
+    }
   Frame_writer writer;
-  std::vector<SI::Frame_timings> timings;
   std::vector<std::string> errors;
-  std::vector<SI::Point_matrix> points; // the frames, for --glb
   for(std::size_t f = 0; f < frames.size(); ++f)
   {
+    const SI::Point_matrix& x = points[f];
     Mesh frame = poses[0];
-    SI::Frame_timings t;
-    const SI::Point_matrix x = interpolation->interpolate(frames[f], &t);
     for(Mesh::Vertex_index v : vertices(frame))
       frame.point(v) = Point(x(v.idx(), 0), x(v.idx(), 1), x(v.idx(), 2));
-    timings.push_back(t);
     if(o.timings)
       errors.push_back(json_errors(SI::intrinsic_errors(*interpolation, frames[f], x)));
     if(!o.output.empty())
       writer.add(frame, o.frames > 0 || path ? frame_path(o.output, static_cast<int>(f)) : o.output);
-    if(!o.glb.empty())
-      points.push_back(x);
   }
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
   if(!o.glb.empty())
@@ -557,10 +588,28 @@ int run(const Options& o)
     s << "{\"vertices\": " << interpolation->number_of_vertices() << ", \"faces\": " << num_faces(poses[0])
       << ", \"nodes\": " << interpolation->hierarchy().nodes().size()
       << ", \"preprocessing\": {\"splitting\": " << p.splitting_ms << ", \"factorizing\": " << p.factorizing_ms
-      << "}, \"frames\": [";
-    for(std::size_t f = 0; f < timings.size(); ++f)
-      s << (f ? ", " : "") << json_stages(timings[f]);
-    s << "], \"median\": " << json_stages(median_timings(timings)) << ", \"refinement\": \""
+      << "}";
+    if(coherent)
+    {
+      // A coherent path: its precomputation, then the time of every frame taken from it.
+      const SI::Path_timings& pt = coherent->timings();
+      s << ", \"path\": {\"samples\": " << coherent->sample_parameters().size()
+        << ", \"precomputation\": " << pt.total_ms << ", \"continuation\": " << pt.continuation_ms
+        << ", \"anchors\": " << pt.anchors_ms << ", \"polish\": " << pt.polish_ms << ", \"frames\": [";
+      for(std::size_t f = 0; f < path_frame_ms.size(); ++f)
+        s << (f ? ", " : "") << path_frame_ms[f];
+      std::vector<double> sorted = path_frame_ms;
+      std::sort(sorted.begin(), sorted.end());
+      s << "], \"median_frame\": " << sorted[sorted.size() / 2] << "}";
+    }
+    else
+    {
+      s << ", \"frames\": [";
+      for(std::size_t f = 0; f < timings.size(); ++f)
+        s << (f ? ", " : "") << json_stages(timings[f]);
+      s << "], \"median\": " << json_stages(median_timings(timings));
+    }
+    s << ", \"refinement\": \""
       << SI::refinement_method_name(o.refinement) << "\", \"errors\": [";
     for(std::size_t f = 0; f < errors.size(); ++f)
       s << (f ? ", " : "") << errors[f];

@@ -9,10 +9,13 @@
 //
 // Without poses it uses four generated ones: a tube, and the tube wound into helices of
 // half a turn, one turn and one and a half turns. It writes DIR/frame_I_J.obj for the grid
-// points (I, J) inside the polygon and DIR/weights.csv (grid point, position, weights).
+// points (I, J) inside the polygon and DIR/weights.csv (grid point, position, weights), and
+// the frames of a coherent path (Interpolation_path) along the straight segment from the
+// corner of pose 1 to the corner of pose k/2 + 1, as DIR/segment_0.obj .. segment_10.obj.
 
 #include <Shape_interpolation/Control_polygon.h>
 #include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/Interpolation_path.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -94,10 +97,26 @@ int run(int grid, const std::filesystem::path& dir, std::vector<Mesh> poses)
       ++written;
     }
   const double frames = std::chrono::duration<double>(std::chrono::steady_clock::now() - frames_start).count();
+
+  // A coherent path across the polygon: corner 1 to corner k/2 + 1, through the middle.
+  const std::vector<Kernel::Point_2>& corners = polygon.corners();
+  const SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> > segment(
+    interpolation, SI::Weight_path::polyline(polygon, {corners.front(), corners[corners.size() / 2]}));
+  const std::vector<SI::Point_matrix> path_frames = segment.frames(11);
+  for(std::size_t f = 0; f < path_frames.size(); ++f)
+  {
+    for(Mesh::Vertex_index v : vertices(frame))
+      frame.point(v) = Kernel::Point_3(path_frames[f](v.idx(), 0), path_frames[f](v.idx(), 1), path_frames[f](v.idx(), 2));
+    const std::filesystem::path file = dir / ("segment_" + std::to_string(f) + ".obj");
+    if(!CGAL::IO::write_polygon_mesh(file.string(), frame, CGAL::parameters::stream_precision(10)))
+      throw std::runtime_error("cannot write " + file.string());
+  }
   std::cout << "shape space of " << poses.size() << " poses (" << num_vertices(poses.front()) << " vertices): "
             << written << " frames of a " << grid << " x " << grid << " grid inside the polygon written to "
             << dir.string() << "; preprocessing " << preprocessing << " s, " << frames / written
-            << " s per frame" << std::endl;
+            << " s per frame; a coherent path from pose 1 to pose " << corners.size() / 2 + 1 << " in "
+            << segment.timings().total_ms / 1000 << " s, its 11 frames in " << dir.string() << "/segment_*.obj"
+            << std::endl;
   return 0;
 }
 

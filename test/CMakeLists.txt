@@ -53,6 +53,7 @@ add_test(NAME extrapolation COMMAND test_shape_interpolation --run_test=extrapol
 add_test(NAME edge_length_scale COMMAND test_shape_interpolation --run_test=edge_length_scale)
 add_test(NAME control_polygon COMMAND test_shape_interpolation --run_test=control_polygon)
 add_test(NAME key_frames COMMAND test_shape_interpolation --run_test=key_frames)
+add_test(NAME coherent_paths COMMAND test_shape_interpolation --run_test=coherent_paths)
 if(TARGET shape_interpolation_tinygltf)
   add_test(NAME gltf_export COMMAND test_shape_interpolation --run_test=gltf_export)
 endif()
@@ -81,6 +82,12 @@ if(TARGET shape_interpolate)
            OUTPUT ${out}/t03.off)
   cli_test(cli_frames ARGS --frames 3 -o ${out}/frame_%02d.obj --timings ${data}/strip_a.off ${data}/strip_b.off
            OUTPUT ${out}/frame_02.obj)
+  cli_test(cli_coherent_path ARGS --frames 3 --coherent-path -o ${out}/path_%d.obj --timings
+           ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/path_2.obj)
+  cli_test(cli_coherent_path_keys ARGS --keys ${data}/strip.keys --frames 5 --coherent-path -o ${out}/pathk_%d.obj
+           ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/pathk_4.obj)
+  cli_test(cli_coherent_path_alone FAIL ERROR "--coherent-path needs --frames or --keys"
+           ARGS --t 0.5 --coherent-path -o ${out}/path.obj ${data}/strip_a.off ${data}/strip_b.off)
   cli_test(cli_weights ARGS --weights 0.2,0.3,0.5 -o ${out}/w.ply ${data}/strip_a.off ${data}/strip_b.off
            ${data}/strip_a.off OUTPUT ${out}/w.ply)
   cli_test(cli_missing_file FAIL ERROR "missing.off: no such file"
@@ -202,6 +209,11 @@ if(TARGET table1)
            COMMAND table1 --frames 1 --subdivide 1 --patches 4 --leaf-faces 4
                    strip=${CMAKE_CURRENT_SOURCE_DIR}/data/strip_a.off,${CMAKE_CURRENT_SOURCE_DIR}/data/strip_b.off)
   set_tests_properties(benchmark_table1_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\\| strip x1 \\| 9 \\| 8 \\|")
+endif()
+
+if(TARGET path_benchmark)
+  add_test(NAME benchmark_path_smoke COMMAND path_benchmark --frames 5 --samples 9)
+  set_tests_properties(benchmark_path_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"pair\": \"tube-helix\".*\"independent_frame_ms\"")
 endif()
 
 add_test(NAME install_and_find_package

@@ -10,7 +10,9 @@
 #include "Test_helpers.h"
 
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Interpolation_path.h>
 #include <Shape_interpolation/Key_frame_path.h>
+#include <Shape_interpolation/Metrics.h>
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
 #include <Shape_interpolation/IO/Write_gltf.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
@@ -18,6 +20,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -25,6 +28,8 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 namespace SI = Shape_interpolation;
@@ -553,3 +558,135 @@ BOOST_AUTO_TEST_CASE(bad_input_throws)
 BOOST_AUTO_TEST_SUITE_END()
 
 #endif // SHAPE_INTERPOLATION_HAS_TINYGLTF
+
+// Coherent paths (Interpolation_path).
+namespace {
+
+typedef SI::Multiscale_interpolation<test_helpers::Mesh> Path_interpolation;
+typedef SI::Interpolation_path<Path_interpolation> Path;
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(coherent_paths)
+
+// A tube wound into a helix of half a turn to one and a half turns. The path's frames
+// reproduce the poses exactly and stay finite, and its steps stay within a bound: on these
+// tubes the continuation's wedge corrector lags behind the winding, so the path is less even
+// than on the gallop and lion pairs of doc/benchmarks.md (measured: RMS step ratios 1.7-1.9,
+// largest-vertex ratios 1.6-2.4; independent frames 1.2-2.2).
+BOOST_AUTO_TEST_CASE(wide_motion)
+{
+  for(double turns : {0.5, 1.0, 1.5})
+  {
+    const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 60, turns);
+    const Path_interpolation interpolation(poses);
+    const Path path(interpolation, SI::Weight_path::two_poses());
+    BOOST_TEST(path.sample_parameters().size() == Path::default_samples);
+    const std::vector<SI::Point_matrix> frames = path.frames(41);
+    const SI::Step_ratios ratios = SI::step_ratios(frames);
+    BOOST_TEST_MESSAGE(turns << " turns: path step ratios " << ratios.rms << " " << ratios.largest);
+    BOOST_TEST(ratios.rms <= 2.2);
+    BOOST_TEST(ratios.largest <= 2.8);
+    const double diagonal = test_helpers::diagonal_of(interpolation.pose_points()[0]);
+    BOOST_TEST(test_helpers::max_distance(frames.front(), interpolation.pose_points()[0]) <= 1e-9 * diagonal);
+    BOOST_TEST(test_helpers::max_distance(frames.back(), interpolation.pose_points()[1]) <= 1e-9 * diagonal);
+    for(const SI::Point_matrix& x : frames)
+      BOOST_TEST(x.allFinite());
+  }
+}
+
+// The step ratios of a sequence: 1 for uniform steps, and a pop shows.
+BOOST_AUTO_TEST_CASE(step_ratios_of_a_pop)
+{
+  std::vector<SI::Point_matrix> frames;
+  for(int i = 0; i < 11; ++i)
+    frames.push_back(SI::Point_matrix::Constant(4, 3, 0.1 * i + (i >= 6 ? 0.5 : 0.)));
+  const SI::Step_ratios r = SI::step_ratios(frames);
+  BOOST_TEST(r.rms == 6., boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(r.largest == 6., boost::test_tools::tolerance(1e-9));
+  frames.resize(2);
+  BOOST_CHECK_THROW(SI::step_ratios(frames), SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(random_access)
+{
+  const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 30, 1);
+  const Path_interpolation interpolation(poses);
+  const Path path(interpolation, SI::Weight_path::two_poses(), SI::parameters::path_samples(11));
+  const std::vector<double>& s = path.sample_parameters();
+  BOOST_TEST(s.size() == 11u);
+  for(std::size_t i = 0; i < s.size(); ++i)
+    BOOST_TEST((path.frame(s[i]) - path.samples()[i]).cwiseAbs().maxCoeff() == 0.);
+  // Between two samples: their blend, continuous at both ends.
+  const SI::Point_matrix mid = path.frame(0.5 * (s[3] + s[4]));
+  BOOST_TEST((mid - 0.5 * (path.samples()[3] + path.samples()[4])).cwiseAbs().maxCoeff() <= 1e-12);
+  const SI::Point_matrix near = path.frame(std::nextafter(s[4], 0.));
+  BOOST_TEST(test_helpers::max_distance(near, path.samples()[4]) <= 1e-9);
+  BOOST_CHECK_THROW(path.frame(1.5), SI::Invalid_input);
+  BOOST_CHECK_THROW(path.frame(std::nan("")), SI::Invalid_input);
+  BOOST_CHECK_THROW(Path(interpolation, SI::Weight_path::two_poses(), SI::parameters::path_samples(1)),
+                    SI::Invalid_input);
+  BOOST_CHECK_THROW(Path(interpolation, SI::Weight_path::segment({1., 0., 0.}, {0., 0., 1.})), SI::Invalid_input);
+  BOOST_CHECK_THROW(SI::Weight_path::two_poses(1, 0), SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(extrapolated_segment)
+{
+  const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 40, 1);
+  const Path_interpolation interpolation(poses);
+  const Path path(interpolation, SI::Weight_path::two_poses(-0.25, 1.25));
+  // The poses' parameters are samples, and reproduce the poses exactly.
+  const std::vector<double>& s = path.sample_parameters();
+  for(std::size_t p = 0; p < 2; ++p)
+  {
+    const auto it = std::find(s.begin(), s.end(), static_cast<double>(p));
+    BOOST_TEST_REQUIRE((it != s.end()));
+    BOOST_TEST((path.samples()[static_cast<std::size_t>(it - s.begin())] - interpolation.pose_points()[p])
+                 .cwiseAbs()
+                 .maxCoeff() == 0.);
+  }
+  const std::vector<SI::Point_matrix> frames = path.frames(41);
+  for(const SI::Point_matrix& x : frames)
+    BOOST_TEST(x.allFinite());
+  // Measured 2.4 and 2.3: the extrapolated ends change faster (see wide_motion).
+  const SI::Step_ratios ratios = SI::step_ratios(frames);
+  BOOST_TEST_MESSAGE("extrapolated path step ratios " << ratios.rms << " " << ratios.largest);
+  BOOST_TEST(ratios.rms <= 3.0);
+  BOOST_TEST(ratios.largest <= 3.0);
+}
+
+BOOST_AUTO_TEST_CASE(frames_from_several_threads)
+{
+  const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 30, 1);
+  const Path_interpolation interpolation(poses);
+  const Path path(interpolation, SI::Weight_path::two_poses(), SI::parameters::path_samples(9));
+  const std::vector<double> s = path.evenly_spaced_parameters(57);
+  const std::vector<SI::Point_matrix> expected = path.frames(s);
+  std::vector<std::vector<SI::Point_matrix> > got(2);
+  std::vector<std::thread> threads;
+  for(std::size_t k = 0; k < got.size(); ++k)
+    threads.emplace_back([&, k] { got[k] = path.frames(s); });
+  for(std::thread& t : threads)
+    t.join();
+  for(const std::vector<SI::Point_matrix>& g : got)
+    for(std::size_t i = 0; i < s.size(); ++i)
+      BOOST_TEST((g[i] - expected[i]).cwiseAbs().maxCoeff() == 0.);
+}
+
+// A key-frame path through both poses, and a path through no pose (its ends are the
+// independent frames).
+BOOST_AUTO_TEST_CASE(key_frame_and_pose_free_paths)
+{
+  const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 30, 1);
+  const Path_interpolation interpolation(poses);
+  const SI::Key_frame_path keys({{0., {1., 0.}}, {1., {0.5, 0.5}}, {2., {0., 1.}}});
+  const Path along_keys(interpolation, SI::Weight_path::key_frames(keys), SI::parameters::path_samples(21));
+  BOOST_TEST((along_keys.frame(2.) - interpolation.pose_points()[1]).cwiseAbs().maxCoeff() == 0.);
+  const Path pose_free(interpolation, SI::Weight_path::segment({0.8, 0.2}, {0.3, 0.7}),
+                       SI::parameters::path_samples(9));
+  BOOST_TEST((pose_free.frame(0.) - interpolation.interpolate({0.8, 0.2})).cwiseAbs().maxCoeff() == 0.);
+  for(const SI::Point_matrix& x : pose_free.frames(9))
+    BOOST_TEST(x.allFinite());
+}
+
+BOOST_AUTO_TEST_SUITE_END()

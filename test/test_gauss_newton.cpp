@@ -251,6 +251,55 @@ BOOST_AUTO_TEST_CASE(never_increases_the_energy)
   }
 }
 
+// A proximal term: the sum E + term never increases, a heavy term keeps the result at its
+// center, a zero one changes nothing, and a bad one is refused.
+BOOST_AUTO_TEST_CASE(proximal_term)
+{
+  const std::vector<Mesh> poses = tube_pair(8, 40, 1);
+  const Interpolation interp = unrefined(poses);
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const Refinement refinement(4);
+  const Refinement::State state = refinement.prepare(c);
+  const SI::Intrinsic_targets t = interp.targets({0.5, 0.5});
+  const Point_matrix start = interp.interpolate({0.5, 0.5});
+  double mean_length = 0;
+  for(double l : t.edge_lengths)
+    mean_length += l / static_cast<double>(t.edge_lengths.size());
+  auto objective = [&](const Point_matrix& x, const SI::Proximal_term& p) {
+    return SI::intrinsic_energy(c, t, x) +
+           p.weight * (x - *p.center).rowwise().squaredNorm().mean() / (mean_length * mean_length);
+  };
+  for(double weight : {1e-4, 1e-1, 1e3})
+  {
+    SI::Proximal_term p;
+    p.center = &start;
+    p.weight = weight;
+    Point_matrix x = start;
+    refinement.refine(state, c, t, x, 4, p);
+    BOOST_TEST(objective(x, p) <= objective(start, p));
+    BOOST_TEST_MESSAGE("proximal weight " << weight << ": moved " << test_helpers::max_distance(x, start) / mean_length
+                                          << " mean edge lengths");
+    if(weight >= 1e3)
+      BOOST_TEST(test_helpers::max_distance(x, start) <= 1e-2 * mean_length);
+  }
+  Point_matrix plain = start, with_zero = start;
+  refinement.refine(state, c, t, plain, 4);
+  SI::Proximal_term zero;
+  zero.center = &start;
+  refinement.refine(state, c, t, with_zero, 4, zero);
+  BOOST_TEST((plain - with_zero).cwiseAbs().maxCoeff() == 0.);
+  SI::Proximal_term negative;
+  negative.center = &start;
+  negative.weight = -1;
+  Point_matrix x = start;
+  BOOST_CHECK_THROW(refinement.refine(state, c, t, x, 4, negative), SI::Invalid_input);
+  const Point_matrix short_center = start.topRows(3);
+  SI::Proximal_term mismatched;
+  mismatched.center = &short_center;
+  mismatched.weight = 1;
+  BOOST_CHECK_THROW(refinement.refine(state, c, t, x, 4, mismatched), SI::Invalid_input);
+}
+
 // From the hierarchy result and from the linear blend, refinement to convergence reaches
 // the same optimum: the same energy and the same shape up to a rigid motion.
 BOOST_AUTO_TEST_CASE(same_optimum_from_both_starts)

@@ -7,12 +7,15 @@
 /// \file Metrics.h
 /// Fidelity of a result against the blended intrinsic targets (the paper's figures 7-9).
 
+#include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 #include <vector>
 
 namespace Shape_interpolation {
@@ -127,6 +130,46 @@ inline double aligned_rms_distance(const Point_matrix& x, const Point_matrix& re
     return 0;
   const Point_matrix moved = best_rigid_motion(x, reference).transformed(x);
   return std::sqrt((moved - reference).rowwise().squaredNorm().mean());
+}
+
+/// \ingroup PkgShapeInterpolationMetrics
+/// How much the largest step of an animation stands out from its typical step (see
+/// `step_ratios()`): about 1 along a smooth path, large where a part of the mesh pops.
+struct Step_ratios
+{
+  /// The largest per-step RMS vertex displacement over its median over the steps.
+  double rms = 0;
+  /// The same for the largest single-vertex displacement of each step.
+  double largest = 0;
+};
+
+/// \ingroup PkgShapeInterpolationMetrics
+/// The step ratios of the sequence `frames` (steps from frame i to i + 1). A median of even
+/// count is the mean of the two middle values. A ratio whose median step is 0 is 1 if its
+/// largest step is 0 too, else infinite.
+/// \throws Invalid_input for fewer than 3 frames or frames of different sizes.
+inline Step_ratios step_ratios(const std::vector<Point_matrix>& frames)
+{
+  if(frames.size() < 3)
+    throw Invalid_input("step ratios need at least 3 frames, got " + std::to_string(frames.size()));
+  std::vector<double> rms, largest;
+  for(std::size_t i = 0; i + 1 < frames.size(); ++i)
+  {
+    if(frames[i + 1].rows() != frames[i].rows() || frames[i + 1].cols() != frames[i].cols())
+      throw Invalid_input("step ratios: frame " + std::to_string(i + 1) + " differs in size from frame " +
+                          std::to_string(i));
+    const Point_matrix d = frames[i + 1] - frames[i];
+    rms.push_back(d.rows() == 0 ? 0. : std::sqrt(d.rowwise().squaredNorm().mean()));
+    largest.push_back(d.rows() == 0 ? 0. : d.rowwise().norm().maxCoeff());
+  }
+  auto ratio = [](const std::vector<double>& steps) {
+    const double median = quantile(steps, 0.5), top = *std::max_element(steps.begin(), steps.end());
+    return median > 0 ? top / median : top > 0 ? std::numeric_limits<double>::infinity() : 1.;
+  };
+  Step_ratios r;
+  r.rms = ratio(rms);
+  r.largest = ratio(largest);
+  return r;
 }
 
 } // namespace Shape_interpolation

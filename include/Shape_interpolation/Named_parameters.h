@@ -41,6 +41,8 @@ enum refinement_iterations_t { refinement_iterations };
 enum registration_policy_t { registration_policy };
 enum blending_policy_t { blending_policy };
 enum edge_length_scale_t { edge_length_scale };
+enum path_samples_t { path_samples };
+enum path_polish_solves_t { path_polish_solves };
 } // namespace internal_np
 
 /// A pack of named parameters (a `CGAL::Named_function_parameters`) whose members also
@@ -85,6 +87,10 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::blending_policy_t, blending_policy)
   /// This pack and `edge_length_scale`: see `parameters::edge_length_scale()`.
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::edge_length_scale_t, edge_length_scale)
+  /// This pack and `path_samples`: see `parameters::path_samples()`.
+  SHAPE_INTERPOLATION_NP_MEMBER(internal_np::path_samples_t, path_samples)
+  /// This pack and `path_polish_solves`: see `parameters::path_polish_solves()`.
+  SHAPE_INTERPOLATION_NP_MEMBER(internal_np::path_polish_solves_t, path_polish_solves)
   /// This pack and `random_seed`: see `parameters::random_seed()`.
   SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::random_seed_t, random_seed)
   /// This pack and `vertex_point_map`: see `parameters::vertex_point_map()`.
@@ -124,6 +130,12 @@ SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::blending_policy_t, blending_policy)
 /// mesh's `edge_descriptor` to a positive, finite `double` (default: no scaling; frame
 /// functions only).
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::edge_length_scale_t, edge_length_scale)
+/// Number of evenly spaced samples of an `Interpolation_path` (`std::size_t`, at least 2,
+/// default `Interpolation_path::default_samples`).
+SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::path_samples_t, path_samples)
+/// Levenberg-Marquardt solves polishing every sample of an `Interpolation_path` (`int`, at
+/// least 0, default `Interpolation_path::default_polish_solves`).
+SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::path_polish_solves_t, path_polish_solves)
 /// Seed of the random seed faces of the hierarchy (`unsigned int`, default 0).
 SHAPE_INTERPOLATION_NP_FUNCTION(CGAL::internal_np::random_seed_t, random_seed)
 /// Vertex point map of the meshes (default `get(CGAL::vertex_point, mesh)`).

@@ -23,10 +23,26 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace Shape_interpolation {
+
+/// \ingroup PkgShapeInterpolationRefinement
+/// A term that `Gauss_newton_refinement::refine()` can add to the energy to keep its result
+/// near `center`: `weight` times the mean over the movable vertices v of
+/// |x_v - center_v|^2 / l^2, with l the mean target edge length, so that the term, like the
+/// energy, does not change when the mesh and its targets are scaled. A vertex moved from
+/// its center by one mean edge length adds weight / (number of movable vertices) to E.
+/// With a null `center` or a zero `weight` there is no term.
+struct Proximal_term
+{
+  /// The positions the term pulls towards, one row per vertex (not owned).
+  const Point_matrix* center = nullptr;
+  /// The weight of the term (non-negative).
+  double weight = 0;
+};
 
 /// \ingroup PkgShapeInterpolationRefinement
 /// Refinement policy: Levenberg-Marquardt minimisation of `intrinsic_energy()`.
@@ -185,13 +201,34 @@ public:
   ///
   /// With a state of fixed vertices, the relative decrease compared to `tolerance()` is
   /// that of the energy of the residuals with a movable vertex (the others are constant).
-  template <class Observer>
+  template <class Observer,
+            class = std::enable_if_t<!std::is_same<std::decay_t<Observer>, Proximal_term>::value> >
   void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int iterations, Observer&& observer) const
+  {
+    minimise(state, c, targets, x, iterations, Proximal_term(), observer);
+  }
+
+  /// As the other overloads, with at most `iterations` linear solves, minimising
+  /// `intrinsic_energy(c, targets, x)` plus the proximal term `proximal` (see
+  /// `Proximal_term`) instead of the energy alone: the sum never increases.
+  /// \throws Invalid_input also if the term's weight is negative or not finite, or its
+  ///         center does not have one finite row per vertex.
+  void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
+              Point_matrix& x, int iterations, const Proximal_term& proximal) const
+  {
+    minimise(state, c, targets, x, iterations, proximal, [](int, double, const Point_matrix&) {});
+  }
+
+private:
+  template <class Observer>
+  void minimise(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
+                Point_matrix& x, int iterations, const Proximal_term& proximal, Observer&& observer) const
   {
     if(iterations < 0)
       throw Invalid_input("the number of refinement iterations must be at least 0, got " + std::to_string(iterations));
     check(state, c, targets, x);
+    const double proximal_weight = proximal_weight_per_unknown(state, c, targets, x, proximal);
     if(iterations <= 0 || c.number_of_edges() == 0 || state.m_movable == 0)
       return;
     typename internal::Analysed_solver_pool<Solver>::Lease lease = state.m_pool.acquire();
@@ -204,9 +241,17 @@ public:
 
     Eigen::VectorXd gradient(size), diagonal(size), damping(size), step(size);
     Point_matrix trial = x; // its fixed rows stay those of x
-    // The energy of the listed residuals; with fixed vertices the others add a constant.
-    double energy = listed_energy(state, c, targets, x);
-    const double constant = state.m_all_movable ? 0. : intrinsic_energy(c, targets, x) - energy;
+    // The energy of the listed residuals (plus the proximal term); with fixed vertices the
+    // others add a constant.
+    auto objective = [&](const Point_matrix& y) {
+      double e = listed_energy(state, c, targets, y);
+      if(proximal_weight > 0)
+        e += proximal_weight * proximal_distance(state, y, *proximal.center) / edges;
+      return e;
+    };
+    double energy = objective(x);
+    const double constant =
+      state.m_all_movable ? 0. : intrinsic_energy(c, targets, x) - listed_energy(state, c, targets, x);
     double lambda = initial_damping, nu = 2;
     int solves = 0;
     bool assembled = false;
@@ -216,6 +261,8 @@ public:
       {
         std::fill(values, values + nnz, 0.);
         assemble(state, c, targets, x, values, gradient);
+        if(proximal_weight > 0)
+          add_proximal_term(state, x, *proximal.center, proximal_weight, values, gradient);
         double mean = 0;
         for(Eigen::Index u = 0; u < size; ++u)
           mean += diagonal[u] = values[state.m_diagonal[u]];
@@ -240,14 +287,14 @@ public:
         if(step.allFinite())
         {
           apply(state, x, step, trial);
-          double candidate = listed_energy(state, c, targets, trial);
+          double candidate = objective(trial);
           const bool full_step = candidate < energy;
           // Before giving up this solve, try shorter steps (cheap: energy evaluations only).
           for(int halving = 0; halving < step_halvings && !(candidate < energy); ++halving)
           {
             step *= 0.5;
             apply(state, x, step, trial);
-            candidate = listed_energy(state, c, targets, trial);
+            candidate = objective(trial);
           }
           if(candidate < energy)
           {
@@ -289,7 +336,6 @@ public:
     }
   }
 
-private:
   State prepare_movable(const Triangle_connectivity& c, const std::vector<bool>* movable) const
   {
     State s;
@@ -507,6 +553,51 @@ private:
           for(int q = p; q < 4; ++q)
             add(*hinge_slot++, g[p], g[q], 1);
       });
+  }
+
+  // The proximal weight in units of the squared residual norm, per unknown (0 for no term).
+  static double proximal_weight_per_unknown(const State& state, const Triangle_connectivity& c,
+                                            const Intrinsic_targets& targets, const Point_matrix& x,
+                                            const Proximal_term& proximal)
+  {
+    if(!(proximal.weight >= 0) || !std::isfinite(proximal.weight))
+      throw Invalid_input("Gauss-Newton refinement: the proximal weight must be finite and non-negative");
+    if(proximal.center == nullptr || proximal.weight == 0 || state.m_movable == 0 || c.number_of_edges() == 0)
+      return 0;
+    if(proximal.center->rows() != x.rows() || !proximal.center->allFinite())
+      throw Invalid_input("Gauss-Newton refinement: the proximal center needs one finite row per vertex");
+    double mean_length = 0;
+    for(double l : targets.edge_lengths)
+      mean_length += l;
+    mean_length /= static_cast<double>(targets.edge_lengths.size());
+    return proximal.weight * static_cast<double>(c.number_of_edges()) /
+           (static_cast<double>(state.m_movable) * mean_length * mean_length);
+  }
+
+  // Sum over the movable vertices of |y_v - center_v|^2.
+  static double proximal_distance(const State& state, const Point_matrix& y, const Point_matrix& center)
+  {
+    double sum = 0;
+    for(Eigen::Index v = 0; v < y.rows(); ++v)
+      if(state.m_rank[static_cast<std::size_t>(v)] >= 0)
+        sum += (y.row(v) - center.row(v)).squaredNorm();
+    return sum;
+  }
+
+  // Adds the proximal term's Gauss-Newton part: `weight` on the diagonal and
+  // weight (x - center) to the gradient.
+  static void add_proximal_term(const State& state, const Point_matrix& x, const Point_matrix& center, double weight,
+                                double* values, Eigen::VectorXd& gradient)
+  {
+    for(Eigen::Index v = 0; v < x.rows(); ++v)
+    {
+      const int r = state.m_rank[static_cast<std::size_t>(v)];
+      if(r < 0)
+        continue;
+      gradient.segment<3>(3 * r) += weight * (x.row(v) - center.row(v)).transpose();
+      for(int k = 0; k < 3; ++k)
+        values[state.m_diagonal[static_cast<std::size_t>(3 * r + k)]] += weight;
+    }
   }
 
   // The energy of the listed residuals (all of them for a state without fixed vertices).

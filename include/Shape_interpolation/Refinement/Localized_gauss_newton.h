@@ -24,6 +24,65 @@
 
 namespace Shape_interpolation {
 
+namespace internal {
+
+/// The vertices of the `seed_fraction` of the residuals (edges, then interior edges, as
+/// `intrinsic_residuals()` orders them) of largest magnitude, at least one, and `rings`
+/// rings of their face neighbours, as flags per vertex. Ties in magnitude go to the smaller
+/// index.
+inline std::vector<bool> vertices_near_largest_residuals(const Triangle_connectivity& c,
+                                                         const Eigen::VectorXd& residuals, double seed_fraction,
+                                                         int rings)
+{
+  const std::size_t count = static_cast<std::size_t>(residuals.size());
+  const std::size_t seeds = (std::max)(std::size_t(1), static_cast<std::size_t>(std::ceil(seed_fraction * count)));
+  std::vector<int> order(count);
+  for(std::size_t i = 0; i < count; ++i)
+    order[i] = static_cast<int>(i);
+  std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(seeds - 1), order.end(), [&](int a, int b) {
+    const double ra = std::abs(residuals[a]), rb = std::abs(residuals[b]);
+    return ra > rb || (ra == rb && a < b);
+  });
+  std::vector<bool> movable(c.number_of_vertices(), false);
+  std::vector<int> frontier;
+  auto add = [&](int v) {
+    if(!movable[static_cast<std::size_t>(v)])
+    {
+      movable[static_cast<std::size_t>(v)] = true;
+      frontier.push_back(v);
+    }
+  };
+  const int edges = static_cast<int>(c.number_of_edges());
+  for(std::size_t s = 0; s < seeds; ++s)
+  {
+    const int i = order[s];
+    if(i < edges)
+    {
+      add(c.edge(i)[0]);
+      add(c.edge(i)[1]);
+    }
+    else
+    {
+      const Interior_edge& ie = c.interior_edges()[static_cast<std::size_t>(i - edges)];
+      for(int v : {ie.i, ie.j, ie.k1, ie.k2})
+        add(v);
+    }
+  }
+  std::size_t begin = 0;
+  for(int ring = 0; ring < rings; ++ring)
+  {
+    const std::size_t end = frontier.size();
+    for(std::size_t n = begin; n < end; ++n)
+      for(const int* f = c.vertex_faces_begin(frontier[n]); f != c.vertex_faces_end(frontier[n]); ++f)
+        for(int v : c.face(*f))
+          add(v);
+    begin = end;
+  }
+  return movable;
+}
+
+} // namespace internal
+
 /// \ingroup PkgShapeInterpolationRefinement
 /// Refinement policy: rounds of `Gauss_newton_refinement` on the vertices near the largest
 /// residuals of `intrinsic_energy()`, all other vertices fixed.
@@ -140,7 +199,8 @@ public:
     double energy = residuals.squaredNorm();
     for(int round = 0; round < rounds && energy > 0; ++round)
     {
-      const Gauss_newton_refinement::State local = gauss_newton.prepare(c, movable_vertices(c, residuals));
+      const Gauss_newton_refinement::State local =
+        gauss_newton.prepare(c, internal::vertices_near_largest_residuals(c, residuals, m_seed_fraction, m_rings));
       gauss_newton.refine(local, c, targets, x);
       residuals = internal::intrinsic_residuals(c, targets, x);
       const double refined = residuals.squaredNorm();
@@ -152,56 +212,6 @@ public:
   }
 
 private:
-  // The vertices of the seed residuals and their rings of face neighbours.
-  std::vector<bool> movable_vertices(const Triangle_connectivity& c, const Eigen::VectorXd& residuals) const
-  {
-    const std::size_t count = static_cast<std::size_t>(residuals.size());
-    const std::size_t seeds = (std::max)(std::size_t(1), static_cast<std::size_t>(std::ceil(m_seed_fraction * count)));
-    std::vector<int> order(count);
-    for(std::size_t i = 0; i < count; ++i)
-      order[i] = static_cast<int>(i);
-    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(seeds - 1), order.end(), [&](int a, int b) {
-      const double ra = std::abs(residuals[a]), rb = std::abs(residuals[b]);
-      return ra > rb || (ra == rb && a < b);
-    });
-    std::vector<bool> movable(c.number_of_vertices(), false);
-    std::vector<int> frontier;
-    auto add = [&](int v) {
-      if(!movable[static_cast<std::size_t>(v)])
-      {
-        movable[static_cast<std::size_t>(v)] = true;
-        frontier.push_back(v);
-      }
-    };
-    const int edges = static_cast<int>(c.number_of_edges());
-    for(std::size_t s = 0; s < seeds; ++s)
-    {
-      const int i = order[s];
-      if(i < edges)
-      {
-        add(c.edge(i)[0]);
-        add(c.edge(i)[1]);
-      }
-      else
-      {
-        const Interior_edge& ie = c.interior_edges()[static_cast<std::size_t>(i - edges)];
-        for(int v : {ie.i, ie.j, ie.k1, ie.k2})
-          add(v);
-      }
-    }
-    std::size_t begin = 0;
-    for(int ring = 0; ring < m_rings; ++ring)
-    {
-      const std::size_t end = frontier.size();
-      for(std::size_t n = begin; n < end; ++n)
-        for(const int* f = c.vertex_faces_begin(frontier[n]); f != c.vertex_faces_end(frontier[n]); ++f)
-          for(int v : c.face(*f))
-            add(v);
-      begin = end;
-    }
-    return movable;
-  }
-
   int m_rounds;
   int m_solves_per_round;
   double m_seed_fraction;

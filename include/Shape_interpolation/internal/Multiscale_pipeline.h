@@ -11,6 +11,7 @@
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/Timings.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/internal/Stopwatch.h>
 
 #include <CGAL/tags.h>
 
@@ -21,7 +22,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -32,23 +32,6 @@
 namespace Shape_interpolation {
 
 namespace internal {
-
-class Stopwatch
-{
-public:
-  Stopwatch() : m_start(std::chrono::steady_clock::now()) {}
-  /// Milliseconds since construction or the last call, and restarts.
-  double lap()
-  {
-    const auto now = std::chrono::steady_clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - m_start).count();
-    m_start = now;
-    return ms;
-  }
-
-private:
-  std::chrono::steady_clock::time_point m_start;
-};
 
 /// Calls `f(i)` for i = 0, ..., n - 1: in parallel with TBB when `ConcurrencyTag` is
 /// `CGAL::Parallel_tag` and CGAL is linked with TBB, otherwise in order.

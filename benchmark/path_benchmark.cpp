@@ -1,0 +1,206 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+//
+// path_benchmark: coherence, fidelity and speed of Interpolation_path against independent
+// frames and the deformation-gradient peer, measured in the same run.
+//
+//   path_benchmark [--frames N] [--t0 T0] [--t1 T1] [--samples S] [--polish K] [--no-independent]
+//                  [--write DIR] [NAME=A.obj,B.obj ...]
+//
+// For every pair (default: the generated tube -> 3-turn helix), one JSON object per line:
+//   pair, vertices, frames           the pair and N (default 41) frames at t = T0 .. T1
+//                                    (default 0 .. 1), evenly spaced
+//   rms_step_ratio, max_step_ratio   coherence of the path's frames: the largest per-step RMS
+//                                    vertex displacement over its median over the steps, and
+//                                    the same for the largest single-vertex displacement
+//   end_error                        largest |frame - pose| / bounding-box diagonal at t = 0
+//                                    and t = 1 (when both are frames)
+//   e_mean_path                      the intrinsic energy E averaged over the path's frames
+//   e_mean_independent               the same for independent default frames at the same t
+//   independent_rms_step_ratio, independent_max_step_ratio
+//                                    their coherence
+//   precompute_ms                    the path's construction (S samples, default 41; K
+//                                    polish solves per sample, default the library's)
+//   frame_ms                         median time of a frame at the midpoints between samples
+//   e_mean_between                   E averaged over those frames
+//   independent_frame_ms             median time of an independent default frame
+//   dg_frame_ms                      median frame time of the deformation-gradient peer
+// --no-independent skips the independent frames (their keys are then absent); --write DIR
+// writes the path's frames as DIR/NAME_%d.obj (for an outside check of the ratios).
+
+#include "Benchmark_inputs.h"
+#include "Deformation_gradient_peer.h"
+
+#include <Shape_interpolation/Interpolation_path.h>
+#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Multiscale_interpolation.h>
+
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace SI = Shape_interpolation;
+typedef benchmark::Mesh Mesh;
+typedef SI::Multiscale_interpolation<Mesh> Interpolation;
+
+namespace {
+
+double mean_energy(const Interpolation& interpolation, const std::vector<std::vector<double> >& weights,
+                   const std::vector<SI::Point_matrix>& frames)
+{
+  double sum = 0;
+  for(std::size_t i = 0; i < frames.size(); ++i)
+    sum += SI::intrinsic_energy(interpolation.connectivity(), interpolation.targets(weights[i]), frames[i]);
+  return sum / static_cast<double>(frames.size());
+}
+
+void write_frames(const std::string& dir, const std::string& name, const Mesh& pose,
+                  const std::vector<SI::Point_matrix>& frames)
+{
+  for(std::size_t f = 0; f < frames.size(); ++f)
+  {
+    Mesh m = pose;
+    for(Mesh::Vertex_index v : vertices(m))
+      m.point(v) = benchmark::Kernel::Point_3(frames[f](v.idx(), 0), frames[f](v.idx(), 1), frames[f](v.idx(), 2));
+    const std::string path = dir + "/" + name + "_" + std::to_string(f) + ".obj";
+    if(!CGAL::IO::write_polygon_mesh(path, m, CGAL::parameters::stream_precision(17)))
+      throw SI::Invalid_input(path + ": cannot be written");
+  }
+}
+
+void run(const benchmark::Named_pair& pair, int frames, double t0, double t1, std::size_t samples, int polish,
+         bool independent, const std::string& write_dir)
+{
+  const Interpolation interpolation(pair.poses);
+  std::vector<double> ts(static_cast<std::size_t>(frames));
+  std::vector<std::vector<double> > weights;
+  for(int f = 0; f < frames; ++f)
+  {
+    ts[f] = f + 1 == frames ? t1 : t0 + (t1 - t0) * f / (frames - 1);
+    weights.push_back({1 - ts[f], ts[f]});
+  }
+
+  SI::internal::Stopwatch clock;
+  const SI::Interpolation_path<Interpolation> path(interpolation, SI::Weight_path::two_poses(t0, t1),
+                                                   SI::parameters::path_samples(samples).path_polish_solves(polish));
+  const double precompute_ms = clock.lap();
+  const std::vector<SI::Point_matrix> path_frames = path.frames(ts);
+  const SI::Step_ratios path_coherence = SI::step_ratios(path_frames);
+  const double e_path = mean_energy(interpolation, weights, path_frames);
+
+  // Random access between samples.
+  std::vector<double> between_ms, between_energy;
+  const std::vector<double>& sp = path.sample_parameters();
+  for(std::size_t i = 0; i + 1 < sp.size(); ++i)
+  {
+    const double s = 0.5 * (sp[i] + sp[i + 1]);
+    clock.lap();
+    const SI::Point_matrix x = path.frame(s);
+    between_ms.push_back(clock.lap());
+    between_energy.push_back(SI::intrinsic_energy(interpolation.connectivity(), interpolation.targets({1 - s, s}), x));
+  }
+  double e_between = 0;
+  for(double e : between_energy)
+    e_between += e / static_cast<double>(between_energy.size());
+
+  const benchmark::Deformation_gradient_peer peer(interpolation.connectivity(), interpolation.pose_points()[0],
+                                                  interpolation.pose_points()[1]);
+  std::vector<double> dg_ms;
+  for(int f = 0; f < frames; ++f)
+  {
+    clock.lap();
+    const SI::Point_matrix x = peer.interpolate(ts[f]);
+    dg_ms.push_back(clock.lap());
+  }
+
+  const SI::Point_matrix& a = interpolation.pose_points()[0];
+  const double diagonal = (a.colwise().maxCoeff() - a.colwise().minCoeff()).norm();
+  std::printf("{\"pair\": \"%s\", \"vertices\": %zu, \"frames\": %d, \"t0\": %g, \"t1\": %g, \"samples\": %zu, "
+              "\"polish_solves\": %d, \"rms_step_ratio\": %.4f, \"max_step_ratio\": %.4f, ",
+              pair.name.c_str(), interpolation.number_of_vertices(), frames, t0, t1, sp.size(), polish,
+              path_coherence.rms, path_coherence.largest);
+  if(t0 == 0 && t1 == 1)
+    std::printf("\"end_error\": %.3e, ",
+                (std::max)((path_frames.front() - interpolation.pose_points()[0]).cwiseAbs().maxCoeff(),
+                           (path_frames.back() - interpolation.pose_points()[1]).cwiseAbs().maxCoeff()) /
+                  diagonal);
+  std::printf("\"e_mean_path\": %.4e, \"e_mean_between\": %.4e, \"precompute_ms\": %.1f, "
+              "\"precompute_continuation_ms\": %.1f, \"precompute_polish_ms\": %.1f, \"frame_ms\": %.4f, "
+              "\"dg_frame_ms\": %.3f",
+              e_path, e_between, precompute_ms, path.timings().continuation_ms, path.timings().polish_ms,
+              benchmark::median(between_ms), benchmark::median(dg_ms));
+  if(independent)
+  {
+    std::vector<SI::Point_matrix> independent_frames;
+    std::vector<double> independent_ms;
+    for(int f = 0; f < frames; ++f)
+    {
+      clock.lap();
+      independent_frames.push_back(interpolation.interpolate(weights[f]));
+      independent_ms.push_back(clock.lap());
+    }
+    const SI::Step_ratios c = SI::step_ratios(independent_frames);
+    std::printf(", \"e_mean_independent\": %.4e, \"independent_rms_step_ratio\": %.4f, "
+                "\"independent_max_step_ratio\": %.4f, \"independent_frame_ms\": %.1f",
+                mean_energy(interpolation, weights, independent_frames), c.rms, c.largest,
+                benchmark::median(independent_ms));
+  }
+  std::printf("}\n");
+  std::fflush(stdout);
+  if(!write_dir.empty())
+    write_frames(write_dir, pair.name, pair.poses[0], path_frames);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    int frames = 41;
+    double t0 = 0, t1 = 1;
+    std::size_t samples = SI::Interpolation_path<Interpolation>::default_samples;
+    int polish = SI::Interpolation_path<Interpolation>::default_polish_solves;
+    bool independent = true;
+    std::string write_dir;
+    std::vector<benchmark::Named_pair> pairs;
+    for(int i = 1; i < argc; ++i)
+    {
+      const std::string a = argv[i];
+      if(a == "--frames" && i + 1 < argc)
+        frames = std::stoi(argv[++i]);
+      else if(a == "--t0" && i + 1 < argc)
+        t0 = std::stod(argv[++i]);
+      else if(a == "--t1" && i + 1 < argc)
+        t1 = std::stod(argv[++i]);
+      else if(a == "--samples" && i + 1 < argc)
+        samples = static_cast<std::size_t>(std::stoul(argv[++i]));
+      else if(a == "--polish" && i + 1 < argc)
+        polish = std::stoi(argv[++i]);
+      else if(a == "--no-independent")
+        independent = false;
+      else if(a == "--write" && i + 1 < argc)
+        write_dir = argv[++i];
+      else if(!a.empty() && a[0] == '-')
+        throw SI::Invalid_input("unknown option " + a);
+      else
+        pairs.push_back(benchmark::read_pair(a));
+    }
+    if(frames < 3)
+      throw SI::Invalid_input("--frames needs at least 3 frames");
+    if(pairs.empty())
+      pairs.push_back(benchmark::tube_helix_pair());
+    for(const benchmark::Named_pair& pair : pairs)
+      run(pair, frames, t0, t1, samples, polish, independent, write_dir);
+    return 0;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "path_benchmark: error: " << e.what() << std::endl;
+    return 1;
+  }
+}

@@ -1,0 +1,657 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_INTERPOLATION_PATH_H
+#define SHAPE_INTERPOLATION_INTERPOLATION_PATH_H
+
+/// \file Interpolation_path.h
+/// Coherent animation paths: frames along a path in weight space, precomputed on one branch
+/// of the energy's minima by continuation, then returned at any path parameter.
+
+#include <Shape_interpolation/Control_polygon.h>
+#include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Key_frame_path.h>
+#include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Named_parameters.h>
+#include <Shape_interpolation/Refinement/Gauss_newton.h>
+#include <Shape_interpolation/Refinement/Localized_gauss_newton.h>
+#include <Shape_interpolation/Refinement/Wedge_local_global.h>
+#include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/internal/Stopwatch.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace Shape_interpolation {
+
+/// \ingroup PkgShapeInterpolationRef
+/// A path through weight space: a parameter interval [`begin()`, `end()`], the weight vector
+/// at every parameter, and the parameters at which the path passes exactly through a pose
+/// (weight 1 on one pose, 0 on the others).
+///
+/// Three kinds are made by the static functions: a straight segment between two weight
+/// vectors (`segment()`), a `Key_frame_path` (`key_frames()`), and a polyline of points in
+/// a `Control_polygon` (`polyline()`).
+class Weight_path
+{
+public:
+  /// The weights w(t) = (1 - t) `a` + t `b` for t in [`t_begin`, `t_end`]: t = 0 gives `a`
+  /// and t = 1 gives `b`; outside [0, 1] the segment extrapolates.
+  /// \throws Invalid_input if `a` and `b` differ in size or hold fewer than 2 weights, a
+  ///         weight or bound is not finite, or `t_begin >= t_end`.
+  static Weight_path segment(std::vector<double> a, std::vector<double> b, double t_begin = 0, double t_end = 1)
+  {
+    if(a.size() != b.size() || a.size() < 2)
+      throw Invalid_input("a weight segment needs two weight vectors of the same size (at least 2), got " +
+                          std::to_string(a.size()) + " and " + std::to_string(b.size()));
+    for(std::size_t i = 0; i < a.size(); ++i)
+      if(!std::isfinite(a[i]) || !std::isfinite(b[i]))
+        throw Invalid_input("a weight of the segment is not finite");
+    check_interval(t_begin, t_end);
+    Weight_path p;
+    p.m_begin = t_begin;
+    p.m_end = t_end;
+    p.m_weights = [a, b](double t) {
+      std::vector<double> w(a.size());
+      for(std::size_t i = 0; i < a.size(); ++i)
+        w[i] = (1 - t) * a[i] + t * b[i];
+      return w;
+    };
+    for(double t : {0., 1.})
+      if(t >= t_begin && t <= t_end && is_pose(t == 0 ? a : b))
+        p.m_pose_parameters.push_back(t);
+    return p;
+  }
+
+  /// The segment from pose 1 to pose 2 of two poses over t in [`t_begin`, `t_end`]:
+  /// weights (1 - t, t).
+  /// \throws Invalid_input as `segment()`.
+  static Weight_path two_poses(double t_begin = 0, double t_end = 1)
+  {
+    return segment({1., 0.}, {0., 1.}, t_begin, t_end);
+  }
+
+  /// The key-frame path `keys` over its times [`first_time()`, `last_time()`].
+  /// \throws Invalid_input if the path has a single key (its interval is empty).
+  static Weight_path key_frames(const Key_frame_path& keys)
+  {
+    check_interval(keys.first_time(), keys.last_time());
+    Weight_path p;
+    p.m_begin = keys.first_time();
+    p.m_end = keys.last_time();
+    p.m_weights = [keys](double t) { return keys.weights_at(t); };
+    for(const Key_frame& k : keys.keys())
+      if(is_pose(k.weights))
+        p.m_pose_parameters.push_back(k.time);
+    return p;
+  }
+
+  /// The polyline through `points` in the plane of `polygon`, with parameter s in
+  /// [0, points.size() - 1]: s = i is points[i], and s between i and i + 1 the point
+  /// (i + 1 - s) points[i] + (s - i) points[i + 1]; weights are the polygon's mean value
+  /// coordinates of that point.
+  /// \throws Invalid_input for fewer than 2 points or a non-finite coordinate.
+  template <class GeomTraits>
+  static Weight_path polyline(const Control_polygon<GeomTraits>& polygon,
+                              const std::vector<typename GeomTraits::Point_2>& points)
+  {
+    if(points.size() < 2)
+      throw Invalid_input("a polyline path needs at least 2 points, got " + std::to_string(points.size()));
+    std::vector<std::array<double, 2> > xy;
+    for(const auto& q : points)
+    {
+      xy.push_back({CGAL::to_double(q.x()), CGAL::to_double(q.y())});
+      if(!std::isfinite(xy.back()[0]) || !std::isfinite(xy.back()[1]))
+        throw Invalid_input("a point of the polyline path has a non-finite coordinate");
+    }
+    Weight_path p;
+    p.m_begin = 0;
+    p.m_end = static_cast<double>(points.size() - 1);
+    typedef typename GeomTraits::Point_2 Point_2;
+    p.m_weights = [polygon, xy](double s) {
+      const std::size_t i = (std::min)(static_cast<std::size_t>(s), xy.size() - 2);
+      const double u = s - static_cast<double>(i);
+      return polygon.weights(Point_2((1 - u) * xy[i][0] + u * xy[i + 1][0], (1 - u) * xy[i][1] + u * xy[i + 1][1]));
+    };
+    for(std::size_t i = 0; i < points.size(); ++i)
+      if(is_pose(p.m_weights(static_cast<double>(i))))
+        p.m_pose_parameters.push_back(static_cast<double>(i));
+    return p;
+  }
+
+  /// The first parameter of the path.
+  double begin() const { return m_begin; }
+  /// The last parameter of the path.
+  double end() const { return m_end; }
+  /// The weights at parameter `s` in [`begin()`, `end()`].
+  std::vector<double> weights(double s) const { return m_weights(s); }
+  /// The parameters at which the path passes exactly through a pose, in increasing order.
+  const std::vector<double>& pose_parameters() const { return m_pose_parameters; }
+
+  /// Whether `w` is the weight vector of a pose: one weight 1, the others 0 (exactly).
+  static bool is_pose(const std::vector<double>& w)
+  {
+    std::size_t ones = 0;
+    for(double x : w)
+    {
+      if(x == 1)
+        ++ones;
+      else if(x != 0)
+        return false;
+    }
+    return ones == 1;
+  }
+
+private:
+  Weight_path() = default;
+
+  static void check_interval(double begin, double end)
+  {
+    if(!std::isfinite(begin) || !std::isfinite(end) || !(begin < end))
+      throw Invalid_input("a path needs finite parameters with begin < end");
+  }
+
+  double m_begin = 0, m_end = 1;
+  std::function<std::vector<double>(double)> m_weights;
+  std::vector<double> m_pose_parameters;
+};
+
+/// \ingroup PkgShapeInterpolationRef
+/// Times of the precomputation of an `Interpolation_path`.
+struct Path_timings
+{
+  double continuation_ms = 0; ///< the continuations from the anchors (predictor and wedge corrector)
+  double anchors_ms = 0;      ///< independent frames at the ends of a path through no pose
+  double polish_ms = 0;       ///< the Levenberg-Marquardt polish near the largest residuals
+  double total_ms = 0;        ///< the whole precomputation
+};
+
+/// \ingroup PkgShapeInterpolationRef
+/// A coherent animation path: the frames of a `Multiscale_interpolation` along a
+/// `Weight_path`, precomputed at samples that lie on one branch of the minima of the
+/// intrinsic energy, so that neighbouring frames never jump between local minima, and then
+/// returned at any path parameter (a slider).
+///
+/// Independent frames (`Multiscale_interpolation::interpolate()`) each pick their own local
+/// minimum of the non-convex energy; along an animation neighbouring frames can land in
+/// different ones, and a part of the mesh pops. This class instead follows one branch:
+///
+/// 1. **Samples.** `path_samples` parameters evenly spaced over the path (default
+///    `default_samples`), with a sample moved onto every parameter at which the path passes
+///    through a pose. Those samples are the poses themselves (anchors, exact). A path
+///    through no pose gets the independent frames at its two ends as anchors.
+/// 2. **Continuation.** From every anchor towards its neighbour anchor (and outwards beyond
+///    the first and last anchors), each sample starts from the secant prediction of the two
+///    samples before it and is corrected by `wedge_iterations` iterations of the wedge
+///    refinement (`Wedge_local_global_refinement`, whose matrix is factored once): a local
+///    descent that stays in the basin of its start.
+/// 3. **One branch between two anchors.** Between two anchors there are two continuations,
+///    one from each. Where both reach the same minima they agree; where they do not, the
+///    result is a blend (1 - b_i) F_i + b_i G_i of the two (rigidly placed) continuations
+///    whose weight b goes from 0 at the first anchor to 1 at the second, towards the branch
+///    of lower energy at every sample, but never faster than keeps the added displacement
+///    per step within `transition_rate` times the natural step: the switch between branches
+///    is spread over as many samples as it needs instead of happening in one step.
+/// 4. **Polish.** The wedge corrector leaves the energy above the minima where the blended
+///    lengths and angles admit no embedding, and most of it sits at few residuals. One set
+///    of movable vertices serves the whole path: those of the `polish_seed_fraction` of the
+///    residuals that are largest at some sample, with `polish_rings` rings of neighbours.
+///    Every sample gets `path_polish_solves` Levenberg-Marquardt solves of
+///    `Gauss_newton_refinement` on them, with a `Proximal_term` of weight `polish_weight`
+///    towards the blended sample. Since every sample accepts or rejects its steps on its own,
+///    each coordinate's correction is then replaced by the median of its own and its two
+///    neighbours' corrections, so that a step taken by one sample only does not show as a
+///    jump.
+/// 5. **Placement.** Anchors keep their places (poses exactly; independent frames on the
+///    linear blend of the poses). Every other sample is fitted rigidly onto its neighbour,
+///    chained from the anchors, and between two anchors the rigid mismatch with which the
+///    chain arrives at the second is spread over the samples in proportion to the
+///    parameter: no frame turns against its neighbours. (Fitting every frame onto the linear
+///    blend instead, as independent frames are placed, turns a frame by a large angle where
+///    that fit switches between two near-equal rotations: on a tube wound into a helix of
+///    three turns, independent frames whose shapes change smoothly jump twice that way.)
+///
+/// `frame(s)` returns the sample at a sample parameter and, between two samples, their
+/// linear blend: continuous in s, and costing one pass over the vertices.
+///
+/// \tparam Interpolation a `Multiscale_interpolation` (any template arguments).
+///
+/// Thread safety: after construction every member function is `const` and may be called
+/// from several threads at once.
+template <class Interpolation>
+class Interpolation_path
+{
+public:
+  /// Samples of a path when the named parameter `path_samples` is not given.
+  static constexpr std::size_t default_samples = 41;
+  /// Wedge-refinement iterations correcting every continuation step.
+  static constexpr int wedge_iterations = 10;
+  /// Levenberg-Marquardt solves of the polish per sample when the named parameter
+  /// `path_polish_solves` is not given.
+  static constexpr int default_polish_solves = 5;
+  /// Weight of the polish's proximal term towards the blended sample.
+  static constexpr double polish_weight = 1e-4;
+  /// Share of the residuals, largest over the whole path first, whose vertices the polish
+  /// moves (with `polish_rings` rings of neighbours).
+  static constexpr double polish_seed_fraction = 0.01;
+  /// Rings of face neighbours added to the polish's seed vertices.
+  static constexpr int polish_rings = 3;
+  /// The largest displacement per step added by a switch between two continuations, as a
+  /// fraction of the continuations' own step.
+  static constexpr double transition_rate = 0.2;
+
+  /// Precomputes the frames of `interpolation` along `path`.
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{path_samples}
+  ///     \cgalParamDescription{number of evenly spaced samples over the path}
+  ///     \cgalParamType{`std::size_t`, at least 2}
+  ///     \cgalParamDefault{`default_samples`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{path_polish_solves}
+  ///     \cgalParamDescription{Levenberg-Marquardt solves polishing every sample (0: no polish)}
+  ///     \cgalParamType{`int`, at least 0}
+  ///     \cgalParamDefault{`default_polish_solves`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  ///
+  /// \throws Invalid_input if the path's weights do not match the poses (one per pose,
+  ///         summing to 1) at a sample, or `path_samples` is less than 2.
+  /// \throws Numerical_failure if a sample cannot be made finite.
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Interpolation_path(const Interpolation& interpolation, const Weight_path& path,
+                     const NamedParameters& np = CGAL::parameters::default_values())
+    : m_interpolation(&interpolation), m_path(path)
+  {
+    const std::size_t samples =
+      CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::path_samples),
+                                         default_samples);
+    if(samples < 2)
+      throw Invalid_input("path_samples must be at least 2, got " + std::to_string(samples));
+    m_polish_solves = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::path_polish_solves), default_polish_solves);
+    if(m_polish_solves < 0)
+      throw Invalid_input("path_polish_solves must be at least 0, got " + std::to_string(m_polish_solves));
+    internal::Stopwatch total;
+    place_sample_parameters(samples);
+    compute_samples();
+    m_timings.total_ms = total.lap();
+  }
+
+  /// The path.
+  const Weight_path& path() const { return m_path; }
+  /// The parameters of the samples, increasing, from `path().begin()` to `path().end()`.
+  const std::vector<double>& sample_parameters() const { return m_parameters; }
+  /// The samples' positions (one matrix per sample, one row per vertex).
+  const std::vector<Point_matrix>& samples() const { return m_samples; }
+  /// The pose weights of every sample.
+  const std::vector<std::vector<double> >& sample_weights() const { return m_weights; }
+  /// Times of the precomputation.
+  const Path_timings& timings() const { return m_timings; }
+
+  /// The frame at path parameter `s`: the sample at a sample parameter, else the linear
+  /// blend of the two samples around s.
+  /// \throws Invalid_input if `s` is not finite or lies outside [`path().begin()`, `path().end()`].
+  Point_matrix frame(double s) const
+  {
+    std::size_t i;
+    double u;
+    locate(s, i, u);
+    if(u == 0)
+      return m_samples[i];
+    return (1 - u) * m_samples[i] + u * m_samples[i + 1];
+  }
+
+  /// The frames at the parameters `s`, in order. \throws Invalid_input as `frame()`.
+  std::vector<Point_matrix> frames(const std::vector<double>& s) const
+  {
+    std::vector<Point_matrix> out;
+    out.reserve(s.size());
+    for(double x : s)
+      out.push_back(frame(x));
+    return out;
+  }
+
+  /// The frames at `n` evenly spaced parameters from `path().begin()` to `path().end()`
+  /// (both included). \throws Invalid_input if n < 2.
+  std::vector<Point_matrix> frames(std::size_t n) const { return frames(evenly_spaced_parameters(n)); }
+
+  /// `n` evenly spaced parameters from `path().begin()` to `path().end()`, both included
+  /// exactly. \throws Invalid_input if n < 2.
+  std::vector<double> evenly_spaced_parameters(std::size_t n) const
+  {
+    if(n < 2)
+      throw Invalid_input("a path needs at least 2 frames, got " + std::to_string(n));
+    std::vector<double> s(n);
+    for(std::size_t i = 0; i < n; ++i)
+      s[i] = i + 1 == n ? m_path.end()
+                        : m_path.begin() + (m_path.end() - m_path.begin()) * static_cast<double>(i) /
+                                             static_cast<double>(n - 1);
+    return s;
+  }
+
+private:
+  typedef std::vector<Point_matrix> Branch;
+
+  // Evenly spaced parameters, the nearest one moved onto every pose parameter.
+  void place_sample_parameters(std::size_t n)
+  {
+    m_parameters.resize(n);
+    const double b = m_path.begin(), e = m_path.end(), h = (e - b) / static_cast<double>(n - 1);
+    for(std::size_t i = 0; i < n; ++i)
+      m_parameters[i] = i + 1 == n ? e : b + (e - b) * static_cast<double>(i) / static_cast<double>(n - 1);
+    for(double p : m_path.pose_parameters())
+    {
+      const std::size_t i = (std::min)(n - 1, static_cast<std::size_t>(std::lround((p - b) / h)));
+      m_parameters[i] = p;
+    }
+    std::sort(m_parameters.begin(), m_parameters.end());
+    m_parameters.erase(std::unique(m_parameters.begin(), m_parameters.end()), m_parameters.end());
+    if(m_parameters.size() < 2)
+      throw Invalid_input("the path's poses leave fewer than 2 distinct samples");
+  }
+
+  void locate(double s, std::size_t& i, double& u) const
+  {
+    if(!std::isfinite(s) || s < m_path.begin() || s > m_path.end())
+      throw Invalid_input("path parameter " + internal::key_number(s) + " lies outside [" +
+                          internal::key_number(m_path.begin()) + ", " + internal::key_number(m_path.end()) + "]");
+    const auto after = std::upper_bound(m_parameters.begin(), m_parameters.end(), s);
+    i = after == m_parameters.begin() ? 0 : static_cast<std::size_t>(after - m_parameters.begin()) - 1;
+    if(i + 1 >= m_parameters.size())
+    {
+      i = m_parameters.size() - 1;
+      u = 0;
+      return;
+    }
+    u = (s - m_parameters[i]) / (m_parameters[i + 1] - m_parameters[i]);
+  }
+
+  void compute_samples()
+  {
+    const Interpolation& interp = *m_interpolation;
+    const Triangle_connectivity& c = interp.connectivity();
+    const std::size_t n = m_parameters.size();
+    m_weights.resize(n);
+    m_targets.resize(n);
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      m_weights[i] = m_path.weights(m_parameters[i]);
+      check_weights(m_weights[i], interp.number_of_poses());
+      m_targets[i] = interp.targets(m_weights[i]);
+    }
+    m_wedge_state = m_wedge.prepare(c);
+
+    // Anchors, kept as they are: the samples at poses, exact; a path through no pose gets
+    // the independent frames of its ends.
+    std::vector<std::size_t> anchors;
+    m_samples.assign(n, Point_matrix());
+    std::vector<char> pinned(n, 0);
+    for(std::size_t i = 0; i < n; ++i)
+      if(Weight_path::is_pose(m_weights[i]))
+      {
+        const std::size_t p = static_cast<std::size_t>(
+          std::max_element(m_weights[i].begin(), m_weights[i].end()) - m_weights[i].begin());
+        m_samples[i] = interp.pose_points()[p];
+        pinned[i] = 1;
+        anchors.push_back(i);
+      }
+    internal::Stopwatch clock;
+    if(anchors.empty())
+    {
+      for(std::size_t i : {std::size_t(0), n - 1})
+      {
+        m_samples[i] = interp.interpolate(m_weights[i]);
+        pinned[i] = 1;
+      }
+      anchors = {0, n - 1};
+      m_timings.anchors_ms = clock.lap();
+    }
+
+    // Continuations: outwards beyond the first and last anchors, both ways between anchors.
+    continue_outwards(anchors.front(), -1);
+    continue_outwards(anchors.back(), +1);
+    for(std::size_t a = 0; a + 1 < anchors.size(); ++a)
+      join(anchors[a], anchors[a + 1]);
+    m_timings.continuation_ms = clock.lap();
+
+    m_wedge_state = Wedge_local_global_refinement::State();
+    if(m_polish_solves > 0)
+    {
+      polish(pinned);
+      m_timings.polish_ms = clock.lap();
+    }
+    place_coherently(anchors);
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(!m_samples[i].allFinite())
+        throw Numerical_failure("the path's sample at parameter " + internal::key_number(m_parameters[i]) +
+                                " is not finite");
+    }
+    m_targets.clear();
+  }
+
+  // Levenberg-Marquardt on one set of vertices for the whole path: those near the largest
+  // residuals of any sample. Every sample's correction is computed on its own, then each
+  // coordinate's correction is replaced by the median of it and its neighbours' (zero at
+  // pinned samples), so that a step that one sample rejects and its neighbours take does
+  // not show as a jump.
+  void polish(const std::vector<char>& pinned)
+  {
+    const Triangle_connectivity& c = m_interpolation->connectivity();
+    const std::size_t n = m_parameters.size();
+    Eigen::VectorXd largest;
+    for(std::size_t i = 0; i < n; ++i)
+      if(!pinned[i])
+      {
+        const Eigen::VectorXd r = internal::intrinsic_residuals(c, m_targets[i], m_samples[i]).cwiseAbs();
+        largest = largest.size() == 0 ? r : Eigen::VectorXd(largest.cwiseMax(r));
+      }
+    if(largest.size() == 0)
+      return;
+    const Gauss_newton_refinement gauss_newton(m_polish_solves, Gauss_newton_refinement::default_tolerance);
+    const Gauss_newton_refinement::State state = gauss_newton.prepare(
+      c, internal::vertices_near_largest_residuals(c, largest, polish_seed_fraction, polish_rings));
+    std::vector<Point_matrix> correction(n);
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      correction[i] = Point_matrix::Zero(m_samples[i].rows(), 3);
+      if(pinned[i])
+        continue;
+      Point_matrix x = m_samples[i];
+      Proximal_term proximal;
+      proximal.center = &m_samples[i];
+      proximal.weight = polish_weight;
+      gauss_newton.refine(state, c, m_targets[i], x, m_polish_solves, proximal);
+      correction[i] = x - m_samples[i];
+    }
+    for(std::size_t i = 0; i < n; ++i)
+      if(!pinned[i])
+      {
+        const Point_matrix& before = i > 0 ? correction[i - 1] : correction[i];
+        const Point_matrix& after = i + 1 < n ? correction[i + 1] : correction[i];
+        m_samples[i] += correction[i].cwiseMax(before.cwiseMin(after)).cwiseMin(before.cwiseMax(after));
+      }
+  }
+
+  // Places the samples without turning them from one to the next: each sample gets the
+  // rigid motion that best fits it onto its placed neighbour, chained from the anchors
+  // (which keep their places: exact poses, or independent frames placed on the linear
+  // blend). Between two anchors the chain from the first arrives at the second with some
+  // rigid mismatch; each sample between them takes the share (s - s_a) / (s_b - s_a) of
+  // it (the rotation's angle scaled about the sample's centroid, the translation scaled),
+  // so that the chain ends exactly on the second anchor. Placing every sample onto the
+  // linear blend of the poses instead turns a frame by a large angle where the fit onto
+  // that blend (which can be far from any pose) switches between two near-equal rotations.
+  void place_coherently(const std::vector<std::size_t>& anchors)
+  {
+    const std::size_t n = m_parameters.size();
+    auto fit_onto = [&](std::size_t i, std::size_t j) {
+      m_samples[i] = best_rigid_motion(m_samples[i], m_samples[j]).transformed(m_samples[i]);
+    };
+    for(std::size_t i = anchors.front(); i-- > 0;)
+      fit_onto(i, i + 1);
+    for(std::size_t i = anchors.back() + 1; i < n; ++i)
+      fit_onto(i, i - 1);
+    for(std::size_t k = 0; k + 1 < anchors.size(); ++k)
+    {
+      const std::size_t a = anchors[k], b = anchors[k + 1];
+      if(b <= a + 1)
+        continue;
+      for(std::size_t i = a + 1; i < b; ++i)
+        fit_onto(i, i - 1);
+      // The mismatch: the motion from the chained place of the anchor b onto its place.
+      const Point_matrix chained = best_rigid_motion(m_samples[b], m_samples[b - 1]).transformed(m_samples[b]);
+      const Rigid_motion mismatch = best_rigid_motion(chained, m_samples[b]);
+      const Eigen::AngleAxisd turn(mismatch.rotation);
+      const Eigen::RowVector3d from = chained.colwise().mean(), to = m_samples[b].colwise().mean();
+      for(std::size_t i = a + 1; i < b; ++i)
+      {
+        const double u = (m_parameters[i] - m_parameters[a]) / (m_parameters[b] - m_parameters[a]);
+        const Eigen::Matrix3d R = Eigen::AngleAxisd(u * turn.angle(), turn.axis()).toRotationMatrix();
+        const Eigen::RowVector3d centroid = m_samples[i].colwise().mean();
+        m_samples[i] = ((m_samples[i].rowwise() - centroid) * R.transpose()).rowwise() + (centroid + u * (to - from));
+      }
+    }
+  }
+
+  // Sample i continued from the samples `previous` (next to i) and `before` (next to
+  // `previous`, or an invalid index) of `branch`.
+  Point_matrix continued(const Branch& branch, std::size_t i, std::size_t previous, std::size_t before) const
+  {
+    Point_matrix x = branch[previous];
+    if(before < branch.size() && branch[before].rows() == x.rows())
+    {
+      // Secant prediction in the parameter.
+      const double h = m_parameters[i] - m_parameters[previous], g = m_parameters[previous] - m_parameters[before];
+      x += (h / g) * (branch[previous] - branch[before]);
+    }
+    m_wedge.refine(m_wedge_state, m_interpolation->connectivity(), m_targets[i], x, wedge_iterations);
+    return x;
+  }
+
+  // Continues from anchor `a` in direction `direction` (-1 or +1) to the path's end.
+  void continue_outwards(std::size_t a, int direction)
+  {
+    const std::size_t n = m_parameters.size();
+    if(direction < 0)
+    {
+      for(std::size_t i = a; i-- > 0;)
+        m_samples[i] = continued(m_samples, i, i + 1, i + 2 <= a ? i + 2 : n);
+    }
+    else
+    {
+      for(std::size_t i = a + 1; i < n; ++i)
+        m_samples[i] = continued(m_samples, i, i - 1, i >= a + 2 ? i - 2 : n);
+    }
+  }
+
+  // The samples strictly between anchors a < b: one branch from the two continuations.
+  void join(std::size_t a, std::size_t b)
+  {
+    if(b <= a + 1)
+      return;
+    const std::size_t n = m_parameters.size();
+    Branch forward(n), backward(n);
+    forward[a] = m_samples[a];
+    backward[b] = m_samples[b];
+    for(std::size_t i = a + 1; i <= b; ++i)
+      forward[i] = continued(forward, i, i - 1, i >= a + 2 ? i - 2 : n);
+    for(std::size_t i = b; i-- > a;)
+      backward[i] = continued(backward, i, i + 1, i + 2 <= b ? i + 2 : n);
+    for(std::size_t i = a; i <= b; ++i)
+    {
+      const Point_matrix linear = m_interpolation->linear_blend(m_weights[i]);
+      forward[i] = best_rigid_motion(forward[i], linear).transformed(forward[i]);
+      backward[i] = best_rigid_motion(backward[i], linear).transformed(backward[i]);
+    }
+    const std::vector<double> weight = transition_weights(forward, backward, a, b);
+    for(std::size_t i = a + 1; i < b; ++i)
+      m_samples[i] = (1 - weight[i - a]) * forward[i] + weight[i - a] * backward[i];
+  }
+
+  static double rms_norm(const Point_matrix& d) { return std::sqrt(d.rowwise().squaredNorm().mean()); }
+  static double largest_norm(const Point_matrix& d) { return d.rowwise().norm().maxCoeff(); }
+
+  // The blend weights b (0 at a, 1 at b) of the backward continuation: towards the branch of
+  // lower energy at each sample, changing per step by at most the rate that keeps the added
+  // displacement within `transition_rate` times the continuations' own step.
+  std::vector<double> transition_weights(const Branch& forward, const Branch& backward, std::size_t a,
+                                         std::size_t b) const
+  {
+    const Triangle_connectivity& c = m_interpolation->connectivity();
+    const std::size_t m = b - a; // steps
+    std::vector<double> target(m + 1), rate(m);
+    for(std::size_t k = 0; k <= m; ++k)
+    {
+      const std::size_t i = a + k;
+      target[k] = k == 0 ? 0. : k == m ? 1.
+                  : (intrinsic_energy(c, m_targets[i], backward[i]) < intrinsic_energy(c, m_targets[i], forward[i]) ? 1. : 0.);
+    }
+    for(std::size_t k = 0; k < m; ++k)
+    {
+      const std::size_t i = a + k;
+      const Point_matrix df = forward[i + 1] - forward[i], db = backward[i + 1] - backward[i];
+      const Point_matrix g0 = backward[i] - forward[i], g1 = backward[i + 1] - forward[i + 1];
+      const double gap_rms = (std::max)(rms_norm(g0), rms_norm(g1));
+      const double gap_max = (std::max)(largest_norm(g0), largest_norm(g1));
+      const double step_rms = (std::min)(rms_norm(df), rms_norm(db));
+      const double step_max = (std::min)(largest_norm(df), largest_norm(db));
+      double r = std::numeric_limits<double>::infinity();
+      if(gap_rms > 0)
+        r = (std::min)(r, transition_rate * step_rms / gap_rms);
+      if(gap_max > 0)
+        r = (std::min)(r, transition_rate * step_max / gap_max);
+      rate[k] = r;
+    }
+    // Capacity: the weight can rise from 0 by at most the summed rates so far, and must still
+    // reach 1 with the rates left.
+    std::vector<double> up(m + 1, 0.), left(m + 1, 0.);
+    for(std::size_t k = 0; k < m; ++k)
+      up[k + 1] = up[k] + rate[k];
+    for(std::size_t k = m; k-- > 0;)
+      left[k] = left[k + 1] + rate[k];
+    std::vector<double> w(m + 1);
+    if(!(up[m] >= 1))
+    {
+      // Not enough samples for a switch at the allowed rate: spread it over the whole span,
+      // in proportion to the rates.
+      for(std::size_t k = 0; k <= m; ++k)
+        w[k] = up[m] > 0 && std::isfinite(up[m]) ? up[k] / up[m] : static_cast<double>(k) / static_cast<double>(m);
+      return w;
+    }
+    for(std::size_t k = 0; k <= m; ++k)
+      w[k] = (std::min)((std::min)(1., up[k]), (std::max)((std::max)(0., 1 - left[k]), target[k]));
+    for(std::size_t k = 1; k <= m; ++k)
+      w[k] = (std::min)(w[k], w[k - 1] + rate[k - 1]);
+    for(std::size_t k = m; k-- > 0;)
+      w[k] = (std::max)(w[k], w[k + 1] - rate[k]);
+    w[0] = 0;
+    w[m] = 1;
+    return w;
+  }
+
+  const Interpolation* m_interpolation;
+  Weight_path m_path;
+  int m_polish_solves = default_polish_solves;
+  Wedge_local_global_refinement m_wedge{wedge_iterations};
+  Wedge_local_global_refinement::State m_wedge_state; // during the precomputation only
+  std::vector<double> m_parameters;
+  std::vector<std::vector<double> > m_weights;
+  std::vector<Intrinsic_targets> m_targets; // during the precomputation only
+  std::vector<Point_matrix> m_samples;
+  Path_timings m_timings;
+};
+
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_INTERPOLATION_PATH_H
