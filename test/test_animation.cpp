@@ -682,6 +682,11 @@ BOOST_AUTO_TEST_CASE(key_frame_and_pose_free_paths)
   const SI::Key_frame_path keys({{0., {1., 0.}}, {1., {0.5, 0.5}}, {2., {0., 1.}}});
   const Path along_keys(interpolation, SI::Weight_path::key_frames(keys), SI::parameters::path_samples(21));
   BOOST_TEST((along_keys.frame(2.) - interpolation.pose_points()[1]).cwiseAbs().maxCoeff() == 0.);
+  // A pose inside a path of 2 samples becomes a third sample; the ends stay samples.
+  const SI::Key_frame_path through({{0., {0.5, 0.5}}, {1., {1., 0.}}, {2., {0.5, 0.5}}}, SI::Key_interpolation::Linear);
+  const Path short_path(interpolation, SI::Weight_path::key_frames(through), SI::parameters::path_samples(2));
+  BOOST_TEST((short_path.sample_parameters() == std::vector<double>{0., 1., 2.}));
+  BOOST_TEST((short_path.frame(1.) - interpolation.pose_points()[0]).cwiseAbs().maxCoeff() == 0.);
   const Path pose_free(interpolation, SI::Weight_path::segment({0.8, 0.2}, {0.3, 0.7}),
                        SI::parameters::path_samples(9));
   BOOST_TEST((pose_free.frame(0.) - interpolation.interpolate({0.8, 0.2})).cwiseAbs().maxCoeff() == 0.);

@@ -342,22 +342,31 @@ public:
 private:
   typedef std::vector<Point_matrix> Branch;
 
-  // Evenly spaced parameters, the nearest one moved onto every pose parameter.
+  // Evenly spaced parameters, the nearest inner one not yet moved moved onto every pose
+  // parameter inside the path (added when there is none left); the path's ends stay.
   void place_sample_parameters(std::size_t n)
   {
-    m_parameters.resize(n);
-    const double b = m_path.begin(), e = m_path.end(), h = (e - b) / static_cast<double>(n - 1);
-    for(std::size_t i = 0; i < n; ++i)
-      m_parameters[i] = i + 1 == n ? e : b + (e - b) * static_cast<double>(i) / static_cast<double>(n - 1);
+    m_parameters = evenly_spaced_parameters(n);
+    std::vector<char> moved(n, 0);
+    moved.front() = moved.back() = 1;
     for(double p : m_path.pose_parameters())
     {
-      const std::size_t i = (std::min)(n - 1, static_cast<std::size_t>(std::lround((p - b) / h)));
-      m_parameters[i] = p;
+      if(p == m_path.begin() || p == m_path.end())
+        continue;
+      std::size_t nearest = n;
+      for(std::size_t i = 0; i < n; ++i)
+        if(!moved[i] && (nearest == n || std::abs(m_parameters[i] - p) < std::abs(m_parameters[nearest] - p)))
+          nearest = i;
+      if(nearest == n)
+        m_parameters.push_back(p);
+      else
+      {
+        m_parameters[nearest] = p;
+        moved[nearest] = 1;
+      }
     }
     std::sort(m_parameters.begin(), m_parameters.end());
     m_parameters.erase(std::unique(m_parameters.begin(), m_parameters.end()), m_parameters.end());
-    if(m_parameters.size() < 2)
-      throw Invalid_input("the path's poses leave fewer than 2 distinct samples");
   }
 
   void locate(double s, std::size_t& i, double& u) const
