@@ -129,9 +129,10 @@ void run(const benchmark::Named_pair& pair, int frames, double t0, double t1, st
                            (path_frames.back() - interpolation.pose_points()[1]).cwiseAbs().maxCoeff()) /
                   diagonal);
   std::printf("\"e_mean_path\": %.4e, \"e_mean_between\": %.4e, \"precompute_ms\": %.1f, "
-              "\"precompute_continuation_ms\": %.1f, \"precompute_polish_ms\": %.1f, \"frame_ms\": %.4f, "
-              "\"dg_frame_ms\": %.3f",
-              e_path, e_between, precompute_ms, path.timings().continuation_ms, path.timings().polish_ms,
+              "\"precompute_continuation_ms\": %.1f, \"precompute_hierarchy_ms\": %.1f, \"precompute_polish_ms\": %.1f, "
+              "\"frame_ms\": %.4f, \"dg_frame_ms\": %.3f",
+              e_path, e_between, precompute_ms, path.timings().continuation_ms, path.timings().hierarchy_ms,
+              path.timings().polish_ms,
               benchmark::median(between_ms), benchmark::median(dg_ms));
   if(independent)
   {

@@ -110,7 +110,7 @@ void measure_parallel(const std::vector<Mesh>& poses, int frames, SI::Refinement
   }
   row.parallel_frame_ms = benchmark::median(totals);
   clock.lap();
-  interpolation.interpolate_frames(weights);
+  interpolation.interpolate_frames(weights, SI::parameters::independent_frames(true));
   row.parallel_batch_ms = clock.lap() / frames;
 }
 

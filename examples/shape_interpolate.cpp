@@ -59,8 +59,9 @@ const char* const usage =
   "  --keys FILE           frames along a key-frame path, one key per line:\n"
   "                        'time w1 ... wk' (k poses; whitespace or commas, # comments)\n"
   "  --key-interpolation M linear or catmull-rom (default) between the keys\n"
-  "  --coherent-path       with --frames or --keys: frames from one coherent path\n"
-  "                        (Interpolation_path) instead of each solved on its own\n"
+  "  --independent-frames  with --frames or --keys: solve every frame on its own (the\n"
+  "                        default takes the frames from one coherent path,\n"
+  "                        Interpolation_path, which never pops between frames)\n"
   "  -o OUT                output file (.off/.obj/.ply); with --frames or --keys a\n"
   "                        pattern with %d\n"
   "  --glb FILE.glb        also write the frames as one animated glTF 2.0 binary (morph\n"
@@ -86,7 +87,7 @@ struct Options
   std::vector<std::string> poses;
   std::vector<double> weights;
   bool has_t = false, has_weights = false, timings = false, has_key_interpolation = false;
-  bool coherent_path = false;
+  bool independent_frames = false;
   double t = 0.5;
   int frames = 0, patches = 6, leaf_faces = 0, sweeps = 4, refinement_iterations = -1;
   SI::Refinement_method refinement = SI::Selectable_refinement::default_method;
@@ -176,8 +177,8 @@ Options parse(int argc, char** argv)
     }
     else if(a == "--glb")
       o.glb = value(i);
-    else if(a == "--coherent-path")
-      o.coherent_path = true;
+    else if(a == "--independent-frames")
+      o.independent_frames = true;
     else if(a == "--demo")
       o.demo = value(i);
     else if(!a.empty() && a[0] == '-' && a.size() > 1)
@@ -200,8 +201,8 @@ Options parse(int argc, char** argv)
     throw Usage_error("--t and --frames need exactly two poses; use --weights or --keys");
   if(o.has_key_interpolation && !has_keys)
     throw Usage_error("--key-interpolation needs --keys");
-  if(o.coherent_path && o.frames == 0 && !has_keys)
-    throw Usage_error("--coherent-path needs --frames or --keys");
+  if(o.independent_frames && o.frames == 0 && !has_keys)
+    throw Usage_error("--independent-frames needs --frames or --keys");
   if(!o.glb.empty())
   {
 #ifndef SHAPE_INTERPOLATION_HAS_TINYGLTF
@@ -436,6 +437,11 @@ int run_demo(const Options& o)
   std::printf("Tube (%zu vertices, %zu faces) -> helix of 3 turns; preprocessing %.1f ms\n",
               static_cast<std::size_t>(num_vertices(poses[0])), static_cast<std::size_t>(num_faces(poses[0])),
               interpolation.preprocessing_timings().splitting_ms + interpolation.preprocessing_timings().factorizing_ms);
+  // The frames from one coherent path from the tube to the helix.
+  const SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> > coherent(interpolation,
+                                                                              SI::Weight_path::two_poses());
+  std::printf("Coherent path of %zu samples: %.1f ms\n", coherent.sample_parameters().size(),
+              coherent.timings().total_ms);
   std::printf("Intrinsic errors against the blended lengths and dihedral angles:\n");
   std::printf("     t | edge p99%%  edge max%% | dih p99°  dih max°  | linear blend: edge p99%% dih p99°\n");
   Frame_writer writer;
@@ -446,7 +452,7 @@ int run_demo(const Options& o)
   for(double t : {0.0, 0.25, 0.5, 0.75, 1.0})
   {
     const std::vector<double> w{1 - t, t};
-    const SI::Point_matrix x = interpolation.interpolate(w);
+    const SI::Point_matrix x = coherent.frame(t);
     frames.push_back(x);
     Mesh frame = poses[0];
     for(Mesh::Vertex_index v : vertices(frame))
@@ -533,12 +539,12 @@ int run(const Options& o)
     }
     throw SI::Invalid_input(o.poses[0] + ": " + what);
   }
-  // The frames: each solved on its own, or along one coherent path (--coherent-path).
+  // The frames: along one coherent path, or each solved on its own (--independent-frames).
   std::vector<SI::Point_matrix> points;
   std::vector<SI::Frame_timings> timings; // independent frames
   std::vector<double> path_frame_ms;      // frames of the path
   std::unique_ptr<SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> > > coherent;
-  const bool along_a_path = o.coherent_path && (o.frames > 0 || (path && path->number_of_keys() > 1));
+  const bool along_a_path = !o.independent_frames && (o.frames > 0 || (path && path->number_of_keys() > 1));
   if(along_a_path)
   {
     const SI::Weight_path weight_path = path ? SI::Weight_path::key_frames(*path) : SI::Weight_path::two_poses();
@@ -595,7 +601,8 @@ int run(const Options& o)
       const SI::Path_timings& pt = coherent->timings();
       s << ", \"path\": {\"samples\": " << coherent->sample_parameters().size()
         << ", \"precomputation\": " << pt.total_ms << ", \"continuation\": " << pt.continuation_ms
-        << ", \"anchors\": " << pt.anchors_ms << ", \"polish\": " << pt.polish_ms << ", \"frames\": [";
+        << ", \"anchors\": " << pt.anchors_ms << ", \"hierarchy\": " << pt.hierarchy_ms << ", \"polish\": " << pt.polish_ms
+        << ", \"frames\": [";
       for(std::size_t f = 0; f < path_frame_ms.size(); ++f)
         s << (f ? ", " : "") << path_frame_ms[f];
       std::vector<double> sorted = path_frame_ms;

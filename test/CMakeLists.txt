@@ -66,7 +66,7 @@ if(TARGET shape_interpolate)
   set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_output)
   function(cli_test name)
-    cmake_parse_arguments(T "FAIL;ABSENT" "ERROR;OUTPUT" "ARGS" ${ARGN})
+    cmake_parse_arguments(T "FAIL;ABSENT" "ERROR;OUTPUT;STDOUT" "ARGS" ${ARGN})
     string(REPLACE ";" "|" args "${T_ARGS}") # a CMake list cannot cross the command line
     set(defs -DCLI=$<TARGET_FILE:shape_interpolate> "-DARGS=${args}" -DEXPECT_FAIL=${T_FAIL})
     if(T_ERROR)
@@ -75,19 +75,22 @@ if(TARGET shape_interpolate)
     if(T_OUTPUT)
       list(APPEND defs -DOUTPUT=${T_OUTPUT} -DOUTPUT_ABSENT=${T_ABSENT})
     endif()
+    if(T_STDOUT)
+      list(APPEND defs "-DEXPECT_STDOUT=${T_STDOUT}")
+    endif()
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
   endfunction()
   cli_test(cli_demo ARGS --demo ${out}/demo OUTPUT ${out}/demo/frame_4.obj)
   cli_test(cli_two_poses ARGS --t 0.3 -o ${out}/t03.off ${data}/strip_a.off ${data}/strip_b.off
            OUTPUT ${out}/t03.off)
   cli_test(cli_frames ARGS --frames 3 -o ${out}/frame_%02d.obj --timings ${data}/strip_a.off ${data}/strip_b.off
-           OUTPUT ${out}/frame_02.obj)
-  cli_test(cli_coherent_path ARGS --frames 3 --coherent-path -o ${out}/path_%d.obj --timings
-           ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/path_2.obj)
-  cli_test(cli_coherent_path_keys ARGS --keys ${data}/strip.keys --frames 5 --coherent-path -o ${out}/pathk_%d.obj
-           ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/pathk_4.obj)
-  cli_test(cli_coherent_path_alone FAIL ERROR "--coherent-path needs --frames or --keys"
-           ARGS --t 0.5 --coherent-path -o ${out}/path.obj ${data}/strip_a.off ${data}/strip_b.off)
+           OUTPUT ${out}/frame_02.obj STDOUT "\"path\": {\"samples\": 41")
+  cli_test(cli_independent_frames ARGS --frames 3 --independent-frames -o ${out}/indep_%d.obj --timings
+           ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/indep_2.obj STDOUT "\"median\": {\"interpolation\"")
+  cli_test(cli_independent_frames_keys ARGS --keys ${data}/strip.keys --frames 5 --independent-frames
+           -o ${out}/indepk_%d.obj ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/indepk_4.obj)
+  cli_test(cli_independent_frames_alone FAIL ERROR "--independent-frames needs --frames or --keys"
+           ARGS --t 0.5 --independent-frames -o ${out}/indep.obj ${data}/strip_a.off ${data}/strip_b.off)
   cli_test(cli_weights ARGS --weights 0.2,0.3,0.5 -o ${out}/w.ply ${data}/strip_a.off ${data}/strip_b.off
            ${data}/strip_a.off OUTPUT ${out}/w.ply)
   cli_test(cli_missing_file FAIL ERROR "missing.off: no such file"

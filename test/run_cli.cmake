@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 # Runs shape_interpolate and checks its exit status, its error message and its outputs.
 #   -DCLI=path -DARGS="a|b|..." -DEXPECT_FAIL=ON|OFF [-DEXPECT_ERROR=regex] [-DOUTPUT=path]
-#   [-DOUTPUT_ABSENT=ON]
+#   [-DOUTPUT_ABSENT=ON] [-DEXPECT_STDOUT=regex]
 if(DEFINED OUTPUT)
   file(REMOVE ${OUTPUT})
   get_filename_component(dir ${OUTPUT} DIRECTORY)
@@ -22,6 +22,9 @@ if(EXPECT_FAIL)
 else()
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "expected success, got status ${status}\n${out}${err}")
+  endif()
+  if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+    message(FATAL_ERROR "standard output does not match '${EXPECT_STDOUT}':\n${out}")
   endif()
 endif()
 if(DEFINED OUTPUT)

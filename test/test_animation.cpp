@@ -570,10 +570,10 @@ typedef SI::Interpolation_path<Path_interpolation> Path;
 BOOST_AUTO_TEST_SUITE(coherent_paths)
 
 // A tube wound into a helix of half a turn to one and a half turns. The path's frames
-// reproduce the poses exactly and stay finite, and its steps stay within a bound: on these
-// tubes the continuation's wedge corrector lags behind the winding, so the path is less even
-// than on the gallop and lion pairs of doc/benchmarks.md (measured: RMS step ratios 1.7-1.9,
-// largest-vertex ratios 1.6-2.4; independent frames 1.2-2.2).
+// reproduce the poses exactly and stay finite, its steps stay even, and its energy stays
+// near the independent frames': on these tubes the continuation's wedge corrector lags
+// behind the winding and the path follows the hierarchy's frames instead (measured: RMS
+// step ratios 1.04-1.30, largest-vertex ratios 1.04-1.68).
 BOOST_AUTO_TEST_CASE(wide_motion)
 {
   for(double turns : {0.5, 1.0, 1.5})
@@ -585,13 +585,24 @@ BOOST_AUTO_TEST_CASE(wide_motion)
     const std::vector<SI::Point_matrix> frames = path.frames(41);
     const SI::Step_ratios ratios = SI::step_ratios(frames);
     BOOST_TEST_MESSAGE(turns << " turns: path step ratios " << ratios.rms << " " << ratios.largest);
-    BOOST_TEST(ratios.rms <= 2.2);
-    BOOST_TEST(ratios.largest <= 2.8);
+    BOOST_TEST(ratios.rms <= 1.5);
+    BOOST_TEST(ratios.largest <= 2.0);
     const double diagonal = test_helpers::diagonal_of(interpolation.pose_points()[0]);
     BOOST_TEST(test_helpers::max_distance(frames.front(), interpolation.pose_points()[0]) <= 1e-9 * diagonal);
     BOOST_TEST(test_helpers::max_distance(frames.back(), interpolation.pose_points()[1]) <= 1e-9 * diagonal);
     for(const SI::Point_matrix& x : frames)
       BOOST_TEST(x.allFinite());
+    // As faithful as independent frames, within a bound.
+    double e_path = 0, e_independent = 0;
+    for(std::size_t i = 0; i < path.sample_parameters().size(); ++i)
+    {
+      const std::vector<double>& w = path.sample_weights()[i];
+      e_path += SI::intrinsic_energy(interpolation.connectivity(), interpolation.targets(w), path.samples()[i]);
+      e_independent += SI::intrinsic_energy(interpolation.connectivity(), interpolation.targets(w),
+                                            interpolation.interpolate(w));
+    }
+    BOOST_TEST_MESSAGE(turns << " turns: mean energy path / independent frames " << e_path / e_independent);
+    BOOST_TEST(e_path <= 1.7 * e_independent); // measured 1.51-1.54
   }
 }
 
@@ -617,9 +628,13 @@ BOOST_AUTO_TEST_CASE(random_access)
   BOOST_TEST(s.size() == 11u);
   for(std::size_t i = 0; i < s.size(); ++i)
     BOOST_TEST((path.frame(s[i]) - path.samples()[i]).cwiseAbs().maxCoeff() == 0.);
-  // Between two samples: their blend, continuous at both ends.
+  // Between two samples: the cubic Hermite (Catmull-Rom) blend of the four around, continuous
+  // at both ends; at the path's first interval the velocity is one-sided.
+  const std::vector<SI::Point_matrix>& p = path.samples();
   const SI::Point_matrix mid = path.frame(0.5 * (s[3] + s[4]));
-  BOOST_TEST((mid - 0.5 * (path.samples()[3] + path.samples()[4])).cwiseAbs().maxCoeff() <= 1e-12);
+  BOOST_TEST((mid - (0.5625 * (p[3] + p[4]) - 0.0625 * (p[2] + p[5]))).cwiseAbs().maxCoeff() <= 1e-12);
+  const SI::Point_matrix first = path.frame(0.5 * (s[0] + s[1]));
+  BOOST_TEST((first - (0.4375 * p[0] + 0.625 * p[1] - 0.0625 * p[2])).cwiseAbs().maxCoeff() <= 1e-12);
   const SI::Point_matrix near = path.frame(std::nextafter(s[4], 0.));
   BOOST_TEST(test_helpers::max_distance(near, path.samples()[4]) <= 1e-9);
   BOOST_CHECK_THROW(path.frame(1.5), SI::Invalid_input);
@@ -648,11 +663,11 @@ BOOST_AUTO_TEST_CASE(extrapolated_segment)
   const std::vector<SI::Point_matrix> frames = path.frames(41);
   for(const SI::Point_matrix& x : frames)
     BOOST_TEST(x.allFinite());
-  // Measured 2.4 and 2.3: the extrapolated ends change faster (see wide_motion).
+  // Measured 1.33 and 1.46.
   const SI::Step_ratios ratios = SI::step_ratios(frames);
   BOOST_TEST_MESSAGE("extrapolated path step ratios " << ratios.rms << " " << ratios.largest);
-  BOOST_TEST(ratios.rms <= 3.0);
-  BOOST_TEST(ratios.largest <= 3.0);
+  BOOST_TEST(ratios.rms <= 1.6);
+  BOOST_TEST(ratios.largest <= 2.0);
 }
 
 BOOST_AUTO_TEST_CASE(frames_from_several_threads)
@@ -671,6 +686,58 @@ BOOST_AUTO_TEST_CASE(frames_from_several_threads)
   for(const std::vector<SI::Point_matrix>& g : got)
     for(std::size_t i = 0; i < s.size(); ++i)
       BOOST_TEST((g[i] - expected[i]).cwiseAbs().maxCoeff() == 0.);
+}
+
+// The hierarchy's frame before refinement is what an interpolation without refinement
+// returns.
+BOOST_AUTO_TEST_CASE(unrefined_frame)
+{
+  const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 30, 1);
+  const Path_interpolation refined(poses);
+  const Path_interpolation unrefined(poses, SI::parameters::refinement(SI::Refinement_method::None));
+  for(double t : {0.3, 1.4})
+    BOOST_TEST((refined.unrefined_frame({1 - t, t}) - unrefined.interpolate({1 - t, t})).cwiseAbs().maxCoeff() == 0.);
+  BOOST_CHECK_THROW(refined.unrefined_frame({0.5, 0.6}), SI::Invalid_input);
+}
+
+// A path through given weight vectors passes through each at its index.
+BOOST_AUTO_TEST_CASE(path_through_weight_vectors)
+{
+  const SI::Weight_path w = SI::Weight_path::through({{1., 0.}, {0.5, 0.5}, {0., 1.}, {0.2, 0.8}});
+  BOOST_TEST(w.begin() == 0.);
+  BOOST_TEST(w.end() == 3.);
+  BOOST_TEST((w.weights(1.) == std::vector<double>{0.5, 0.5}));
+  BOOST_TEST((w.weights(3.) == std::vector<double>{0.2, 0.8}));
+  BOOST_TEST(w.weights(2.5)[0] == 0.1, boost::test_tools::tolerance(1e-15));
+  BOOST_TEST((w.pose_parameters() == std::vector<double>{0., 2.}));
+  BOOST_CHECK_THROW(SI::Weight_path::through({{1., 0.}}), SI::Invalid_input);
+  BOOST_CHECK_THROW(SI::Weight_path::through({{1., 0.}, {0.5, 0.25, 0.25}}), SI::Invalid_input);
+  BOOST_CHECK_THROW(SI::Weight_path::through({{1., 0.}, {std::nan(""), 1.}}), SI::Invalid_input);
+  const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 30, 1);
+  const Path_interpolation interpolation(poses);
+  const Path path(interpolation, w, SI::parameters::path_samples(13));
+  BOOST_TEST((path.frame(2.) - interpolation.pose_points()[1]).cwiseAbs().maxCoeff() == 0.);
+}
+
+// The ordered frames of interpolate_frames(): by default those of one path through the
+// weight vectors (the poses among them exact), else the independent frames.
+BOOST_AUTO_TEST_CASE(ordered_frames_along_a_path)
+{
+  const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 30, 1);
+  const Path_interpolation interpolation(poses);
+  const std::vector<std::vector<double> > weights{{1., 0.}, {0.6, 0.4}, {0.3, 0.7}, {0., 1.}};
+  const std::vector<SI::Point_matrix> frames = interpolation.interpolate_frames(weights);
+  const Path path(interpolation, SI::Weight_path::through(weights), SI::parameters::path_samples(43));
+  BOOST_TEST_REQUIRE(frames.size() == weights.size());
+  for(std::size_t i = 0; i < weights.size(); ++i)
+    BOOST_TEST((frames[i] - path.frame(static_cast<double>(i))).cwiseAbs().maxCoeff() == 0.);
+  BOOST_TEST((frames.front() - interpolation.pose_points()[0]).cwiseAbs().maxCoeff() == 0.);
+  BOOST_TEST((frames.back() - interpolation.pose_points()[1]).cwiseAbs().maxCoeff() == 0.);
+  const std::vector<SI::Point_matrix> independent =
+    interpolation.interpolate_frames(weights, SI::parameters::independent_frames(true));
+  for(std::size_t i = 0; i < weights.size(); ++i)
+    BOOST_TEST((independent[i] - interpolation.interpolate(weights[i])).cwiseAbs().maxCoeff() == 0.);
+  BOOST_TEST(interpolation.interpolate_frames({{0.5, 0.5}}).size() == 1u);
 }
 
 // A key-frame path through both poses, and a path through no pose (its ends are the

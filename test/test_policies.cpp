@@ -391,7 +391,8 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(parallel_execution)
 
 // CGAL::Parallel_tag (TBB when linked, else sequential) gives the sequential frames bit for
-// bit, for single frames and for interpolate_frames(), with and without refinement.
+// bit, for single frames and for interpolate_frames() (independent frames and a path), with
+// and without refinement.
 BOOST_AUTO_TEST_CASE(parallel_frames_equal_sequential_frames)
 {
   const std::vector<Mesh> poses = tube_and_helix();
@@ -406,13 +407,17 @@ BOOST_AUTO_TEST_CASE(parallel_frames_equal_sequential_frames)
     std::vector<std::vector<double> > weights;
     for(double t : {-0.25, 0., 0.3, 0.5, 1., 1.25})
       weights.push_back({1 - t, t});
-    const std::vector<Point_matrix> frames = parallel.interpolate_frames(weights);
+    const std::vector<Point_matrix> frames = parallel.interpolate_frames(weights, SIP::independent_frames(true));
+    const std::vector<Point_matrix> path = parallel.interpolate_frames(weights);
+    const std::vector<Point_matrix> expected_path = sequential.interpolate_frames(weights);
     BOOST_TEST(frames.size() == weights.size());
+    BOOST_TEST(path.size() == weights.size());
     for(std::size_t i = 0; i < weights.size(); ++i)
     {
       const Point_matrix expected = sequential.interpolate(weights[i]);
       BOOST_TEST(max_distance(parallel.interpolate(weights[i]), expected) == 0);
       BOOST_TEST(max_distance(frames[i], expected) == 0);
+      BOOST_TEST(max_distance(path[i], expected_path[i]) == 0);
     }
   }
 }

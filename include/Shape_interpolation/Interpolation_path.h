@@ -12,7 +12,7 @@
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Key_frame_path.h>
-#include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Refinement/Gauss_newton.h>
 #include <Shape_interpolation/Refinement/Localized_gauss_newton.h>
@@ -38,9 +38,10 @@ namespace Shape_interpolation {
 /// at every parameter, and the parameters at which the path passes exactly through a pose
 /// (weight 1 on one pose, 0 on the others).
 ///
-/// Three kinds are made by the static functions: a straight segment between two weight
-/// vectors (`segment()`), a `Key_frame_path` (`key_frames()`), and a polyline of points in
-/// a `Control_polygon` (`polyline()`).
+/// Four kinds are made by the static functions: a straight segment between two weight
+/// vectors (`segment()`), a `Key_frame_path` (`key_frames()`), a polyline of points in a
+/// `Control_polygon` (`polyline()`), and a polyline through given weight vectors
+/// (`through()`).
 class Weight_path
 {
 public:
@@ -128,6 +129,42 @@ public:
     return p;
   }
 
+  /// The polyline through the weight vectors `weights` in weight space, with parameter s in
+  /// [0, weights.size() - 1]: s = i is weights[i], and s between i and i + 1 the blend
+  /// (i + 1 - s) weights[i] + (s - i) weights[i + 1]. An animation given as a sequence of
+  /// frames' weights becomes one path through them.
+  /// \throws Invalid_input for fewer than 2 weight vectors, vectors of different sizes or
+  ///         fewer than 2 weights, or a weight that is not finite.
+  static Weight_path through(const std::vector<std::vector<double> >& weights)
+  {
+    if(weights.size() < 2)
+      throw Invalid_input("a path through weight vectors needs at least 2 of them, got " +
+                          std::to_string(weights.size()));
+    for(const std::vector<double>& w : weights)
+    {
+      if(w.size() != weights.front().size() || w.size() < 2)
+        throw Invalid_input("a path through weight vectors needs vectors of one size (at least 2)");
+      for(double x : w)
+        if(!std::isfinite(x))
+          throw Invalid_input("a weight of the path is not finite");
+    }
+    Weight_path p;
+    p.m_begin = 0;
+    p.m_end = static_cast<double>(weights.size() - 1);
+    p.m_weights = [weights](double s) {
+      const std::size_t i = (std::min)(static_cast<std::size_t>(s), weights.size() - 2);
+      const double u = s - static_cast<double>(i);
+      std::vector<double> w(weights[i].size());
+      for(std::size_t k = 0; k < w.size(); ++k)
+        w[k] = u == 1 ? weights[i + 1][k] : (1 - u) * weights[i][k] + u * weights[i + 1][k];
+      return w;
+    };
+    for(std::size_t i = 0; i < weights.size(); ++i)
+      if(is_pose(weights[i]))
+        p.m_pose_parameters.push_back(static_cast<double>(i));
+    return p;
+  }
+
   /// The first parameter of the path.
   double begin() const { return m_begin; }
   /// The last parameter of the path.
@@ -171,6 +208,7 @@ struct Path_timings
 {
   double continuation_ms = 0; ///< the continuations from the anchors (predictor and wedge corrector)
   double anchors_ms = 0;      ///< independent frames at the ends of a path through no pose
+  double hierarchy_ms = 0;    ///< the check of the hierarchy's frames against the continuation (and those frames)
   double polish_ms = 0;       ///< the Levenberg-Marquardt polish near the largest residuals
   double total_ms = 0;        ///< the whole precomputation
 };
@@ -200,18 +238,32 @@ struct Path_timings
 ///    whose weight b goes from 0 at the first anchor to 1 at the second, towards the branch
 ///    of lower energy at every sample, but never faster than keeps the added displacement
 ///    per step within `transition_rate` times the natural step: the switch between branches
-///    is spread over as many samples as it needs instead of happening in one step.
-/// 4. **Polish.** The wedge corrector leaves the energy above the minima where the blended
+///    is spread over as many samples as it needs instead of happening in one step. A blend
+///    of two branches lies off both, so every blended sample gets `wedge_iterations` more
+///    wedge iterations, and these corrections are smoothed over neighbouring samples
+///    (weights 1/4, 1/2, 1/4) before they are added.
+/// 4. **The hierarchy's branch, where the continuation lags.** The wedge corrector is local:
+///    a motion that turns parts by tens of degrees per step (a tube wound into a helix of
+///    three turns) it follows only slowly, and the continuation's energy stays far above the
+///    minima, where the hierarchy, which registers whole patches, has no such lag. So the
+///    hierarchy's frame (`Multiscale_interpolation::unrefined_frame()`) at the sample of
+///    largest energy, corrected like a continuation step, is compared with that sample. When
+///    its energy is below `hierarchy_energy_ratio` times the sample's, every sample that is
+///    not an anchor gets the hierarchy's frame, corrected alike, instead, but only if those
+///    frames have the lower mean energy and step ratios (`step_ratios()` after rigid fits of
+///    each frame onto the one before) no larger than the continuation's: one branch or the
+///    other for the whole path, never a mix. On the poses of real animals (lion, horse,
+///    elephant) the hierarchy's frames pop and the check keeps the continuation.
+/// 5. **Polish.** The wedge corrector leaves the energy above the minima where the blended
 ///    lengths and angles admit no embedding, and most of it sits at few residuals. One set
 ///    of movable vertices serves the whole path: those of the `polish_seed_fraction` of the
 ///    residuals that are largest at some sample, with `polish_rings` rings of neighbours.
 ///    Every sample gets `path_polish_solves` Levenberg-Marquardt solves of
 ///    `Gauss_newton_refinement` on them, with a `Proximal_term` of weight `polish_weight`
 ///    towards the blended sample. Since every sample accepts or rejects its steps on its own,
-///    each coordinate's correction is then replaced by the median of its own and its two
-///    neighbours' corrections, so that a step taken by one sample only does not show as a
-///    jump.
-/// 5. **Placement.** Anchors keep their places (poses exactly; independent frames on the
+///    the corrections are then smoothed over neighbouring samples (weights 1/4, 1/2, 1/4),
+///    so that a step taken by one sample only does not show as a jump.
+/// 6. **Placement.** Anchors keep their places (poses exactly; independent frames on the
 ///    linear blend of the poses). Every other sample is fitted rigidly onto its neighbour,
 ///    chained from the anchors, and between two anchors the rigid mismatch with which the
 ///    chain arrives at the second is spread over the samples in proportion to the
@@ -220,8 +272,11 @@ struct Path_timings
 ///    that fit switches between two near-equal rotations: on a tube wound into a helix of
 ///    three turns, independent frames whose shapes change smoothly jump twice that way.)
 ///
-/// `frame(s)` returns the sample at a sample parameter and, between two samples, their
-/// linear blend: continuous in s, and costing one pass over the vertices.
+/// `frame(s)` returns the sample at a sample parameter and, between two samples, the cubic
+/// Hermite blend of the four samples around s (each sample's velocity is the difference of
+/// its neighbours, one-sided at the path's ends): smooth in s, and costing one pass over the
+/// vertices. Unlike a linear blend of two samples, it follows turning parts without
+/// shortening them.
 ///
 /// \tparam Interpolation a `Multiscale_interpolation` (any template arguments).
 ///
@@ -248,6 +303,9 @@ public:
   /// The largest displacement per step added by a switch between two continuations, as a
   /// fraction of the continuations' own step.
   static constexpr double transition_rate = 0.2;
+  /// The hierarchy's corrected frame at the sample of largest energy must have less than
+  /// this share of that sample's energy for the hierarchy's frames to be tried.
+  static constexpr double hierarchy_energy_ratio = 0.5;
 
   /// Precomputes the frames of `interpolation` along `path`.
   ///
@@ -298,8 +356,8 @@ public:
   /// Times of the precomputation.
   const Path_timings& timings() const { return m_timings; }
 
-  /// The frame at path parameter `s`: the sample at a sample parameter, else the linear
-  /// blend of the two samples around s.
+  /// The frame at path parameter `s`: the sample at a sample parameter, else the cubic
+  /// Hermite blend of the samples around s (see the class's documentation).
   /// \throws Invalid_input if `s` is not finite or lies outside [`path().begin()`, `path().end()`].
   Point_matrix frame(double s) const
   {
@@ -308,7 +366,18 @@ public:
     locate(s, i, u);
     if(u == 0)
       return m_samples[i];
-    return (1 - u) * m_samples[i] + u * m_samples[i + 1];
+    // Velocities m_i = (p_{i+1} - p_l) / (s_{i+1} - s_l) and m_{i+1} = (p_r - p_i) / (s_r - s_i)
+    // with l = i - 1 and r = i + 2 where they exist (else i and i + 1).
+    const std::size_t l = i > 0 ? i - 1 : i, r = i + 2 < m_samples.size() ? i + 2 : i + 1;
+    const double h = m_parameters[i + 1] - m_parameters[i];
+    const double tangent_i = h / (m_parameters[i + 1] - m_parameters[l]);
+    const double tangent_next = h / (m_parameters[r] - m_parameters[i]);
+    const double u2 = u * u, u3 = u2 * u;
+    const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+    Point_matrix x = (h00 - h11 * tangent_next) * m_samples[i] + (h01 + h10 * tangent_i) * m_samples[i + 1];
+    x += (h11 * tangent_next) * m_samples[r];
+    x -= (h10 * tangent_i) * m_samples[l];
+    return x;
   }
 
   /// The frames at the parameters `s`, in order. \throws Invalid_input as `frame()`.
@@ -432,6 +501,8 @@ private:
     for(std::size_t a = 0; a + 1 < anchors.size(); ++a)
       join(anchors[a], anchors[a + 1]);
     m_timings.continuation_ms = clock.lap();
+    follow_the_hierarchy_where_it_is_better(pinned);
+    m_timings.hierarchy_ms = clock.lap();
 
     m_wedge_state = Wedge_local_global_refinement::State();
     if(m_polish_solves > 0)
@@ -449,11 +520,61 @@ private:
     m_targets.clear();
   }
 
+  // The hierarchy's frame of sample i, corrected like a continuation step.
+  Point_matrix corrected_hierarchy_frame(std::size_t i) const
+  {
+    Point_matrix x = m_interpolation->unrefined_frame(m_weights[i]);
+    m_wedge.refine(m_wedge_state, m_interpolation->connectivity(), m_targets[i], x, wedge_iterations);
+    return x;
+  }
+
+  // Each frame of `branch` rigidly fitted onto the fitted one before it.
+  static Branch chained(Branch branch)
+  {
+    for(std::size_t i = 1; i < branch.size(); ++i)
+      branch[i] = best_rigid_motion(branch[i], branch[i - 1]).transformed(branch[i]);
+    return branch;
+  }
+
+  // Replaces the samples that are not pinned by the hierarchy's corrected frames when the
+  // continuation lags behind them (see the class's documentation, step 4).
+  void follow_the_hierarchy_where_it_is_better(const std::vector<char>& pinned)
+  {
+    const Triangle_connectivity& c = m_interpolation->connectivity();
+    const std::size_t n = m_parameters.size();
+    std::vector<double> energy(n, 0.);
+    std::size_t worst = n;
+    for(std::size_t i = 0; i < n; ++i)
+      if(!pinned[i])
+      {
+        energy[i] = intrinsic_energy(c, m_targets[i], m_samples[i]);
+        if(worst == n || energy[i] > energy[worst])
+          worst = i;
+      }
+    if(worst == n || n < 3)
+      return;
+    Branch hierarchy(m_samples);
+    hierarchy[worst] = corrected_hierarchy_frame(worst);
+    double e_hierarchy = intrinsic_energy(c, m_targets[worst], hierarchy[worst]);
+    if(!(e_hierarchy < hierarchy_energy_ratio * energy[worst]))
+      return;
+    double e_continuation = energy[worst];
+    for(std::size_t i = 0; i < n; ++i)
+      if(!pinned[i] && i != worst)
+      {
+        hierarchy[i] = corrected_hierarchy_frame(i);
+        e_hierarchy += intrinsic_energy(c, m_targets[i], hierarchy[i]);
+        e_continuation += energy[i];
+      }
+    const Step_ratios ours = step_ratios(chained(m_samples)), theirs = step_ratios(chained(hierarchy));
+    if(e_hierarchy < e_continuation && theirs.rms <= ours.rms && theirs.largest <= ours.largest)
+      m_samples.swap(hierarchy);
+  }
+
   // Levenberg-Marquardt on one set of vertices for the whole path: those near the largest
-  // residuals of any sample. Every sample's correction is computed on its own, then each
-  // coordinate's correction is replaced by the median of it and its neighbours' (zero at
-  // pinned samples), so that a step that one sample rejects and its neighbours take does
-  // not show as a jump.
+  // residuals of any sample. Every sample's correction is computed on its own, then
+  // smoothed over its neighbours' (zero at pinned samples), so that a step that one sample
+  // rejects and its neighbours take does not show as a jump.
   void polish(const std::vector<char>& pinned)
   {
     const Triangle_connectivity& c = m_interpolation->connectivity();
@@ -485,11 +606,16 @@ private:
     }
     for(std::size_t i = 0; i < n; ++i)
       if(!pinned[i])
-      {
-        const Point_matrix& before = i > 0 ? correction[i - 1] : correction[i];
-        const Point_matrix& after = i + 1 < n ? correction[i + 1] : correction[i];
-        m_samples[i] += correction[i].cwiseMax(before.cwiseMin(after)).cwiseMin(before.cwiseMax(after));
-      }
+        m_samples[i] += smoothed(correction, i);
+  }
+
+  // Correction i smoothed over its neighbours with weights 1/4, 1/2, 1/4 (at either end of
+  // `corrections`, the missing neighbour's weight goes to i).
+  static Point_matrix smoothed(const std::vector<Point_matrix>& corrections, std::size_t i)
+  {
+    const Point_matrix& before = i > 0 ? corrections[i - 1] : corrections[i];
+    const Point_matrix& after = i + 1 < corrections.size() ? corrections[i + 1] : corrections[i];
+    return 0.25 * before + 0.5 * corrections[i] + 0.25 * after;
   }
 
   // Places the samples without turning them from one to the next: each sample gets the
@@ -584,8 +710,21 @@ private:
       backward[i] = best_rigid_motion(backward[i], linear).transformed(backward[i]);
     }
     const std::vector<double> weight = transition_weights(forward, backward, a, b);
+    // The blend of two branches lies off both: each blended sample is corrected once more
+    // like a continuation step, and the corrections are smoothed over neighbouring samples
+    // (none at the anchors), so that a sample whose correction slides further than its
+    // neighbours' does not jump.
+    std::vector<Point_matrix> correction(b - a + 1);
+    correction.front() = correction.back() = Point_matrix::Zero(m_samples[a].rows(), 3);
     for(std::size_t i = a + 1; i < b; ++i)
+    {
       m_samples[i] = (1 - weight[i - a]) * forward[i] + weight[i - a] * backward[i];
+      Point_matrix x = m_samples[i];
+      m_wedge.refine(m_wedge_state, m_interpolation->connectivity(), m_targets[i], x, wedge_iterations);
+      correction[i - a] = x - m_samples[i];
+    }
+    for(std::size_t i = a + 1; i < b; ++i)
+      m_samples[i] += smoothed(correction, i - a);
   }
 
   static double rms_norm(const Point_matrix& d) { return std::sqrt(d.rowwise().squaredNorm().mean()); }

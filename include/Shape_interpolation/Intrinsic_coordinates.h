@@ -256,6 +256,25 @@ inline double intrinsic_energy(const Triangle_connectivity& c, const Intrinsic_t
   return sum / static_cast<double>(c.number_of_edges());
 }
 
+/// \ingroup PkgShapeInterpolationRef
+/// Checks interpolation weights: one per pose, finite, summing to 1 within 1e-9.
+/// \throws Invalid_input otherwise.
+inline void check_weights(const std::vector<double>& weights, std::size_t number_of_poses)
+{
+  if(weights.size() != number_of_poses)
+    throw Invalid_input("got " + std::to_string(weights.size()) + " weights for " +
+                        std::to_string(number_of_poses) + " poses");
+  double sum = 0;
+  for(double w : weights)
+  {
+    if(!std::isfinite(w))
+      throw Invalid_input("a weight is not finite");
+    sum += w;
+  }
+  if(!(std::abs(sum - 1) <= 1e-9))
+    throw Invalid_input("the weights sum to " + std::to_string(sum) + ", not 1");
+}
+
 } // namespace Shape_interpolation
 
 #endif // SHAPE_INTERPOLATION_INTRINSIC_COORDINATES_H

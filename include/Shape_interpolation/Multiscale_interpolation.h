@@ -10,6 +10,7 @@
 
 #include <Shape_interpolation/Blending/Length_preserving.h>
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Interpolation_path.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Patch_hierarchy.h>
@@ -53,25 +54,6 @@ struct Const_vertex_point_map
 /// `SparseLinearAlgebraWithFactorTraits_d` interface.
 typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> >
   Default_solver_traits;
-
-/// \ingroup PkgShapeInterpolationRef
-/// Checks interpolation weights: one per pose, finite, summing to 1 within 1e-9.
-/// \throws Invalid_input otherwise.
-inline void check_weights(const std::vector<double>& weights, std::size_t number_of_poses)
-{
-  if(weights.size() != number_of_poses)
-    throw Invalid_input("got " + std::to_string(weights.size()) + " weights for " +
-                        std::to_string(number_of_poses) + " poses");
-  double sum = 0;
-  for(double w : weights)
-  {
-    if(!std::isfinite(w))
-      throw Invalid_input("a weight is not finite");
-    sum += w;
-  }
-  if(!(std::abs(sum - 1) <= 1e-9))
-    throw Invalid_input("the weights sum to " + std::to_string(sum) + ", not 1");
-}
 
 /// \ingroup PkgShapeInterpolationRef
 /// Multi-scale interpolation of k >= 2 poses of one triangle mesh (paper sections 3-3.4).
@@ -254,6 +236,18 @@ public:
     return out;
   }
 
+  /// The hierarchy's frame of `weights` before the refinement policy (and the choice of its
+  /// start) runs: what `interpolate()` returns with `Refinement_method::None`. For
+  /// ablations, and as a start of one's own refinement.
+  /// \throws Invalid_input as `interpolate()`.
+  Point_matrix unrefined_frame(const std::vector<double>& weights) const
+  {
+    check_weights(weights, number_of_poses());
+    Point_matrix out;
+    m_pipeline.interpolate(weights, {}, out, nullptr, false);
+    return out;
+  }
+
   /// The interpolated positions of a constrained frame (paper section 3.2 and figure 12): the
   /// blended target length of edge e is multiplied by `edge_length_scales[e]` before the
   /// frame is built, so a region whose edges all get the factor s grows by s while the
@@ -319,16 +313,52 @@ public:
                            x);
   }
 
-  /// The frames of several weight vectors, in order (in parallel with a parallel
-  /// `ConcurrencyTag`). \throws Invalid_input as `interpolate()`, before any frame is made.
-  std::vector<Point_matrix> interpolate_frames(const std::vector<std::vector<double> >& weights) const
+  /// The frames of the weight vectors `weights`, in order, as one animation. By default
+  /// they are taken from one coherent path through them (`Interpolation_path` along
+  /// `Weight_path::through(weights)`, with a sample at every weight vector and at least
+  /// `Interpolation_path::default_samples` samples), so that neighbouring frames never jump
+  /// between minima of the energy; a single weight vector gets `interpolate()`.
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{independent_frames}
+  ///     \cgalParamDescription{solve every frame on its own by `interpolate()` (in parallel
+  ///       with a parallel `ConcurrencyTag`) instead of along one path}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`false`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{path_polish_solves}
+  ///     \cgalParamDescription{see `Interpolation_path`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  ///
+  /// \throws Invalid_input as `interpolate()`, before any frame is made.
+  /// \throws Numerical_failure as `Interpolation_path`.
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  std::vector<Point_matrix> interpolate_frames(const std::vector<std::vector<double> >& weights,
+                                               const NamedParameters& np = CGAL::parameters::default_values()) const
   {
     for(const std::vector<double>& w : weights)
       check_weights(w, number_of_poses());
+    const bool independent = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::independent_frames), false);
     std::vector<Point_matrix> frames(weights.size());
-    internal::for_each_index<ConcurrencyTag>(weights.size(), [&](std::size_t i) {
-      m_pipeline.interpolate(weights[i], {}, frames[i], nullptr);
-    });
+    if(independent || weights.size() < 2)
+    {
+      internal::for_each_index<ConcurrencyTag>(weights.size(), [&](std::size_t i) {
+        m_pipeline.interpolate(weights[i], {}, frames[i], nullptr);
+      });
+      return frames;
+    }
+    typedef Interpolation_path<Multiscale_interpolation> Path;
+    const std::size_t steps = weights.size() - 1;
+    const std::size_t per_step = (Path::default_samples - 2) / steps + 1; // at least default_samples in all
+    const Path path(*this, Weight_path::through(weights),
+                    parameters::path_samples(per_step * steps + 1)
+                      .path_polish_solves(CGAL::parameters::choose_parameter(
+                        CGAL::parameters::get_parameter(np, internal_np::path_polish_solves),
+                        Path::default_polish_solves)));
+    for(std::size_t i = 0; i < weights.size(); ++i)
+      frames[i] = path.frame(static_cast<double>(i));
     return frames;
   }
 

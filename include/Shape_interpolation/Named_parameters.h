@@ -43,6 +43,7 @@ enum blending_policy_t { blending_policy };
 enum edge_length_scale_t { edge_length_scale };
 enum path_samples_t { path_samples };
 enum path_polish_solves_t { path_polish_solves };
+enum independent_frames_t { independent_frames };
 } // namespace internal_np
 
 /// A pack of named parameters (a `CGAL::Named_function_parameters`) whose members also
@@ -91,6 +92,8 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::path_samples_t, path_samples)
   /// This pack and `path_polish_solves`: see `parameters::path_polish_solves()`.
   SHAPE_INTERPOLATION_NP_MEMBER(internal_np::path_polish_solves_t, path_polish_solves)
+  /// This pack and `independent_frames`: see `parameters::independent_frames()`.
+  SHAPE_INTERPOLATION_NP_MEMBER(internal_np::independent_frames_t, independent_frames)
   /// This pack and `random_seed`: see `parameters::random_seed()`.
   SHAPE_INTERPOLATION_NP_MEMBER(CGAL::internal_np::random_seed_t, random_seed)
   /// This pack and `vertex_point_map`: see `parameters::vertex_point_map()`.
@@ -136,6 +139,9 @@ SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::path_samples_t, path_samples)
 /// Levenberg-Marquardt solves polishing every sample of an `Interpolation_path` (`int`, at
 /// least 0, default `Interpolation_path::default_polish_solves`).
 SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::path_polish_solves_t, path_polish_solves)
+/// Whether `Multiscale_interpolation::interpolate_frames()` solves every frame on its own
+/// instead of taking the frames from one coherent path through them (`bool`, default false).
+SHAPE_INTERPOLATION_NP_FUNCTION(internal_np::independent_frames_t, independent_frames)
 /// Seed of the random seed faces of the hierarchy (`unsigned int`, default 0).
 SHAPE_INTERPOLATION_NP_FUNCTION(CGAL::internal_np::random_seed_t, random_seed)
 /// Vertex point map of the meshes (default `get(CGAL::vertex_point, mesh)`).

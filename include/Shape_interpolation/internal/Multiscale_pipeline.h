@@ -159,9 +159,9 @@ public:
   }
 
   /// One frame. `weights` and `length_scales` (empty, or one positive factor per edge)
-  /// are already validated.
+  /// are already validated. Without `refined` the hierarchy's result is returned as it is.
   void interpolate(const std::vector<double>& weights, const std::vector<double>& length_scales, Point_matrix& out,
-                   Frame_timings* timings) const
+                   Frame_timings* timings, bool refined = true) const
   {
     Stopwatch total, clock;
     Frame_timings t;
@@ -223,7 +223,8 @@ public:
         out.row(v) /= count[v];
     t.blending_ms += clock.lap();
 
-    refine_from_the_better_start(targets, weights, out);
+    if(refined)
+      refine_from_the_better_start(targets, weights, out);
     t.refinement_ms = clock.lap();
     t.total_ms = total.lap();
     if(timings != nullptr)
