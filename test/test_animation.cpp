@@ -733,6 +733,13 @@ BOOST_AUTO_TEST_CASE(ordered_frames_along_a_path)
     BOOST_TEST((frames[i] - path.frame(static_cast<double>(i))).cwiseAbs().maxCoeff() == 0.);
   BOOST_TEST((frames.front() - interpolation.pose_points()[0]).cwiseAbs().maxCoeff() == 0.);
   BOOST_TEST((frames.back() - interpolation.pose_points()[1]).cwiseAbs().maxCoeff() == 0.);
+  // The path's parameters reach the path.
+  const std::vector<SI::Point_matrix> unpolished =
+    interpolation.interpolate_frames(weights, SI::parameters::path_polish_solves(0));
+  const Path unpolished_path(interpolation, SI::Weight_path::through(weights),
+                             SI::parameters::path_samples(43).path_polish_solves(0));
+  for(std::size_t i = 0; i < weights.size(); ++i)
+    BOOST_TEST((unpolished[i] - unpolished_path.frame(static_cast<double>(i))).cwiseAbs().maxCoeff() == 0.);
   const std::vector<SI::Point_matrix> independent =
     interpolation.interpolate_frames(weights, SI::parameters::independent_frames(true));
   for(std::size_t i = 0; i < weights.size(); ++i)

@@ -229,7 +229,9 @@ struct Path_timings
 ///    through no pose gets the independent frames at its two ends as anchors.
 /// 2. **Continuation.** From every anchor towards its neighbour anchor (and outwards beyond
 ///    the first and last anchors), each sample starts from the secant prediction of the two
-///    samples before it and is corrected by `wedge_iterations` iterations of the wedge
+///    samples before it (the first step, which has no secant, from the anchor moved
+///    `first_step_hierarchy_share` of the way towards the hierarchy's frame: from the anchor
+///    alone the continuation lags behind the motion) and is corrected by `wedge_iterations` iterations of the wedge
 ///    refinement (`Wedge_local_global_refinement`, whose matrix is factored once): a local
 ///    descent that stays in the basin of its start.
 /// 3. **One branch between two anchors.** Between two anchors there are two continuations,
@@ -251,8 +253,9 @@ struct Path_timings
 ///    its energy is below `hierarchy_energy_ratio` times the sample's, every sample that is
 ///    not an anchor gets the hierarchy's frame, corrected alike, instead, but only if those
 ///    frames have the lower mean energy and step ratios (`step_ratios()` after rigid fits of
-///    each frame onto the one before) no larger than the continuation's: one branch or the
-///    other for the whole path, never a mix. On the poses of real animals (lion, horse,
+///    each frame onto the one before) no larger than the continuation's, or within
+///    `smooth_rms_step_ratio` and `smooth_largest_step_ratio`: one branch or the other for
+///    the whole path, never a mix. On the poses of real animals (lion, horse,
 ///    elephant) the hierarchy's frames pop and the check keeps the continuation.
 /// 5. **Polish.** The wedge corrector leaves the energy above the minima where the blended
 ///    lengths and angles admit no embedding, and most of it sits at few residuals. One set
@@ -306,6 +309,15 @@ public:
   /// The hierarchy's corrected frame at the sample of largest energy must have less than
   /// this share of that sample's energy for the hierarchy's frames to be tried.
   static constexpr double hierarchy_energy_ratio = 0.5;
+  /// The hierarchy's frames replace a continuation of higher mean energy when their step
+  /// ratios (`step_ratios()`) are no larger than the continuation's, or when they are at most
+  /// `smooth_rms_step_ratio` and `smooth_largest_step_ratio`: such a path does not pop.
+  static constexpr double smooth_rms_step_ratio = 1.5;
+  /// See `smooth_rms_step_ratio`.
+  static constexpr double smooth_largest_step_ratio = 2.0;
+  /// Share of the way from an anchor towards the hierarchy's frame that predicts the first
+  /// continuation step from that anchor.
+  static constexpr double first_step_hierarchy_share = 0.5;
 
   /// Precomputes the frames of `interpolation` along `path`.
   ///
@@ -411,6 +423,15 @@ public:
 private:
   typedef std::vector<Point_matrix> Branch;
 
+  // What the precomputation works with and the path does not keep: the samples' blended
+  // targets and the wedge corrector with its factored matrix.
+  struct Work
+  {
+    std::vector<Intrinsic_targets> targets;
+    Wedge_local_global_refinement wedge{wedge_iterations};
+    Wedge_local_global_refinement::State wedge_state;
+  };
+
   // Evenly spaced parameters, the nearest inner one not yet moved moved onto every pose
   // parameter inside the path (added when there is none left); the path's ends stay.
   void place_sample_parameters(std::size_t n)
@@ -460,14 +481,15 @@ private:
     const Triangle_connectivity& c = interp.connectivity();
     const std::size_t n = m_parameters.size();
     m_weights.resize(n);
-    m_targets.resize(n);
+    Work work;
+    work.targets.resize(n);
     for(std::size_t i = 0; i < n; ++i)
     {
       m_weights[i] = m_path.weights(m_parameters[i]);
       check_weights(m_weights[i], interp.number_of_poses());
-      m_targets[i] = interp.targets(m_weights[i]);
+      work.targets[i] = interp.targets(m_weights[i]);
     }
-    m_wedge_state = m_wedge.prepare(c);
+    work.wedge_state = work.wedge.prepare(c);
 
     // Anchors, kept as they are: the samples at poses, exact; a path through no pose gets
     // the independent frames of its ends.
@@ -496,18 +518,18 @@ private:
     }
 
     // Continuations: outwards beyond the first and last anchors, both ways between anchors.
-    continue_outwards(anchors.front(), -1);
-    continue_outwards(anchors.back(), +1);
+    continue_outwards(work, anchors.front(), -1);
+    continue_outwards(work, anchors.back(), +1);
     for(std::size_t a = 0; a + 1 < anchors.size(); ++a)
-      join(anchors[a], anchors[a + 1]);
+      join(work, anchors[a], anchors[a + 1]);
     m_timings.continuation_ms = clock.lap();
-    follow_the_hierarchy_where_it_is_better(pinned);
+    follow_the_hierarchy_where_it_is_better(work, pinned);
     m_timings.hierarchy_ms = clock.lap();
 
-    m_wedge_state = Wedge_local_global_refinement::State();
+    work.wedge_state = Wedge_local_global_refinement::State(); // its factor is not needed any more
     if(m_polish_solves > 0)
     {
-      polish(pinned);
+      polish(work, pinned);
       m_timings.polish_ms = clock.lap();
     }
     place_coherently(anchors);
@@ -517,14 +539,19 @@ private:
         throw Numerical_failure("the path's sample at parameter " + internal::key_number(m_parameters[i]) +
                                 " is not finite");
     }
-    m_targets.clear();
+  }
+
+  // x corrected towards sample i's targets by the wedge refinement.
+  void correct(const Work& work, std::size_t i, Point_matrix& x) const
+  {
+    work.wedge.refine(work.wedge_state, m_interpolation->connectivity(), work.targets[i], x);
   }
 
   // The hierarchy's frame of sample i, corrected like a continuation step.
-  Point_matrix corrected_hierarchy_frame(std::size_t i) const
+  Point_matrix corrected_hierarchy_frame(const Work& work, std::size_t i) const
   {
     Point_matrix x = m_interpolation->unrefined_frame(m_weights[i]);
-    m_wedge.refine(m_wedge_state, m_interpolation->connectivity(), m_targets[i], x, wedge_iterations);
+    correct(work, i, x);
     return x;
   }
 
@@ -538,7 +565,7 @@ private:
 
   // Replaces the samples that are not pinned by the hierarchy's corrected frames when the
   // continuation lags behind them (see the class's documentation, step 4).
-  void follow_the_hierarchy_where_it_is_better(const std::vector<char>& pinned)
+  void follow_the_hierarchy_where_it_is_better(const Work& work, const std::vector<char>& pinned)
   {
     const Triangle_connectivity& c = m_interpolation->connectivity();
     const std::size_t n = m_parameters.size();
@@ -547,27 +574,29 @@ private:
     for(std::size_t i = 0; i < n; ++i)
       if(!pinned[i])
       {
-        energy[i] = intrinsic_energy(c, m_targets[i], m_samples[i]);
+        energy[i] = intrinsic_energy(c, work.targets[i], m_samples[i]);
         if(worst == n || energy[i] > energy[worst])
           worst = i;
       }
     if(worst == n || n < 3)
       return;
     Branch hierarchy(m_samples);
-    hierarchy[worst] = corrected_hierarchy_frame(worst);
-    double e_hierarchy = intrinsic_energy(c, m_targets[worst], hierarchy[worst]);
+    hierarchy[worst] = corrected_hierarchy_frame(work, worst);
+    double e_hierarchy = intrinsic_energy(c, work.targets[worst], hierarchy[worst]);
     if(!(e_hierarchy < hierarchy_energy_ratio * energy[worst]))
       return;
     double e_continuation = energy[worst];
     for(std::size_t i = 0; i < n; ++i)
       if(!pinned[i] && i != worst)
       {
-        hierarchy[i] = corrected_hierarchy_frame(i);
-        e_hierarchy += intrinsic_energy(c, m_targets[i], hierarchy[i]);
+        hierarchy[i] = corrected_hierarchy_frame(work, i);
+        e_hierarchy += intrinsic_energy(c, work.targets[i], hierarchy[i]);
         e_continuation += energy[i];
       }
     const Step_ratios ours = step_ratios(chained(m_samples)), theirs = step_ratios(chained(hierarchy));
-    if(e_hierarchy < e_continuation && theirs.rms <= ours.rms && theirs.largest <= ours.largest)
+    const bool smooth = (theirs.rms <= ours.rms && theirs.largest <= ours.largest) ||
+                        (theirs.rms <= smooth_rms_step_ratio && theirs.largest <= smooth_largest_step_ratio);
+    if(e_hierarchy < e_continuation && smooth)
       m_samples.swap(hierarchy);
   }
 
@@ -575,7 +604,7 @@ private:
   // residuals of any sample. Every sample's correction is computed on its own, then
   // smoothed over its neighbours' (zero at pinned samples), so that a step that one sample
   // rejects and its neighbours take does not show as a jump.
-  void polish(const std::vector<char>& pinned)
+  void polish(const Work& work, const std::vector<char>& pinned)
   {
     const Triangle_connectivity& c = m_interpolation->connectivity();
     const std::size_t n = m_parameters.size();
@@ -583,7 +612,7 @@ private:
     for(std::size_t i = 0; i < n; ++i)
       if(!pinned[i])
       {
-        const Eigen::VectorXd r = internal::intrinsic_residuals(c, m_targets[i], m_samples[i]).cwiseAbs();
+        const Eigen::VectorXd r = internal::intrinsic_residuals(c, work.targets[i], m_samples[i]).cwiseAbs();
         largest = largest.size() == 0 ? r : Eigen::VectorXd(largest.cwiseMax(r));
       }
     if(largest.size() == 0)
@@ -601,7 +630,7 @@ private:
       Proximal_term proximal;
       proximal.center = &m_samples[i];
       proximal.weight = polish_weight;
-      gauss_newton.refine(state, c, m_targets[i], x, m_polish_solves, proximal);
+      gauss_newton.refine(state, c, work.targets[i], x, m_polish_solves, proximal);
       correction[i] = x - m_samples[i];
     }
     for(std::size_t i = 0; i < n; ++i)
@@ -661,7 +690,8 @@ private:
 
   // Sample i continued from the samples `previous` (next to i) and `before` (next to
   // `previous`, or an invalid index) of `branch`.
-  Point_matrix continued(const Branch& branch, std::size_t i, std::size_t previous, std::size_t before) const
+  Point_matrix continued(const Work& work, const Branch& branch, std::size_t i, std::size_t previous,
+                         std::size_t before) const
   {
     Point_matrix x = branch[previous];
     if(before < branch.size() && branch[before].rows() == x.rows())
@@ -670,28 +700,35 @@ private:
       const double h = m_parameters[i] - m_parameters[previous], g = m_parameters[previous] - m_parameters[before];
       x += (h / g) * (branch[previous] - branch[before]);
     }
-    m_wedge.refine(m_wedge_state, m_interpolation->connectivity(), m_targets[i], x, wedge_iterations);
+    else
+    {
+      // The first step from an anchor has no secant: it goes `first_step_hierarchy_share` of
+      // the way towards the hierarchy's frame, rigidly fitted onto the anchor.
+      const Point_matrix h = m_interpolation->unrefined_frame(m_weights[i]);
+      x += first_step_hierarchy_share * (best_rigid_motion(h, x).transformed(h) - x);
+    }
+    correct(work, i, x);
     return x;
   }
 
   // Continues from anchor `a` in direction `direction` (-1 or +1) to the path's end.
-  void continue_outwards(std::size_t a, int direction)
+  void continue_outwards(const Work& work, std::size_t a, int direction)
   {
     const std::size_t n = m_parameters.size();
     if(direction < 0)
     {
       for(std::size_t i = a; i-- > 0;)
-        m_samples[i] = continued(m_samples, i, i + 1, i + 2 <= a ? i + 2 : n);
+        m_samples[i] = continued(work, m_samples, i, i + 1, i + 2 <= a ? i + 2 : n);
     }
     else
     {
       for(std::size_t i = a + 1; i < n; ++i)
-        m_samples[i] = continued(m_samples, i, i - 1, i >= a + 2 ? i - 2 : n);
+        m_samples[i] = continued(work, m_samples, i, i - 1, i >= a + 2 ? i - 2 : n);
     }
   }
 
   // The samples strictly between anchors a < b: one branch from the two continuations.
-  void join(std::size_t a, std::size_t b)
+  void join(const Work& work, std::size_t a, std::size_t b)
   {
     if(b <= a + 1)
       return;
@@ -700,16 +737,16 @@ private:
     forward[a] = m_samples[a];
     backward[b] = m_samples[b];
     for(std::size_t i = a + 1; i <= b; ++i)
-      forward[i] = continued(forward, i, i - 1, i >= a + 2 ? i - 2 : n);
+      forward[i] = continued(work, forward, i, i - 1, i >= a + 2 ? i - 2 : n);
     for(std::size_t i = b; i-- > a;)
-      backward[i] = continued(backward, i, i + 1, i + 2 <= b ? i + 2 : n);
+      backward[i] = continued(work, backward, i, i + 1, i + 2 <= b ? i + 2 : n);
     for(std::size_t i = a; i <= b; ++i)
     {
       const Point_matrix linear = m_interpolation->linear_blend(m_weights[i]);
       forward[i] = best_rigid_motion(forward[i], linear).transformed(forward[i]);
       backward[i] = best_rigid_motion(backward[i], linear).transformed(backward[i]);
     }
-    const std::vector<double> weight = transition_weights(forward, backward, a, b);
+    const std::vector<double> weight = transition_weights(work, forward, backward, a, b);
     // The blend of two branches lies off both: each blended sample is corrected once more
     // like a continuation step, and the corrections are smoothed over neighbouring samples
     // (none at the anchors), so that a sample whose correction slides further than its
@@ -720,7 +757,7 @@ private:
     {
       m_samples[i] = (1 - weight[i - a]) * forward[i] + weight[i - a] * backward[i];
       Point_matrix x = m_samples[i];
-      m_wedge.refine(m_wedge_state, m_interpolation->connectivity(), m_targets[i], x, wedge_iterations);
+      correct(work, i, x);
       correction[i - a] = x - m_samples[i];
     }
     for(std::size_t i = a + 1; i < b; ++i)
@@ -733,8 +770,8 @@ private:
   // The blend weights b (0 at a, 1 at b) of the backward continuation: towards the branch of
   // lower energy at each sample, changing per step by at most the rate that keeps the added
   // displacement within `transition_rate` times the continuations' own step.
-  std::vector<double> transition_weights(const Branch& forward, const Branch& backward, std::size_t a,
-                                         std::size_t b) const
+  std::vector<double> transition_weights(const Work& work, const Branch& forward, const Branch& backward,
+                                         std::size_t a, std::size_t b) const
   {
     const Triangle_connectivity& c = m_interpolation->connectivity();
     const std::size_t m = b - a; // steps
@@ -743,7 +780,7 @@ private:
     {
       const std::size_t i = a + k;
       target[k] = k == 0 ? 0. : k == m ? 1.
-                  : (intrinsic_energy(c, m_targets[i], backward[i]) < intrinsic_energy(c, m_targets[i], forward[i]) ? 1. : 0.);
+                  : (intrinsic_energy(c, work.targets[i], backward[i]) < intrinsic_energy(c, work.targets[i], forward[i]) ? 1. : 0.);
     }
     for(std::size_t k = 0; k < m; ++k)
     {
@@ -791,11 +828,8 @@ private:
   const Interpolation* m_interpolation;
   Weight_path m_path;
   int m_polish_solves = default_polish_solves;
-  Wedge_local_global_refinement m_wedge{wedge_iterations};
-  Wedge_local_global_refinement::State m_wedge_state; // during the precomputation only
   std::vector<double> m_parameters;
   std::vector<std::vector<double> > m_weights;
-  std::vector<Intrinsic_targets> m_targets; // during the precomputation only
   std::vector<Point_matrix> m_samples;
   Path_timings m_timings;
 };

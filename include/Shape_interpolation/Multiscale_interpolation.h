@@ -352,11 +352,10 @@ public:
     typedef Interpolation_path<Multiscale_interpolation> Path;
     const std::size_t steps = weights.size() - 1;
     const std::size_t per_step = (Path::default_samples - 2) / steps + 1; // at least default_samples in all
-    const Path path(*this, Weight_path::through(weights),
-                    parameters::path_samples(per_step * steps + 1)
-                      .path_polish_solves(CGAL::parameters::choose_parameter(
-                        CGAL::parameters::get_parameter(np, internal_np::path_polish_solves),
-                        Path::default_polish_solves)));
+    // The caller's parameters (path_polish_solves) with the number of samples in front.
+    const Named_function_parameters<std::size_t, internal_np::path_samples_t, NamedParameters> path_np(
+      per_step * steps + 1, np);
+    const Path path(*this, Weight_path::through(weights), path_np);
     for(std::size_t i = 0; i < weights.size(); ++i)
       frames[i] = path.frame(static_cast<double>(i));
     return frames;
