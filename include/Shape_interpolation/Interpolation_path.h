@@ -229,11 +229,13 @@ struct Path_timings
 ///    through no pose gets the independent frames at its two ends as anchors.
 /// 2. **Continuation.** From every anchor towards its neighbour anchor (and outwards beyond
 ///    the first and last anchors), each sample starts from the secant prediction of the two
-///    samples before it (the first step, which has no secant, from the anchor moved
-///    `first_step_hierarchy_share` of the way towards the hierarchy's frame: from the anchor
-///    alone the continuation lags behind the motion) and is corrected by `wedge_iterations` iterations of the wedge
+///    samples before it and is corrected by `wedge_iterations` iterations of the wedge
 ///    refinement (`Wedge_local_global_refinement`, whose matrix is factored once): a local
-///    descent that stays in the basin of its start.
+///    descent that stays in the basin of its start. The first step, which has no secant,
+///    starts from the anchor moved `first_step_hierarchy_share` of the way towards the
+///    hierarchy's frame (`Multiscale_interpolation::unrefined_frame()`, rigidly fitted onto
+///    the anchor): from the anchor alone, the continuation lags behind the motion for several
+///    steps, which shows as an ease-in of its speed.
 /// 3. **One branch between two anchors.** Between two anchors there are two continuations,
 ///    one from each. Where both reach the same minima they agree; where they do not, the
 ///    result is a blend (1 - b_i) F_i + b_i G_i of the two (rigidly placed) continuations
@@ -779,8 +781,9 @@ private:
     for(std::size_t k = 0; k <= m; ++k)
     {
       const std::size_t i = a + k;
-      target[k] = k == 0 ? 0. : k == m ? 1.
-                  : (intrinsic_energy(c, work.targets[i], backward[i]) < intrinsic_energy(c, work.targets[i], forward[i]) ? 1. : 0.);
+      const bool backward_lower = k > 0 && k < m &&
+        intrinsic_energy(c, work.targets[i], backward[i]) < intrinsic_energy(c, work.targets[i], forward[i]);
+      target[k] = k == 0 ? 0. : k == m ? 1. : (backward_lower ? 1. : 0.);
     }
     for(std::size_t k = 0; k < m; ++k)
     {
