@@ -777,13 +777,13 @@ private:
   {
     const Triangle_connectivity& c = m_interpolation->connectivity();
     const std::size_t m = b - a; // steps
-    std::vector<double> target(m + 1), rate(m);
-    for(std::size_t k = 0; k <= m; ++k)
+    std::vector<double> target(m + 1, 0.), rate(m);
+    target[m] = 1;
+    for(std::size_t k = 1; k < m; ++k)
     {
       const std::size_t i = a + k;
-      const bool backward_lower = k > 0 && k < m &&
-        intrinsic_energy(c, work.targets[i], backward[i]) < intrinsic_energy(c, work.targets[i], forward[i]);
-      target[k] = k == 0 ? 0. : k == m ? 1. : (backward_lower ? 1. : 0.);
+      if(intrinsic_energy(c, work.targets[i], backward[i]) < intrinsic_energy(c, work.targets[i], forward[i]))
+        target[k] = 1;
     }
     for(std::size_t k = 0; k < m; ++k)
     {
