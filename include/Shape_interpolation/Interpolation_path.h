@@ -229,7 +229,7 @@ struct Path_timings
 ///    through no pose gets the independent frames at its two ends as anchors.
 /// 2. **Continuation.** From every anchor towards its neighbour anchor (and outwards beyond
 ///    the first and last anchors), each sample starts from the secant prediction of the two
-///    samples before it and is corrected by `wedge_iterations` iterations of the wedge
+///    samples before it and is corrected by `continuation_iterations` iterations of the wedge
 ///    refinement (`Wedge_local_global_refinement`, whose matrix is factored once): a local
 ///    descent that stays in the basin of its start. The first step, which has no secant,
 ///    starts from the anchor moved `first_step_hierarchy_share` of the way towards the
@@ -243,22 +243,24 @@ struct Path_timings
 ///    of lower energy at every sample, but never faster than keeps the added displacement
 ///    per step within `transition_rate` times the natural step: the switch between branches
 ///    is spread over as many samples as it needs instead of happening in one step. A blend
-///    of two branches lies off both, so every blended sample gets `wedge_iterations` more
-///    wedge iterations, and these corrections are smoothed over neighbouring samples
-///    (weights 1/4, 1/2, 1/4) before they are added.
+///    of two branches lies off both, so every blended sample gets `correction_iterations`
+///    more wedge iterations, and these corrections are smoothed over neighbouring samples
+///    (weights 1/4, 1/2, 1/4) before they are added. Beyond the first and last anchors,
+///    where there is no blend, each continuation step gets both counts of iterations.
 /// 4. **The hierarchy's branch, where the continuation lags.** The wedge corrector is local:
 ///    a motion that turns parts by tens of degrees per step (a tube wound into a helix of
 ///    three turns) it follows only slowly, and the continuation's energy stays far above the
 ///    minima, where the hierarchy, which registers whole patches, has no such lag. So the
 ///    hierarchy's frame (`Multiscale_interpolation::unrefined_frame()`) at the sample of
-///    largest energy, corrected like a continuation step, is compared with that sample. When
-///    its energy is below `hierarchy_energy_ratio` times the sample's, every sample that is
-///    not an anchor gets the hierarchy's frame, corrected alike, instead, but only if those
-///    frames have the lower mean energy and step ratios (`step_ratios()` after rigid fits of
-///    each frame onto the one before) no larger than the continuation's, or within
-///    `smooth_rms_step_ratio` and `smooth_largest_step_ratio`: one branch or the other for
-///    the whole path, never a mix. On the poses of real animals (lion, horse,
-///    elephant) the hierarchy's frames pop and the check keeps the continuation.
+///    largest energy, corrected by as many wedge iterations as a continuation's sample gets in
+///    all, is compared with that sample. When its energy is below `hierarchy_energy_ratio`
+///    times the sample's, every sample that is not an anchor gets the hierarchy's frame,
+///    corrected alike, instead, but only if those frames have the lower mean energy and
+///    step ratios (`step_ratios()` after rigid fits of each frame onto the one before) no
+///    larger than the continuation's, or within `smooth_rms_step_ratio` and
+///    `smooth_largest_step_ratio`: one branch or the other for the whole path, never a mix.
+///    On the poses of real animals (lion, horse, elephant) the hierarchy's frames pop and
+///    the check keeps the continuation.
 /// 5. **Polish.** The wedge corrector leaves the energy above the minima where the blended
 ///    lengths and angles admit no embedding, and most of it sits at few residuals. One set
 ///    of movable vertices serves the whole path: those of the `polish_seed_fraction` of the
@@ -293,8 +295,11 @@ class Interpolation_path
 public:
   /// Samples of a path when the named parameter `path_samples` is not given.
   static constexpr std::size_t default_samples = 41;
-  /// Wedge-refinement iterations correcting every continuation step.
-  static constexpr int wedge_iterations = 10;
+  /// Wedge-refinement iterations correcting every continuation step between two anchors:
+  /// few, since the secant prediction is close and the blend is corrected again.
+  static constexpr int continuation_iterations = 3;
+  /// Wedge-refinement iterations of the second correction of every blended sample.
+  static constexpr int correction_iterations = 5;
   /// Levenberg-Marquardt solves of the polish per sample when the named parameter
   /// `path_polish_solves` is not given.
   static constexpr int default_polish_solves = 5;
@@ -430,7 +435,7 @@ private:
   struct Work
   {
     std::vector<Intrinsic_targets> targets;
-    Wedge_local_global_refinement wedge{wedge_iterations};
+    Wedge_local_global_refinement wedge;
     Wedge_local_global_refinement::State wedge_state;
   };
 
@@ -543,17 +548,18 @@ private:
     }
   }
 
-  // x corrected towards sample i's targets by the wedge refinement.
-  void correct(const Work& work, std::size_t i, Point_matrix& x) const
+  // x corrected towards sample i's targets by `iterations` iterations of the wedge refinement.
+  void correct(const Work& work, std::size_t i, Point_matrix& x, int iterations) const
   {
-    work.wedge.refine(work.wedge_state, m_interpolation->connectivity(), work.targets[i], x);
+    work.wedge.refine(work.wedge_state, m_interpolation->connectivity(), work.targets[i], x, iterations);
   }
 
-  // The hierarchy's frame of sample i, corrected like a continuation step.
+  // The hierarchy's frame of sample i, corrected with as many wedge iterations as a
+  // continuation's sample gets in all.
   Point_matrix corrected_hierarchy_frame(const Work& work, std::size_t i) const
   {
     Point_matrix x = m_interpolation->unrefined_frame(m_weights[i]);
-    correct(work, i, x);
+    correct(work, i, x, continuation_iterations + correction_iterations);
     return x;
   }
 
@@ -691,9 +697,9 @@ private:
   }
 
   // Sample i continued from the samples `previous` (next to i) and `before` (next to
-  // `previous`, or an invalid index) of `branch`.
+  // `previous`, or an invalid index) of `branch`, corrected by `iterations` wedge iterations.
   Point_matrix continued(const Work& work, const Branch& branch, std::size_t i, std::size_t previous,
-                         std::size_t before) const
+                         std::size_t before, int iterations) const
   {
     Point_matrix x = branch[previous];
     if(before < branch.size() && branch[before].rows() == x.rows())
@@ -709,23 +715,25 @@ private:
       const Point_matrix h = m_interpolation->unrefined_frame(m_weights[i]);
       x += first_step_hierarchy_share * (best_rigid_motion(h, x).transformed(h) - x);
     }
-    correct(work, i, x);
+    correct(work, i, x, iterations);
     return x;
   }
 
-  // Continues from anchor `a` in direction `direction` (-1 or +1) to the path's end.
+  // Continues from anchor `a` in direction `direction` (-1 or +1) to the path's end; no
+  // blend follows, so every step gets the second correction's iterations as well.
   void continue_outwards(const Work& work, std::size_t a, int direction)
   {
     const std::size_t n = m_parameters.size();
+    const int iterations = continuation_iterations + correction_iterations;
     if(direction < 0)
     {
       for(std::size_t i = a; i-- > 0;)
-        m_samples[i] = continued(work, m_samples, i, i + 1, i + 2 <= a ? i + 2 : n);
+        m_samples[i] = continued(work, m_samples, i, i + 1, i + 2 <= a ? i + 2 : n, iterations);
     }
     else
     {
       for(std::size_t i = a + 1; i < n; ++i)
-        m_samples[i] = continued(work, m_samples, i, i - 1, i >= a + 2 ? i - 2 : n);
+        m_samples[i] = continued(work, m_samples, i, i - 1, i >= a + 2 ? i - 2 : n, iterations);
     }
   }
 
@@ -739,9 +747,9 @@ private:
     forward[a] = m_samples[a];
     backward[b] = m_samples[b];
     for(std::size_t i = a + 1; i <= b; ++i)
-      forward[i] = continued(work, forward, i, i - 1, i >= a + 2 ? i - 2 : n);
+      forward[i] = continued(work, forward, i, i - 1, i >= a + 2 ? i - 2 : n, continuation_iterations);
     for(std::size_t i = b; i-- > a;)
-      backward[i] = continued(work, backward, i, i + 1, i + 2 <= b ? i + 2 : n);
+      backward[i] = continued(work, backward, i, i + 1, i + 2 <= b ? i + 2 : n, continuation_iterations);
     for(std::size_t i = a; i <= b; ++i)
     {
       const Point_matrix linear = m_interpolation->linear_blend(m_weights[i]);
@@ -749,17 +757,16 @@ private:
       backward[i] = best_rigid_motion(backward[i], linear).transformed(backward[i]);
     }
     const std::vector<double> weight = transition_weights(work, forward, backward, a, b);
-    // The blend of two branches lies off both: each blended sample is corrected once more
-    // like a continuation step, and the corrections are smoothed over neighbouring samples
-    // (none at the anchors), so that a sample whose correction slides further than its
-    // neighbours' does not jump.
+    // The blend of two branches lies off both: each blended sample is corrected once more,
+    // and the corrections are smoothed over neighbouring samples (none at the anchors), so
+    // that a sample whose correction slides further than its neighbours' does not jump.
     std::vector<Point_matrix> correction(b - a + 1);
     correction.front() = correction.back() = Point_matrix::Zero(m_samples[a].rows(), 3);
     for(std::size_t i = a + 1; i < b; ++i)
     {
       m_samples[i] = (1 - weight[i - a]) * forward[i] + weight[i - a] * backward[i];
       Point_matrix x = m_samples[i];
-      correct(work, i, x);
+      correct(work, i, x, correction_iterations);
       correction[i - a] = x - m_samples[i];
     }
     for(std::size_t i = a + 1; i < b; ++i)
