@@ -16,6 +16,7 @@
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/subdivision_method_3.h>
 
 #include <algorithm>
 #include <string>
@@ -92,6 +93,16 @@ inline Named_pair read_pair(const std::string& spec)
   if(eq == std::string::npos || comma == std::string::npos || comma < eq)
     throw Shape_interpolation::Invalid_input(spec + ": expected NAME=A.obj,B.obj");
   return Named_pair{spec.substr(0, eq), {read_mesh(spec.substr(eq + 1, comma - eq - 1)), read_mesh(spec.substr(comma + 1))}};
+}
+
+/// The poses Loop-subdivided once (CGAL's Subdivision_method_3): poses with identical
+/// combinatorics keep them identical.
+inline std::vector<Mesh> subdivided(const std::vector<Mesh>& poses)
+{
+  std::vector<Mesh> out = poses;
+  for(Mesh& m : out)
+    CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(1));
+  return out;
 }
 
 /// The median of `values` (the upper one of an even count).

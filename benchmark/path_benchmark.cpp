@@ -5,7 +5,7 @@
 // frames and the deformation-gradient peer, measured in the same run.
 //
 //   path_benchmark [--frames N] [--t0 T0] [--t1 T1] [--samples S] [--polish K] [--no-independent]
-//                  [--write DIR] [NAME=A.obj,B.obj ...]
+//                  [--subdivide L] [--write DIR] [NAME=A.obj,B.obj ...]
 //
 // For every pair (default: the generated tube -> 3-turn helix), one JSON object per line:
 //   pair, vertices, frames           the pair and N (default 41) frames at t = T0 .. T1
@@ -25,7 +25,8 @@
 //   e_mean_between                   E averaged over those frames
 //   independent_frame_ms             median time of an independent default frame
 //   dg_frame_ms                      median frame time of the deformation-gradient peer
-// --no-independent skips the independent frames (their keys are then absent); --write DIR
+// --no-independent skips the independent frames (their keys are then absent); --subdivide L
+// Loop-subdivides every pair L times first (default 0: as read); --write DIR
 // writes the path's frames as DIR/NAME_%d.obj (for an outside check of the ratios).
 
 #include "Benchmark_inputs.h"
@@ -167,6 +168,7 @@ int main(int argc, char** argv)
     std::size_t samples = SI::Interpolation_path<Interpolation>::default_samples;
     int polish = SI::Interpolation_path<Interpolation>::default_polish_solves;
     bool independent = true;
+    int subdivisions = 0;
     std::string write_dir;
     std::vector<benchmark::Named_pair> pairs;
     for(int i = 1; i < argc; ++i)
@@ -184,6 +186,8 @@ int main(int argc, char** argv)
         polish = std::stoi(argv[++i]);
       else if(a == "--no-independent")
         independent = false;
+      else if(a == "--subdivide" && i + 1 < argc)
+        subdivisions = std::stoi(argv[++i]);
       else if(a == "--write" && i + 1 < argc)
         write_dir = argv[++i];
       else if(!a.empty() && a[0] == '-')
@@ -193,10 +197,16 @@ int main(int argc, char** argv)
     }
     if(frames < 3)
       throw SI::Invalid_input("--frames needs at least 3 frames");
+    if(subdivisions < 0)
+      throw SI::Invalid_input("--subdivide needs a count of at least 0");
     if(pairs.empty())
       pairs.push_back(benchmark::tube_helix_pair());
-    for(const benchmark::Named_pair& pair : pairs)
+    for(benchmark::Named_pair& pair : pairs)
+    {
+      for(int k = 0; k < subdivisions; ++k)
+        pair.poses = benchmark::subdivided(pair.poses);
       run(pair, frames, t0, t1, samples, polish, independent, write_dir);
+    }
     return 0;
   }
   catch(const std::exception& e)

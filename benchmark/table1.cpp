@@ -32,7 +32,6 @@
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 
-#include <CGAL/subdivision_method_3.h>
 
 #include <malloc.h>
 
@@ -167,14 +166,6 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
     measure_parallel(poses, frames, method, hierarchy, row);
   std::cerr << "table1: " << name << " done" << std::endl;
   return row;
-}
-
-std::vector<Mesh> subdivided(const std::vector<Mesh>& poses)
-{
-  std::vector<Mesh> out = poses;
-  for(Mesh& m : out)
-    CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(1));
-  return out;
 }
 
 std::string markdown(const std::vector<Timing_row>& rows, SI::Refinement_method method,
@@ -359,7 +350,7 @@ int main(int argc, char** argv)
       std::vector<Mesh> poses = inputs.back().poses;
       for(int s = 1; s <= subdivisions; ++s)
       {
-        poses = subdivided(poses);
+        poses = benchmark::subdivided(poses);
         rows.push_back(time_pair(inputs.back().name + " x" + std::to_string(s), poses, frames, method, hierarchy));
       }
     }
