@@ -32,7 +32,6 @@
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 
-
 #include <malloc.h>
 
 #include <cstdio>
