@@ -3,9 +3,28 @@
 
 find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 
-add_executable(test_shape_interpolation test_main.cpp test_interpolation.cpp test_gauss_newton.cpp
-  test_wedge_refinement.cpp test_policies.cpp test_robustness.cpp test_metrics.cpp
-  test_genericity.cpp test_shape_space.cpp test_animation.cpp)
+# Under ThreadSanitizer only the suites that run threads are built (their four sources) and
+# registered.
+if(SHAPE_INTERPOLATION_SANITIZE_THREAD)
+  set(test_sources test_main.cpp test_robustness.cpp test_gauss_newton.cpp test_wedge_refinement.cpp)
+  set(test_suites concurrency gauss_newton_refinement wedge_refinement)
+else()
+  set(test_sources test_main.cpp test_interpolation.cpp test_gauss_newton.cpp test_wedge_refinement.cpp
+    test_policies.cpp test_robustness.cpp test_metrics.cpp test_genericity.cpp test_shape_space.cpp
+    test_animation.cpp)
+  set(test_suites reproduction rigid_invariance identical_poses helix_fidelity small_meshes multiple_poses
+    determinism bad_input rigid_motion degenerate_geometry gauss_newton_refinement localized_gauss_newton
+    wedge_refinement policies concept_archetypes fuzz_regressions concurrency metrics genericity
+    parallel_execution three_column_solve extrapolation edge_length_scale control_polygon key_frames
+    coherent_paths)
+  if(TARGET shape_interpolation_tinygltf)
+    list(APPEND test_suites gltf_export)
+  endif()
+  if(TARGET shape_interpolation_cholmod)
+    list(APPEND test_suites cholmod_solver)
+  endif()
+endif()
+add_executable(test_shape_interpolation ${test_sources})
 target_link_libraries(test_shape_interpolation PRIVATE
   Shape_interpolation::Shape_interpolation Boost::unit_test_framework)
 target_compile_definitions(test_shape_interpolation PRIVATE BOOST_TEST_DYN_LINK
@@ -28,38 +47,9 @@ if(SHAPE_INTERPOLATION_WITH_OPENMESH)
   endif()
 endif()
 
-add_test(NAME reproduction COMMAND test_shape_interpolation --run_test=reproduction)
-add_test(NAME rigid_invariance COMMAND test_shape_interpolation --run_test=rigid_invariance)
-add_test(NAME identical_poses COMMAND test_shape_interpolation --run_test=identical_poses)
-add_test(NAME helix_fidelity COMMAND test_shape_interpolation --run_test=helix_fidelity)
-add_test(NAME small_meshes COMMAND test_shape_interpolation --run_test=small_meshes)
-add_test(NAME multiple_poses COMMAND test_shape_interpolation --run_test=multiple_poses)
-add_test(NAME determinism COMMAND test_shape_interpolation --run_test=determinism)
-add_test(NAME bad_input COMMAND test_shape_interpolation --run_test=bad_input)
-add_test(NAME rigid_motion COMMAND test_shape_interpolation --run_test=rigid_motion)
-add_test(NAME degenerate_geometry COMMAND test_shape_interpolation --run_test=degenerate_geometry)
-add_test(NAME gauss_newton_refinement COMMAND test_shape_interpolation --run_test=gauss_newton_refinement)
-add_test(NAME localized_gauss_newton COMMAND test_shape_interpolation --run_test=localized_gauss_newton)
-add_test(NAME wedge_refinement COMMAND test_shape_interpolation --run_test=wedge_refinement)
-add_test(NAME policies COMMAND test_shape_interpolation --run_test=policies)
-add_test(NAME concept_archetypes COMMAND test_shape_interpolation --run_test=concept_archetypes)
-add_test(NAME fuzz_regressions COMMAND test_shape_interpolation --run_test=fuzz_regressions)
-add_test(NAME concurrency COMMAND test_shape_interpolation --run_test=concurrency)
-add_test(NAME metrics COMMAND test_shape_interpolation --run_test=metrics)
-add_test(NAME genericity COMMAND test_shape_interpolation --run_test=genericity)
-add_test(NAME parallel_execution COMMAND test_shape_interpolation --run_test=parallel_execution)
-add_test(NAME three_column_solve COMMAND test_shape_interpolation --run_test=three_column_solve)
-add_test(NAME extrapolation COMMAND test_shape_interpolation --run_test=extrapolation)
-add_test(NAME edge_length_scale COMMAND test_shape_interpolation --run_test=edge_length_scale)
-add_test(NAME control_polygon COMMAND test_shape_interpolation --run_test=control_polygon)
-add_test(NAME key_frames COMMAND test_shape_interpolation --run_test=key_frames)
-add_test(NAME coherent_paths COMMAND test_shape_interpolation --run_test=coherent_paths)
-if(TARGET shape_interpolation_tinygltf)
-  add_test(NAME gltf_export COMMAND test_shape_interpolation --run_test=gltf_export)
-endif()
-if(TARGET shape_interpolation_cholmod)
-  add_test(NAME cholmod_solver COMMAND test_shape_interpolation --run_test=cholmod_solver)
-endif()
+foreach(suite ${test_suites})
+  add_test(NAME ${suite} COMMAND test_shape_interpolation --run_test=${suite})
+endforeach()
 
 # CLI and install tests
 if(TARGET shape_interpolate)

@@ -230,8 +230,9 @@ struct Path_timings
 /// 2. **Continuation.** From every anchor towards its neighbour anchor (and outwards beyond
 ///    the first and last anchors), each sample starts from the secant prediction of the two
 ///    samples before it and is corrected by `continuation_iterations` iterations of the wedge
-///    refinement (`Wedge_local_global_refinement`, whose matrix is factored once): a local
-///    descent that stays in the basin of its start. The first step, which has no secant,
+///    refinement (`Wedge_local_global_refinement`, whose matrix is factored once, E checked
+///    after the last iteration only: `Energy_checks::last_iteration`): a local descent that
+///    stays in the basin of its start. The first step, which has no secant,
 ///    starts from the anchor moved `first_step_hierarchy_share` of the way towards the
 ///    hierarchy's frame (`Multiscale_interpolation::unrefined_frame()`, rigidly fitted onto
 ///    the anchor): from the anchor alone, the continuation lags behind the motion for several
@@ -245,15 +246,19 @@ struct Path_timings
 ///    is spread over as many samples as it needs instead of happening in one step. A blend
 ///    of two branches lies off both, so every blended sample gets `correction_iterations`
 ///    more wedge iterations, and these corrections are smoothed over neighbouring samples
-///    (weights 1/4, 1/2, 1/4) before they are added. Beyond the first and last anchors,
-///    where there is no blend, each continuation step gets both counts of iterations.
+///    (weights 1/4, 1/2, 1/4) before they are added (E checked as in step 2). Beyond the
+///    first and last anchors, where there is no blend to correct, each continuation step
+///    gets `outward_iterations` iterations instead, with E checked after every iteration
+///    (`Energy_checks::every_iteration`): extrapolated targets often admit no embedding, E
+///    then rises again within the iterations, and keeping the last iterate alone raised the
+///    mean E over t in [-0.25, 1.25] 2 to 2.7 times (horse, elephant).
 /// 4. **The hierarchy's branch, where the continuation lags.** The wedge corrector is local:
 ///    a motion that turns parts by tens of degrees per step (a tube wound into a helix of
 ///    three turns) it follows only slowly, and the continuation's energy stays far above the
 ///    minima, where the hierarchy, which registers whole patches, has no such lag. So the
 ///    hierarchy's frame (`Multiscale_interpolation::unrefined_frame()`) at the sample of
-///    largest energy, corrected by as many wedge iterations as a continuation's sample gets in
-///    all, is compared with that sample. When its energy is below `hierarchy_energy_ratio`
+///    largest energy, corrected by `hierarchy_iterations` wedge iterations (E checked after
+///    every iteration), is compared with that sample. When its energy is below `hierarchy_energy_ratio`
 ///    times the sample's, every sample that is not an anchor gets the hierarchy's frame,
 ///    corrected alike, instead, but only if those frames have the lower mean energy and
 ///    step ratios (`step_ratios()` after rigid fits of each frame onto the one before) no
@@ -264,7 +269,8 @@ struct Path_timings
 /// 5. **Polish.** The wedge corrector leaves the energy above the minima where the blended
 ///    lengths and angles admit no embedding, and most of it sits at few residuals. One set
 ///    of movable vertices serves the whole path: those of the `polish_seed_fraction` of the
-///    residuals that are largest at some sample, with `polish_rings` rings of neighbours.
+///    residuals that are largest at some sample (at most `polish_largest_seeds` of them),
+///    with `polish_rings` rings of neighbours.
 ///    Every sample gets `path_polish_solves` Levenberg-Marquardt solves of
 ///    `Gauss_newton_refinement` on them, with a `Proximal_term` of weight `polish_weight`
 ///    towards the blended sample. Since every sample accepts or rejects its steps on its own,
@@ -297,9 +303,14 @@ public:
   static constexpr std::size_t default_samples = 41;
   /// Wedge-refinement iterations correcting every continuation step between two anchors:
   /// few, since the secant prediction is close and the blend is corrected again.
-  static constexpr int continuation_iterations = 3;
+  static constexpr int continuation_iterations = 2;
   /// Wedge-refinement iterations of the second correction of every blended sample.
   static constexpr int correction_iterations = 5;
+  /// Wedge-refinement iterations of every continuation step beyond the first and last
+  /// anchors, where no blend and no second correction follow.
+  static constexpr int outward_iterations = 8;
+  /// Wedge-refinement iterations correcting the hierarchy's frames (step 4).
+  static constexpr int hierarchy_iterations = 10;
   /// Levenberg-Marquardt solves of the polish per sample when the named parameter
   /// `path_polish_solves` is not given.
   static constexpr int default_polish_solves = 5;
@@ -308,6 +319,11 @@ public:
   /// Share of the residuals, largest over the whole path first, whose vertices the polish
   /// moves (with `polish_rings` rings of neighbours).
   static constexpr double polish_seed_fraction = 0.01;
+  /// The most residuals the polish seeds from: on large meshes the cost of its factorizations
+  /// grows faster than the number of movable vertices, while its gain stays where few
+  /// residuals are large (on a 42k-vertex elephant, 1000 seeds instead of 2540 cut the
+  /// polish by three quarters and raised the path's mean E by 3 %).
+  static constexpr std::size_t polish_largest_seeds = 1000;
   /// Rings of face neighbours added to the polish's seed vertices.
   static constexpr int polish_rings = 3;
   /// The largest displacement per step added by a switch between two continuations, as a
@@ -429,6 +445,7 @@ public:
 
 private:
   typedef std::vector<Point_matrix> Branch;
+  typedef Wedge_local_global_refinement::Energy_checks Energy_checks;
 
   // What the precomputation works with and the path does not keep: the samples' blended
   // targets and the wedge corrector with its factored matrix.
@@ -525,8 +542,8 @@ private:
     }
 
     // Continuations: outwards beyond the first and last anchors, both ways between anchors.
-    continue_outwards(work, anchors.front(), -1);
-    continue_outwards(work, anchors.back(), +1);
+    continue_branch(work, m_samples, anchors.front(), 0, outward_iterations, Energy_checks::every_iteration);
+    continue_branch(work, m_samples, anchors.back(), n - 1, outward_iterations, Energy_checks::every_iteration);
     for(std::size_t a = 0; a + 1 < anchors.size(); ++a)
       join(work, anchors[a], anchors[a + 1]);
     m_timings.continuation_ms = clock.lap();
@@ -549,17 +566,16 @@ private:
   }
 
   // x corrected towards sample i's targets by `iterations` iterations of the wedge refinement.
-  void correct(const Work& work, std::size_t i, Point_matrix& x, int iterations) const
+  void correct(const Work& work, std::size_t i, Point_matrix& x, int iterations, Energy_checks checks) const
   {
-    work.wedge.refine(work.wedge_state, m_interpolation->connectivity(), work.targets[i], x, iterations);
+    work.wedge.refine(work.wedge_state, m_interpolation->connectivity(), work.targets[i], x, iterations, checks);
   }
 
-  // The hierarchy's frame of sample i, corrected with as many wedge iterations as a
-  // continuation's sample gets in all.
+  // The hierarchy's frame of sample i, corrected by `hierarchy_iterations` wedge iterations.
   Point_matrix corrected_hierarchy_frame(const Work& work, std::size_t i) const
   {
     Point_matrix x = m_interpolation->unrefined_frame(m_weights[i]);
-    correct(work, i, x, continuation_iterations + correction_iterations);
+    correct(work, i, x, hierarchy_iterations, Energy_checks::every_iteration);
     return x;
   }
 
@@ -627,7 +643,7 @@ private:
       return;
     const Gauss_newton_refinement gauss_newton(m_polish_solves, Gauss_newton_refinement::default_tolerance);
     const Gauss_newton_refinement::State state = gauss_newton.prepare(
-      c, internal::vertices_near_largest_residuals(c, largest, polish_seed_fraction, polish_rings));
+      c, internal::vertices_near_largest_residuals(c, largest, polish_seed_fraction, polish_rings, polish_largest_seeds));
     std::vector<Point_matrix> correction(n);
     for(std::size_t i = 0; i < n; ++i)
     {
@@ -697,12 +713,13 @@ private:
   }
 
   // Sample i continued from the samples `previous` (next to i) and `before` (next to
-  // `previous`, or an invalid index) of `branch`, corrected by `iterations` wedge iterations.
+  // `previous`, or an invalid index) of `branch`, corrected by `iterations` wedge iterations
+  // checked as `checks` says.
   Point_matrix continued(const Work& work, const Branch& branch, std::size_t i, std::size_t previous,
-                         std::size_t before, int iterations) const
+                         std::size_t before, int iterations, Energy_checks checks) const
   {
     Point_matrix x = branch[previous];
-    if(before < branch.size() && branch[before].rows() == x.rows())
+    if(before < branch.size())
     {
       // Secant prediction in the parameter.
       const double h = m_parameters[i] - m_parameters[previous], g = m_parameters[previous] - m_parameters[before];
@@ -715,25 +732,22 @@ private:
       const Point_matrix h = m_interpolation->unrefined_frame(m_weights[i]);
       x += first_step_hierarchy_share * (best_rigid_motion(h, x).transformed(h) - x);
     }
-    correct(work, i, x, iterations);
+    correct(work, i, x, iterations, checks);
     return x;
   }
 
-  // Continues from anchor `a` in direction `direction` (-1 or +1) to the path's end; no
-  // blend follows, so every step gets the second correction's iterations as well.
-  void continue_outwards(const Work& work, std::size_t a, int direction)
+  // Continues `branch` from its sample `from` (given) to its sample `to`, one sample at a
+  // time (see continued()).
+  void continue_branch(const Work& work, Branch& branch, std::size_t from, std::size_t to, int iterations,
+                       Energy_checks checks) const
   {
-    const std::size_t n = m_parameters.size();
-    const int iterations = continuation_iterations + correction_iterations;
-    if(direction < 0)
+    const bool up = to > from;
+    for(std::size_t i = from; i != to;)
     {
-      for(std::size_t i = a; i-- > 0;)
-        m_samples[i] = continued(work, m_samples, i, i + 1, i + 2 <= a ? i + 2 : n, iterations);
-    }
-    else
-    {
-      for(std::size_t i = a + 1; i < n; ++i)
-        m_samples[i] = continued(work, m_samples, i, i - 1, i >= a + 2 ? i - 2 : n, iterations);
+      const std::size_t previous = i;
+      i = up ? i + 1 : i - 1;
+      const std::size_t before = previous == from ? branch.size() : up ? previous - 1 : previous + 1;
+      branch[i] = continued(work, branch, i, previous, before, iterations, checks);
     }
   }
 
@@ -746,10 +760,8 @@ private:
     Branch forward(n), backward(n);
     forward[a] = m_samples[a];
     backward[b] = m_samples[b];
-    for(std::size_t i = a + 1; i <= b; ++i)
-      forward[i] = continued(work, forward, i, i - 1, i >= a + 2 ? i - 2 : n, continuation_iterations);
-    for(std::size_t i = b; i-- > a;)
-      backward[i] = continued(work, backward, i, i + 1, i + 2 <= b ? i + 2 : n, continuation_iterations);
+    continue_branch(work, forward, a, b, continuation_iterations, Energy_checks::last_iteration);
+    continue_branch(work, backward, b, a, continuation_iterations, Energy_checks::last_iteration);
     for(std::size_t i = a; i <= b; ++i)
     {
       const Point_matrix linear = m_interpolation->linear_blend(m_weights[i]);
@@ -766,7 +778,7 @@ private:
     {
       m_samples[i] = (1 - weight[i - a]) * forward[i] + weight[i - a] * backward[i];
       Point_matrix x = m_samples[i];
-      correct(work, i, x, correction_iterations);
+      correct(work, i, x, correction_iterations, Energy_checks::last_iteration);
       correction[i - a] = x - m_samples[i];
     }
     for(std::size_t i = a + 1; i < b; ++i)

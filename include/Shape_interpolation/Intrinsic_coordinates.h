@@ -44,6 +44,8 @@ inline double signed_dihedral_angle(const Eigen::Vector3d& i, const Eigen::Vecto
 /// Wraps an angle difference into (-pi, pi].
 inline double wrap_angle(double a)
 {
+  if(a > -M_PI && a <= M_PI)
+    return a; // the common case, without the division of fmod
   const double two_pi = 2 * M_PI;
   a = std::fmod(a, two_pi);
   if(a > M_PI)

@@ -55,7 +55,8 @@ inline Eigen::Matrix3d closest_rotation_from_trace_bound(const Eigen::Matrix3d& 
   const double largest_entry = K_in.cwiseAbs().maxCoeff();
   if(!(largest_entry > 0) || !std::isfinite(largest_entry))
     return Eigen::Matrix3d::Identity(); // K = 0: every rotation is optimal
-  const Eigen::Matrix3d K = K_in * std::ldexp(1., -std::ilogb(largest_entry));
+  const double scale = std::ldexp(1., -std::ilogb(largest_entry));
+  const Eigen::Matrix3d K = K_in * scale;
   const double xx = K(0, 0), xy = K(0, 1), xz = K(0, 2), yx = K(1, 0), yy = K(1, 1), yz = K(1, 2),
                zx = K(2, 0), zy = K(2, 1), zz = K(2, 2);
   Eigen::Matrix4d N;
@@ -63,16 +64,16 @@ inline Eigen::Matrix3d closest_rotation_from_trace_bound(const Eigen::Matrix3d& 
        yz - zy, xx - yy - zz, xy + yx, zx + xz,
        zx - xz, xy + yx, -xx + yy - zz, yz + zy,
        xy - yx, zx + xz, yz + zy, -xx - yy + zz;
-  const Eigen::Matrix4d N2 = N * N;
-  const double t2 = N2.trace();
+  // Horn's identities for this N: trace(N^2) = 4 |K|_F^2 and trace(N^3) = 24 det(K).
+  const double t2 = 4 * K.squaredNorm();
   if(!(t2 > 0) || !std::isfinite(t2))
     return Eigen::Matrix3d::Identity(); // K = 0: every rotation is optimal
   // det(N - l I) = l^4 + c2 l^2 + c1 l + c0 for a traceless N.
-  const double c2 = -0.5 * t2, c1 = -N2.cwiseProduct(N).sum() / 3, c0 = N.determinant();
+  const double c2 = -0.5 * t2, c1 = -8 * K.determinant(), c0 = N.determinant();
   // Start above the largest eigenvalue: sqrt(3/4 trace(N^2)) bounds it for a traceless N,
   // and so does the caller's bound, scaled like K and raised a little against rounding.
   double lambda = std::sqrt(0.75 * t2);
-  const double scaled_bound = trace_bound * std::ldexp(1., -std::ilogb(largest_entry)) * (1 + 1e-12);
+  const double scaled_bound = trace_bound * scale * (1 + 1e-12);
   if(scaled_bound >= 0 && scaled_bound < lambda)
     lambda = scaled_bound;
   double slope = 0;

@@ -192,7 +192,7 @@ public:
   void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int iterations) const
   {
-    refine(state, c, targets, x, iterations, [](int, double, const Point_matrix&) {});
+    refine(state, c, targets, x, iterations, No_observer());
   }
 
   /// As the other overloads, with at most `iterations` linear solves, and calls
@@ -217,10 +217,16 @@ public:
   void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int iterations, const Proximal_term& proximal) const
   {
-    minimise(state, c, targets, x, iterations, proximal, [](int, double, const Point_matrix&) {});
+    minimise(state, c, targets, x, iterations, proximal, No_observer());
   }
 
 private:
+  // The observer of the overloads without one: minimise() then skips the energy it would report.
+  struct No_observer
+  {
+    void operator()(int, double, const Point_matrix&) const {}
+  };
+
   template <class Observer>
   void minimise(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
                 Point_matrix& x, int iterations, const Proximal_term& proximal, Observer&& observer) const
@@ -250,8 +256,10 @@ private:
       return e;
     };
     double energy = objective(x);
-    const double constant =
-      state.m_all_movable ? 0. : intrinsic_energy(c, targets, x) - listed_energy(state, c, targets, x);
+    // The energy of the other residuals, for the observer (an evaluation of E on the whole mesh).
+    const double constant = state.m_all_movable || std::is_same<std::decay_t<Observer>, No_observer>::value
+                              ? 0.
+                              : intrinsic_energy(c, targets, x) - listed_energy(state, c, targets, x);
     double lambda = initial_damping, nu = 2;
     int solves = 0;
     bool assembled = false;

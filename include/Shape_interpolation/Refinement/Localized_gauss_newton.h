@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,15 +28,17 @@ namespace Shape_interpolation {
 namespace internal {
 
 /// The vertices of the `seed_fraction` of the residuals (edges, then interior edges, as
-/// `intrinsic_residuals()` orders them) of largest magnitude, at least one, and `rings`
-/// rings of their face neighbours, as flags per vertex. Ties in magnitude go to the smaller
-/// index.
+/// `intrinsic_residuals()` orders them) of largest magnitude, at least one and at most
+/// `largest_seeds`, and `rings` rings of their face neighbours, as flags per vertex. Ties in
+/// magnitude go to the smaller index.
 inline std::vector<bool> vertices_near_largest_residuals(const Triangle_connectivity& c,
                                                          const Eigen::VectorXd& residuals, double seed_fraction,
-                                                         int rings)
+                                                         int rings,
+                                                         std::size_t largest_seeds = std::numeric_limits<std::size_t>::max())
 {
   const std::size_t count = static_cast<std::size_t>(residuals.size());
-  const std::size_t seeds = (std::max)(std::size_t(1), static_cast<std::size_t>(std::ceil(seed_fraction * count)));
+  const std::size_t seeds = (std::max)(
+    std::size_t(1), (std::min)(largest_seeds, static_cast<std::size_t>(std::ceil(seed_fraction * count))));
   std::vector<int> order(count);
   for(std::size_t i = 0; i < count; ++i)
     order[i] = static_cast<int>(i);

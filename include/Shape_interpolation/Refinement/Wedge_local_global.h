@@ -44,8 +44,9 @@ namespace Shape_interpolation {
 ///
 /// One iteration: the local step gives every element the rotation R best aligning its rest
 /// edge vectors d onto the current ones e (Kabsch, `closest_rotation_maximizing_trace()` of
-/// their 3x3 covariance, its Newton iteration started from sum |d| |e|, which bounds the
-/// trace and is nearly reached when the element is nearly rigid); the global step minimises
+/// their 3x3 covariance, its Newton iteration started from sqrt(sum |d|^2 sum |e|^2), which
+/// bounds the trace and is nearly reached when the element is nearly rigid); the global
+/// step minimises
 /// sum_elements sum_element-edges (a, b) |(x_b - x_a) - R (p_b - p_a)|^2
 /// over the positions x. Every element edge has weight 1, so the matrix (a graph Laplacian
 /// whose entries count how many elements hold an edge) depends on the connectivity only and
@@ -65,7 +66,11 @@ namespace Shape_interpolation {
 /// does not move or turn the mesh.
 ///
 /// E is evaluated after every iteration; `refine()` stops early when E stops decreasing and
-/// returns the iterate of lowest E, the start included, so E never increases.
+/// returns the iterate of lowest E, the start included, so E never increases (the final
+/// rigid placement changes it by rounding only). With `Energy_checks::last_iteration`, E
+/// is evaluated only at the start and after the last iteration, which is kept if its E is
+/// lower: fewer evaluations (each costs about a third of an iteration) for callers that
+/// give few iterations from a good start.
 ///
 /// Thread safety: `refine()` only reads the `State` (the back-substitution reads the
 /// factorization and writes a buffer of its thread) and keeps its per-call buffers local,
@@ -94,6 +99,13 @@ public:
     std::vector<int> m_pinned; // per component
     int m_unknowns = 0;
     std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > m_solver;
+  };
+
+  /// When `refine()` evaluates E (see the class description).
+  enum class Energy_checks
+  {
+    every_iteration, ///< after every iteration, stopping when E stops decreasing
+    last_iteration   ///< at the start and after the last iteration only
   };
 
   /// A refinement of at most `iterations` local/global iterations per call.
@@ -216,9 +228,10 @@ public:
     refine(state, c, targets, x, m_iterations);
   }
 
-  /// As the other overload, with at most `iterations` iterations instead of `iterations()`.
+  /// As the other overload, with at most `iterations` iterations instead of `iterations()`,
+  /// and E evaluated as `checks` says.
   void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
-              Point_matrix& x, int iterations) const
+              Point_matrix& x, int iterations, Energy_checks checks = Energy_checks::every_iteration) const
   {
     if(state.m_vertices != c.number_of_vertices() || state.m_faces != c.number_of_faces() ||
        state.m_edges != c.number_of_edges())
@@ -232,23 +245,27 @@ public:
       return;
 
     const std::vector<internal::Rest_element_shape> rest = rest_shapes(state, targets);
-    const double start_energy = intrinsic_energy(c, targets, x);
-    double best_energy = start_energy, previous = start_energy;
+    double best_energy = intrinsic_energy(c, targets, x), previous = best_energy;
     Point_matrix current = x, best;
-    Eigen::Matrix<double, Eigen::Dynamic, 3> rhs(state.m_unknowns + 1, 3), solution(state.m_unknowns, 3);
+    Row_points rows = x;
+    Row_points rhs(state.m_unknowns + 1, 3);
+    Eigen::Matrix<double, Eigen::Dynamic, 3> solution(state.m_unknowns, 3);
     for(int it = 0; it < iterations; ++it)
     {
-      assemble_right_hand_side(state, rest, current, rhs);
+      assemble_right_hand_side(state, rest, rows, rhs);
       solution = rhs.topRows(state.m_unknowns);
       internal::solve_three_columns(*state.m_solver, solution);
       for(std::size_t v = 0; v < state.m_column.size(); ++v)
       {
         const int col = state.m_column[v];
         if(col == state.m_unknowns)
-          current.row(v).setZero();
+          rows.row(v).setZero();
         else if(col >= 0)
-          current.row(v) = solution.row(col);
+          rows.row(v) = solution.row(col);
       }
+      current = rows;
+      if(checks == Energy_checks::last_iteration && it + 1 < iterations)
+        continue;
       const double energy = intrinsic_energy(c, targets, current);
       if(energy < best_energy)
       {
@@ -261,9 +278,10 @@ public:
     }
     if(best.rows() == 0)
       return;
+    // A rigid motion per component leaves E as it is (up to rounding): best stays below
+    // the start.
     align_components(state, x, best);
-    if(intrinsic_energy(c, targets, best) <= start_energy)
-      x = best;
+    x.swap(best);
   }
 
   /// The rest wedge of the interior edge from i to j with target lengths `lengths` =
@@ -279,6 +297,10 @@ public:
   }
 
 private:
+  // Positions with the coordinates of a vertex next to each other in memory, for the local
+  // step's reads and writes by vertex.
+  typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Row_points;
+
   static std::vector<internal::Rest_element_shape> rest_shapes(const State& state, const Intrinsic_targets& targets)
   {
     std::vector<internal::Rest_element_shape> rest(state.m_elements.size());
@@ -298,7 +320,7 @@ private:
   // Local step (a rotation per element) fused with the assembly of the global step's
   // right-hand side; row m_unknowns collects the pinned vertices' terms and is dropped.
   static void assemble_right_hand_side(const State& state, const std::vector<internal::Rest_element_shape>& rest,
-                                       const Point_matrix& x, Eigen::Matrix<double, Eigen::Dynamic, 3>& rhs)
+                                       const Row_points& x, Row_points& rhs)
   {
     rhs.setZero();
     Eigen::Vector3d d[5], e[5];
@@ -308,15 +330,17 @@ private:
       const int ne = el.number_of_edges();
       internal::rest_edge_vectors(rest[k], d);
       Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-      double trace_bound = 0; // sum |d| |e| >= trace(R covariance) for every rotation R
+      double dd = 0, ee = 0;
       for(int q = 0; q < ne; ++q)
       {
         e[q] = (x.row(el.vertices[internal::element_edge_ends[q][1]]) -
                 x.row(el.vertices[internal::element_edge_ends[q][0]])).transpose();
         covariance.noalias() += d[q] * e[q].transpose();
-        trace_bound += std::sqrt(d[q].squaredNorm() * e[q].squaredNorm());
+        dd += d[q].squaredNorm();
+        ee += e[q].squaredNorm();
       }
-      const Eigen::Matrix3d R = internal::closest_rotation_from_trace_bound(covariance, trace_bound);
+      // sqrt(sum |d|^2 sum |e|^2) >= sum |d| |e| >= trace(R covariance) for every rotation R
+      const Eigen::Matrix3d R = internal::closest_rotation_from_trace_bound(covariance, std::sqrt(dd * ee));
       for(int q = 0; q < ne; ++q)
       {
         const Eigen::RowVector3d v = (R * d[q]).transpose();
