@@ -568,6 +568,39 @@ BOOST_AUTO_TEST_CASE(fixed_vertices_stay)
   BOOST_CHECK_THROW(refinement.prepare(c, std::vector<bool>(n - 1, true)), SI::Invalid_input);
 }
 
+// The seed residuals of the movable set: the largest ones, as many as the fraction asks
+// but at most the limit, with their vertices and rings of neighbours.
+BOOST_AUTO_TEST_CASE(seeds_of_the_movable_vertices)
+{
+  const Interpolation interp = unrefined(torus_pair(0.1, 0.4));
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const std::size_t edges = c.number_of_edges();
+  const Eigen::Index count = static_cast<Eigen::Index>(edges + c.interior_edges().size());
+  auto movable_count = [&](const Eigen::VectorXd& r, double fraction, int rings, std::size_t limit) {
+    const std::vector<bool> m = SI::internal::vertices_near_largest_residuals(c, r, fraction, rings, limit);
+    return static_cast<std::size_t>(std::count(m.begin(), m.end(), true));
+  };
+  // One residual stands out: edge 0 (its 2 vertices), then interior edge 0 (its 4).
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(count);
+  r[0] = 2;
+  r[static_cast<Eigen::Index>(edges)] = -1;
+  BOOST_TEST(movable_count(r, 0, 0, 1000) == 2u); // at least one seed
+  BOOST_TEST(movable_count(r, 1, 0, 1) == 2u);    // at most the limit
+  const Eigen::VectorXd ranked = Eigen::VectorXd::LinSpaced(count, static_cast<double>(count), 1.);
+  for(std::size_t limit : {1, 5, 40})
+  {
+    const std::vector<bool> m = SI::internal::vertices_near_largest_residuals(c, ranked, 1, 0, limit);
+    // The seeds are edges 0 .. limit - 1, the largest residuals.
+    std::vector<bool> expected(c.number_of_vertices(), false);
+    for(std::size_t e = 0; e < limit; ++e)
+      for(int v : c.edge(static_cast<int>(e)))
+        expected[static_cast<std::size_t>(v)] = true;
+    BOOST_TEST((m == expected), "limit " << limit);
+  }
+  // A ring adds the faces around the seeds' vertices.
+  BOOST_TEST(movable_count(r, 0, 1, 1000) > 2u);
+}
+
 // The rounds never increase the energy, are deterministic, and repair a local defect of
 // the optimum as far as Gauss-Newton on the whole mesh does.
 BOOST_AUTO_TEST_CASE(rounds_repair_local_defects)

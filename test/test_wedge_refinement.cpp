@@ -283,6 +283,47 @@ BOOST_AUTO_TEST_CASE(energy_never_increases)
 }
 
 // ---------------------------------------------------------------------------------------
+// Energy_checks::last_iteration: E evaluated at the start and after the last iteration
+
+BOOST_AUTO_TEST_CASE(energy_checked_after_the_last_iteration)
+{
+  typedef Refinement::Energy_checks Checks;
+  const Interpolation interp = unrefined(torus_pair());
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const SI::Intrinsic_targets t = interp.targets(half);
+  const Refinement r;
+  const Refinement::State state = r.prepare(c);
+  const Point_matrix start = with_noise(interp.interpolate(half), 0.01, 7);
+  const double e0 = SI::intrinsic_energy(c, t, start);
+
+  // One iteration: the same either way.
+  Point_matrix every = start, last = start;
+  r.refine(state, c, t, every, 1, Checks::every_iteration);
+  r.refine(state, c, t, last, 1, Checks::last_iteration);
+  BOOST_TEST((every == last));
+
+  // Four iterations keep the fourth iterate: the E of four single iterations in a row (each
+  // placed rigidly onto its start, which leaves E as it is), all of which lower E here.
+  last = start;
+  r.refine(state, c, t, last, 4, Checks::last_iteration);
+  Point_matrix chained = start;
+  double previous = e0;
+  for(int k = 0; k < 4; ++k)
+  {
+    r.refine(state, c, t, chained, 1, Checks::last_iteration);
+    const double e = SI::intrinsic_energy(c, t, chained);
+    BOOST_TEST_REQUIRE(e < previous, "iteration " << k + 1 << ": E " << previous << " -> " << e);
+    previous = e;
+  }
+  const double e_last = SI::intrinsic_energy(c, t, last);
+  BOOST_TEST(last.allFinite());
+  BOOST_TEST(e_last < e0);
+  BOOST_TEST(std::abs(e_last - previous) <= 1e-9 * previous, "E " << e_last << " against " << previous);
+  check_not_moved(last, start, all_vertices(c.number_of_vertices()), 1e-6);
+  BOOST_TEST_MESSAGE("tori t=0.5 with noise, 4 iterations checked after the last: E " << e0 << " -> " << e_last);
+}
+
+// ---------------------------------------------------------------------------------------
 // Compatible targets: the minimum E = 0 is reached
 
 BOOST_AUTO_TEST_CASE(real_embedding_is_recovered)
