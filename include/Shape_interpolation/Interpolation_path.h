@@ -232,11 +232,11 @@ struct Path_timings
 ///    samples before it and is corrected by `continuation_iterations` iterations of the wedge
 ///    refinement (`Wedge_local_global_refinement`, whose matrix is factored once, E checked
 ///    after the last iteration only: `Energy_checks::last_iteration`): a local descent that
-///    stays in the basin of its start. The first step, which has no secant,
-///    starts from the anchor moved `first_step_hierarchy_share` of the way towards the
-///    hierarchy's frame (`Multiscale_interpolation::unrefined_frame()`, rigidly fitted onto
-///    the anchor): from the anchor alone, the continuation lags behind the motion for several
-///    steps, which shows as an ease-in of its speed.
+///    stays in the basin of its start. The first step, which has no secant, starts from the
+///    anchor moved `first_step_hierarchy_share` of the way towards the hierarchy's frame
+///    (`Multiscale_interpolation::unrefined_frame()`, rigidly fitted onto the anchor): from
+///    the anchor alone, the continuation lags behind the motion for several steps, which
+///    shows as an ease-in of its speed.
 /// 3. **One branch between two anchors.** Between two anchors there are two continuations,
 ///    one from each. Where both reach the same minima they agree; where they do not, the
 ///    result is a blend (1 - b_i) F_i + b_i G_i of the two (rigidly placed) continuations
@@ -258,12 +258,13 @@ struct Path_timings
 ///    minima, where the hierarchy, which registers whole patches, has no such lag. So the
 ///    hierarchy's frame (`Multiscale_interpolation::unrefined_frame()`) at the sample of
 ///    largest energy, corrected by `hierarchy_iterations` wedge iterations (E checked after
-///    every iteration), is compared with that sample. When its energy is below `hierarchy_energy_ratio`
-///    times the sample's, every sample that is not an anchor gets the hierarchy's frame,
-///    corrected alike, instead, but only if those frames have the lower mean energy and
-///    step ratios (`step_ratios()` after rigid fits of each frame onto the one before) no
-///    larger than the continuation's, or within `smooth_rms_step_ratio` and
-///    `smooth_largest_step_ratio`: one branch or the other for the whole path, never a mix.
+///    every iteration), is compared with that sample. When its energy is below
+///    `hierarchy_energy_ratio` times the sample's, every sample that is not an anchor gets
+///    the hierarchy's frame, corrected alike, instead, but only if those frames have the
+///    lower mean energy and step ratios (`step_ratios()` after rigid fits of each frame onto
+///    the one before) no larger than the continuation's, or within `smooth_rms_step_ratio`
+///    and `smooth_largest_step_ratio`: one branch or the other for the whole path, never a
+///    mix.
 ///    On the poses of real animals (lion, horse, elephant) the hierarchy's frames pop and
 ///    the check keeps the continuation.
 /// 5. **Polish.** The wedge corrector leaves the energy above the minima where the blended
@@ -642,8 +643,9 @@ private:
     if(largest.size() == 0)
       return;
     const Gauss_newton_refinement gauss_newton(m_polish_solves, Gauss_newton_refinement::default_tolerance);
-    const Gauss_newton_refinement::State state = gauss_newton.prepare(
-      c, internal::vertices_near_largest_residuals(c, largest, polish_seed_fraction, polish_rings, polish_largest_seeds));
+    const std::vector<bool> movable =
+      internal::vertices_near_largest_residuals(c, largest, polish_seed_fraction, polish_rings, polish_largest_seeds);
+    const Gauss_newton_refinement::State state = gauss_newton.prepare(c, movable);
     std::vector<Point_matrix> correction(n);
     for(std::size_t i = 0; i < n; ++i)
     {

@@ -31,10 +31,9 @@ namespace internal {
 /// `intrinsic_residuals()` orders them) of largest magnitude, at least one and at most
 /// `largest_seeds`, and `rings` rings of their face neighbours, as flags per vertex. Ties in
 /// magnitude go to the smaller index.
-inline std::vector<bool> vertices_near_largest_residuals(const Triangle_connectivity& c,
-                                                         const Eigen::VectorXd& residuals, double seed_fraction,
-                                                         int rings,
-                                                         std::size_t largest_seeds = std::numeric_limits<std::size_t>::max())
+inline std::vector<bool> vertices_near_largest_residuals(
+  const Triangle_connectivity& c, const Eigen::VectorXd& residuals, double seed_fraction, int rings,
+  std::size_t largest_seeds = std::numeric_limits<std::size_t>::max())
 {
   const std::size_t count = static_cast<std::size_t>(residuals.size());
   const std::size_t seeds = (std::max)(

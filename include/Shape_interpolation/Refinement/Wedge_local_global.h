@@ -45,9 +45,8 @@ namespace Shape_interpolation {
 /// One iteration: the local step gives every element the rotation R best aligning its rest
 /// edge vectors d onto the current ones e (Kabsch, `closest_rotation_maximizing_trace()` of
 /// their 3x3 covariance, its Newton iteration started from sqrt(sum |d|^2 sum |e|^2), which
-/// bounds the trace and is nearly reached when the element is nearly rigid); the global
-/// step minimises
-/// sum_elements sum_element-edges (a, b) |(x_b - x_a) - R (p_b - p_a)|^2
+/// bounds the trace and is nearly reached when the element is nearly rigid); the global step
+/// minimises sum_elements sum_element-edges (a, b) |(x_b - x_a) - R (p_b - p_a)|^2
 /// over the positions x. Every element edge has weight 1, so the matrix (a graph Laplacian
 /// whose entries count how many elements hold an edge) depends on the connectivity only and
 /// `prepare()` factors it once (Eigen `SimplicialLDLT`); an iteration then costs one
