@@ -9,11 +9,11 @@
 
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/IO/Read_pose.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
 
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/subdivision_method_3.h>
@@ -60,20 +60,14 @@ struct Named_pair
 /// The default tube wound into a 3-turn helix.
 inline Named_pair tube_helix_pair()
 {
-  Named_pair pair{"tube-helix", std::vector<Mesh>(2)};
-  Shape_interpolation::Tube_parameters p;
-  Shape_interpolation::make_tube(pair.poses[0], p);
-  p.helix_turns = 3;
-  Shape_interpolation::make_tube(pair.poses[1], p);
-  return pair;
+  return Named_pair{"tube-helix", Shape_interpolation::tube_and_helix<Mesh>()};
 }
 
-/// Reads one mesh. \throws Shape_interpolation::Invalid_input if unreadable.
+/// Reads one mesh (`Shape_interpolation::read_pose()`).
 inline Mesh read_mesh(const std::string& file)
 {
   Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(file, mesh))
-    throw Shape_interpolation::Invalid_input(file + ": cannot be read");
+  Shape_interpolation::read_pose(file, mesh);
   return mesh;
 }
 

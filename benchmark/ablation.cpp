@@ -17,6 +17,7 @@
 // (default 5), one thread. Writes a Markdown table (stdout, or FILE) and a CSV.
 
 #include "Benchmark_inputs.h"
+#include "Command_line.h"
 
 #include <Shape_interpolation/Blending/Edge_least_squares.h>
 #include <Shape_interpolation/Blending/Length_preserving.h>
@@ -36,6 +37,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace SI = Shape_interpolation;
@@ -59,18 +61,27 @@ struct Settings
   int frames = 5;
 };
 
-template <class Registration, class Blending, class Solver>
+// The parameters of a row: the registration gets those of its own that it reads.
+template <class Registration>
+auto row_parameters(const Row& row)
+{
+  const auto common = SIP::refinement(SI::Refinement_method::None).patches_per_node(row.m);
+  if constexpr(std::is_same<Registration, SI::Williams_bennamoun_registration>::value)
+    return common.registration_sweeps(row.sweeps).registration_start(
+      row.start == "identity" ? SI::Registration_start::Identity : SI::Registration_start::Spanning_tree);
+  else if constexpr(std::is_same<Registration, SI::Alternating_procrustes_registration>::value)
+    return common.registration_sweeps(row.sweeps);
+  else
+    return common;
+}
+
+template <class Registration, class Blending>
 Row measure(const benchmark::Named_pair& pair, const Settings& settings, Row row)
 {
   const std::vector<double> w{1 - settings.t, settings.t};
-  const SI::Registration_start start =
-    row.start == "identity" ? SI::Registration_start::Identity : SI::Registration_start::Spanning_tree;
   SI::internal::Stopwatch clock;
-  const SI::Multiscale_interpolation<Mesh, Registration, Blending, Solver> interpolation(
-    pair.poses, SIP::refinement(SI::Refinement_method::None)
-                  .patches_per_node(row.m)
-                  .registration_sweeps(row.sweeps)
-                  .registration_start(start));
+  const SI::Multiscale_interpolation<Mesh, Registration, Blending> interpolation(pair.poses,
+                                                                                row_parameters<Registration>(row));
   row.preprocessing_ms = clock.lap();
   std::vector<double> totals;
   SI::Point_matrix x;
@@ -104,11 +115,11 @@ template <class Registration>
 void all_blendings(const benchmark::Named_pair& pair, const Settings& s, const std::string& name, int sweeps,
                    std::vector<Row>& rows)
 {
-  rows.push_back(measure<Registration, SI::Length_preserving_blending<Ldlt>, Ldlt>(
+  rows.push_back(measure<Registration, SI::Length_preserving_blending<Ldlt>>(
     pair, s, with("policies", name, "length-preserving (eq. 3)", 6, sweeps)));
-  rows.push_back(measure<Registration, SI::Edge_least_squares_blending<Ldlt>, Ldlt>(
+  rows.push_back(measure<Registration, SI::Edge_least_squares_blending<Ldlt>>(
     pair, s, with("policies", name, "edge least squares (eq. 1)", 6, sweeps)));
-  rows.push_back(measure<Registration, SI::Vertex_averaging_blending, Ldlt>(
+  rows.push_back(measure<Registration, SI::Vertex_averaging_blending>(
     pair, s, with("policies", name, "vertex averaging", 6, sweeps)));
 }
 
@@ -116,20 +127,20 @@ void run_pair(const benchmark::Named_pair& pair, const Settings& s, std::vector<
 {
   typedef SI::Williams_bennamoun_registration Wb;
   typedef SI::Length_preserving_blending<Ldlt> Eq3;
-  measure<Wb, Eq3, Ldlt>(pair, s, with("warm-up", "", "", 6, 4)); // first runs pay page faults: discarded
+  measure<Wb, Eq3>(pair, s, with("warm-up", "", "", 6, 4)); // first runs pay page faults: discarded
   all_blendings<Wb>(pair, s, "Williams-Bennamoun", 4, rows);
   all_blendings<SI::Sequential_procrustes_registration>(pair, s, "sequential Procrustes", 0, rows);
   all_blendings<SI::Alternating_procrustes_registration>(pair, s, "alternating Procrustes", 4, rows);
   for(int m : {4, 6, 8, 10})
-    rows.push_back(measure<Wb, Eq3, Ldlt>(pair, s, with("m", "Williams-Bennamoun", "length-preserving (eq. 3)", m, 4)));
+    rows.push_back(measure<Wb, Eq3>(pair, s, with("m", "Williams-Bennamoun", "length-preserving (eq. 3)", m, 4)));
   for(const char* start : {"spanning-tree", "identity"})
     for(int sweeps : {1, 2, 4, 8, 16})
       rows.push_back(
-        measure<Wb, Eq3, Ldlt>(pair, s, with("sweeps", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, sweeps, start)));
-  rows.push_back(measure<Wb, Eq3, Ldlt>(pair, s, with("solver", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, 4)));
+        measure<Wb, Eq3>(pair, s, with("sweeps", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, sweeps, start)));
+  rows.push_back(measure<Wb, Eq3>(pair, s, with("solver", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, 4)));
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
   typedef SI::Cholmod_solver_traits Cholmod;
-  rows.push_back(measure<Wb, SI::Length_preserving_blending<Cholmod>, Cholmod>(
+  rows.push_back(measure<Wb, SI::Length_preserving_blending<Cholmod>>(
     pair, s, with("solver", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, 4, "spanning-tree", "CHOLMOD supernodal")));
 #endif
 }
@@ -200,8 +211,7 @@ int main(int argc, char** argv)
     else
       pairs.push_back(a);
   }
-  try
-  {
+  return command_line::guarded_main("ablation", [&]() -> int {
     std::vector<Row> rows;
     run_pair(benchmark::tube_helix_pair(), settings, rows);
     std::cerr << "ablation: tube-helix done" << std::endl;
@@ -217,11 +227,6 @@ int main(int argc, char** argv)
       std::ofstream(markdown_file) << table;
     if(!csv_file.empty())
       std::ofstream(csv_file) << csv(rows);
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "ablation: error: " << e.what() << std::endl;
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -18,6 +18,7 @@
 // leaf_faces (default 0: leaves of fewer than M faces).
 
 #include "Benchmark_inputs.h"
+#include "Command_line.h"
 
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
@@ -146,8 +147,7 @@ int main(int argc, char** argv)
   std::printf("| pair | method | edge p99 %% | p99.9 %% | max %% | dihedral p99 deg | p99.9 deg | max deg | volume %% "
               "| E | preprocessing ms (split + factor) | frame ms | non-finite |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  try
-  {
+  return command_line::guarded_main("fidelity_benchmark", [&]() -> int {
     const benchmark::Named_pair tube = benchmark::tube_helix_pair();
     run(tube.name, tube.poses, t, frames, hierarchy, configurations, write_dir);
     for(const std::string& spec : pairs)
@@ -155,11 +155,6 @@ int main(int argc, char** argv)
       const benchmark::Named_pair pair = benchmark::read_pair(spec);
       run(pair.name, pair.poses, t, frames, hierarchy, configurations, write_dir);
     }
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "fidelity_benchmark: error: " << e.what() << std::endl;
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -15,6 +15,9 @@
 // --t T gives two poses the weights (1 - T, T) (default 0.5); --iterations caps the number
 // of linear solves (default 1000); --seed is the hierarchy's random seed (default 0).
 
+#include "Command_line.h"
+
+#include <Shape_interpolation/IO/Read_pose.h>
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
@@ -121,8 +124,7 @@ void run(const Options& o)
 {
   std::vector<Mesh> poses(o.poses.size());
   for(std::size_t p = 0; p < poses.size(); ++p)
-    if(!CGAL::IO::read_polygon_mesh(o.poses[p], poses[p]))
-      throw SI::Invalid_input(o.poses[p] + ": cannot be read as a polygon mesh");
+    SI::read_pose(o.poses[p], poses[p]);
 
   SI::internal::Stopwatch clock;
   const SI::Multiscale_interpolation<Mesh> interpolation(
@@ -142,9 +144,10 @@ void run(const Options& o)
   if(from_file)
   {
     Mesh start;
-    if(!CGAL::IO::read_polygon_mesh(o.start, start) || num_vertices(start) != c.number_of_vertices())
-      throw SI::Invalid_input(o.start + ": cannot be read as a mesh of " + std::to_string(c.number_of_vertices()) +
-                              " vertices");
+    SI::read_pose(o.start, start);
+    if(num_vertices(start) != c.number_of_vertices())
+      throw SI::Invalid_input(o.start + ": has " + std::to_string(num_vertices(start)) + " vertices, the poses " +
+                              std::to_string(c.number_of_vertices()));
     for(Mesh::Vertex_index v : vertices(start))
       x.row(v.idx()) << start.point(v).x(), start.point(v).y(), start.point(v).z();
   }
@@ -203,14 +206,8 @@ void run(const Options& o)
 
 int main(int argc, char** argv)
 {
-  try
-  {
+  return command_line::guarded_main("intrinsic_floor", [&]() -> int {
     run(parse(argc, argv));
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "intrinsic_floor: error: " << e.what() << std::endl;
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

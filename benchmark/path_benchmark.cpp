@@ -30,6 +30,7 @@
 // writes the path's frames as DIR/NAME_%d.obj (for an outside check of the ratios).
 
 #include "Benchmark_inputs.h"
+#include "Command_line.h"
 #include "Deformation_gradient_peer.h"
 
 #include <Shape_interpolation/Interpolation_path.h>
@@ -161,8 +162,7 @@ void run(const benchmark::Named_pair& pair, int frames, double t0, double t1, st
 
 int main(int argc, char** argv)
 {
-  try
-  {
+  return command_line::guarded_main("path_benchmark", [&]() -> int {
     int frames = 41;
     double t0 = 0, t1 = 1;
     std::size_t samples = SI::Interpolation_path<Interpolation>::default_samples;
@@ -208,10 +208,5 @@ int main(int argc, char** argv)
       run(pair, frames, t0, t1, samples, polish, independent, write_dir);
     }
     return 0;
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "path_benchmark: error: " << e.what() << std::endl;
-    return 1;
-  }
+  });
 }

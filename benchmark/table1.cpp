@@ -27,6 +27,7 @@
 // hierarchy only) and the peers, as CSV (plotted by benchmark/plot_envelopes.py).
 
 #include "Benchmark_inputs.h"
+#include "Command_line.h"
 #include "Deformation_gradient_peer.h"
 
 #include <Shape_interpolation/Metrics.h>
@@ -130,14 +131,14 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
     {
       SI::Frame_timings timings;
       interpolation.interpolate(frame_weights(f), &timings);
-      interp.push_back(timings.interpolation_ms);
+      interp.push_back(timings.targets_and_leaves_ms);
       reg.push_back(timings.registration_ms);
       blend.push_back(timings.blending_ms);
       refine.push_back(timings.refinement_ms);
       total.push_back(timings.total_ms);
   }
   row.peak_mib = peak_resident_mib();
-  row.frame.interpolation_ms = benchmark::median(interp);
+  row.frame.targets_and_leaves_ms = benchmark::median(interp);
   row.frame.registration_ms = benchmark::median(reg);
   row.frame.blending_ms = benchmark::median(blend);
   row.frame.refinement_ms = benchmark::median(refine);
@@ -184,7 +185,7 @@ std::string markdown(const std::vector<Timing_row>& rows, SI::Refinement_method 
                   "| %s | %zu | %zu | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f, %.0f | %.2f | %.1f (%.0f) | %.1f "
                   "| %.0f, %.1f, %.1f |\n",
                   r.mesh.c_str(), r.vertices, r.faces, r.preprocessing.splitting_ms, r.preprocessing.factorizing_ms,
-                  r.frame.interpolation_ms, r.frame.registration_ms, r.frame.blending_ms, r.frame.refinement_ms,
+                  r.frame.targets_and_leaves_ms, r.frame.registration_ms, r.frame.blending_ms, r.frame.refinement_ms,
                   r.frame.total_ms, r.peak_preprocessing_mib, r.peak_mib, r.linear_ms, r.dg_ms, r.dg_preprocessing_ms, r.frame.total_ms / r.dg_ms,
                   r.parallel_preprocessing_ms, r.parallel_frame_ms, r.parallel_batch_ms);
     out << buffer;
@@ -204,7 +205,7 @@ std::string json(const std::vector<Timing_row>& rows, SI::Refinement_method meth
     out << (i ? ", " : "") << "{\"mesh\": \"" << r.mesh << "\", \"vertices\": " << r.vertices
         << ", \"faces\": " << r.faces << ", \"splitting_ms\": " << r.preprocessing.splitting_ms
         << ", \"factorizing_ms\": " << r.preprocessing.factorizing_ms
-        << ", \"interpolation_ms\": " << r.frame.interpolation_ms << ", \"registration_ms\": " << r.frame.registration_ms
+        << ", \"targets_and_leaves_ms\": " << r.frame.targets_and_leaves_ms << ", \"registration_ms\": " << r.frame.registration_ms
         << ", \"blending_ms\": " << r.frame.blending_ms << ", \"refinement_ms\": " << r.frame.refinement_ms
         << ", \"frame_ms\": " << r.frame.total_ms << ", \"peak_preprocessing_mib\": " << r.peak_preprocessing_mib
         << ", \"peak_frames_mib\": " << r.peak_mib
@@ -306,8 +307,7 @@ int main(int argc, char** argv)
   SI::Refinement_method method = SI::Refinement_method::None;
   std::string json_file, markdown_file, horse_dir, envelope_file;
   std::vector<std::string> pairs;
-  try
-  {
+  return command_line::guarded_main("table1", [&]() -> int {
     for(int i = 1; i < argc; ++i)
     {
       const std::string a = argv[i];
@@ -359,11 +359,6 @@ int main(int argc, char** argv)
     write_or_print(markdown_file, text);
     if(!json_file.empty())
       std::ofstream(json_file) << json(rows, method, hierarchy);
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "table1: error: " << e.what() << std::endl;
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -19,7 +19,12 @@ set(SHAPE_INTERPOLATION_DOC_WARNINGS ${CMAKE_CURRENT_BINARY_DIR}/doxygen_warning
 get_filename_component(SHAPE_INTERPOLATION_DOT_DIR "${DOXYGEN_DOT_EXECUTABLE}" DIRECTORY)
 configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
 
+# The include graph by floor is generated from the headers at every build of the manual.
 add_custom_target(doc
+  COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+          -DDATA_FLOW=${CMAKE_CURRENT_SOURCE_DIR}/data_flow.dot
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/include_graph.dot
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/include_graph.cmake
   COMMAND ${CMAKE_COMMAND} -DDOXYGEN_EXECUTABLE=${DOXYGEN_EXECUTABLE}
           -DDOXYFILE=${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
           -DWARN_LOGFILE=${SHAPE_INTERPOLATION_DOC_WARNINGS}

@@ -1,15 +1,20 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 //
-// Option parsing shared by the command-line programs of examples/: a usage error type and
-// strict number parsing (the whole text must be a finite number).
+// Option parsing shared by the command-line programs of examples/: a usage error type, a
+// cursor over the arguments, strict number parsing (the whole text must be a finite number)
+// and comma-separated lists.
 
 #ifndef SHAPE_INTERPOLATION_EXAMPLES_COMMAND_LINE_H
 #define SHAPE_INTERPOLATION_EXAMPLES_COMMAND_LINE_H
 
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace command_line {
 
@@ -18,6 +23,64 @@ struct Usage_error : std::runtime_error
 {
   using std::runtime_error::runtime_error;
 };
+
+/// The arguments argv[1], ..., argv[argc - 1], one at a time:
+/// `for(Arguments args(argc, argv, usage); args.next();)` visits them; `-h` and `--help`
+/// print `usage` and exit with 0.
+class Arguments
+{
+public:
+  Arguments(int argc, char** argv, const char* usage) : m_argc(argc), m_argv(argv), m_usage(usage) {}
+
+  /// Moves to the next argument; false after the last.
+  bool next()
+  {
+    if(++m_index >= m_argc)
+      return false;
+    m_current = m_argv[m_index];
+    if(m_current == "-h" || m_current == "--help")
+    {
+      std::cout << m_usage;
+      std::exit(0);
+    }
+    return true;
+  }
+
+  /// The current argument.
+  const std::string& current() const { return m_current; }
+
+  /// Whether the current argument looks like an option (a '-' and more).
+  bool is_option() const { return m_current.size() > 1 && m_current[0] == '-'; }
+
+  /// The next argument, as the value of the current option.
+  /// \throws Usage_error if there is none.
+  std::string value()
+  {
+    if(m_index + 1 >= m_argc)
+      throw Usage_error(m_current + " needs a value");
+    return m_argv[++m_index];
+  }
+
+private:
+  int m_argc;
+  char** m_argv;
+  const char* m_usage;
+  int m_index = 0;
+  std::string m_current;
+};
+
+/// The comma-separated items of `text` (a trailing comma gives a last, empty item).
+inline std::vector<std::string> split_list(const std::string& text)
+{
+  std::vector<std::string> items;
+  std::stringstream ss(text);
+  std::string item;
+  while(std::getline(ss, item, ','))
+    items.push_back(item);
+  if(!text.empty() && text.back() == ',')
+    items.push_back("");
+  return items;
+}
 
 /// The value of `text`, which must be a finite number and nothing else.
 /// \throws Usage_error naming `option` otherwise.
@@ -47,6 +110,31 @@ inline long parse_integer(const std::string& option, const std::string& text, lo
     throw Usage_error(option + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
                       "], got '" + text + "'");
   return static_cast<long>(v);
+}
+
+/// The `main` of a program: runs `body()`, which returns the exit status, and reports what
+/// it throws as one line "PROGRAM: error: WHAT" on the standard error: a `Usage_error`
+/// followed by `after_usage_error` (e.g. the usage text), with status 2; any other
+/// exception with status 1.
+template <class Body>
+int guarded_main(const char* program, Body&& body, const std::string& after_usage_error = std::string())
+{
+  try
+  {
+    return body();
+  }
+  catch(const Usage_error& e)
+  {
+    std::cerr << program << ": error: " << e.what() << after_usage_error;
+    if(after_usage_error.empty() || after_usage_error.back() != '\n')
+      std::cerr << std::endl;
+    return 2;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << program << ": error: " << e.what() << std::endl;
+    return 1;
+  }
 }
 
 } // namespace command_line

@@ -14,7 +14,10 @@
 // at the tube's start. It writes DIR/scaled_T.obj for t = 0.25, 0.5, 0.75, 1 and prints
 // how much the region's edges grew against the requested factor, and the rest's errors.
 
+#include "Command_line.h"
+
 #include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/IO/Read_pose.h>
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
@@ -99,15 +102,11 @@ int run(const Options& o)
   std::vector<Mesh> poses(2);
   if(o.files.empty())
   {
-    SI::Tube_parameters p;
-    SI::make_tube(poses[0], p);
-    p.helix_turns = 0.5;
-    SI::make_tube(poses[1], p);
+    poses = SI::tube_and_helix<Mesh>(SI::Tube_parameters(), 0.5);
   }
   else
     for(int k = 0; k < 2; ++k)
-      if(!CGAL::IO::read_polygon_mesh(o.files[k], poses[k]))
-        throw std::runtime_error("cannot read " + o.files[k]);
+      SI::read_pose(o.files[k], poses[k]);
 
   // Per vertex of pose 1: 1 within the radius, fading smoothly to 0 at (1 + falloff) radius.
   const Mesh& mesh = poses[0];
@@ -145,8 +144,7 @@ int run(const Options& o)
 int main(int argc, char** argv)
 {
   Options o;
-  try
-  {
+  return command_line::guarded_main("constrained_scaling", [&]() -> int {
     for(int a = 1; a < argc; ++a)
     {
       const std::string arg = argv[a];
@@ -169,10 +167,5 @@ int main(int argc, char** argv)
     if(!(o.radius > 0) || !(o.falloff >= 0))
       throw std::runtime_error("--radius must be positive and --falloff at least 0");
     return run(o);
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "constrained_scaling: error: " << e.what() << std::endl;
-    return 1;
-  }
+  });
 }

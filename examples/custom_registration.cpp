@@ -10,13 +10,15 @@
 // It prints, for each registration, the intrinsic errors of the frame at t = 0.5 (hierarchy
 // only, no refinement) and the time per frame.
 
+#include "Command_line.h"
+
 #include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/IO/Read_pose.h>
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Registration/Sequential_procrustes.h>
 
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -114,34 +116,21 @@ int main(int argc, char** argv)
   if(argc == 3)
   {
     for(int k = 0; k < 2; ++k)
-      if(!CGAL::IO::read_polygon_mesh(argv[k + 1], poses[k]))
-      {
-        std::cerr << "custom_registration: cannot read " << argv[k + 1] << std::endl;
-        return 1;
-      }
+      SI::read_pose(argv[k + 1], poses[k]);
   }
   else if(argc == 1)
   {
-    SI::Tube_parameters p;
-    SI::make_tube(poses[0], p);
-    p.helix_turns = 3;
-    SI::make_tube(poses[1], p);
+    poses = SI::tube_and_helix<Mesh>();
   }
   else
   {
     std::cerr << "usage: custom_registration [A.off B.off]" << std::endl;
     return 2;
   }
-  try
-  {
+  return command_line::guarded_main("custom_registration", [&]() -> int {
     report<SI::Williams_bennamoun_registration>("Williams-Bennamoun", poses);
     report<SI::Sequential_procrustes_registration>("sequential Procrustes", poses);
     report<Incremental_registration>("incremental (custom)", poses);
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "custom_registration: error: " << e.what() << std::endl;
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

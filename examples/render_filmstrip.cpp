@@ -97,43 +97,21 @@ struct Image
   std::vector<unsigned char> rgb; // top row first
 };
 
-std::vector<std::string> split(const std::string& text)
-{
-  std::vector<std::string> items;
-  std::stringstream ss(text);
-  std::string item;
-  while(std::getline(ss, item, ','))
-    items.push_back(item);
-  if(!text.empty() && text.back() == ',')
-    items.push_back("");
-  return items;
-}
-
 Options parse(int argc, char** argv)
 {
   Options o;
-  auto value = [&](int& i) -> std::string {
-    if(i + 1 >= argc)
-      throw Usage_error(std::string(argv[i]) + " needs a value");
-    return argv[++i];
-  };
-  for(int i = 1; i < argc; ++i)
+  for(command_line::Arguments args(argc, argv, usage); args.next();)
   {
-    const std::string a = argv[i];
-    if(a == "-h" || a == "--help")
-    {
-      std::cout << usage;
-      std::exit(0);
-    }
-    else if(a == "--width")
-      o.width = static_cast<int>(parse_integer(a, value(i), 16, 2048));
+    const std::string& a = args.current();
+    if(a == "--width")
+      o.width = static_cast<int>(parse_integer(a, args.value(), 16, 2048));
     else if(a == "--height")
-      o.height = static_cast<int>(parse_integer(a, value(i), 16, 2048));
+      o.height = static_cast<int>(parse_integer(a, args.value(), 16, 2048));
     else if(a == "--columns")
-      o.columns = static_cast<int>(parse_integer(a, value(i), 1, 1000));
+      o.columns = static_cast<int>(parse_integer(a, args.value(), 1, 1000));
     else if(a == "--view")
     {
-      const std::vector<std::string> angles = split(value(i));
+      const std::vector<std::string> angles = command_line::split_list(args.value());
       if(angles.size() != 2)
         throw Usage_error("--view expects AZIMUTH,ELEVATION in degrees");
       o.azimuth = parse_number(a, angles[0]);
@@ -143,7 +121,7 @@ Options parse(int argc, char** argv)
     }
     else if(a == "--up")
     {
-      const std::string axis = value(i);
+      const std::string axis = args.value();
       if(axis != "x" && axis != "y" && axis != "z")
         throw Usage_error("--up expects x, y or z, got '" + axis + "'");
       o.up_axis = axis[0] - 'x';
@@ -151,10 +129,10 @@ Options parse(int argc, char** argv)
     else if(a == "--ortho")
       o.orthographic = true;
     else if(a == "--labels")
-      o.labels = split(value(i));
+      o.labels = command_line::split_list(args.value());
     else if(a == "-o")
-      o.output = value(i);
-    else if(a.size() > 1 && a[0] == '-')
+      o.output = args.value();
+    else if(args.is_option())
       throw Usage_error("unknown option " + a);
     else
       o.meshes.push_back(a);
@@ -530,18 +508,5 @@ int run(const Options& o)
 
 int main(int argc, char** argv)
 {
-  try
-  {
-    return run(parse(argc, argv));
-  }
-  catch(const Usage_error& e)
-  {
-    std::cerr << "render_filmstrip: error: " << e.what() << " (see --help)" << std::endl;
-    return 2;
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "render_filmstrip: error: " << e.what() << std::endl;
-    return 1;
-  }
+  return command_line::guarded_main("render_filmstrip", [&] { return run(parse(argc, argv)); }, " (see --help)");
 }

@@ -9,6 +9,7 @@
 #include "Command_line.h"
 
 #include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/IO/Read_pose.h>
 #include <Shape_interpolation/Interpolation_path.h>
 #include <Shape_interpolation/Key_frame_path.h>
 #include <Shape_interpolation/Metrics.h>
@@ -17,10 +18,7 @@
 #include <Shape_interpolation/IO/Write_gltf.h>
 #endif
 
-#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -121,76 +119,14 @@ SI::Key_interpolation parse_key_interpolation(const std::string& option, const s
   throw Usage_error(option + " expects linear or catmull-rom, got '" + text + "'");
 }
 
-Options parse(int argc, char** argv)
+// The combinations of options that make sense.
+void check_options(const Options& o)
 {
-  Options o;
-  auto value = [&](int& i) -> std::string {
-    if(i + 1 >= argc)
-      throw Usage_error(std::string(argv[i]) + " needs a value");
-    return argv[++i];
-  };
-  for(int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    if(a == "-h" || a == "--help")
-    {
-      std::cout << usage;
-      std::exit(0);
-    }
-    else if(a == "--t")
-    {
-      o.t = parse_number(a, value(i));
-      o.has_t = true;
-    }
-    else if(a == "--weights")
-    {
-      std::stringstream ss(value(i));
-      std::string item;
-      while(std::getline(ss, item, ','))
-        o.weights.push_back(parse_number(a, item));
-      o.has_weights = true;
-    }
-    else if(a == "--frames")
-      o.frames = static_cast<int>(parse_integer(a, value(i), 2, 100000));
-    else if(a == "-o")
-      o.output = value(i);
-    else if(a == "--seed")
-      o.seed = static_cast<unsigned int>(parse_integer(a, value(i), 0, 4294967295L));
-    else if(a == "--patches")
-      o.patches = static_cast<int>(parse_integer(a, value(i), 2, 1000));
-    else if(a == "--leaf-faces")
-      o.leaf_faces = static_cast<int>(parse_integer(a, value(i), 0, 1000000000));
-    else if(a == "--sweeps")
-      o.sweeps = static_cast<int>(parse_integer(a, value(i), 0, 100000));
-    else if(a == "--refinement")
-      o.refinement = parse_refinement(a, value(i));
-    else if(a == "--refinement-iterations")
-      o.refinement_iterations = static_cast<int>(parse_integer(a, value(i), 0, 1000000));
-    else if(a == "--timings")
-      o.timings = true;
-    else if(a == "--keys")
-      o.keys = value(i);
-    else if(a == "--key-interpolation")
-    {
-      o.key_interpolation = parse_key_interpolation(a, value(i));
-      o.has_key_interpolation = true;
-    }
-    else if(a == "--glb")
-      o.glb = value(i);
-    else if(a == "--independent-frames")
-      o.independent_frames = true;
-    else if(a == "--demo")
-      o.demo = value(i);
-    else if(!a.empty() && a[0] == '-' && a.size() > 1)
-      throw Usage_error("unknown option " + a);
-    else
-      o.poses.push_back(a);
-  }
   if(!o.demo.empty())
   {
     if(!o.poses.empty())
       throw Usage_error("--demo takes no pose files");
-    return o;
+    return;
   }
   if(o.poses.size() < 2)
     throw Usage_error("at least two pose files are needed");
@@ -216,6 +152,62 @@ Options parse(int argc, char** argv)
                       std::to_string(o.poses.size()) + " poses");
   if(o.output.empty() && !o.timings && o.glb.empty())
     throw Usage_error("nothing to do: give -o OUT, --glb FILE.glb or --timings");
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  for(command_line::Arguments args(argc, argv, usage); args.next();)
+  {
+    const std::string& a = args.current();
+    if(a == "--t")
+    {
+      o.t = parse_number(a, args.value());
+      o.has_t = true;
+    }
+    else if(a == "--weights")
+    {
+      for(const std::string& item : command_line::split_list(args.value()))
+        o.weights.push_back(parse_number(a, item));
+      o.has_weights = true;
+    }
+    else if(a == "--frames")
+      o.frames = static_cast<int>(parse_integer(a, args.value(), 2, 100000));
+    else if(a == "-o")
+      o.output = args.value();
+    else if(a == "--seed")
+      o.seed = static_cast<unsigned int>(parse_integer(a, args.value(), 0, 4294967295L));
+    else if(a == "--patches")
+      o.patches = static_cast<int>(parse_integer(a, args.value(), 2, 1000));
+    else if(a == "--leaf-faces")
+      o.leaf_faces = static_cast<int>(parse_integer(a, args.value(), 0, 1000000000));
+    else if(a == "--sweeps")
+      o.sweeps = static_cast<int>(parse_integer(a, args.value(), 0, 100000));
+    else if(a == "--refinement")
+      o.refinement = parse_refinement(a, args.value());
+    else if(a == "--refinement-iterations")
+      o.refinement_iterations = static_cast<int>(parse_integer(a, args.value(), 0, 1000000));
+    else if(a == "--timings")
+      o.timings = true;
+    else if(a == "--keys")
+      o.keys = args.value();
+    else if(a == "--key-interpolation")
+    {
+      o.key_interpolation = parse_key_interpolation(a, args.value());
+      o.has_key_interpolation = true;
+    }
+    else if(a == "--glb")
+      o.glb = args.value();
+    else if(a == "--independent-frames")
+      o.independent_frames = true;
+    else if(a == "--demo")
+      o.demo = args.value();
+    else if(args.is_option())
+      throw Usage_error("unknown option " + a);
+    else
+      o.poses.push_back(a);
+  }
+  check_options(o);
   return o;
 }
 
@@ -225,41 +217,6 @@ void check_output_extension(const std::string& path)
   const std::string ext = fs::path(path).extension().string();
   if(ext != ".off" && ext != ".obj" && ext != ".ply")
     throw Usage_error(path + ": output must end in .off, .obj or .ply");
-}
-
-// Reads one pose without reordering its vertices: a polygon soup that must already be an
-// oriented manifold triangle mesh.
-Mesh read_pose(const std::string& path)
-{
-  std::error_code ec;
-  if(!fs::is_regular_file(path, ec))
-    throw SI::Invalid_input(path + ": no such file");
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t> > polygons;
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)))
-    throw SI::Invalid_input(path + ": cannot be read as an OBJ, OFF or PLY mesh");
-  if(points.empty() || polygons.empty())
-    throw SI::Invalid_input(path + ": the mesh is empty");
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-  {
-    if(polygons[f].size() != 3)
-      throw SI::Invalid_input(path + ": face " + std::to_string(f) + " is not a triangle");
-    for(std::size_t v : polygons[f])
-      if(v >= points.size())
-        throw SI::Invalid_input(path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
-                                " of " + std::to_string(points.size()));
-  }
-  for(std::size_t v = 0; v < points.size(); ++v)
-    if(!std::isfinite(points[v].x()) || !std::isfinite(points[v].y()) || !std::isfinite(points[v].z()))
-      throw SI::Invalid_input(path + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    throw SI::Invalid_input(path + ": not an oriented manifold surface (non-manifold edge or vertex, "
-                                   "inconsistent orientation, or repeated vertex in a face)");
-  Mesh mesh;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-  if(num_vertices(mesh) != points.size())
-    throw SI::Invalid_input(path + ": has vertices used by no face");
-  return mesh;
 }
 
 // Output path of frame `index` from a pattern holding exactly one %d (optionally %0Nd).
@@ -366,7 +323,7 @@ private:
 std::string json_stages(const SI::Frame_timings& t)
 {
   std::ostringstream s;
-  s << "{\"interpolation\": " << t.interpolation_ms << ", \"registration\": " << t.registration_ms
+  s << "{\"targets_and_leaves\": " << t.targets_and_leaves_ms << ", \"registration\": " << t.registration_ms
     << ", \"blending\": " << t.blending_ms << ", \"refinement\": " << t.refinement_ms
     << ", \"total\": " << t.total_ms << "}";
   return s.str();
@@ -382,7 +339,7 @@ SI::Frame_timings median_timings(std::vector<SI::Frame_timings> v)
     return x.size() % 2 ? x[x.size() / 2] : 0.5 * (x[x.size() / 2 - 1] + x[x.size() / 2]);
   };
   SI::Frame_timings m;
-  m.interpolation_ms = median(&SI::Frame_timings::interpolation_ms);
+  m.targets_and_leaves_ms = median(&SI::Frame_timings::targets_and_leaves_ms);
   m.registration_ms = median(&SI::Frame_timings::registration_ms);
   m.blending_ms = median(&SI::Frame_timings::blending_ms);
   m.refinement_ms = median(&SI::Frame_timings::refinement_ms);
@@ -422,24 +379,22 @@ std::string json_errors(const SI::Intrinsic_errors& e)
   return s.str();
 }
 
+typedef SI::Multiscale_interpolation<Mesh> Interpolation;
+typedef SI::Interpolation_path<Interpolation> Path;
+
 int run_demo(const Options& o)
 {
   std::error_code ec;
   fs::create_directories(o.demo, ec);
   if(!fs::is_directory(o.demo, ec))
     throw SI::Invalid_input(o.demo + ": cannot create the demo folder");
-  std::vector<Mesh> poses(2);
-  SI::Tube_parameters tube;
-  SI::make_tube(poses[0], tube);
-  tube.helix_turns = 3;
-  SI::make_tube(poses[1], tube);
-  const SI::Multiscale_interpolation<Mesh> interpolation(poses, named_parameters(o));
+  const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>();
+  const Interpolation interpolation(poses, named_parameters(o));
   std::printf("Tube (%zu vertices, %zu faces) -> helix of 3 turns; preprocessing %.1f ms\n",
               static_cast<std::size_t>(num_vertices(poses[0])), static_cast<std::size_t>(num_faces(poses[0])),
               interpolation.preprocessing_timings().splitting_ms + interpolation.preprocessing_timings().factorizing_ms);
   // The frames from one coherent path from the tube to the helix.
-  const SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> > coherent(interpolation,
-                                                                              SI::Weight_path::two_poses());
+  const Path coherent(interpolation, SI::Weight_path::two_poses());
   std::printf("Coherent path of %zu samples: %.1f ms\n", coherent.sample_parameters().size(),
               coherent.timings().total_ms);
   std::printf("Intrinsic errors against the blended lengths and dihedral angles:\n");
@@ -474,32 +429,28 @@ int run_demo(const Options& o)
   return 0;
 }
 
-int run(const Options& o)
+// The key-frame path of --keys, checked against the options (none without --keys): read
+// first, as its errors name a line and cost no interpolation.
+std::unique_ptr<SI::Key_frame_path> read_keys(const Options& o)
 {
-  if(!o.output.empty())
-  {
-    check_output_extension(o.output);
-    if(o.frames > 0 || !o.keys.empty())
-      check_frame_pattern(o.output);
-  }
-  // The key file first: its errors name a line and cost no interpolation.
-  std::unique_ptr<SI::Key_frame_path> path;
-  std::vector<double> times; // seconds of the frames in the .glb
-  if(!o.keys.empty())
-  {
-    std::error_code ec;
-    if(!fs::is_regular_file(o.keys, ec))
-      throw SI::Invalid_input(o.keys + ": no such file");
-    path.reset(new SI::Key_frame_path(SI::read_key_frame_path(o.keys, o.key_interpolation)));
-    if(path->number_of_weights() != o.poses.size())
-      throw SI::Invalid_input(o.keys + ": the keys have " + std::to_string(path->number_of_weights()) +
-                              " weights for " + std::to_string(o.poses.size()) + " poses");
-    if(!o.glb.empty() && path->first_time() < 0)
-      throw SI::Invalid_input(o.keys + ": the first key time is negative; --glb needs times >= 0 (seconds)");
-  }
-  std::vector<Mesh> poses;
-  for(const std::string& p : o.poses)
-    poses.push_back(read_pose(p));
+  if(o.keys.empty())
+    return nullptr;
+  std::error_code ec;
+  if(!fs::is_regular_file(o.keys, ec))
+    throw SI::Invalid_input(o.keys + ": no such file");
+  std::unique_ptr<SI::Key_frame_path> path(new SI::Key_frame_path(SI::read_key_frame_path(o.keys, o.key_interpolation)));
+  if(path->number_of_weights() != o.poses.size())
+    throw SI::Invalid_input(o.keys + ": the keys have " + std::to_string(path->number_of_weights()) + " weights for " +
+                            std::to_string(o.poses.size()) + " poses");
+  if(!o.glb.empty() && path->first_time() < 0)
+    throw SI::Invalid_input(o.keys + ": the first key time is negative; --glb needs times >= 0 (seconds)");
+  return path;
+}
+
+// The weights of every frame, checked; along keys also their times (seconds).
+std::vector<std::vector<double> > frame_weights(const Options& o, const SI::Key_frame_path* path,
+                                                std::size_t number_of_poses, std::vector<double>& times)
+{
   std::vector<std::vector<double> > frames;
   if(path)
   {
@@ -515,21 +466,24 @@ int run(const Options& o)
     }
   else if(o.has_weights)
     frames.push_back(o.weights);
-  else if(poses.size() == 2)
+  else if(number_of_poses == 2)
     frames.push_back({1 - o.t, o.t});
   else
     throw Usage_error("give --weights for more than two poses");
   for(const std::vector<double>& w : frames)
-    SI::check_weights(w, poses.size());
+    SI::check_weights(w, number_of_poses);
+  return frames;
+}
 
-  std::unique_ptr<SI::Multiscale_interpolation<Mesh> > interpolation;
+// The interpolation of the poses; an error about pose k names the k-th file.
+std::unique_ptr<Interpolation> make_interpolation(const Options& o, const std::vector<Mesh>& poses)
+{
   try
   {
-    interpolation.reset(new SI::Multiscale_interpolation<Mesh>(poses, named_parameters(o)));
+    return std::unique_ptr<Interpolation>(new Interpolation(poses, named_parameters(o)));
   }
   catch(const SI::Invalid_input& e)
   {
-    // Name the file: pose k is the k-th path.
     const std::string what = e.what();
     for(std::size_t p = o.poses.size(); p-- > 0;)
     {
@@ -539,90 +493,125 @@ int run(const Options& o)
     }
     throw SI::Invalid_input(o.poses[0] + ": " + what);
   }
-  // The frames: along one coherent path, or each solved on its own (--independent-frames).
+}
+
+// The frames and their times: along one coherent path, or each solved on its own
+// (--independent-frames).
+struct Frames
+{
   std::vector<SI::Point_matrix> points;
   std::vector<SI::Frame_timings> timings; // independent frames
   std::vector<double> path_frame_ms;      // frames of the path
-  std::unique_ptr<SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> > > coherent;
+  std::unique_ptr<Path> coherent;
+};
+
+Frames make_frames(const Options& o, const Interpolation& interpolation, const SI::Key_frame_path* path,
+                   const std::vector<std::vector<double> >& weights, const std::vector<double>& times)
+{
+  Frames frames;
   const bool along_a_path = !o.independent_frames && (o.frames > 0 || (path && path->number_of_keys() > 1));
-  if(along_a_path)
+  if(!along_a_path)
   {
-    const SI::Weight_path weight_path = path ? SI::Weight_path::key_frames(*path) : SI::Weight_path::two_poses();
-    const std::size_t samples = (std::max)(SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> >::default_samples,
-                                           frames.size());
-    coherent.reset(new SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> >(
-      *interpolation, weight_path, SI::parameters::path_samples(samples)));
-    const std::vector<double> parameters =
-      path ? times : coherent->evenly_spaced_parameters(frames.size());
-    for(double s : parameters)
-    {
-      SI::internal::Stopwatch clock;
-      points.push_back(coherent->frame(s));
-      path_frame_ms.push_back(clock.lap());
-    }
-  }
-  else
-    for(const std::vector<double>& w : frames)
+    for(const std::vector<double>& w : weights)
     {
       SI::Frame_timings t;
-      points.push_back(interpolation->interpolate(w, &t));
-      timings.push_back(t);
+      frames.points.push_back(interpolation.interpolate(w, &t));
+      frames.timings.push_back(t);
     }
+    return frames;
+  }
+  const SI::Weight_path weight_path = path ? SI::Weight_path::key_frames(*path) : SI::Weight_path::two_poses();
+  const std::size_t samples = (std::max)(Path::default_samples, weights.size());
+  frames.coherent.reset(new Path(interpolation, weight_path, SI::parameters::path_samples(samples)));
+  const std::vector<double> parameters = path ? times : frames.coherent->evenly_spaced_parameters(weights.size());
+  for(double s : parameters)
+  {
+    SI::internal::Stopwatch clock;
+    frames.points.push_back(frames.coherent->frame(s));
+    frames.path_frame_ms.push_back(clock.lap());
+  }
+  return frames;
+}
+
+// The --timings object: stage times, and per frame the intrinsic errors `errors`.
+std::string timings_json(const Options& o, const Interpolation& interpolation, const Frames& frames,
+                         const std::vector<std::string>& errors)
+{
+  const SI::Preprocessing_timings& p = interpolation.preprocessing_timings();
+  std::ostringstream s;
+  s << "{\"vertices\": " << interpolation.number_of_vertices()
+    << ", \"faces\": " << interpolation.connectivity().number_of_faces()
+    << ", \"nodes\": " << interpolation.hierarchy().nodes().size() << ", \"preprocessing\": {\"splitting\": "
+    << p.splitting_ms << ", \"factorizing\": " << p.factorizing_ms << "}";
+  if(frames.coherent)
+  {
+    // A coherent path: its precomputation, then the time of every frame taken from it.
+    const SI::Path_timings& pt = frames.coherent->timings();
+    s << ", \"path\": {\"samples\": " << frames.coherent->sample_parameters().size()
+      << ", \"precomputation\": " << pt.total_ms << ", \"continuation\": " << pt.continuation_ms
+      << ", \"anchors\": " << pt.anchors_ms << ", \"hierarchy\": " << pt.hierarchy_ms << ", \"polish\": " << pt.polish_ms
+      << ", \"frames\": [";
+    for(std::size_t f = 0; f < frames.path_frame_ms.size(); ++f)
+      s << (f ? ", " : "") << frames.path_frame_ms[f];
+    std::vector<double> sorted = frames.path_frame_ms;
+    std::sort(sorted.begin(), sorted.end());
+    s << "], \"median_frame\": " << sorted[sorted.size() / 2] << "}";
+  }
+  else
+  {
+    s << ", \"frames\": [";
+    for(std::size_t f = 0; f < frames.timings.size(); ++f)
+      s << (f ? ", " : "") << json_stages(frames.timings[f]);
+    s << "], \"median\": " << json_stages(median_timings(frames.timings));
+  }
+  s << ", \"refinement\": \"" << SI::refinement_method_name(o.refinement) << "\", \"errors\": [";
+  for(std::size_t f = 0; f < errors.size(); ++f)
+    s << (f ? ", " : "") << errors[f];
+  s << "]}";
+  return s.str();
+}
+
+int run(const Options& o)
+{
+  if(!o.output.empty())
+  {
+    check_output_extension(o.output);
+    if(o.frames > 0 || !o.keys.empty())
+      check_frame_pattern(o.output);
+  }
+  const std::unique_ptr<SI::Key_frame_path> path = read_keys(o);
+  std::vector<Mesh> poses;
+  for(const std::string& p : o.poses)
+  {
+    poses.emplace_back();
+    SI::read_pose(p, poses.back());
+  }
+  std::vector<double> times; // seconds of the frames in the .glb
+  const std::vector<std::vector<double> > weights = frame_weights(o, path.get(), poses.size(), times);
+  const std::unique_ptr<Interpolation> interpolation = make_interpolation(o, poses);
+  const Frames frames = make_frames(o, *interpolation, path.get(), weights, times);
+
   Frame_writer writer;
   std::vector<std::string> errors;
-  for(std::size_t f = 0; f < frames.size(); ++f)
+  for(std::size_t f = 0; f < weights.size(); ++f)
   {
-    const SI::Point_matrix& x = points[f];
+    const SI::Point_matrix& x = frames.points[f];
     Mesh frame = poses[0];
     for(Mesh::Vertex_index v : vertices(frame))
       frame.point(v) = Point(x(v.idx(), 0), x(v.idx(), 1), x(v.idx(), 2));
     if(o.timings)
-      errors.push_back(json_errors(SI::intrinsic_errors(*interpolation, frames[f], x)));
+      errors.push_back(json_errors(SI::intrinsic_errors(*interpolation, weights[f], x)));
     if(!o.output.empty())
       writer.add(frame, o.frames > 0 || path ? frame_path(o.output, static_cast<int>(f)) : o.output);
   }
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
   if(!o.glb.empty())
-    writer.add_glb(interpolation->connectivity().faces(), points,
-                   path ? times : SI::evenly_spaced_frame_times(points.size(), glb_frames_per_second), o.glb);
+    writer.add_glb(interpolation->connectivity().faces(), frames.points,
+                   path ? times : SI::evenly_spaced_frame_times(frames.points.size(), glb_frames_per_second), o.glb);
 #endif
   writer.commit();
   if(o.timings)
-  {
-    const SI::Preprocessing_timings& p = interpolation->preprocessing_timings();
-    std::ostringstream s;
-    s << "{\"vertices\": " << interpolation->number_of_vertices() << ", \"faces\": " << num_faces(poses[0])
-      << ", \"nodes\": " << interpolation->hierarchy().nodes().size()
-      << ", \"preprocessing\": {\"splitting\": " << p.splitting_ms << ", \"factorizing\": " << p.factorizing_ms
-      << "}";
-    if(coherent)
-    {
-      // A coherent path: its precomputation, then the time of every frame taken from it.
-      const SI::Path_timings& pt = coherent->timings();
-      s << ", \"path\": {\"samples\": " << coherent->sample_parameters().size()
-        << ", \"precomputation\": " << pt.total_ms << ", \"continuation\": " << pt.continuation_ms
-        << ", \"anchors\": " << pt.anchors_ms << ", \"hierarchy\": " << pt.hierarchy_ms << ", \"polish\": " << pt.polish_ms
-        << ", \"frames\": [";
-      for(std::size_t f = 0; f < path_frame_ms.size(); ++f)
-        s << (f ? ", " : "") << path_frame_ms[f];
-      std::vector<double> sorted = path_frame_ms;
-      std::sort(sorted.begin(), sorted.end());
-      s << "], \"median_frame\": " << sorted[sorted.size() / 2] << "}";
-    }
-    else
-    {
-      s << ", \"frames\": [";
-      for(std::size_t f = 0; f < timings.size(); ++f)
-        s << (f ? ", " : "") << json_stages(timings[f]);
-      s << "], \"median\": " << json_stages(median_timings(timings));
-    }
-    s << ", \"refinement\": \""
-      << SI::refinement_method_name(o.refinement) << "\", \"errors\": [";
-    for(std::size_t f = 0; f < errors.size(); ++f)
-      s << (f ? ", " : "") << errors[f];
-    s << "]}";
-    std::cout << s.str() << std::endl;
-  }
+    std::cout << timings_json(o, *interpolation, frames, errors) << std::endl;
   return 0;
 }
 
@@ -630,19 +619,11 @@ int run(const Options& o)
 
 int main(int argc, char** argv)
 {
-  try
-  {
-    const Options o = parse(argc, argv);
-    return o.demo.empty() ? run(o) : run_demo(o);
-  }
-  catch(const Usage_error& e)
-  {
-    std::cerr << "shape_interpolate: error: " << e.what() << "\n" << usage;
-    return 2;
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "shape_interpolate: error: " << e.what() << std::endl;
-    return 1;
-  }
+  return command_line::guarded_main(
+    "shape_interpolate",
+    [&] {
+      const Options o = parse(argc, argv);
+      return o.demo.empty() ? run(o) : run_demo(o);
+    },
+    std::string("\n") + usage);
 }

@@ -13,8 +13,11 @@
 // the frames of a coherent path (Interpolation_path) along the straight segment from the
 // corner of pose 1 to the corner of pose k/2 + 1, as DIR/segment_0.obj .. segment_10.obj.
 
+#include "Command_line.h"
+
 #include <Shape_interpolation/Control_polygon.h>
 #include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/IO/Read_pose.h>
 #include <Shape_interpolation/Interpolation_path.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 
@@ -147,22 +150,15 @@ int main(int argc, char** argv)
     std::cerr << "shape_space: need --grid of at least 2 and at least 3 poses (or none)" << std::endl;
     return 2;
   }
-  try
-  {
+  return command_line::guarded_main("shape_space", [&]() -> int {
     std::vector<Mesh> poses;
     if(files.empty())
       poses = generated_poses();
     for(const std::string& f : files)
     {
       poses.emplace_back();
-      if(!CGAL::IO::read_polygon_mesh(f, poses.back()))
-        throw std::runtime_error("cannot read " + f);
+      SI::read_pose(f, poses.back());
     }
     return run(grid, dir, std::move(poses));
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "shape_space: error: " << e.what() << std::endl;
-    return 1;
-  }
+  });
 }

@@ -76,7 +76,7 @@ if(TARGET shape_interpolate)
   cli_test(cli_frames ARGS --frames 3 -o ${out}/frame_%02d.obj --timings ${data}/strip_a.off ${data}/strip_b.off
            OUTPUT ${out}/frame_02.obj STDOUT "\"path\": {\"samples\": 41")
   cli_test(cli_independent_frames ARGS --frames 3 --independent-frames -o ${out}/indep_%d.obj --timings
-           ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/indep_2.obj STDOUT "\"median\": {\"interpolation\"")
+           ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/indep_2.obj STDOUT "\"median\": {\"targets_and_leaves\"")
   cli_test(cli_independent_frames_keys ARGS --keys ${data}/strip.keys --frames 5 --independent-frames
            -o ${out}/indepk_%d.obj ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/indepk_4.obj)
   cli_test(cli_independent_frames_alone FAIL ERROR "--independent-frames needs --frames or --keys"

@@ -1,18 +1,20 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 //
-// Helpers shared by the test suites: the mesh types, the generated tube -> helix pair and
-// distances between point matrices.
+// Helpers shared by the test suites: the mesh types, the interpolation without refinement,
+// the generated tube -> helix pair and distances between point matrices.
 
 #ifndef SHAPE_INTERPOLATION_TEST_HELPERS_H
 #define SHAPE_INTERPOLATION_TEST_HELPERS_H
 
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Multiscale_interpolation.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <limits>
 #include <vector>
 
 namespace test_helpers {
@@ -21,6 +23,14 @@ namespace test_helpers {
 typedef CGAL::Simple_cartesian<double> K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef Shape_interpolation::Point_matrix Point_matrix;
+typedef Shape_interpolation::Multiscale_interpolation<Mesh> Interpolation;
+
+/// The interpolation of `poses` without refinement: `interpolate()` gives the hierarchy's
+/// result, the start the refinements are tested from.
+inline Interpolation unrefined(const std::vector<Mesh>& poses)
+{
+  return Interpolation(poses, Shape_interpolation::parameters::refinement(Shape_interpolation::Refinement_method::None));
+}
 
 /// Bounding-box diagonal of the rows of `x`.
 inline double diagonal_of(const Shape_interpolation::Point_matrix& x)
@@ -28,25 +38,25 @@ inline double diagonal_of(const Shape_interpolation::Point_matrix& x)
   return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm();
 }
 
-/// Largest distance between corresponding rows (same sizes).
+/// Largest distance between corresponding rows (infinity if the sizes differ).
 inline double max_distance(const Shape_interpolation::Point_matrix& a, const Shape_interpolation::Point_matrix& b)
 {
+  if(a.rows() != b.rows())
+    return std::numeric_limits<double>::infinity();
+  if(a.rows() == 0)
+    return 0;
   return (a - b).rowwise().norm().maxCoeff();
 }
 
 /// Two poses: a tube of `segments` x `rings` vertices and the same tube wound into a helix
-/// of `turns` turns.
+/// of `turns` turns (`Shape_interpolation::tube_and_helix()` takes all the tube's parameters).
 template <class Mesh>
 std::vector<Mesh> tube_and_helix(int segments = 12, int rings = 40, double turns = 1)
 {
-  std::vector<Mesh> poses(2);
   Shape_interpolation::Tube_parameters p;
   p.segments = segments;
   p.rings = rings;
-  Shape_interpolation::make_tube(poses[0], p);
-  p.helix_turns = turns;
-  Shape_interpolation::make_tube(poses[1], p);
-  return poses;
+  return Shape_interpolation::tube_and_helix<Mesh>(p, turns);
 }
 
 } // namespace test_helpers

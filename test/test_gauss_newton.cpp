@@ -35,23 +35,8 @@ namespace SI = Shape_interpolation;
 
 namespace {
 
-typedef CGAL::Simple_cartesian<double> K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-typedef SI::Multiscale_interpolation<Mesh> Interpolation;
-typedef SI::Point_matrix Point_matrix;
+using namespace test_helpers;
 typedef SI::Gauss_newton_refinement Refinement;
-
-/// The interpolation of `poses` without refinement: `interpolate()` gives the hierarchy's
-/// result, the start refinement improves on.
-Interpolation unrefined(const std::vector<Mesh>& poses)
-{
-  return Interpolation(poses, SI::parameters::refinement(SI::Refinement_method::None));
-}
-
-double diagonal(const Point_matrix& x)
-{
-  return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm();
-}
 
 /// `x` with every coordinate moved by a normal variate of deviation `sigma`.
 Point_matrix perturbed(Point_matrix x, double sigma, unsigned int seed)
@@ -69,12 +54,6 @@ std::vector<Mesh> torus_pair(double bend1, double bend2)
   SI::make_torus(poses[0], 24, 12, 1, 0.3, bend1);
   SI::make_torus(poses[1], 24, 12, 1, 0.3, bend2);
   return poses;
-}
-
-/// A straight tube and the same tube wound into `turns` helix turns.
-std::vector<Mesh> tube_pair(int segments, int rings, double turns)
-{
-  return test_helpers::tube_and_helix<Mesh>(segments, rings, turns);
 }
 
 /// The dense Jacobian of `intrinsic_residuals()` from the analytic gradients.
@@ -113,7 +92,7 @@ std::array<double, 2> jacobian_errors(const Interpolation& interp, const Point_m
   t.dihedral_angles = SI::Intrinsic_coordinates::dihedral_angles(c, x);
   const Eigen::MatrixXd J = analytic_jacobian(c, t, x);
   Eigen::MatrixXd fd(J.rows(), J.cols());
-  const double h = 1e-6 * diagonal(x);
+  const double h = 1e-6 * diagonal_of(x);
   for(Eigen::Index v = 0; v < x.rows(); ++v)
     for(int d = 0; d < 3; ++d)
     {
@@ -223,7 +202,7 @@ BOOST_AUTO_TEST_CASE(never_increases_the_energy)
 {
   const Refinement refinement(8);
   {
-    const std::vector<Mesh> poses = tube_pair(12, 100, 3);
+    const std::vector<Mesh> poses = tube_and_helix<Mesh>(12, 100, 3);
     const Interpolation interp = unrefined(poses);
     const Refinement::State state = refinement.prepare(interp.connectivity());
     const std::vector<double> w{0.5, 0.5};
@@ -255,7 +234,7 @@ BOOST_AUTO_TEST_CASE(never_increases_the_energy)
 // center, a zero one changes nothing, and a bad one is refused.
 BOOST_AUTO_TEST_CASE(proximal_term)
 {
-  const std::vector<Mesh> poses = tube_pair(8, 40, 1);
+  const std::vector<Mesh> poses = tube_and_helix<Mesh>(8, 40, 1);
   const Interpolation interp = unrefined(poses);
   const SI::Triangle_connectivity& c = interp.connectivity();
   const Refinement refinement(4);
@@ -277,10 +256,10 @@ BOOST_AUTO_TEST_CASE(proximal_term)
     Point_matrix x = start;
     refinement.refine(state, c, t, x, 4, p);
     BOOST_TEST(objective(x, p) <= objective(start, p));
-    BOOST_TEST_MESSAGE("proximal weight " << weight << ": moved " << test_helpers::max_distance(x, start) / mean_length
+    BOOST_TEST_MESSAGE("proximal weight " << weight << ": moved " << max_distance(x, start) / mean_length
                                           << " mean edge lengths");
     if(weight >= 1e3)
-      BOOST_TEST(test_helpers::max_distance(x, start) <= 1e-2 * mean_length);
+      BOOST_TEST(max_distance(x, start) <= 1e-2 * mean_length);
   }
   Point_matrix plain = start, with_zero = start;
   refinement.refine(state, c, t, plain, 4);
@@ -305,7 +284,7 @@ BOOST_AUTO_TEST_CASE(proximal_term)
 BOOST_AUTO_TEST_CASE(same_optimum_from_both_starts)
 {
   const Refinement converge(200);
-  const std::vector<std::vector<Mesh> > pairs{torus_pair(0.1, 0.4), tube_pair(8, 30, 0.5)};
+  const std::vector<std::vector<Mesh> > pairs{torus_pair(0.1, 0.4), tube_and_helix<Mesh>(8, 30, 0.5)};
   for(const std::vector<Mesh>& poses : pairs)
   {
     const Interpolation interp = unrefined(poses);
@@ -319,8 +298,8 @@ BOOST_AUTO_TEST_CASE(same_optimum_from_both_starts)
     const double eb = refine_checked(converge, state, c, t, b, "from the linear blend");
     BOOST_TEST(std::abs(ea - eb) <= 1e-8 * ea, "E " << ea << " vs " << eb);
     const double rms = SI::aligned_rms_distance(b, a);
-    BOOST_TEST(rms <= 1e-6 * diagonal(a), "aligned rms " << rms << ", diagonal " << diagonal(a));
-    BOOST_TEST_MESSAGE("  same optimum: E " << ea << " / " << eb << ", aligned rms / diagonal " << rms / diagonal(a));
+    BOOST_TEST(rms <= 1e-6 * diagonal_of(a), "aligned rms " << rms << ", diagonal " << diagonal_of(a));
+    BOOST_TEST_MESSAGE("  same optimum: E " << ea << " / " << eb << ", aligned rms / diagonal " << rms / diagonal_of(a));
   }
 }
 
@@ -339,11 +318,11 @@ BOOST_AUTO_TEST_CASE(embedding_targets_converge_to_zero)
     const Refinement::State state = converge.prepare(c);
     const SI::Intrinsic_targets t = interp.targets({1, 0});
     const Point_matrix pose = interp.pose_points()[0];
-    Point_matrix x = perturbed(pose, 0.01 * diagonal(pose), 11);
+    Point_matrix x = perturbed(pose, 0.01 * diagonal_of(pose), 11);
     const double after = refine_checked(converge, state, c, t, x, "embedding targets");
     BOOST_TEST(after < 1e-12, "E " << after);
     const double rms = SI::aligned_rms_distance(x, pose);
-    BOOST_TEST(rms <= 1e-5 * diagonal(pose), "aligned rms to the pose " << rms);
+    BOOST_TEST(rms <= 1e-5 * diagonal_of(pose), "aligned rms to the pose " << rms);
   }
 }
 
@@ -366,7 +345,7 @@ BOOST_AUTO_TEST_CASE(small_and_irregular_meshes)
     SI::make_triangle_strip(p[1], 9, 0.5);
     pairs.push_back(p);
   }
-  pairs.push_back(tube_pair(6, 12, 0.5));
+  pairs.push_back(tube_and_helix<Mesh>(6, 12, 0.5));
   for(const std::vector<Mesh>& poses : pairs)
   {
     const Interpolation interp = unrefined(poses);
@@ -399,7 +378,7 @@ BOOST_AUTO_TEST_CASE(small_and_irregular_meshes)
 // Concurrent refine() calls on one State give the results of sequential calls.
 BOOST_AUTO_TEST_CASE(concurrent_calls_match_sequential_ones)
 {
-  const std::vector<Mesh> poses = tube_pair(8, 40, 2);
+  const std::vector<Mesh> poses = tube_and_helix<Mesh>(8, 40, 2);
   const Interpolation interp = unrefined(poses);
   const SI::Triangle_connectivity& c = interp.connectivity();
   const Refinement refinement(6);
@@ -627,7 +606,7 @@ BOOST_AUTO_TEST_CASE(rounds_repair_local_defects)
   converge.refine(converge.prepare(c), c, t, optimum);
   const double floor = SI::intrinsic_energy(c, t, optimum);
   Point_matrix defect = optimum;
-  const double push = 0.02 * diagonal(optimum);
+  const double push = 0.02 * diagonal_of(optimum);
   for(int v : {0, 1, 24, 25})
     defect.row(v) += push * Eigen::RowVector3d(0.3, -0.5, 0.8);
   const double damaged = SI::intrinsic_energy(c, t, defect);
@@ -641,7 +620,7 @@ BOOST_AUTO_TEST_CASE(rounds_repair_local_defects)
 // The combined method with localized rounds ends at most at the energy of its wedge stage.
 BOOST_AUTO_TEST_CASE(combined_method_improves_on_its_wedge)
 {
-  const std::vector<Mesh> poses = tube_pair(12, 100, 3);
+  const std::vector<Mesh> poses = tube_and_helix<Mesh>(12, 100, 3);
   const std::vector<double> w{0.5, 0.5};
   const Interpolation wedge(poses, SI::parameters::refinement(SI::Refinement_method::Wedge).refinement_iterations(6));
   const Interpolation combined(
@@ -650,7 +629,9 @@ BOOST_AUTO_TEST_CASE(combined_method_improves_on_its_wedge)
   const double e_wedge = SI::intrinsic_energy(wedge.connectivity(), t, wedge.interpolate(w));
   const double e_combined = SI::intrinsic_energy(combined.connectivity(), t, combined.interpolate(w));
   BOOST_TEST(e_combined <= e_wedge, "wedge x6 E " << e_wedge << ", then localized rounds " << e_combined);
-  BOOST_TEST(SI::Selectable_refinement(SI::Refinement_method::Wedge_then_localized_gauss_newton, 6).iterations() == 9);
+  const SI::Selectable_refinement six(SI::Refinement_method::Wedge_then_localized_gauss_newton, 6);
+  BOOST_TEST(six.iterations() == 6);
+  BOOST_TEST(six.second_stage_iterations() == 3);
 }
 
 BOOST_AUTO_TEST_CASE(method_names_round_trip)
@@ -675,8 +656,13 @@ BOOST_AUTO_TEST_CASE(default_iterations_rebuild_the_default_policy)
                SI::refinement_method_name(m));
   BOOST_TEST(SI::Selectable_refinement::default_iterations(SI::Refinement_method::Wedge_then_gauss_newton) ==
              SI::Selectable_refinement::combined_iterations);
-  // The combined method's count covers both stages: 20 wedge iterations and 10 solves.
-  BOOST_TEST(SI::Selectable_refinement().iterations() == 30);
+  // The combined method's K is its wedge iterations; its second stage gets ceil(K / 2) solves.
+  BOOST_TEST(SI::Selectable_refinement().iterations() == 20);
+  BOOST_TEST(SI::Selectable_refinement().second_stage_iterations() == 10);
+  BOOST_TEST(SI::Selectable_refinement(SI::Refinement_method::Wedge, 7).second_stage_iterations() == 0);
+  BOOST_TEST(!SI::Selectable_refinement(SI::Refinement_method::None).is_enabled());
+  BOOST_TEST(!SI::Selectable_refinement(SI::Refinement_method::Wedge, 0).is_enabled());
+  BOOST_TEST(SI::Selectable_refinement(SI::Refinement_method::Gauss_newton, 1).is_enabled());
 }
 
 BOOST_AUTO_TEST_CASE(invalid_input)

@@ -6,7 +6,9 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "Test_helpers.h"
 #include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/IO/Read_pose.h>
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
@@ -26,20 +28,21 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace SI = Shape_interpolation;
 namespace SIP = Shape_interpolation::parameters;
 
 namespace {
 
-typedef CGAL::Simple_cartesian<double> K;
+using namespace test_helpers;
 typedef K::Point_3 Point;
-typedef CGAL::Surface_mesh<Point> Mesh;
-typedef SI::Multiscale_interpolation<Mesh> Interpolation;
-typedef SI::Point_matrix Point_matrix;
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
 typedef CGAL::Surface_mesh<Epick::Point_3> Epick_mesh;
@@ -62,22 +65,6 @@ Point_matrix points_of(const TriangleMesh& mesh)
       CGAL::to_double(p.z());
   }
   return x;
-}
-
-/// Bounding-box diagonal of the rows of `x`.
-double diagonal(const Point_matrix& x)
-{
-  return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm();
-}
-
-/// Largest distance between corresponding rows (infinity if the sizes differ).
-double max_distance(const Point_matrix& a, const Point_matrix& b)
-{
-  if(a.rows() != b.rows())
-    return std::numeric_limits<double>::infinity();
-  if(a.rows() == 0)
-    return 0;
-  return (a - b).rowwise().norm().maxCoeff();
 }
 
 /// Largest distance between corresponding rows after the best rigid motion of `x` onto `ref`.
@@ -109,17 +96,6 @@ SI::Tube_parameters tube(int segments, int rings, double helix_turns)
   p.rings = rings;
   p.helix_turns = helix_turns;
   return p;
-}
-
-/// Two poses: a tube and the same tube wound into a helix.
-std::vector<Mesh> tube_pair(const SI::Tube_parameters& straight, double helix_turns)
-{
-  std::vector<Mesh> poses(2);
-  SI::make_tube(poses[0], straight);
-  SI::Tube_parameters wound = straight;
-  wound.helix_turns = helix_turns;
-  SI::make_tube(poses[1], wound);
-  return poses;
 }
 
 /// Edge-length p99 of `x` and of the linear blend, both against the targets of `w`.
@@ -172,7 +148,7 @@ void check_small_pair(const std::vector<Mesh>& poses)
 {
   const Interpolation interp(poses);
   const Point_matrix p1 = points_of(poses[0]);
-  const double diag = diagonal(p1);
+  const double diag = diagonal_of(p1);
   const std::vector<double> half{0.5, 0.5};
 
   const Point_matrix x = interp.interpolate(half);
@@ -202,7 +178,7 @@ void check_reproduces_both_poses(const std::vector<Mesh>& poses)
   for(std::size_t p = 0; p < 2; ++p)
   {
     const Point_matrix ref = points_of(poses[p]);
-    const double diag = diagonal(ref);
+    const double diag = diagonal_of(ref);
     const std::vector<double> w = p == 0 ? std::vector<double>{1, 0} : std::vector<double>{0, 1};
     const double err = max_distance(interp.interpolate(w), ref);
     BOOST_TEST(err <= 1e-9 * diag, "pose " << p + 1 << ": max error " << err << ", diagonal " << diag);
@@ -218,7 +194,7 @@ void check_reproduces_both_poses(const std::vector<Mesh>& poses)
 BOOST_AUTO_TEST_CASE(tube_and_helix)
 {
   SI::Tube_parameters straight;
-  check_reproduces_both_poses(tube_pair(straight, 3));
+  check_reproduces_both_poses(SI::tube_and_helix<Mesh>(straight, 3));
 }
 
 BOOST_AUTO_TEST_CASE(bent_tori)
@@ -233,7 +209,7 @@ BOOST_AUTO_TEST_CASE(bent_tori)
 // the hierarchy alone still within the helix bounds of `helix_fidelity`.
 BOOST_AUTO_TEST_CASE(larger_leaves)
 {
-  const std::vector<Mesh> poses = tube_pair(SI::Tube_parameters(), 3);
+  const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(SI::Tube_parameters(), 3);
   const Interpolation paper(poses, SIP::refinement(SI::Refinement_method::None));
   const Interpolation larger(poses, SIP::refinement(SI::Refinement_method::None).leaf_faces(48));
   BOOST_TEST(larger.hierarchy().nodes().size() * 4 < paper.hierarchy().nodes().size());
@@ -244,7 +220,7 @@ BOOST_AUTO_TEST_CASE(larger_leaves)
   {
     const std::vector<double> w = p == 0 ? std::vector<double>{1, 0} : std::vector<double>{0, 1};
     const Point_matrix ref = points_of(poses[p]);
-    BOOST_TEST(max_distance(larger.interpolate(w), ref) <= 1e-9 * diagonal(ref));
+    BOOST_TEST(max_distance(larger.interpolate(w), ref) <= 1e-9 * diagonal_of(ref));
   }
   const std::vector<double> w{0.5, 0.5};
   const SI::Intrinsic_errors e = SI::intrinsic_errors(larger, w, larger.interpolate(w));
@@ -259,7 +235,7 @@ BOOST_AUTO_TEST_SUITE(rigid_invariance)
 
 BOOST_AUTO_TEST_CASE(moved_pose)
 {
-  const std::vector<Mesh> poses = tube_pair(tube(8, 40, 0), 3);
+  const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(tube(8, 40, 0), 3);
   const Eigen::Matrix3d R = test_rotation();
   const Eigen::Vector3d t(3, -2, 5);
   const Interpolation interp(poses);
@@ -274,7 +250,7 @@ BOOST_AUTO_TEST_CASE(moved_pose)
       const std::vector<double> w{1 - s, s};
       const Point_matrix x = interp.interpolate(w);
       const Point_matrix y = moved_interp.interpolate(w);
-      const double diag = diagonal(x);
+      const double diag = diagonal_of(x);
       BOOST_TEST(y.allFinite());
       const double rms = SI::aligned_rms_distance(y, x);
       const double worst = aligned_max_distance(y, x);
@@ -298,7 +274,7 @@ BOOST_AUTO_TEST_CASE(helix_twice)
   poses[1] = poses[0];
   const Interpolation interp(poses);
   const Point_matrix ref = points_of(poses[0]);
-  const double diag = diagonal(ref);
+  const double diag = diagonal_of(ref);
   for(double s : {-0.5, 0.0, 0.5, 1.0, 2.0})
   {
     const Point_matrix x = interp.interpolate({1 - s, s});
@@ -315,7 +291,7 @@ BOOST_AUTO_TEST_CASE(torus_twice)
   poses[1] = poses[0];
   const Interpolation interp(poses);
   const Point_matrix ref = points_of(poses[0]);
-  const double diag = diagonal(ref);
+  const double diag = diagonal_of(ref);
   for(double s : {-0.5, 0.5, 2.0})
   {
     const double err = max_distance(interp.interpolate({1 - s, s}), ref);
@@ -331,7 +307,7 @@ BOOST_AUTO_TEST_SUITE(helix_fidelity)
 
 BOOST_AUTO_TEST_CASE(tube_to_three_turn_helix)
 {
-  const std::vector<Mesh> poses = tube_pair(SI::Tube_parameters(), 3);
+  const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(SI::Tube_parameters(), 3);
   const Interpolation interp(poses);
   const std::vector<double> w{0.5, 0.5};
   const Point_matrix x = interp.interpolate(w);
@@ -375,7 +351,7 @@ BOOST_AUTO_TEST_CASE(two_triangle_strip)
 
 BOOST_AUTO_TEST_CASE(open_tube)
 {
-  check_small_pair(tube_pair(tube(8, 30, 0), 1));
+  check_small_pair(SI::tube_and_helix<Mesh>(tube(8, 30, 0), 1));
 }
 
 BOOST_AUTO_TEST_CASE(sphere)
@@ -419,7 +395,7 @@ void check_poses(const std::vector<Mesh>& poses, const std::vector<double>& w)
   std::vector<double> last(k, 0.);
   last.back() = 1;
   const Point_matrix ref = points_of(poses.back());
-  const double diag = diagonal(ref);
+  const double diag = diagonal_of(ref);
   const double err = max_distance(interp.interpolate(last), ref);
   BOOST_TEST(err <= 1e-9 * diag, "pose " << k << ": max error " << err << ", diagonal " << diag);
 
@@ -460,7 +436,7 @@ BOOST_AUTO_TEST_SUITE(determinism)
 
 BOOST_AUTO_TEST_CASE(same_seed_is_bit_identical)
 {
-  const std::vector<Mesh> poses = tube_pair(tube(8, 40, 0), 3);
+  const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(tube(8, 40, 0), 3);
   const std::vector<double> w{0.6, 0.4};
   const Interpolation a(poses, SIP::random_seed(5u));
   const Interpolation b(poses, SIP::random_seed(5u));
@@ -474,7 +450,7 @@ BOOST_AUTO_TEST_CASE(same_seed_is_bit_identical)
   BOOST_TEST(xc.allFinite());
   const std::array<double, 2> e = edge_p99_and_linear(c, w, xc);
   BOOST_TEST(e[0] < e[1], "edge-length p99 " << e[0] << " vs linear blend " << e[1]);
-  const double diag = diagonal(points_of(poses[0]));
+  const double diag = diagonal_of(points_of(poses[0]));
   BOOST_TEST(max_distance(c.interpolate({1, 0}), points_of(poses[0])) <= 1e-9 * diag);
 }
 
@@ -495,7 +471,7 @@ void check_agrees_with_surface_mesh(const char* label)
   const Point_matrix xs = Interpolation(sm).interpolate(w);
   const SI::Multiscale_interpolation<OtherMesh> other_interp(other);
   const Point_matrix xo = other_interp.interpolate(w);
-  const double diag = diagonal(xs);
+  const double diag = diagonal_of(xs);
   const double err = max_distance(xs, xo);
   BOOST_TEST(err <= 1e-12 * diag, label << ": max difference " << err);
   BOOST_TEST_MESSAGE("  " << label << ": difference / diagonal " << err / diag);
@@ -518,7 +494,7 @@ BOOST_AUTO_TEST_CASE(epick_and_simple_cartesian_agree)
 
 BOOST_AUTO_TEST_CASE(free_function_equals_class)
 {
-  const std::vector<Mesh> poses = tube_pair(tube(8, 40, 0), 3);
+  const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(tube(8, 40, 0), 3);
   const std::vector<double> w{0.4, 0.6};
   const auto np = SIP::patches_per_node(8).registration_sweeps(2).random_seed(7u);
   const Point_matrix expected = Interpolation(poses, np).interpolate(w);
@@ -543,7 +519,7 @@ BOOST_AUTO_TEST_CASE(free_function_equals_class)
 
 BOOST_AUTO_TEST_CASE(named_parameters)
 {
-  const std::vector<Mesh> poses = tube_pair(tube(8, 40, 0), 3);
+  const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(tube(8, 40, 0), 3);
   const std::vector<double> w{0.5, 0.5};
 
   // A chain of Shape_interpolation parameters.
@@ -697,6 +673,55 @@ BOOST_AUTO_TEST_CASE(invalid_parameters)
   BOOST_CHECK_THROW(Interpolation(poses, SIP::registration_sweeps(-1)), SI::Invalid_input);
   BOOST_CHECK_THROW(Interpolation(poses, SIP::refinement_iterations(-1)), SI::Invalid_input);
   BOOST_CHECK_THROW(Interpolation(poses, SIP::leaf_faces(-1)), SI::Invalid_input);
+  // The message names the parameter, the bound and the value.
+  try
+  {
+    Interpolation(poses, SIP::patches_per_node(1));
+  }
+  catch(const SI::Invalid_input& e)
+  {
+    BOOST_TEST(std::string(e.what()) == "patches_per_node must be at least 2, got 1");
+  }
+}
+
+// read_pose() keeps the file's vertex order, and names the file and the defect of a bad one.
+BOOST_AUTO_TEST_CASE(read_pose_keeps_the_order_and_names_defects)
+{
+  const std::string dir = std::filesystem::temp_directory_path().string() + "/shape_interpolation_read_pose_" +
+                          std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
+  };
+  // Two triangles whose vertices are listed in an order no mesh builder would choose.
+  const std::string good = write("good.off", "OFF\n4 2 0\n0 0 1\n1 0 0\n0 1 0\n1 1 0\n3 1 2 0\n3 1 3 2\n");
+  Mesh mesh;
+  SI::read_pose(good, mesh);
+  BOOST_TEST(num_vertices(mesh) == 4u);
+  BOOST_TEST(num_faces(mesh) == 2u);
+  BOOST_TEST(points_of(mesh)(0, 2) == 1.0);
+  BOOST_TEST(points_of(mesh)(3, 0) == 1.0);
+  const std::vector<std::pair<std::string, std::string> > bad = {
+    {write("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), "is not a triangle"},
+    {write("isolated.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n5 5 5\n3 0 1 2\n"), "used by no face"},
+    {write("flipped.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n"), "oriented manifold"},
+    {dir + "/missing.off", "no such file"}};
+  for(const auto& [file, defect] : bad)
+  {
+    try
+    {
+      SI::read_pose(file, mesh);
+      BOOST_ERROR(file << ": no exception");
+    }
+    catch(const SI::Invalid_input& e)
+    {
+      const std::string what = e.what();
+      BOOST_TEST(what.rfind(file, 0) == 0, what);
+      BOOST_TEST(what.find(defect) != std::string::npos, what);
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -816,9 +841,9 @@ Mesh scaled(Mesh mesh, double s, double d)
 // absolute length scale (coordinates 1e-6 and 1e6, translations by 1e6).
 BOOST_AUTO_TEST_CASE(scaled_and_translated_poses)
 {
-  const std::vector<Mesh> poses = tube_pair(tube(8, 30, 0), 1);
+  const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(tube(8, 30, 0), 1);
   const std::vector<Point_matrix> reference = finite_frames(poses, "unscaled");
-  const double d = diagonal(reference[0]);
+  const double d = diagonal_of(reference[0]);
   for(const std::array<double, 2>& st : {std::array<double, 2>{1e-6, 0}, std::array<double, 2>{1e6, 0},
                                          std::array<double, 2>{1, 1e6}})
   {
@@ -839,7 +864,7 @@ BOOST_AUTO_TEST_CASE(scaled_and_translated_poses)
 // flattened into a plane (needles and folds). Every frame is finite.
 BOOST_AUTO_TEST_CASE(degenerate_poses_give_finite_frames)
 {
-  const std::vector<Mesh> poses = tube_pair(tube(8, 30, 0), 1);
+  const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(tube(8, 30, 0), 1);
   Mesh point = scaled(poses[1], 0, 0.5);
   Mesh line = poses[1], duplicate = poses[1], flattened = poses[1];
   for(Mesh::Vertex_index v : line.vertices())
@@ -854,7 +879,7 @@ BOOST_AUTO_TEST_CASE(degenerate_poses_give_finite_frames)
   finite_frames({poses[0], flattened}, "flattened vertices");
   const std::vector<Point_matrix> same = finite_frames({poses[0], poses[0]}, "coincident poses");
   for(const Point_matrix& x : same)
-    BOOST_TEST(max_distance(x, same[0]) <= 1e-9 * diagonal(same[0]));
+    BOOST_TEST(max_distance(x, same[0]) <= 1e-9 * diagonal_of(same[0]));
 }
 
 // Degenerate triangles in both poses: a zero-area face (a vertex on the line of two
@@ -863,7 +888,7 @@ BOOST_AUTO_TEST_CASE(degenerate_poses_give_finite_frames)
 // follows the linear blend. An edge of zero length in both poses is rejected.
 BOOST_AUTO_TEST_CASE(degenerate_triangles_in_every_pose)
 {
-  std::vector<Mesh> poses = tube_pair(tube(8, 30, 0), 1);
+  std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(tube(8, 30, 0), 1);
   Mesh::Vertex_index free_vertex;
   for(Mesh& pose : poses)
   {
@@ -879,7 +904,7 @@ BOOST_AUTO_TEST_CASE(degenerate_triangles_in_every_pose)
     pose.point(Mesh::Vertex_index(1)) = pose.point(Mesh::Vertex_index(0));
   BOOST_CHECK_THROW(Interpolation{zero_edge}, SI::Invalid_input);
   const Point_matrix p1 = points_of(poses[0]);
-  BOOST_TEST(max_distance(frames[0], p1) <= 1e-6 * diagonal(p1));
+  BOOST_TEST(max_distance(frames[0], p1) <= 1e-6 * diagonal_of(p1));
   for(std::size_t f = 0; f < frames.size(); ++f)
     BOOST_TEST(frames[f](free_vertex.idx(), 0) == 4 * degenerate_times[f], boost::test_tools::tolerance(1e-12));
 }

@@ -244,18 +244,16 @@ struct Solver_archetype
   Eigen::LDLT<Eigen::MatrixXd> ldlt;
 };
 
-// Refinement: one step towards the linear blend of nothing; it keeps x.
+// Refinement: enabled, and its probe and refinement keep x.
 struct Refinement_archetype
 {
   struct State
   {
   };
-  int iterations() const { return 1; }
+  bool is_enabled() const { return true; }
   State prepare(const SI::Triangle_connectivity&) const { return State(); }
-  void refine(const State&, const SI::Triangle_connectivity&, const SI::Intrinsic_targets&, Point_matrix&,
-              int) const
-  {
-  }
+  void probe(const State&, const SI::Triangle_connectivity&, const SI::Intrinsic_targets&, Point_matrix&) const {}
+  void refine(const State&, const SI::Triangle_connectivity&, const SI::Intrinsic_targets&, Point_matrix&) const {}
 };
 
 } // namespace
@@ -335,6 +333,52 @@ BOOST_AUTO_TEST_CASE(policy_objects_as_named_parameters)
   BOOST_TEST(Averaging(poses, none.blending_policy(SI::Vertex_averaging_blending())).interpolate({0.5, 0.5}).allFinite());
 }
 
+// A registration of one's own: Williams-Bennamoun with the sweeps that its
+// from_named_parameters() reads, as a user's policy would read them.
+struct Own_sweeps_registration
+{
+  int sweeps = 4;
+  template <class NamedParameters>
+  static Own_sweeps_registration from_named_parameters(const NamedParameters& np)
+  {
+    Own_sweeps_registration r;
+    r.sweeps = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, SI::internal_np::registration_sweeps), 4);
+    return r;
+  }
+  void operator()(const std::vector<const Point_matrix*>& patches, const std::vector<SI::Patch_overlap>& overlaps,
+                  std::vector<SI::Rigid_motion>& motions) const
+  {
+    const SI::Williams_bennamoun_registration registration(sweeps);
+    registration(patches, overlaps, motions);
+  }
+};
+
+// A policy with from_named_parameters() is built by it: it receives registration_sweeps.
+// A refinement object passed as refinement_policy is the one used.
+BOOST_AUTO_TEST_CASE(policies_built_from_named_parameters)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  const auto none = SIP::refinement(SI::Refinement_method::None);
+  const Point_matrix own =
+    SI::Multiscale_interpolation<Mesh, Own_sweeps_registration>(poses, none.registration_sweeps(1)).interpolate({0.5, 0.5});
+  const Point_matrix library = SI::Multiscale_interpolation<Mesh>(poses, none.registration_sweeps(1)).interpolate({0.5, 0.5});
+  const Point_matrix four = SI::Multiscale_interpolation<Mesh>(poses, none).interpolate({0.5, 0.5});
+  BOOST_TEST(max_distance(own, library) == 0);
+  BOOST_TEST(max_distance(own, four) > 0);
+
+  typedef SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default,
+                                       SI::Wedge_local_global_refinement>
+    Wedge_interpolation;
+  const Point_matrix by_object = Wedge_interpolation(poses, SIP::refinement_policy(SI::Wedge_local_global_refinement(3)))
+                                   .interpolate({0.5, 0.5});
+  const Point_matrix selected =
+    SI::Multiscale_interpolation<Mesh>(poses, SIP::refinement(SI::Refinement_method::Wedge).refinement_iterations(3))
+      .interpolate({0.5, 0.5});
+  BOOST_TEST(max_distance(by_object, selected) == 0);
+  BOOST_TEST(max_distance(by_object, Wedge_interpolation(poses).interpolate({0.5, 0.5})) > 0);
+}
+
 // The paper's ordering of the blendings holds on the tube -> helix pair: eq. (3) keeps edge
 // lengths better than eq. (1), and eq. (1) better than averaging.
 BOOST_AUTO_TEST_CASE(length_preserving_blending_keeps_lengths_best)
@@ -358,12 +402,14 @@ BOOST_AUTO_TEST_SUITE_END()
 // =======================================================================================
 BOOST_AUTO_TEST_SUITE(concept_archetypes)
 
-// The pipeline compiles and runs with policies that have only what the concepts require.
+// The pipeline compiles and runs with policies that have only what the concepts require
+// (the solver archetype serves the default blending, below: a Blending of one's own names
+// its solver itself).
 BOOST_AUTO_TEST_CASE(archetype_policies_suffice)
 {
   const std::vector<Mesh> poses = tube_and_helix();
-  const SI::Multiscale_interpolation<Mesh, Registration_archetype, Blending_archetype, Solver_archetype,
-                                     CGAL::Default, Refinement_archetype>
+  const SI::Multiscale_interpolation<Mesh, Registration_archetype, Blending_archetype, CGAL::Default, CGAL::Default,
+                                     Refinement_archetype>
     interp(poses);
   for(double t : {0., 0.5, 1.})
   {
@@ -390,9 +436,9 @@ BOOST_AUTO_TEST_SUITE_END()
 // =======================================================================================
 BOOST_AUTO_TEST_SUITE(parallel_execution)
 
-// CGAL::Parallel_tag (TBB when linked, else sequential) gives the sequential frames bit for
-// bit, for single frames and for interpolate_frames() (independent frames and a path), with
-// and without refinement.
+// Parallel_multiscale_interpolation (CGAL::Parallel_tag: TBB when linked, else sequential)
+// gives the sequential frames bit for bit, for single frames and for interpolate_frames()
+// (independent frames and a path), with and without refinement.
 BOOST_AUTO_TEST_CASE(parallel_frames_equal_sequential_frames)
 {
   const std::vector<Mesh> poses = tube_and_helix();
@@ -400,9 +446,7 @@ BOOST_AUTO_TEST_CASE(parallel_frames_equal_sequential_frames)
   {
     const auto np = SIP::refinement(method);
     const SI::Multiscale_interpolation<Mesh> sequential(poses, np);
-    const SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default,
-                                       CGAL::Parallel_tag>
-      parallel(poses, np);
+    const SI::Parallel_multiscale_interpolation<Mesh> parallel(poses, np);
     BOOST_TEST(parallel.hierarchy().nodes().size() == sequential.hierarchy().nodes().size());
     std::vector<std::vector<double> > weights;
     for(double t : {-0.25, 0., 0.3, 0.5, 1., 1.25})

@@ -6,6 +6,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "Test_helpers.h"
+
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Metrics.h>
@@ -28,36 +30,13 @@ namespace SIP = Shape_interpolation::parameters;
 
 namespace {
 
-typedef CGAL::Simple_cartesian<double> K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
-typedef SI::Multiscale_interpolation<Mesh> Interpolation;
-typedef SI::Point_matrix Point_matrix;
+using namespace test_helpers;
 typedef SI::Wedge_local_global_refinement Refinement;
 
 const std::vector<double> half{0.5, 0.5};
 
-/// The interpolation without refinement: `interpolate()` gives the hierarchy's result, the
-/// start the refinement is tested from.
-Interpolation unrefined(const std::vector<Mesh>& poses)
-{
-  return Interpolation(poses, SIP::refinement(SI::Refinement_method::None));
-}
-
 Eigen::Vector3d row(const Point_matrix& x, int v) { return x.row(v).transpose(); }
 
-double diagonal(const Point_matrix& x) { return (x.colwise().maxCoeff() - x.colwise().minCoeff()).norm(); }
-
-std::vector<Mesh> tube_pair(int segments, int rings, double helix_turns)
-{
-  SI::Tube_parameters p;
-  p.segments = segments;
-  p.rings = rings;
-  std::vector<Mesh> poses(2);
-  SI::make_tube(poses[0], p);
-  p.helix_turns = helix_turns;
-  SI::make_tube(poses[1], p);
-  return poses;
-}
 
 std::vector<Mesh> torus_pair()
 {
@@ -99,7 +78,7 @@ void check_not_moved(const Point_matrix& x, const Point_matrix& reference, const
   }
   const SI::Rigid_motion m = SI::best_rigid_motion(a, b);
   const double rotation = (m.rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  const double translation = m.translation.norm() / diagonal(b);
+  const double translation = m.translation.norm() / diagonal_of(b);
   BOOST_TEST(rotation <= tolerance, "rotation differs from I by " << rotation);
   BOOST_TEST(translation <= tolerance, "translation / diagonal " << translation);
 }
@@ -221,7 +200,7 @@ BOOST_AUTO_TEST_CASE(interface_and_bad_arguments)
   BOOST_TEST(Refinement(7).iterations() == 7);
   BOOST_TEST(Refinement().iterations() >= 1);
 
-  const std::vector<Mesh> poses = tube_pair(8, 10, 1);
+  const std::vector<Mesh> poses = tube_and_helix<Mesh>(8, 10, 1);
   const Interpolation interp = unrefined(poses);
   const SI::Triangle_connectivity& c = interp.connectivity();
   const Refinement r;
@@ -232,12 +211,23 @@ BOOST_AUTO_TEST_CASE(interface_and_bad_arguments)
 
   const SI::Intrinsic_targets t = interp.targets(half);
   Point_matrix x = interp.interpolate(half);
+  // The Refinement concept: enabled with iterations, a probe is one iteration, refine()
+  // without a count runs iterations().
+  BOOST_TEST(r.is_enabled());
+  BOOST_TEST(!Refinement(0).is_enabled());
+  Point_matrix probed = x, one = x, all = x, counted = x;
+  r.probe(state, c, t, probed);
+  r.refine(state, c, t, one, 1);
+  r.refine(state, c, t, all);
+  r.refine(state, c, t, counted, r.iterations());
+  BOOST_TEST(max_distance(probed, one) == 0);
+  BOOST_TEST(max_distance(all, counted) == 0);
   Point_matrix short_x = x.topRows(x.rows() - 1);
   BOOST_CHECK_THROW(r.refine(state, c, t, short_x), SI::Invalid_input);
   SI::Intrinsic_targets short_t = t;
   short_t.edge_lengths.pop_back();
   BOOST_CHECK_THROW(r.refine(state, c, short_t, x), SI::Invalid_input);
-  const Interpolation other = unrefined(tube_pair(8, 11, 1));
+  const Interpolation other = unrefined(tube_and_helix<Mesh>(8, 11, 1));
   BOOST_CHECK_THROW(r.refine(r.prepare(other.connectivity()), c, t, x), SI::Invalid_input);
 
   // No iteration: x is untouched.
@@ -252,7 +242,7 @@ BOOST_AUTO_TEST_CASE(interface_and_bad_arguments)
 BOOST_AUTO_TEST_CASE(energy_never_increases)
 {
   {
-    const Interpolation interp = unrefined(tube_pair(12, 100, 3));
+    const Interpolation interp = unrefined(tube_and_helix<Mesh>(12, 100, 3));
     const std::array<double, 2> e =
       check_refinement(interp.connectivity(), interp.targets(half), interp.interpolate(half), 10);
     BOOST_TEST(e[1] < e[0]);
@@ -330,7 +320,7 @@ BOOST_AUTO_TEST_CASE(real_embedding_is_recovered)
 {
   for(int shape = 0; shape < 2; ++shape)
   {
-    std::vector<Mesh> poses = shape == 0 ? torus_pair() : tube_pair(12, 40, 1);
+    std::vector<Mesh> poses = shape == 0 ? torus_pair() : tube_and_helix<Mesh>(12, 40, 1);
     const Interpolation interp = unrefined(poses);
     const SI::Triangle_connectivity& c = interp.connectivity();
     const SI::Intrinsic_targets t = interp.targets({1, 0});
@@ -359,7 +349,7 @@ BOOST_AUTO_TEST_CASE(real_embedding_is_recovered)
 
 BOOST_AUTO_TEST_CASE(tube_to_three_turn_helix)
 {
-  const Interpolation interp = unrefined(tube_pair(12, 100, 3));
+  const Interpolation interp = unrefined(tube_and_helix<Mesh>(12, 100, 3));
   const SI::Triangle_connectivity& c = interp.connectivity();
   const SI::Intrinsic_targets t = interp.targets(half);
   const Point_matrix x = interp.interpolate(half);
@@ -445,7 +435,7 @@ BOOST_AUTO_TEST_CASE(two_triangle_strip)
 
 BOOST_AUTO_TEST_CASE(open_tube_with_borders)
 {
-  const Interpolation interp = unrefined(tube_pair(8, 30, 1));
+  const Interpolation interp = unrefined(tube_and_helix<Mesh>(8, 30, 1));
   const std::array<double, 2> e =
     check_refinement(interp.connectivity(), interp.targets(half), interp.interpolate(half), 10);
   BOOST_TEST_MESSAGE("open tube t=0.5: E " << e[0] << " -> " << e[1]);

@@ -7,6 +7,7 @@
 /// \file Errors.h
 /// The exceptions thrown by Shape_interpolation.
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -36,6 +37,25 @@ public:
   explicit Numerical_failure(const std::string& what) : std::runtime_error(what) {}
 };
 
+namespace internal {
+
+/// Throws `Invalid_input` ("`what` must be at least `minimum`, got `value`") unless
+/// `value >= minimum`: the check of every count parameter.
+inline void require_at_least(const char* what, long long value, long long minimum)
+{
+  if(value < minimum)
+    throw Invalid_input(std::string(what) + " must be at least " + std::to_string(minimum) + ", got " +
+                        std::to_string(value));
+}
+
+/// Throws `Invalid_input` ("`what` must be finite and non-negative") unless `value` is.
+inline void require_finite_non_negative(const char* what, double value)
+{
+  if(!(value >= 0 && value < std::numeric_limits<double>::infinity()))
+    throw Invalid_input(std::string(what) + " must be finite and non-negative");
+}
+
+} // namespace internal
 } // namespace Shape_interpolation
 
 #endif // SHAPE_INTERPOLATION_ERRORS_H

@@ -5,8 +5,11 @@
 #define SHAPE_INTERPOLATION_GENERATORS_H
 
 /// \file Generators.h
-/// Procedural test shapes with fixed connectivity: tubes (straight or wound into a helix),
-/// spheres, tori and triangle strips. Used by the demo, the tests and the benchmarks.
+/// Procedural shapes with fixed connectivity, into any mesh type that CGAL's
+/// `polygon_soup_to_polygon_mesh()` fills: tubes (straight or wound into a helix), spheres,
+/// tori and triangle strips. A shape built twice with other parameters (a straight tube
+/// and a helix, a flat and a folded strip) gives two poses with identical combinatorics,
+/// ready for `Multiscale_interpolation` without input files.
 
 #include <Shape_interpolation/Errors.h>
 
@@ -113,6 +116,22 @@ void make_tube(Mesh& mesh, const Tube_parameters& p = Tube_parameters())
     }
   }
   internal::mesh_from_soup(xyz, internal::grid_triangles(p.rings, p.segments, false, true), mesh);
+}
+
+/// \ingroup PkgShapeInterpolationGenerators
+/// Two poses: the tube `straight` (whose `helix_turns` is ignored) and the same tube wound
+/// into a helix of `helix_turns` turns.
+/// \throws Invalid_input as `make_tube()`.
+template <class Mesh>
+std::vector<Mesh> tube_and_helix(const Tube_parameters& straight = Tube_parameters(), double helix_turns = 3)
+{
+  std::vector<Mesh> poses(2);
+  Tube_parameters p = straight;
+  p.helix_turns = 0;
+  make_tube(poses[0], p);
+  p.helix_turns = helix_turns;
+  make_tube(poses[1], p);
+  return poses;
 }
 
 /// \ingroup PkgShapeInterpolationGenerators

@@ -369,12 +369,10 @@ public:
     const std::size_t samples =
       CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::path_samples),
                                          default_samples);
-    if(samples < 2)
-      throw Invalid_input("path_samples must be at least 2, got " + std::to_string(samples));
+    internal::require_at_least("path_samples", static_cast<long long>(samples), 2);
     m_polish_solves = CGAL::parameters::choose_parameter(
       CGAL::parameters::get_parameter(np, internal_np::path_polish_solves), default_polish_solves);
-    if(m_polish_solves < 0)
-      throw Invalid_input("path_polish_solves must be at least 0, got " + std::to_string(m_polish_solves));
+    internal::require_at_least("path_polish_solves", m_polish_solves, 0);
     internal::Stopwatch total;
     place_sample_parameters(samples);
     compute_samples();

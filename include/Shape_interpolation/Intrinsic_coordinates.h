@@ -8,6 +8,7 @@
 /// Edge lengths and signed dihedral angles of poses, their weighted blend and its repair.
 
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Pipeline_types.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <Eigen/Dense>
@@ -19,9 +20,6 @@
 #include <vector>
 
 namespace Shape_interpolation {
-
-/// Vertex positions of one pose, one row per vertex.
-typedef Eigen::Matrix<double, Eigen::Dynamic, 3> Point_matrix;
 
 /// \ingroup PkgShapeInterpolationRef
 /// Signed dihedral angle, in radians in (-pi, pi], at the edge from `i` to `j`, where the
@@ -266,15 +264,9 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
   if(weights.size() != number_of_poses)
     throw Invalid_input("got " + std::to_string(weights.size()) + " weights for " +
                         std::to_string(number_of_poses) + " poses");
-  double sum = 0;
-  for(double w : weights)
-  {
-    if(!std::isfinite(w))
-      throw Invalid_input("a weight is not finite");
-    sum += w;
-  }
-  if(!(std::abs(sum - 1) <= 1e-9))
-    throw Invalid_input("the weights sum to " + std::to_string(sum) + ", not 1");
+  const std::string problem = internal::weights_problem(weights);
+  if(!problem.empty())
+    throw Invalid_input(problem);
 }
 
 } // namespace Shape_interpolation

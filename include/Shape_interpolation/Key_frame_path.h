@@ -9,6 +9,7 @@
 /// piecewise linear or Catmull-Rom interpolation, and a reader of key files.
 
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Pipeline_types.h>
 
 #include <algorithm>
 #include <charconv>
@@ -75,16 +76,7 @@ inline std::string key_problem(const Key_frame& key, std::size_t k, const double
     return "a key needs at least 2 weights, got " + std::to_string(key.weights.size());
   if(key.weights.size() != k)
     return std::to_string(key.weights.size()) + " weights, but the first key has " + std::to_string(k);
-  double sum = 0;
-  for(double w : key.weights)
-  {
-    if(!std::isfinite(w))
-      return "a weight is not finite";
-    sum += w;
-  }
-  if(!(std::abs(sum - 1) <= 1e-9))
-    return "the weights sum to " + key_number(sum) + ", not 1";
-  return std::string();
+  return weights_problem(key.weights);
 }
 
 } // namespace internal

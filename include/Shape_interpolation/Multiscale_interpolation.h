@@ -14,12 +14,15 @@
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Patch_hierarchy.h>
+#include <Shape_interpolation/Pipeline_types.h>
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
-#include <Shape_interpolation/Registration/Alternating_procrustes.h>
 #include <Shape_interpolation/Registration/Williams_bennamoun.h>
 #include <Shape_interpolation/Timings.h>
 #include <Shape_interpolation/internal/Face_graph_io.h>
 #include <Shape_interpolation/internal/Multiscale_pipeline.h>
+#include <Shape_interpolation/internal/Parallel_for.h>
+#include <Shape_interpolation/internal/Policy_from_parameters.h>
+#include <Shape_interpolation/internal/Stopwatch.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Eigen_solver_traits.h>
@@ -81,18 +84,27 @@ typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matri
 /// \tparam Registration a model of `MultiRegistration`; `Default` is `Williams_bennamoun_registration`
 ///         (also: `Sequential_procrustes_registration`, `Alternating_procrustes_registration`).
 /// \tparam Blending a model of `Blending`; `Default` is `Length_preserving_blending<SolverTraits>`
-///         (also: `Edge_least_squares_blending<SolverTraits>`, `Vertex_averaging_blending`).
-/// \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`; `Default` is
-///         `Default_solver_traits`. One object is default-constructed per node.
+///         (also: `Edge_least_squares_blending<S>`, `Vertex_averaging_blending`).
+/// \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`, the solver of the
+///         default blending; `Default` is `Default_solver_traits`. One object is
+///         default-constructed per node. A `Blending` of your own names its solver itself:
+///         giving both does not compile.
 /// \tparam VertexPointMap vertex point map of the poses; `Default` is the internal one.
-/// \tparam Refinement refinement policy; `Default` is `Selectable_refinement`, configured by
-///         the named parameters `refinement` and `refinement_iterations`; any other policy
-///         is default-constructed.
+/// \tparam Refinement a model of `Refinement`; `Default` is `Selectable_refinement`.
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
 ///         `CGAL::Parallel_if_available_tag`. In parallel (TBB; link `CGAL::TBB_support`),
 ///         the leaves, the nodes of each level and the per-node preprocessing run
 ///         concurrently, and `interpolate_frames()` runs its frames concurrently. The results
-///         are the same.
+///         are the same. `Parallel_multiscale_interpolation<Mesh>` is the parallel default.
+///
+/// Each policy object is the one passed as a named parameter (`registration_policy`,
+/// `blending_policy`, `refinement_policy`), else the one its class builds from the named
+/// parameters with `static Policy from_named_parameters(const NamedParameters&)` when it
+/// has that function (the library's `Williams_bennamoun_registration` reads
+/// `registration_sweeps` and `registration_start`, `Alternating_procrustes_registration`
+/// `registration_sweeps`, `Selectable_refinement` `refinement` and
+/// `refinement_iterations`), else the default-constructed one. A parameter given to a
+/// policy that cannot read it does not compile.
 ///
 /// Numerics run in `double`: points of any CGAL kernel (inexact, exact, float) are
 /// converted with `CGAL::to_double` and written back through the point type's
@@ -108,6 +120,9 @@ template <class TriangleMesh, class Registration = CGAL::Default, class Blending
           class Refinement = CGAL::Default, class ConcurrencyTag = CGAL::Sequential_tag>
 class Multiscale_interpolation
 {
+  static_assert(std::is_same<SolverTraits, CGAL::Default>::value || std::is_same<Blending, CGAL::Default>::value,
+                "SolverTraits is the solver of the default blending only: give the solver to your Blending instead");
+
 public:
   /// \name Types
   /// @{
@@ -162,32 +177,42 @@ public:
   ///     \cgalParamDefault{4}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{registration_start}
-  ///     \cgalParamDescription{start of the registration (default registration only)}
+  ///     \cgalParamDescription{start of `Williams_bennamoun_registration`}
   ///     \cgalParamType{`Registration_start`}
   ///     \cgalParamDefault{`Registration_start::Spanning_tree`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{registration_policy}
-  ///     \cgalParamDescription{the registration policy object (overrides `registration_sweeps` and `registration_start`)}
+  ///     \cgalParamDescription{the registration policy object (then `registration_sweeps` and
+  ///                           `registration_start` are not read)}
   ///     \cgalParamType{`Registration_policy`}
-  ///     \cgalParamDefault{built from `registration_sweeps` and `registration_start` for the library's
-  ///                       models, else default-constructed}
+  ///     \cgalParamDefault{`Registration_policy::from_named_parameters(np)` if the policy has it,
+  ///                       else `Registration_policy()`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{blending_policy}
   ///     \cgalParamDescription{the blending policy object}
   ///     \cgalParamType{`Blending_policy`}
-  ///     \cgalParamDefault{`Blending_policy()`}
+  ///     \cgalParamDefault{`Blending_policy::from_named_parameters(np)` if the policy has it,
+  ///                       else `Blending_policy()`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{refinement}
-  ///     \cgalParamDescription{refinement after the hierarchy (default refinement policy only)}
+  ///     \cgalParamDescription{the method of `Selectable_refinement`}
   ///     \cgalParamType{`Refinement_method`}
   ///     \cgalParamDefault{`Refinement_method::Wedge_then_gauss_newton`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{refinement_iterations}
-  ///     \cgalParamDescription{iterations of the refinement (default refinement policy only)}
+  ///     \cgalParamDescription{the iteration count K of `Selectable_refinement`: wedge iterations
+  ///                           (solves for Gauss-Newton); the combined methods add up to ceil(K / 2)
+  ///                           Gauss-Newton solves or localized rounds}
   ///     \cgalParamType{`int`, at least 0}
-  ///     \cgalParamDefault{the method's default: 20 for the combined methods (20 wedge iterations,
-  ///                       then up to 10 Gauss-Newton solves or localized rounds), 10 for the
-  ///                       wedge, 5 for Gauss-Newton}
+  ///     \cgalParamDefault{the method's default: 20 for the combined methods, 10 for the wedge, 5
+  ///                       for Gauss-Newton}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{refinement_policy}
+  ///     \cgalParamDescription{the refinement policy object (then `refinement` and
+  ///                           `refinement_iterations` are not read)}
+  ///     \cgalParamType{`Refinement_policy`}
+  ///     \cgalParamDefault{`Refinement_policy::from_named_parameters(np)` if the policy has it,
+  ///                       else `Refinement_policy()`}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///
@@ -440,54 +465,24 @@ private:
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     const int m = choose_parameter(get_parameter(np, internal_np::patches_per_node), 6);
-    if(m < 2)
-      throw Invalid_input("patches_per_node must be at least 2, got " + std::to_string(m));
+    internal::require_at_least("patches_per_node", m, 2);
     const int leaf_faces = choose_parameter(get_parameter(np, internal_np::leaf_faces), 0);
-    if(leaf_faces < 0)
-      throw Invalid_input("leaf_faces must be at least 0, got " + std::to_string(leaf_faces));
+    internal::require_at_least("leaf_faces", leaf_faces, 0);
     const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+    Registration_policy registration =
+      internal::make_policy<Registration_policy, internal_np::registration_policy_t, internal_np::registration_sweeps_t,
+                            internal_np::registration_start_t>(np, internal_np::registration_policy);
+    Blending_policy blending =
+      internal::make_policy<Blending_policy, internal_np::blending_policy_t>(np, internal_np::blending_policy);
+    Refinement_policy refinement =
+      internal::make_policy<Refinement_policy, internal_np::refinement_policy_t, internal_np::refinement_t,
+                            internal_np::refinement_iterations_t>(np, internal_np::refinement_policy);
     Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces));
-    return Pipeline(std::move(connectivity), std::move(points), m, leaf_faces, seed, make_registration(np),
-                    choose_parameter(get_parameter(np, internal_np::blending_policy), Blending_policy()),
-                    make_refinement(np));
-  }
-
-  template <class NamedParameters>
-  static Refinement_policy make_refinement(const NamedParameters& np)
-  {
-    using CGAL::parameters::choose_parameter;
-    using CGAL::parameters::get_parameter;
-    if constexpr(std::is_same<Refinement_policy, Selectable_refinement>::value)
-    {
-      int iterations = -1; // the method's default
-      if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::refinement_iterations_t>::value)
-      {
-        iterations = get_parameter(np, internal_np::refinement_iterations);
-        if(iterations < 0)
-          throw Invalid_input("refinement_iterations must be at least 0, got " + std::to_string(iterations));
-      }
-      return Selectable_refinement(
-        choose_parameter(get_parameter(np, internal_np::refinement), Selectable_refinement::default_method), iterations);
-    }
-    else
-      return Refinement_policy();
-  }
-
-  template <class NamedParameters>
-  static Registration_policy make_registration(const NamedParameters& np)
-  {
-    using CGAL::parameters::choose_parameter;
-    using CGAL::parameters::get_parameter;
-    const int sweeps = choose_parameter(get_parameter(np, internal_np::registration_sweeps), 4);
-    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::registration_policy_t>::value)
-      return get_parameter(np, internal_np::registration_policy);
-    else if constexpr(std::is_same<Registration_policy, Williams_bennamoun_registration>::value)
-      return Williams_bennamoun_registration(
-        sweeps, choose_parameter(get_parameter(np, internal_np::registration_start), Registration_start::Spanning_tree));
-    else if constexpr(std::is_same<Registration_policy, Alternating_procrustes_registration>::value)
-      return Alternating_procrustes_registration(sweeps);
-    else
-      return Registration_policy();
+    internal::Stopwatch clock;
+    Patch_hierarchy hierarchy(connectivity, m, seed, leaf_faces);
+    const double hierarchy_ms = clock.lap();
+    return Pipeline(std::move(connectivity), std::move(points), std::move(hierarchy), hierarchy_ms, registration,
+                    blending, refinement);
   }
 
   void check_edge_length_scales(const std::vector<double>& scales) const
@@ -520,6 +515,16 @@ private:
 
   Pipeline m_pipeline;
 };
+
+/// \ingroup PkgShapeInterpolationRef
+/// `Multiscale_interpolation` with `ConcurrencyTag` = `CGAL::Parallel_tag`: the leaves, the
+/// nodes of each level, the per-node preprocessing and the frames of `interpolate_frames()`
+/// run in parallel (TBB; link `CGAL::TBB_support`), with the same results.
+template <class TriangleMesh, class Registration = CGAL::Default, class Blending = CGAL::Default,
+          class SolverTraits = CGAL::Default, class VertexPointMap = CGAL::Default, class Refinement = CGAL::Default>
+using Parallel_multiscale_interpolation =
+  Multiscale_interpolation<TriangleMesh, Registration, Blending, SolverTraits, VertexPointMap, Refinement,
+                           CGAL::Parallel_tag>;
 
 /// \ingroup PkgShapeInterpolationRef
 /// One-shot interpolation: preprocesses `poses` with `np` (see `Multiscale_interpolation`)

@@ -35,16 +35,16 @@ struct Patch_node
   int level = 0;
 };
 
-/// \ingroup PkgShapeInterpolationRef
-/// The vertices two children of a node have in common, as pairs of child-local indices
-/// (index in `first`'s vertex list, index in `second`'s vertex list).
-struct Patch_overlap
+namespace internal {
+
+/// The position of `global` in the increasing list `sorted` (a node's local index of a
+/// vertex or face it holds; `sorted.size()` if it is above every entry).
+inline int local_index(const std::vector<int>& sorted, int global)
 {
-  int first = 0;  ///< the first child (index among the node's children), smaller than `second`
-  int second = 0; ///< the second child
-  /// For every shared vertex: (index in `first`'s vertex list, index in `second`'s).
-  std::vector<std::array<int, 2> > vertex_pairs;
-};
+  return static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), global) - sorted.begin());
+}
+
+} // namespace internal
 
 /// \ingroup PkgShapeInterpolationRef
 /// Recursive split of every face-connected component into `m` overlapping, connected
@@ -67,12 +67,10 @@ public:
   /// faces are leaves.
   /// \throws Invalid_input if `patches_per_node < 2` or `leaf_faces < 0`.
   Patch_hierarchy(const Triangle_connectivity& c, int patches_per_node, unsigned int seed, int leaf_faces = 0)
-    : m_c(&c), m_m(patches_per_node), m_leaf_faces((std::max)(patches_per_node, leaf_faces)), m_random(seed)
+    : m_connectivity(&c), m_patches_per_node(patches_per_node), m_leaf_faces((std::max)(patches_per_node, leaf_faces)), m_random(seed)
   {
-    if(patches_per_node < 2)
-      throw Invalid_input("patches per node must be at least 2");
-    if(leaf_faces < 0)
-      throw Invalid_input("leaf_faces must be at least 0");
+    internal::require_at_least("patches_per_node", patches_per_node, 2);
+    internal::require_at_least("leaf_faces", leaf_faces, 0);
     const int nf = static_cast<int>(c.number_of_faces());
     m_mark.assign(nf, 0);
     m_label.assign(nf, -1);
@@ -87,7 +85,7 @@ public:
     }
     for(std::size_t n = 0; n < m_nodes.size(); ++n)
       split(static_cast<int>(n));
-    m_c = nullptr;
+    m_connectivity = nullptr;
   }
 
   /// All nodes, parents before children (`Patch_node::children` and `Patch_node::parent`
@@ -95,14 +93,6 @@ public:
   const std::vector<Patch_node>& nodes() const { return m_nodes; }
   /// One root per face-connected component, in order of the components.
   const std::vector<int>& roots() const { return m_roots; }
-  /// Largest node level plus one.
-  int number_of_levels() const
-  {
-    int l = 0;
-    for(const Patch_node& n : m_nodes)
-      l = (std::max)(l, n.level + 1);
-    return l;
-  }
 
 private:
   void add_node(std::vector<int> faces, int parent, int level)
@@ -111,7 +101,7 @@ private:
     node.parent = parent;
     node.level = level;
     for(int f : faces)
-      for(int v : m_c->face(f))
+      for(int v : m_connectivity->face(f))
         node.vertices.push_back(v);
     std::sort(node.vertices.begin(), node.vertices.end());
     node.vertices.erase(std::unique(node.vertices.begin(), node.vertices.end()), node.vertices.end());
@@ -134,7 +124,7 @@ private:
       m_mark[f] = in_patch;
 
     std::vector<int> frontier = farthest_seeds(faces, in_patch);
-    for(int s = 0; s < m_m; ++s)
+    for(int s = 0; s < m_patches_per_node; ++s)
       m_label[frontier[s]] = s;
     // Simultaneous region growing: breadth first from all seeds at once.
     for(std::size_t q = 0; q < frontier.size(); ++q)
@@ -142,7 +132,7 @@ private:
       const int f = frontier[q];
       for(int k = 0; k < 3; ++k)
       {
-        const int g = m_c->face_neighbor(f, k);
+        const int g = m_connectivity->face_neighbor(f, k);
         if(g != -1 && m_mark[g] == in_patch && m_label[g] == -1)
         {
           m_label[g] = m_label[f];
@@ -150,7 +140,7 @@ private:
         }
       }
     }
-    std::vector<std::vector<int> > regions(m_m);
+    std::vector<std::vector<int> > regions(m_patches_per_node);
     for(int f : faces)
       regions[m_label[f]].push_back(f);
     for(int f : faces)
@@ -182,7 +172,7 @@ private:
     for(int f : faces)
       m_distance[f] = std::numeric_limits<int>::max();
     std::vector<int> queue;
-    while(static_cast<int>(seeds.size()) < m_m)
+    while(static_cast<int>(seeds.size()) < m_patches_per_node)
     {
       queue.assign(1, seeds.back());
       m_distance[seeds.back()] = 0;
@@ -191,7 +181,7 @@ private:
         const int f = queue[q];
         for(int k = 0; k < 3; ++k)
         {
-          const int g = m_c->face_neighbor(f, k);
+          const int g = m_connectivity->face_neighbor(f, k);
           if(g != -1 && m_mark[g] == in_patch && m_distance[g] > m_distance[f] + 1)
           {
             m_distance[g] = m_distance[f] + 1;
@@ -225,15 +215,15 @@ private:
       add(f);
     for(int f : region)
       for(int k = 0; k < 3; ++k)
-        add(m_c->face_neighbor(f, k));
+        add(m_connectivity->face_neighbor(f, k));
     for(int g : child)
       m_mark[g] = in_patch; // restore the patch mark for the next child
     std::sort(child.begin(), child.end());
     return child;
   }
 
-  const Triangle_connectivity* m_c = nullptr;
-  int m_m = 6;
+  const Triangle_connectivity* m_connectivity = nullptr;
+  int m_patches_per_node = 6;
   int m_leaf_faces = 6; // patches of fewer faces are leaves
   CGAL::Random m_random;
   std::vector<Patch_node> m_nodes;

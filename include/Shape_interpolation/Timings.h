@@ -21,11 +21,11 @@ struct Preprocessing_timings
 /// Wall-clock times of one frame, in milliseconds (paper Table 1).
 struct Frame_timings
 {
-  double interpolation_ms = 0; ///< blending lengths and angles, building the leaves
-  double registration_ms = 0;  ///< multi-registration at every inner node
-  double blending_ms = 0;      ///< least-squares blending at every inner node, final placement
-  double refinement_ms = 0;    ///< start safeguard and refinement
-  double total_ms = 0;         ///< the whole frame
+  double targets_and_leaves_ms = 0; ///< blending lengths and angles into the targets, building the leaves
+  double registration_ms = 0;       ///< multi-registration at every inner node
+  double blending_ms = 0;           ///< least-squares blending at every inner node, final placement
+  double refinement_ms = 0;         ///< start safeguard and refinement
+  double total_ms = 0;              ///< the whole frame
 };
 
 } // namespace Shape_interpolation

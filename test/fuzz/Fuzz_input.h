@@ -125,7 +125,7 @@ inline std::optional<Input> decode(const std::uint8_t* data, std::size_t size)
   in.refinement = methods[options & 3u];
   const unsigned iterations = (options >> 2) & 3u;
   in.refinement_iterations =
-    iterations < 3 ? static_cast<int>(iterations) : Selectable_refinement(in.refinement).iterations();
+    iterations < 3 ? static_cast<int>(iterations) : Selectable_refinement::default_iterations(in.refinement);
   in.patches_per_node = 2 + static_cast<int>((options >> 4) & 3u);
   in.registration_sweeps = static_cast<int>(options >> 6);
 

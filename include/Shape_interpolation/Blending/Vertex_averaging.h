@@ -7,8 +7,8 @@
 /// \file Vertex_averaging.h
 /// Blending policy of the paper's first attempt (section 3.2): mean of the registered copies.
 
-#include <Shape_interpolation/Blending/Blending_stencil.h>
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Pipeline_types.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Rigid_motion.h>
 

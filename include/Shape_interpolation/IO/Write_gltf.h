@@ -195,6 +195,154 @@ inline std::vector<float> float_difference(const std::vector<float>& b, const st
   return d;
 }
 
+// The number of vertices of `frames`, after the checks of `morph_animation_model()` on the
+// frames, the faces' count and the size of the .glb.
+inline Eigen::Index checked_vertex_count(const std::vector<std::array<int, 3> >& faces,
+                                         const std::vector<Point_matrix>& frames, const std::vector<double>& times,
+                                         const Gltf_animation_options& options)
+{
+  if(frames.empty())
+    throw Invalid_input("glTF export: no frames");
+  if(times.size() != frames.size())
+    throw Invalid_input("glTF export: " + std::to_string(times.size()) + " times for " +
+                        std::to_string(frames.size()) + " frames");
+  const Eigen::Index n = frames[0].rows();
+  if(n == 0)
+    throw Invalid_input("glTF export: the frames have no vertices");
+  for(std::size_t f = 1; f < frames.size(); ++f)
+    if(frames[f].rows() != n)
+      throw Invalid_input("glTF export: frame " + std::to_string(f) + " has " + std::to_string(frames[f].rows()) +
+                          " vertices, frame 0 has " + std::to_string(n));
+  if(faces.empty())
+    throw Invalid_input("glTF export: no faces");
+  // One vertex attribute per frame (two with normals) of 12 bytes per vertex, the indices,
+  // and the animation; a .glb holds at most 2^32 - 1 bytes in all.
+  const double bytes = 12.0 * static_cast<double>(n) * static_cast<double>(frames.size()) * (options.normals ? 2 : 1) +
+                       12.0 * static_cast<double>(faces.size()) +
+                       4.0 * static_cast<double>(frames.size()) * static_cast<double>(frames.size()) + 1e6;
+  if(bytes > 4294967295.0)
+    throw Invalid_input("glTF export: " + std::to_string(frames.size()) + " frames of " + std::to_string(n) +
+                        " vertices exceed the 4 GB of a .glb");
+  return n;
+}
+
+// The vertex indices of `faces`, checked against `n` vertices.
+inline std::vector<std::uint32_t> triangle_indices(const std::vector<std::array<int, 3> >& faces, Eigen::Index n)
+{
+  std::vector<std::uint32_t> indices;
+  indices.reserve(3 * faces.size());
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    for(int v : faces[f])
+    {
+      if(v < 0 || v >= n)
+        throw Invalid_input("glTF export: face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
+                            " of " + std::to_string(n));
+      indices.push_back(static_cast<std::uint32_t>(v));
+    }
+  return indices;
+}
+
+// `times` as floats, checked: finite, non-negative, strictly increasing as floats.
+inline std::vector<float> float_times(const std::vector<double>& times)
+{
+  std::vector<float> result(times.size());
+  for(std::size_t i = 0; i < times.size(); ++i)
+  {
+    if(!std::isfinite(times[i]) || times[i] < 0)
+      throw Invalid_input("glTF export: frame time " + std::to_string(i) + " is " +
+                          (std::isfinite(times[i]) ? "negative (animations start at 0)" : "not finite"));
+    if(times[i] > static_cast<double>(std::numeric_limits<float>::max()))
+      throw Invalid_input("glTF export: frame time " + std::to_string(i) + " does not fit a float");
+    result[i] = static_cast<float>(times[i]);
+    if(i > 0 && !(result[i] > result[i - 1]))
+      throw Invalid_input("glTF export: frame times must increase strictly (as floats); time " + std::to_string(i) +
+                          " is not after time " + std::to_string(i - 1));
+  }
+  return result;
+}
+
+// The triangle primitive: the indices, frame 0's positions (and normals), and one morph
+// target per further frame.
+inline tinygltf::Primitive morph_primitive(Gltf_buffer_builder& buffer, const std::vector<std::uint32_t>& indices,
+                                           const std::vector<std::array<int, 3> >& faces,
+                                           const std::vector<Point_matrix>& frames, bool normals)
+{
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  primitive.indices = buffer.add(indices, TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false);
+  const std::vector<float> base = float_rows(frames[0], 0);
+  primitive.attributes["POSITION"] = buffer.add(base, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  std::vector<float> base_normals;
+  if(normals)
+  {
+    base_normals = vertex_normals(faces, base);
+    primitive.attributes["NORMAL"] = buffer.add(base_normals, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  }
+  for(std::size_t f = 1; f < frames.size(); ++f)
+  {
+    const std::vector<float> p = float_rows(frames[f], f);
+    std::map<std::string, int> target;
+    target["POSITION"] = buffer.add(float_difference(p, base), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+    if(normals)
+      target["NORMAL"] = buffer.add(float_difference(vertex_normals(faces, p), base_normals), TINYGLTF_TYPE_VEC3, 3,
+                                    TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    primitive.targets.push_back(target);
+  }
+  return primitive;
+}
+
+// The material, mesh, node and scene of `primitive` with `targets` morph targets.
+inline void add_scene(tinygltf::Model& model, tinygltf::Primitive primitive, std::size_t targets,
+                      const std::string& name)
+{
+  tinygltf::Material material;
+  material.name = name;
+  material.doubleSided = true;
+  material.pbrMetallicRoughness.baseColorFactor = {0.8, 0.8, 0.8, 1.0};
+  material.pbrMetallicRoughness.metallicFactor = 0.0;
+  material.pbrMetallicRoughness.roughnessFactor = 0.6;
+  model.materials.push_back(material);
+  primitive.material = 0;
+
+  tinygltf::Mesh mesh;
+  mesh.name = name;
+  mesh.primitives.push_back(primitive);
+  mesh.weights.assign(targets, 0.0);
+  model.meshes.push_back(mesh);
+
+  tinygltf::Node node;
+  node.name = name;
+  node.mesh = 0;
+  model.nodes.push_back(node);
+  tinygltf::Scene scene;
+  scene.nodes.push_back(0);
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+}
+
+// The step animation of the node's weights: at time i, 1 for target i - 1 (all 0 at i = 0).
+inline void add_step_animation(tinygltf::Model& model, Gltf_buffer_builder& buffer, const std::vector<float>& times,
+                               const std::string& name)
+{
+  const std::size_t targets = times.size() - 1;
+  std::vector<float> weights(times.size() * targets, 0.0f);
+  for(std::size_t i = 1; i < times.size(); ++i)
+    weights[i * targets + (i - 1)] = 1.0f;
+  tinygltf::AnimationSampler sampler;
+  sampler.input = buffer.add(times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
+  sampler.output = buffer.add(weights, TINYGLTF_TYPE_SCALAR, 1, 0, false);
+  sampler.interpolation = "STEP";
+  tinygltf::AnimationChannel channel;
+  channel.sampler = 0;
+  channel.target_node = 0;
+  channel.target_path = "weights";
+  tinygltf::Animation animation;
+  animation.name = name;
+  animation.samplers.push_back(sampler);
+  animation.channels.push_back(channel);
+  model.animations.push_back(animation);
+}
+
 } // namespace internal
 
 /// \ingroup PkgShapeInterpolationRef
@@ -222,124 +370,17 @@ inline tinygltf::Model morph_animation_model(const std::vector<std::array<int, 3
                                              const std::vector<double>& times,
                                              const Gltf_animation_options& options = Gltf_animation_options())
 {
-  if(frames.empty())
-    throw Invalid_input("glTF export: no frames");
-  if(times.size() != frames.size())
-    throw Invalid_input("glTF export: " + std::to_string(times.size()) + " times for " +
-                        std::to_string(frames.size()) + " frames");
-  const Eigen::Index n = frames[0].rows();
-  if(n == 0)
-    throw Invalid_input("glTF export: the frames have no vertices");
-  for(std::size_t f = 1; f < frames.size(); ++f)
-    if(frames[f].rows() != n)
-      throw Invalid_input("glTF export: frame " + std::to_string(f) + " has " + std::to_string(frames[f].rows()) +
-                          " vertices, frame 0 has " + std::to_string(n));
-  if(faces.empty())
-    throw Invalid_input("glTF export: no faces");
-  // One vertex attribute per frame (two with normals) of 12 bytes per vertex, the indices,
-  // and the animation; a .glb holds at most 2^32 - 1 bytes in all.
-  const double bytes = 12.0 * static_cast<double>(n) * static_cast<double>(frames.size()) * (options.normals ? 2 : 1) +
-                       12.0 * static_cast<double>(faces.size()) +
-                       4.0 * static_cast<double>(frames.size()) * static_cast<double>(frames.size()) + 1e6;
-  if(bytes > 4294967295.0)
-    throw Invalid_input("glTF export: " + std::to_string(frames.size()) + " frames of " + std::to_string(n) +
-                        " vertices exceed the 4 GB of a .glb");
-  std::vector<std::uint32_t> indices;
-  indices.reserve(3 * faces.size());
-  for(std::size_t f = 0; f < faces.size(); ++f)
-    for(int v : faces[f])
-    {
-      if(v < 0 || v >= n)
-        throw Invalid_input("glTF export: face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
-                            " of " + std::to_string(n));
-      indices.push_back(static_cast<std::uint32_t>(v));
-    }
-  std::vector<float> float_times(times.size());
-  for(std::size_t i = 0; i < times.size(); ++i)
-  {
-    if(!std::isfinite(times[i]) || times[i] < 0)
-      throw Invalid_input("glTF export: frame time " + std::to_string(i) + " is " +
-                          (std::isfinite(times[i]) ? "negative (animations start at 0)" : "not finite"));
-    if(times[i] > static_cast<double>(std::numeric_limits<float>::max()))
-      throw Invalid_input("glTF export: frame time " + std::to_string(i) + " does not fit a float");
-    float_times[i] = static_cast<float>(times[i]);
-    if(i > 0 && !(float_times[i] > float_times[i - 1]))
-      throw Invalid_input("glTF export: frame times must increase strictly (as floats); time " + std::to_string(i) +
-                          " is not after time " + std::to_string(i - 1));
-  }
-
+  const Eigen::Index n = internal::checked_vertex_count(faces, frames, times, options);
+  const std::vector<std::uint32_t> indices = internal::triangle_indices(faces, n);
+  const std::vector<float> float_times = internal::float_times(times);
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = "Shape_interpolation";
   internal::Gltf_buffer_builder buffer(model);
-
-  tinygltf::Primitive primitive;
-  primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  primitive.indices = buffer.add(indices, TINYGLTF_TYPE_SCALAR, 1, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, false);
-  const std::vector<float> base = internal::float_rows(frames[0], 0);
-  primitive.attributes["POSITION"] = buffer.add(base, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-  std::vector<float> base_normals;
-  if(options.normals)
-  {
-    base_normals = internal::vertex_normals(faces, base);
-    primitive.attributes["NORMAL"] = buffer.add(base_normals, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  }
-  for(std::size_t f = 1; f < frames.size(); ++f)
-  {
-    const std::vector<float> p = internal::float_rows(frames[f], f);
-    std::map<std::string, int> target;
-    target["POSITION"] =
-      buffer.add(internal::float_difference(p, base), TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
-    if(options.normals)
-      target["NORMAL"] = buffer.add(internal::float_difference(internal::vertex_normals(faces, p), base_normals),
-                                    TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
-    primitive.targets.push_back(target);
-  }
-
-  tinygltf::Material material;
-  material.name = options.name;
-  material.doubleSided = true;
-  material.pbrMetallicRoughness.baseColorFactor = {0.8, 0.8, 0.8, 1.0};
-  material.pbrMetallicRoughness.metallicFactor = 0.0;
-  material.pbrMetallicRoughness.roughnessFactor = 0.6;
-  model.materials.push_back(material);
-  primitive.material = 0;
-
-  tinygltf::Mesh mesh;
-  mesh.name = options.name;
-  mesh.primitives.push_back(primitive);
-  mesh.weights.assign(frames.size() - 1, 0.0);
-  model.meshes.push_back(mesh);
-
-  tinygltf::Node node;
-  node.name = options.name;
-  node.mesh = 0;
-  model.nodes.push_back(node);
-  tinygltf::Scene scene;
-  scene.nodes.push_back(0);
-  model.scenes.push_back(scene);
-  model.defaultScene = 0;
-
+  internal::add_scene(model, internal::morph_primitive(buffer, indices, faces, frames, options.normals),
+                      frames.size() - 1, options.name);
   if(frames.size() >= 2)
-  {
-    const std::size_t targets = frames.size() - 1;
-    std::vector<float> weights(frames.size() * targets, 0.0f);
-    for(std::size_t i = 1; i < frames.size(); ++i)
-      weights[i * targets + (i - 1)] = 1.0f;
-    tinygltf::AnimationSampler sampler;
-    sampler.input = buffer.add(float_times, TINYGLTF_TYPE_SCALAR, 1, 0, true);
-    sampler.output = buffer.add(weights, TINYGLTF_TYPE_SCALAR, 1, 0, false);
-    sampler.interpolation = "STEP";
-    tinygltf::AnimationChannel channel;
-    channel.sampler = 0;
-    channel.target_node = 0;
-    channel.target_path = "weights";
-    tinygltf::Animation animation;
-    animation.name = options.name;
-    animation.samplers.push_back(sampler);
-    animation.channels.push_back(channel);
-    model.animations.push_back(animation);
-  }
+    internal::add_step_animation(model, buffer, float_times, options.name);
   model.buffers[0].name = options.name;
   return model;
 }

@@ -12,6 +12,7 @@
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/internal/Analysed_solver_pool.h>
+#include <Shape_interpolation/internal/Counted_refinement.h>
 #include <Shape_interpolation/internal/Intrinsic_energy_derivatives.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
 
@@ -75,7 +76,7 @@ struct Proximal_term
 /// Thread safety: `refine()` may be called concurrently with one `State`; each call takes
 /// its own analysed solver from the state's pool (analysing a new one only when all are
 /// busy).
-class Gauss_newton_refinement
+class Gauss_newton_refinement : public internal::Counted_refinement<Gauss_newton_refinement>
 {
 public:
   /// The sparse Cholesky solver. The matrix is pre-permuted by `prepare()`, so the solver
@@ -141,21 +142,18 @@ public:
     internal::Analysed_solver_pool<Solver> m_pool;
   };
 
-  /// A policy making at most `iterations` linear solves per `refine()` (accepted or not),
-  /// stopping earlier once an accepted step lowers the energy by less than `tolerance`
-  /// times its value. Use many iterations (e.g. 1000) to run to convergence.
+  /// A policy making at most `iterations` linear solves per `refine()` (accepted or not;
+  /// `iterations()`, and one for `probe()`), stopping earlier once an accepted step lowers
+  /// the energy by less than `tolerance` times its value. Use many iterations (e.g. 1000) to
+  /// run to convergence.
   /// \throws Invalid_input if `iterations < 0` or `tolerance` is negative or not finite.
   explicit Gauss_newton_refinement(int iterations = default_iterations, double tolerance = default_tolerance)
-    : m_iterations(iterations), m_tolerance(tolerance)
+    : internal::Counted_refinement<Gauss_newton_refinement>("the number of refinement iterations", iterations),
+      m_tolerance(tolerance)
   {
-    if(iterations < 0)
-      throw Invalid_input("the number of refinement iterations must be at least 0, got " + std::to_string(iterations));
-    if(!(tolerance >= 0) || !std::isfinite(tolerance))
-      throw Invalid_input("the refinement tolerance must be finite and non-negative");
+    internal::require_finite_non_negative("the refinement tolerance", tolerance);
   }
 
-  /// The maximum number of linear solves per `refine()`.
-  int iterations() const { return m_iterations; }
   /// The relative decrease of the energy below which `refine()` stops.
   double tolerance() const { return m_tolerance; }
 
@@ -175,20 +173,14 @@ public:
     return prepare_movable(c, &movable);
   }
 
-  /// Improves `x` in place towards the minimum of `intrinsic_energy(c, targets, x)` by at
-  /// most `iterations()` linear solves; the energy never increases (only improving steps
-  /// are taken) and vertices in no face are not moved.
-  /// \throws Invalid_input if `state`, `targets` or `x` do not match `c`, if a target
-  ///         length is not positive or if `x` is not finite.
-  /// \throws Numerical_failure if the damped system cannot be factorized at all.
-  void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
-              Point_matrix& x) const
-  {
-    refine(state, c, targets, x, m_iterations);
-  }
+  using internal::Counted_refinement<Gauss_newton_refinement>::refine;
 
-  /// As the other overload, with at most `iterations` linear solves instead of `iterations()`.
-  /// \throws Invalid_input also if `iterations < 0`.
+  /// Improves `x` in place towards the minimum of `intrinsic_energy(c, targets, x)` by at
+  /// most `iterations` linear solves (`iterations()` when not given); the energy never
+  /// increases (only improving steps are taken) and vertices in no face are not moved.
+  /// \throws Invalid_input if `iterations < 0`, if `state`, `targets` or `x` do not match
+  ///         `c`, if a target length is not positive or if `x` is not finite.
+  /// \throws Numerical_failure if the damped system cannot be factorized at all.
   void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int iterations) const
   {
@@ -227,12 +219,18 @@ private:
     void operator()(int, double, const Point_matrix&) const {}
   };
 
+  // The damped normal equations of one Levenberg-Marquardt run at the current iterate:
+  // J^T J (in the leased matrix) and J^T r, with the diagonal of J^T J and the damping.
+  struct Damped_system
+  {
+    Eigen::VectorXd gradient, diagonal, damping;
+  };
+
   template <class Observer>
   void minimise(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
                 Point_matrix& x, int iterations, const Proximal_term& proximal, Observer&& observer) const
   {
-    if(iterations < 0)
-      throw Invalid_input("the number of refinement iterations must be at least 0, got " + std::to_string(iterations));
+    internal::require_at_least("the number of refinement iterations", iterations, 0);
     check(state, c, targets, x);
     const double proximal_weight = proximal_weight_per_unknown(state, c, targets, x, proximal);
     if(iterations <= 0 || c.number_of_edges() == 0 || state.m_movable == 0)
@@ -240,12 +238,11 @@ private:
     typename internal::Analysed_solver_pool<Solver>::Lease lease = state.m_pool.acquire();
     Eigen::SparseMatrix<double>& matrix = lease.matrix();
     Solver& solver = lease.solver();
-    double* values = matrix.valuePtr();
-    const Eigen::Index nnz = matrix.nonZeros();
     const Eigen::Index size = state.number_of_unknowns();
     const double edges = static_cast<double>(c.number_of_edges());
 
-    Eigen::VectorXd gradient(size), diagonal(size), damping(size), step(size);
+    Damped_system system{Eigen::VectorXd(size), Eigen::VectorXd(size), Eigen::VectorXd(size)};
+    Eigen::VectorXd step(size);
     Point_matrix trial = x; // its fixed rows stay those of x
     // The energy of the listed residuals (plus the proximal term); with fixed vertices the
     // others add a constant.
@@ -267,71 +264,47 @@ private:
     {
       if(!assembled)
       {
-        std::fill(values, values + nnz, 0.);
-        assemble(state, c, targets, x, values, gradient);
-        if(proximal_weight > 0)
-          add_proximal_term(state, x, *proximal.center, proximal_weight, values, gradient);
-        double mean = 0;
-        for(Eigen::Index u = 0; u < size; ++u)
-          mean += diagonal[u] = values[state.m_diagonal[u]];
-        mean /= static_cast<double>(size);
-        // Isotropic damping per vertex (the mean of its three diagonal entries), so that
-        // the steps do not depend on the orientation of the mesh in space.
-        for(Eigen::Index u = 0; u < size; u += 3)
-          damping.segment<3>(u).setConstant(diagonal.segment<3>(u).sum() / 3 + 1e-12 * mean);
-        if(!(mean > 0) || converged(gradient, damping, energy * edges))
+        if(!assemble_damped_system(state, c, targets, x, proximal, proximal_weight, energy * edges, matrix, system))
           return;
         assembled = true;
       }
       for(Eigen::Index u = 0; u < size; ++u)
-        values[state.m_diagonal[u]] = diagonal[u] + lambda * damping[u];
+        matrix.valuePtr()[state.m_diagonal[u]] = system.diagonal[u] + lambda * system.damping[u];
       solver.factorize(matrix);
       ++solves;
       const bool factorized = solver.info() == Eigen::Success;
-      bool accepted = false;
+      bool full_step = false;
+      double candidate = energy;
       if(factorized)
       {
-        step = solver.solve(-gradient);
+        step = solver.solve(-system.gradient);
         if(step.allFinite())
-        {
-          apply(state, x, step, trial);
-          double candidate = objective(trial);
-          const bool full_step = candidate < energy;
-          // Before giving up this solve, try shorter steps (cheap: energy evaluations only).
-          for(int halving = 0; halving < step_halvings && !(candidate < energy); ++halving)
-          {
-            step *= 0.5;
-            apply(state, x, step, trial);
-            candidate = objective(trial);
-          }
-          if(candidate < energy)
-          {
-            const double decrease = (energy - candidate) / energy;
-            if(full_step)
-            {
-              // Gain ratio: actual over predicted decrease of |r|^2.
-              const double predicted = step.dot(lambda * damping.cwiseProduct(step) - gradient);
-              const double rho = predicted > 0 ? (energy - candidate) * edges / predicted : 1.;
-              lambda *= (std::max)(0.1, 1 - std::pow(2 * rho - 1, 3));
-              nu = 2;
-            }
-            else
-            {
-              lambda *= nu;
-              nu *= 2;
-            }
-            x.swap(trial);
-            energy = candidate;
-            accepted = true;
-            assembled = false;
-            observer(solves, constant + energy, static_cast<const Point_matrix&>(x));
-            if(full_step && decrease < m_tolerance)
-              return;
-          }
-        }
+          candidate = shortened_step(state, x, objective, energy, step, trial, full_step);
       }
-      if(accepted)
+      if(candidate < energy)
+      {
+        const double decrease = (energy - candidate) / energy;
+        if(full_step)
+        {
+          // Gain ratio: actual over predicted decrease of |r|^2.
+          const double predicted = step.dot(lambda * system.damping.cwiseProduct(step) - system.gradient);
+          const double rho = predicted > 0 ? (energy - candidate) * edges / predicted : 1.;
+          lambda *= (std::max)(0.1, 1 - std::pow(2 * rho - 1, 3));
+          nu = 2;
+        }
+        else
+        {
+          lambda *= nu;
+          nu *= 2;
+        }
+        x.swap(trial);
+        energy = candidate;
+        assembled = false;
+        observer(solves, constant + energy, static_cast<const Point_matrix&>(x));
+        if(full_step && decrease < m_tolerance)
+          return;
         continue;
+      }
       observer(solves, constant + energy, static_cast<const Point_matrix&>(x));
       lambda *= nu;
       nu *= 2;
@@ -344,14 +317,77 @@ private:
     }
   }
 
+  // Assembles J^T J (into `matrix`) and J^T r at `x`, with the proximal term, and the
+  // isotropic damping per vertex (the mean of its three diagonal entries), so that the steps
+  // do not depend on the orientation of the mesh in space. False when no step is worth
+  // solving for: a zero matrix, or a stationary point of the residuals `squared_residuals`.
+  static bool assemble_damped_system(const State& state, const Triangle_connectivity& c,
+                                     const Intrinsic_targets& targets, const Point_matrix& x,
+                                     const Proximal_term& proximal, double proximal_weight, double squared_residuals,
+                                     Eigen::SparseMatrix<double>& matrix, Damped_system& system)
+  {
+    double* values = matrix.valuePtr();
+    std::fill(values, values + matrix.nonZeros(), 0.);
+    assemble(state, c, targets, x, values, system.gradient);
+    if(proximal_weight > 0)
+      add_proximal_term(state, x, *proximal.center, proximal_weight, values, system.gradient);
+    const Eigen::Index size = state.number_of_unknowns();
+    double mean = 0;
+    for(Eigen::Index u = 0; u < size; ++u)
+      mean += system.diagonal[u] = values[state.m_diagonal[u]];
+    mean /= static_cast<double>(size);
+    for(Eigen::Index u = 0; u < size; u += 3)
+      system.damping.template segment<3>(u).setConstant(system.diagonal.template segment<3>(u).sum() / 3 + 1e-12 * mean);
+    return mean > 0 && !converged(system.gradient, system.damping, squared_residuals);
+  }
+
+  // The objective of x + step in `trial`, the step halved (up to `step_halvings` times: cheap,
+  // energy evaluations only) until it goes below `energy`; `full_step` tells whether the
+  // whole step did.
+  template <class Objective>
+  static double shortened_step(const State& state, const Point_matrix& x, const Objective& objective, double energy,
+                               Eigen::VectorXd& step, Point_matrix& trial, bool& full_step)
+  {
+    apply(state, x, step, trial);
+    double candidate = objective(trial);
+    full_step = candidate < energy;
+    for(int halving = 0; halving < step_halvings && !(candidate < energy); ++halving)
+    {
+      step *= 0.5;
+      apply(state, x, step, trial);
+      candidate = objective(trial);
+    }
+    return candidate;
+  }
+
   State prepare_movable(const Triangle_connectivity& c, const std::vector<bool>* movable) const
   {
     State s;
-    const int n = static_cast<int>(c.number_of_vertices());
     s.m_edges = c.number_of_edges();
     s.m_interior = c.interior_edges().size();
+    const int m = rank_movable_vertices(c, movable, s);
+    if(m == 0)
+      return s;
+    std::vector<std::pair<int, int> > pairs = list_residuals(c, s);
+    // Reorder the unknowns by approximate minimum degree.
+    const std::vector<int> position = vertex_order(m, pairs);
+    for(int& r : s.m_rank)
+      if(r >= 0)
+        r = position[static_cast<std::size_t>(r)];
+    for(std::pair<int, int>& p : pairs)
+      p = std::make_pair(position[static_cast<std::size_t>(p.first)], position[static_cast<std::size_t>(p.second)]);
+    const Block_pattern pattern(m, pairs);
+    place_value_slots(c, pattern, s);
+    s.m_pool = internal::Analysed_solver_pool<Solver>(pattern.matrix());
+    return s;
+  }
+
+  // Gives the movable vertices (those in a face, and in `movable` if given) consecutive
+  // ranks in `s.m_rank` (-1 for the others) and returns their number.
+  static int rank_movable_vertices(const Triangle_connectivity& c, const std::vector<bool>* movable, State& s)
+  {
+    const int n = static_cast<int>(c.number_of_vertices());
     s.m_rank.assign(static_cast<std::size_t>(n), -1);
-    // Movable vertices get consecutive indices first (m_rank), reordered below.
     int m = 0;
     for(int v = 0; v < n; ++v)
     {
@@ -362,12 +398,14 @@ private:
         s.m_all_movable = false;
     }
     s.m_movable = static_cast<std::size_t>(m);
-    if(m == 0)
-      return s;
-    auto is_movable = [&](int v) { return s.m_rank[static_cast<std::size_t>(v)] >= 0; };
+    return m;
+  }
 
-    // The residuals with a movable vertex, and the movable vertex pairs they couple, each once
-    // as (smaller, larger) index.
+  // Lists the residuals with a movable vertex (`s.m_edge_list`, `s.m_hinge_list`) and
+  // returns the pairs of movable vertices they couple, each once as (smaller, larger) rank.
+  static std::vector<std::pair<int, int> > list_residuals(const Triangle_connectivity& c, State& s)
+  {
+    auto is_movable = [&](int v) { return s.m_rank[static_cast<std::size_t>(v)] >= 0; };
     std::vector<std::pair<int, int> > pairs;
     auto couple = [&](int a, int b) {
       if(a != b && is_movable(a) && is_movable(b))
@@ -389,47 +427,63 @@ private:
     }
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    return pairs;
+  }
 
-    const std::vector<int> position = vertex_order(m, pairs);
-    for(int& r : s.m_rank)
-      if(r >= 0)
-        r = position[static_cast<std::size_t>(r)];
-    for(std::pair<int, int>& p : pairs)
-      p = std::make_pair(position[static_cast<std::size_t>(p.first)], position[static_cast<std::size_t>(p.second)]);
+  // The upper block pattern of J^T J in solver order: block column b holds the 3 x 3 blocks
+  // of rows `rows[b]` (sorted, ending with b); its values start at `start[b]`, column by column.
+  struct Block_pattern
+  {
+    std::vector<std::vector<int> > rows;
+    std::vector<int> start;
 
-    // Upper block pattern in solver order: block column b holds rows[b] (sorted, ending with b).
-    std::vector<std::vector<int> > rows(static_cast<std::size_t>(m));
-    for(int b = 0; b < m; ++b)
-      rows[b].push_back(b);
-    for(const std::pair<int, int>& p : pairs)
-      rows[(std::max)(p.first, p.second)].push_back((std::min)(p.first, p.second));
-    std::vector<int> start(static_cast<std::size_t>(m) + 1, 0); // first value of every block column
-    for(int b = 0; b < m; ++b)
+    Block_pattern(int m, const std::vector<std::pair<int, int> >& pairs)
+      : rows(static_cast<std::size_t>(m)), start(static_cast<std::size_t>(m) + 1, 0)
     {
-      std::sort(rows[b].begin(), rows[b].end());
-      start[b + 1] = start[b] + 9 * static_cast<int>(rows[b].size());
-    }
-    const Eigen::Index size = 3 * static_cast<Eigen::Index>(m);
-    std::vector<int> outer(static_cast<std::size_t>(size) + 1), inner(static_cast<std::size_t>(start[m]));
-    for(int b = 0; b < m; ++b)
-      for(int col = 0; col < 3; ++col)
+      for(int b = 0; b < m; ++b)
+        rows[b].push_back(b);
+      for(const std::pair<int, int>& p : pairs)
+        rows[(std::max)(p.first, p.second)].push_back((std::min)(p.first, p.second));
+      for(int b = 0; b < m; ++b)
       {
-        int slot = outer[3 * b + col] = start[b] + 3 * col * static_cast<int>(rows[b].size());
-        for(int a : rows[b])
-          for(int r = 0; r < 3; ++r)
-            inner[slot++] = 3 * a + r;
+        std::sort(rows[b].begin(), rows[b].end());
+        start[b + 1] = start[b] + 9 * static_cast<int>(rows[b].size());
       }
-    outer.back() = start[m];
-    const std::vector<double> zeros(inner.size(), 0.);
-    Eigen::SparseMatrix<double> pattern = Eigen::Map<const Eigen::SparseMatrix<double> >(
-      size, size, start[m], outer.data(), inner.data(), zeros.data());
+    }
 
-    // Value slot of the block (a, b), a <= b in solver order: base, and the column stride.
-    auto block = [&](int a, int b, int& base, int& stride) {
+    // The value slot of block (a, b), a <= b: its first value, and the stride of its columns.
+    void block(int a, int b, int& base, int& stride) const
+    {
       const std::vector<int>& rb = rows[b];
       base = start[b] + 3 * static_cast<int>(std::lower_bound(rb.begin(), rb.end(), a) - rb.begin());
       stride = 3 * static_cast<int>(rb.size());
-    };
+    }
+
+    // The compressed upper triangle with zero values.
+    Eigen::SparseMatrix<double> matrix() const
+    {
+      const int m = static_cast<int>(rows.size());
+      const Eigen::Index size = 3 * static_cast<Eigen::Index>(m);
+      std::vector<int> outer(static_cast<std::size_t>(size) + 1), inner(static_cast<std::size_t>(start[m]));
+      for(int b = 0; b < m; ++b)
+        for(int col = 0; col < 3; ++col)
+        {
+          int slot = outer[3 * b + col] = start[b] + 3 * col * static_cast<int>(rows[b].size());
+          for(int a : rows[b])
+            for(int r = 0; r < 3; ++r)
+              inner[slot++] = 3 * a + r;
+        }
+      outer.back() = start[m];
+      const std::vector<double> zeros(inner.size(), 0.);
+      return Eigen::Map<const Eigen::SparseMatrix<double> >(size, size, start[m], outer.data(), inner.data(),
+                                                            zeros.data());
+    }
+  };
+
+  // Where every Jacobian product of the listed residuals lands in the values of `pattern`,
+  // and the value of every diagonal entry.
+  static void place_value_slots(const Triangle_connectivity& c, const Block_pattern& pattern, State& s)
+  {
     auto slot = [&](int vp, int vq) {
       const int a = s.m_rank[vp], b = s.m_rank[vq];
       State::Slot sl{-1, 0, 0};
@@ -438,13 +492,13 @@ private:
         return sl;
       if(a <= b)
       {
-        block(a, b, sl.base, stride);
+        pattern.block(a, b, sl.base, stride);
         sl.row_step = 1;
         sl.col_step = stride;
       }
       else
       {
-        block(b, a, sl.base, stride);
+        pattern.block(b, a, sl.base, stride);
         sl.row_step = stride;
         sl.col_step = 1;
       }
@@ -467,16 +521,15 @@ private:
         for(int q = p; q < 4; ++q)
           s.m_hinge_slots.push_back(slot(v[p], v[q]));
     }
-    s.m_diagonal.resize(static_cast<std::size_t>(size));
+    const int m = static_cast<int>(s.m_movable);
+    s.m_diagonal.resize(3 * static_cast<std::size_t>(m));
     for(int b = 0; b < m; ++b)
     {
       int base, stride;
-      block(b, b, base, stride);
+      pattern.block(b, b, base, stride);
       for(int k = 0; k < 3; ++k)
         s.m_diagonal[3 * b + k] = base + k + k * stride;
     }
-    s.m_pool = internal::Analysed_solver_pool<Solver>(std::move(pattern));
-    return s;
   }
 
   // Approximate minimum degree ordering of the vertex graph: position of every vertex.
@@ -642,7 +695,6 @@ private:
     }
   }
 
-  int m_iterations;
   double m_tolerance;
 };
 

@@ -12,6 +12,7 @@
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Refinement/Gauss_newton.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/internal/Counted_refinement.h>
 #include <Shape_interpolation/internal/Intrinsic_energy_derivatives.h>
 
 #include <Eigen/Dense>
@@ -108,7 +109,7 @@ inline std::vector<bool> vertices_near_largest_residuals(
 ///
 /// Thread safety: `refine()` only reads the policy and the (empty) state; concurrent calls
 /// are safe.
-class Localized_gauss_newton_refinement
+class Localized_gauss_newton_refinement : public internal::Counted_refinement<Localized_gauss_newton_refinement>
 {
 public:
   /// Default number of rounds per `refine()`.
@@ -132,28 +133,22 @@ public:
     std::size_t m_interior = 0;
   };
 
+  /// At most `rounds` rounds per `refine()` (`iterations()`, and one for `probe()`).
   /// \throws Invalid_input if `rounds < 0`, `solves_per_round < 1`, `seed_fraction` is not in
   ///         (0, 1], `rings < 0` or `tolerance` is negative or not finite.
   explicit Localized_gauss_newton_refinement(int rounds = default_rounds, int solves_per_round = default_solves_per_round,
                                              double seed_fraction = default_seed_fraction,
                                              int rings = default_rings, double tolerance = default_tolerance)
-    : m_rounds(rounds), m_solves_per_round(solves_per_round), m_seed_fraction(seed_fraction), m_rings(rings),
-      m_tolerance(tolerance)
+    : internal::Counted_refinement<Localized_gauss_newton_refinement>("the number of refinement rounds", rounds),
+      m_solves_per_round(solves_per_round), m_seed_fraction(seed_fraction), m_rings(rings), m_tolerance(tolerance)
   {
-    if(rounds < 0)
-      throw Invalid_input("the number of refinement rounds must be at least 0, got " + std::to_string(rounds));
-    if(solves_per_round < 1)
-      throw Invalid_input("the number of solves per round must be at least 1, got " + std::to_string(solves_per_round));
+    internal::require_at_least("the number of solves per round", solves_per_round, 1);
     if(!(seed_fraction > 0 && seed_fraction <= 1))
       throw Invalid_input("the seed fraction of the localized refinement must be in (0, 1]");
-    if(rings < 0)
-      throw Invalid_input("the number of rings must be at least 0, got " + std::to_string(rings));
-    if(!(tolerance >= 0) || !std::isfinite(tolerance))
-      throw Invalid_input("the refinement tolerance must be finite and non-negative");
+    internal::require_at_least("the number of rings", rings, 0);
+    internal::require_finite_non_negative("the refinement tolerance", tolerance);
   }
 
-  /// The maximum number of rounds per `refine()` (a model of `Refinement`: its iterations).
-  int iterations() const { return m_rounds; }
   /// The maximum number of linear solves per round.
   int solves_per_round() const { return m_solves_per_round; }
   /// The share of the residuals that seeds a round.
@@ -173,14 +168,10 @@ public:
     return s;
   }
 
-  /// Improves `x` in place with `iterations()` rounds at most; see the class description.
-  void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
-              Point_matrix& x) const
-  {
-    refine(state, c, targets, x, m_rounds);
-  }
+  using internal::Counted_refinement<Localized_gauss_newton_refinement>::refine;
 
-  /// As the other overload, with at most `rounds` rounds.
+  /// Improves `x` in place with at most `rounds` rounds (`iterations()` when not given); see
+  /// the class description.
   /// \throws Invalid_input if `rounds < 0`, if `state` was not prepared for `c`, if
   ///         `targets` or `x` do not match `c`, if a target length is not positive or if `x`
   ///         is not finite.
@@ -188,8 +179,7 @@ public:
   void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int rounds) const
   {
-    if(rounds < 0)
-      throw Invalid_input("the number of refinement rounds must be at least 0, got " + std::to_string(rounds));
+    internal::require_at_least("the number of refinement rounds", rounds, 0);
     if(state.m_vertices != c.number_of_vertices() || state.m_edges != c.number_of_edges() ||
        state.m_interior != c.interior_edges().size())
       throw Invalid_input("localized Gauss-Newton refinement: the state was prepared for another connectivity");
@@ -214,7 +204,6 @@ public:
   }
 
 private:
-  int m_rounds;
   int m_solves_per_round;
   double m_seed_fraction;
   int m_rings;

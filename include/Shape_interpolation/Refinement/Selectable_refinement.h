@@ -11,12 +11,12 @@
 
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Refinement/Gauss_newton.h>
 #include <Shape_interpolation/Refinement/Localized_gauss_newton.h>
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
 
-#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -65,33 +65,37 @@ inline Refinement_method refinement_method_from_name(const std::string& name)
 
 /// \ingroup PkgShapeInterpolationRefinement
 /// Refinement policy (a model of `Refinement`, see doc/Concepts/Refinement.h) that runs the
-/// method chosen at run time with its iteration count; the default policy of
-/// `Multiscale_interpolation`, configured by the named parameters `refinement` and
-/// `refinement_iterations`.
+/// method chosen at run time with its iteration count K (`iterations()`); the default policy
+/// of `Multiscale_interpolation`, built from the named parameters `refinement` and
+/// `refinement_iterations` (`from_named_parameters()`).
 ///
-/// `Refinement_method::Wedge_then_gauss_newton` with K iterations runs K wedge iterations
-/// (cheap, and robust from poor starts), then up to ceil(K / 2) Levenberg-Marquardt solves
-/// (which converge onto the minimum of the energy), stopping once a solve lowers the energy
-/// by less than `combined_tolerance` times its value. Each of those solves factors a sparse
-/// matrix whose fill grows faster than the mesh: meshes of more than
-/// `gauss_newton_vertex_limit` vertices get up to ceil(K / 2) rounds of
-/// `Localized_gauss_newton_refinement` (with its default settings) instead, which solve
-/// only near the largest residuals.
+/// `Refinement_method::Wedge` runs K wedge iterations, `Refinement_method::Gauss_newton` K
+/// Levenberg-Marquardt solves; every other method's probe of a start is one wedge iteration
+/// (one solve for Gauss-Newton).
 ///
-/// `Refinement_method::Wedge_then_localized_gauss_newton` with K iterations runs K wedge
-/// iterations, then up to ceil(K / 2) localized rounds, on meshes of any size.
+/// `Refinement_method::Wedge_then_gauss_newton` runs K wedge iterations (cheap, and robust
+/// from poor starts), then up to `second_stage_iterations()` = ceil(K / 2)
+/// Levenberg-Marquardt solves (which converge onto the minimum of the energy), stopping
+/// once a solve lowers the energy by less than `combined_tolerance` times its value. Each of
+/// those solves factors a sparse matrix whose fill grows faster than the mesh: on meshes of
+/// more than `gauss_newton_vertex_limit` vertices (`uses_localized_rounds()`), the second
+/// stage is ceil(K / 2) rounds of `Localized_gauss_newton_refinement` (with its default
+/// settings) instead, which solve only near the largest residuals.
+///
+/// `Refinement_method::Wedge_then_localized_gauss_newton` runs K wedge iterations, then up to
+/// ceil(K / 2) localized rounds, on meshes of any size.
 class Selectable_refinement
 {
 public:
   /// The method used when none is given.
   static constexpr Refinement_method default_method = Refinement_method::Wedge_then_gauss_newton;
-  /// Default iterations of the combined method.
+  /// Default iterations K of the combined methods.
   static constexpr int combined_iterations = 20;
   /// Relative energy decrease below which the combined method's Gauss-Newton solves stop.
   static constexpr double combined_tolerance = 1e-3;
-  /// Largest mesh (vertices) on which the combined method runs Gauss-Newton solves on the
-  /// whole mesh (one solve takes about 0.3 s at 8k vertices and 10 s at 42k vertices on one
-  /// core); larger meshes get localized rounds.
+  /// Largest mesh (vertices) on which `Refinement_method::Wedge_then_gauss_newton` runs
+  /// Gauss-Newton solves on the whole mesh (one solve takes about 0.3 s at 8k vertices and
+  /// 10 s at 42k vertices on one core); larger meshes get localized rounds.
   static constexpr std::size_t gauss_newton_vertex_limit = 20000;
 
   /// The preprocessed data of the chosen method.
@@ -105,20 +109,40 @@ public:
   };
 
   /// \param method the refinement to run.
-  /// \param iterations its iteration count; negative selects the method's default.
+  /// \param iterations its iteration count K; negative selects `default_iterations(method)`.
   explicit Selectable_refinement(Refinement_method method = default_method, int iterations = -1)
-    : m_method(method), m_wedge(wedge_iterations(method, iterations)),
-      m_gauss_newton(gauss_newton_iterations(method, iterations),
+    : m_method(method), m_iterations(iterations < 0 ? default_iterations(method) : iterations),
+      m_wedge(method == Refinement_method::Wedge || combined(method) ? m_iterations
+                                                                      : Wedge_local_global_refinement().iterations()),
+      m_gauss_newton(method == Refinement_method::Gauss_newton              ? m_iterations
+                     : method == Refinement_method::Wedge_then_gauss_newton ? second_stage_iterations()
+                                                                            : Gauss_newton_refinement::default_iterations,
                      method == Refinement_method::Wedge_then_gauss_newton ? combined_tolerance
                                                                           : Gauss_newton_refinement::default_tolerance),
-      m_localized(combined(method) ? second_stage_iterations(method, iterations) : 0)
+      m_localized(combined(method) ? second_stage_iterations() : 0)
   {
+  }
+
+  /// The policy of the named parameters `refinement` (default `default_method`) and
+  /// `refinement_iterations` (default: the method's `default_iterations()`).
+  /// \throws Invalid_input if `refinement_iterations` is negative.
+  template <class NamedParameters>
+  static Selectable_refinement from_named_parameters(const NamedParameters& np)
+  {
+    using CGAL::parameters::get_parameter;
+    int iterations = -1; // the method's default
+    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::refinement_iterations_t>::value)
+    {
+      iterations = get_parameter(np, internal_np::refinement_iterations);
+      internal::require_at_least("refinement_iterations", iterations, 0);
+    }
+    return Selectable_refinement(
+      CGAL::parameters::choose_parameter(get_parameter(np, internal_np::refinement), default_method), iterations);
   }
 
   /// The iteration count K that `Selectable_refinement(method)` runs with, the default of
   /// the named parameter `refinement_iterations`: `combined_iterations` for the combined
   /// methods, 10 for the wedge, 5 for Gauss-Newton, 0 for `Refinement_method::None`.
-  /// For a combined method this K is not `iterations()`, which counts both stages.
   static int default_iterations(Refinement_method method)
   {
     switch(method)
@@ -130,22 +154,27 @@ public:
     }
   }
 
+  /// Whether `method` on a mesh of `vertices` vertices runs localized rounds after its wedge
+  /// iterations (rather than Gauss-Newton solves on the whole mesh).
+  static bool uses_localized_rounds(Refinement_method method, std::size_t vertices)
+  {
+    return method == Refinement_method::Wedge_then_localized_gauss_newton ||
+           (method == Refinement_method::Wedge_then_gauss_newton && vertices > gauss_newton_vertex_limit);
+  }
+
   /// The chosen method.
   Refinement_method method() const { return m_method; }
 
-  /// Iterations of the chosen method (0 for `Refinement_method::None`); for the combined
-  /// methods wedge iterations plus Gauss-Newton solves or localized rounds, K + ceil(K / 2)
-  /// for the constructor's K (pass K, not this count, to rebuild the same policy).
-  int iterations() const
-  {
-    switch(m_method)
-    {
-    case Refinement_method::None: return 0;
-    case Refinement_method::Wedge: return m_wedge.iterations();
-    case Refinement_method::Gauss_newton: return m_gauss_newton.iterations();
-    default: return m_wedge.iterations() + m_localized.iterations();
-    }
-  }
+  /// The iteration count K: wedge iterations for the wedge and the combined methods,
+  /// solves for Gauss-Newton (for `Refinement_method::None` it is not used).
+  int iterations() const { return m_iterations; }
+
+  /// Gauss-Newton solves or localized rounds after the wedge iterations of a combined
+  /// method: ceil(K / 2) (0 for the other methods).
+  int second_stage_iterations() const { return combined(m_method) ? (m_iterations + 1) / 2 : 0; }
+
+  /// Whether the policy refines at all: not for `Refinement_method::None` or K = 0.
+  bool is_enabled() const { return m_method != Refinement_method::None && m_iterations > 0; }
 
   /// Prepares what the chosen method runs on `c`.
   State prepare(const Triangle_connectivity& c) const
@@ -153,43 +182,38 @@ public:
     State s;
     if(m_method == Refinement_method::Wedge || combined(m_method))
       s.m_wedge.emplace(m_wedge.prepare(c));
-    const bool small = c.number_of_vertices() <= gauss_newton_vertex_limit;
-    if(m_method == Refinement_method::Gauss_newton ||
-       (m_method == Refinement_method::Wedge_then_gauss_newton && m_gauss_newton.iterations() > 0 && small))
+    if(m_method == Refinement_method::Gauss_newton)
       s.m_gauss_newton.emplace(m_gauss_newton.prepare(c));
-    else if(combined(m_method) && m_localized.iterations() > 0)
-      s.m_localized.emplace(m_localized.prepare(c));
+    else if(combined(m_method) && second_stage_iterations() > 0)
+    {
+      if(uses_localized_rounds(m_method, c.number_of_vertices()))
+        s.m_localized.emplace(m_localized.prepare(c));
+      else
+        s.m_gauss_newton.emplace(m_gauss_newton.prepare(c));
+    }
     return s;
   }
 
-  /// Runs the chosen method on `x` with `iterations()` iterations.
+  /// The probe of a start: one wedge iteration, or one solve for Gauss-Newton.
+  void probe(const State& s, const Triangle_connectivity& c, const Intrinsic_targets& targets,
+             Point_matrix& x) const
+  {
+    if(s.m_wedge)
+      m_wedge.probe(*s.m_wedge, c, targets, x);
+    else if(m_method == Refinement_method::Gauss_newton)
+      m_gauss_newton.probe(*s.m_gauss_newton, c, targets, x);
+  }
+
+  /// Runs the chosen method on `x`: K iterations, then the second stage of a combined method.
   void refine(const State& s, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x) const
   {
-    refine(s, c, targets, x, iterations());
-  }
-
-  /// Runs the chosen method on `x` with at most `iterations` iterations; the combined
-  /// methods spend them on wedge iterations first.
-  void refine(const State& s, const Triangle_connectivity& c, const Intrinsic_targets& targets,
-              Point_matrix& x, int iterations) const
-  {
-    int wedge = 0, second = 0; // wedge iterations, then Gauss-Newton solves or localized rounds
-    if(m_method == Refinement_method::Wedge)
-      wedge = iterations;
-    else if(m_method == Refinement_method::Gauss_newton)
-      second = iterations;
-    else if(combined(m_method))
-    {
-      wedge = (std::min)(iterations, m_wedge.iterations());
-      second = iterations - wedge;
-    }
-    if(wedge > 0)
-      m_wedge.refine(*s.m_wedge, c, targets, x, wedge);
-    if(second > 0 && s.m_gauss_newton)
-      m_gauss_newton.refine(*s.m_gauss_newton, c, targets, x, second);
-    else if(second > 0 && s.m_localized)
-      m_localized.refine(*s.m_localized, c, targets, x, second);
+    if(s.m_wedge)
+      m_wedge.refine(*s.m_wedge, c, targets, x);
+    if(s.m_gauss_newton)
+      m_gauss_newton.refine(*s.m_gauss_newton, c, targets, x);
+    else if(s.m_localized)
+      m_localized.refine(*s.m_localized, c, targets, x);
   }
 
 private:
@@ -199,34 +223,8 @@ private:
            method == Refinement_method::Wedge_then_localized_gauss_newton;
   }
 
-  static int given_or_default(Refinement_method method, int iterations)
-  {
-    return iterations < 0 ? default_iterations(method) : iterations;
-  }
-
-  static int wedge_iterations(Refinement_method method, int iterations)
-  {
-    if(combined(method) || method == Refinement_method::Wedge)
-      return given_or_default(method, iterations);
-    return Wedge_local_global_refinement().iterations(); // not run by the other methods
-  }
-
-  // Gauss-Newton solves or localized rounds after the wedge of a combined method.
-  static int second_stage_iterations(Refinement_method method, int iterations)
-  {
-    return (wedge_iterations(method, iterations) + 1) / 2;
-  }
-
-  static int gauss_newton_iterations(Refinement_method method, int iterations)
-  {
-    if(method == Refinement_method::Wedge_then_gauss_newton)
-      return second_stage_iterations(method, iterations);
-    if(method == Refinement_method::Gauss_newton)
-      return given_or_default(method, iterations);
-    return Gauss_newton_refinement::default_iterations; // not run by the other methods
-  }
-
   Refinement_method m_method;
+  int m_iterations;
   Wedge_local_global_refinement m_wedge;
   Gauss_newton_refinement m_gauss_newton;
   Localized_gauss_newton_refinement m_localized;

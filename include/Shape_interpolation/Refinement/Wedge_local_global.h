@@ -14,6 +14,7 @@
 #include <Shape_interpolation/internal/Three_column_solve.h>
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/internal/Counted_refinement.h>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
@@ -74,7 +75,7 @@ namespace Shape_interpolation {
 /// Thread safety: `refine()` only reads the `State` (the back-substitution reads the
 /// factorization and writes a buffer of its thread) and keeps its per-call buffers local,
 /// so several threads may refine with one `State`.
-class Wedge_local_global_refinement
+class Wedge_local_global_refinement : public internal::Counted_refinement<Wedge_local_global_refinement>
 {
 public:
   /// The connectivity-dependent part: elements, unknown numbering, pinned vertices and the
@@ -107,16 +108,13 @@ public:
     last_iteration   ///< at the start and after the last iteration only
   };
 
-  /// A refinement of at most `iterations` local/global iterations per call.
+  /// A refinement of at most `iterations` local/global iterations per call (`iterations()`;
+  /// `probe()` runs one, `refine()` without a count runs `iterations()`).
   /// \throws Invalid_input if `iterations < 0`.
-  explicit Wedge_local_global_refinement(int iterations = 10) : m_iterations(iterations)
+  explicit Wedge_local_global_refinement(int iterations = 10)
+    : internal::Counted_refinement<Wedge_local_global_refinement>("the number of refinement iterations", iterations)
   {
-    if(iterations < 0)
-      throw Invalid_input("the number of refinement iterations must be at least 0, got " + std::to_string(iterations));
   }
-
-  /// The largest number of iterations per call of `refine()`.
-  int iterations() const { return m_iterations; }
 
   /// Builds the elements of `c`, numbers the unknowns and factors the matrix of the global step.
   /// \throws Numerical_failure if the factorization fails.
@@ -216,19 +214,14 @@ public:
     return state;
   }
 
+  using internal::Counted_refinement<Wedge_local_global_refinement>::refine;
+
   /// Improves `x` in place towards the minimum of `intrinsic_energy(c, targets, x)` by at
-  /// most `iterations()` local/global iterations; E does not increase, rows of vertices in
-  /// no face are not touched, and the mesh keeps its place (see the class description).
+  /// most `iterations` local/global iterations (`iterations()` when not given), E evaluated
+  /// as `checks` says; E does not increase, rows of vertices in no face are not touched,
+  /// and the mesh keeps its place (see the class description).
   /// \throws Invalid_input if `state` was not prepared for `c`, or `targets` or `x` do not
   ///         match `c`.
-  void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
-              Point_matrix& x) const
-  {
-    refine(state, c, targets, x, m_iterations);
-  }
-
-  /// As the other overload, with at most `iterations` iterations instead of `iterations()`,
-  /// and E evaluated as `checks` says.
   void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int iterations, Energy_checks checks = Energy_checks::every_iteration) const
   {
@@ -262,9 +255,9 @@ public:
         else if(col >= 0)
           rows.row(v) = solution.row(col);
       }
-      current = rows;
       if(checks == Energy_checks::last_iteration && it + 1 < iterations)
         continue;
+      current = rows;
       const double energy = intrinsic_energy(c, targets, current);
       if(energy < best_energy)
       {
@@ -386,7 +379,6 @@ private:
       }
   }
 
-  int m_iterations;
 };
 
 } // namespace Shape_interpolation

@@ -8,8 +8,9 @@
 /// Multi-view registration by fitting each patch in turn onto all its neighbours.
 
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
-#include <Shape_interpolation/Patch_hierarchy.h>
+#include <Shape_interpolation/Named_parameters.h>
+#include <Shape_interpolation/Pipeline_types.h>
+#include <Shape_interpolation/Registration/Sequential_procrustes.h>
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/internal/Overlap_moments.h>
 
@@ -38,8 +39,20 @@ public:
   /// \param sweeps number of sweeps after the spanning-tree start (at least 0).
   explicit Alternating_procrustes_registration(int sweeps = 4) : m_sweeps(sweeps)
   {
-    if(sweeps < 0)
-      throw Invalid_input("the number of registration sweeps must not be negative");
+    internal::require_at_least("registration_sweeps", sweeps, 0);
+  }
+
+  /// The policy of the named parameter `registration_sweeps` (default 4); giving
+  /// `registration_start`, which it does not use, does not compile.
+  /// \throws Invalid_input if `registration_sweeps` is negative.
+  template <class NamedParameters>
+  static Alternating_procrustes_registration from_named_parameters(const NamedParameters& np)
+  {
+    static_assert(CGAL::parameters::is_default_parameter<NamedParameters, internal_np::registration_start_t>::value,
+                  "Alternating_procrustes_registration always starts from the spanning tree: registration_start "
+                  "is not used");
+    return Alternating_procrustes_registration(
+      CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::registration_sweeps), 4));
   }
 
   /// The number of sweeps after the spanning-tree start.

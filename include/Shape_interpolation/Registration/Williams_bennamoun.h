@@ -8,9 +8,9 @@
 /// Simultaneous multi-registration of overlapping patches (Williams and Bennamoun 2000).
 
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Named_parameters.h>
-#include <Shape_interpolation/Patch_hierarchy.h>
+#include <Shape_interpolation/Pipeline_types.h>
+#include <Shape_interpolation/Registration/Sequential_procrustes.h>
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/internal/Overlap_moments.h>
 
@@ -20,6 +20,17 @@
 #include <vector>
 
 namespace Shape_interpolation {
+
+/// \ingroup PkgShapeInterpolationRegistration
+/// How the multi-registration of a node's children is started.
+enum class Registration_start
+{
+  /// Pairwise Kabsch alignments along a maximum-overlap spanning tree of the children,
+  /// then Williams-Bennamoun sweeps (default; exact reproduction of the input poses).
+  Spanning_tree,
+  /// All rotations start as the identity, as in the paper (needs many more sweeps).
+  Identity
+};
 
 /// \ingroup PkgShapeInterpolationRegistration
 /// Registration policy: rigid motions of m patches minimising the summed squared
@@ -48,8 +59,20 @@ public:
                                            Registration_start start = Registration_start::Spanning_tree)
     : m_sweeps(sweeps), m_start(start)
   {
-    if(sweeps < 0)
-      throw Invalid_input("the number of registration sweeps must not be negative");
+    internal::require_at_least("registration_sweeps", sweeps, 0);
+  }
+
+  /// The policy of the named parameters `registration_sweeps` (default 4) and
+  /// `registration_start` (default `Registration_start::Spanning_tree`).
+  /// \throws Invalid_input if `registration_sweeps` is negative.
+  template <class NamedParameters>
+  static Williams_bennamoun_registration from_named_parameters(const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    return Williams_bennamoun_registration(
+      choose_parameter(get_parameter(np, internal_np::registration_sweeps), 4),
+      choose_parameter(get_parameter(np, internal_np::registration_start), Registration_start::Spanning_tree));
   }
 
   /// The largest number of sweeps over the rotations.

@@ -4,8 +4,8 @@
 #ifndef SHAPE_INTERPOLATION_INTERNAL_EDGE_BLENDING_SYSTEM_H
 #define SHAPE_INTERPOLATION_INTERNAL_EDGE_BLENDING_SYSTEM_H
 
-#include <Shape_interpolation/Blending/Blending_stencil.h>
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Pipeline_types.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/internal/Three_column_solve.h>

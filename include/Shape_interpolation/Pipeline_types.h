@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_PIPELINE_TYPES_H
+#define SHAPE_INTERPOLATION_PIPELINE_TYPES_H
+
+/// \file Pipeline_types.h
+/// The types the stages of the pipeline hand to each other and to the policies: vertex
+/// positions (`Point_matrix`), the correspondences that a registration policy aligns
+/// (`Patch_overlap`) and the node connectivity that a blending policy solves on
+/// (`Blending_stencil`). Every other header of the library builds on this one.
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace Shape_interpolation {
+
+/// Vertex positions of one pose, one row per vertex.
+typedef Eigen::Matrix<double, Eigen::Dynamic, 3> Point_matrix;
+
+/// \ingroup PkgShapeInterpolationRegistration
+/// The vertices two children of a node have in common, as pairs of child-local indices
+/// (index in `first`'s vertex list, index in `second`'s vertex list).
+struct Patch_overlap
+{
+  int first = 0;  ///< the first child (index among the node's children), smaller than `second`
+  int second = 0; ///< the second child
+  /// For every shared vertex: (index in `first`'s vertex list, index in `second`'s).
+  std::vector<std::array<int, 2> > vertex_pairs;
+};
+
+/// \ingroup PkgShapeInterpolationBlending
+/// One occurrence of a node edge in a child patch: the node edge (i, j) (node-local vertex
+/// indices) appears in child `patch` as (pi, pj) (child-local indices); `edge` is the
+/// edge's global index, which selects its target length.
+struct Blending_row
+{
+  ///@{
+  /// The vertices of the node edge (node-local indices).
+  int i, j;
+  ///@}
+  /// The child holding the edge (its index among the node's children).
+  int patch;
+  ///@{
+  /// Vertices `i` and `j` in child `patch` (child-local indices).
+  int pi, pj;
+  ///@}
+  /// The global index of the edge: the index of its target length in
+  /// `Intrinsic_targets::edge_lengths`.
+  int edge;
+};
+
+/// \ingroup PkgShapeInterpolationBlending
+/// All edge occurrences of one node: what equations (1) and (3) of the paper constrain.
+/// The matrix built from it depends on connectivity only.
+struct Blending_stencil
+{
+  /// Number of vertices of the node (the rows of the blended coordinates).
+  int number_of_vertices = 0;
+  /// Node-local index of each child vertex: `to_node[k][pi]` for child k.
+  std::vector<std::vector<int> > to_node;
+  /// Every occurrence of every node edge in every child.
+  std::vector<Blending_row> rows;
+};
+
+namespace internal {
+
+/// What is wrong with the pose weights `weights` (empty if nothing): every weight must be
+/// finite and their sum 1 within 1e-9.
+inline std::string weights_problem(const std::vector<double>& weights)
+{
+  double sum = 0;
+  for(double w : weights)
+  {
+    if(!std::isfinite(w))
+      return "a weight is not finite";
+    sum += w;
+  }
+  if(!(std::abs(sum - 1) <= 1e-9))
+  {
+    std::ostringstream s;
+    s.precision(17);
+    s << "the weights sum to " << sum << ", not 1";
+    return s.str();
+  }
+  return std::string();
+}
+
+/// The weighted sum of `points` (one matrix per pose, all of the same size).
+inline Point_matrix weighted_sum(const std::vector<Point_matrix>& points, const std::vector<double>& weights)
+{
+  Point_matrix x = Point_matrix::Zero(points.front().rows(), 3);
+  for(std::size_t p = 0; p < points.size(); ++p)
+    x += weights[p] * points[p];
+  return x;
+}
+
+} // namespace internal
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_PIPELINE_TYPES_H
