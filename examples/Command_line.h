@@ -26,7 +26,7 @@ struct Usage_error : std::runtime_error
 
 /// The arguments argv[1], ..., argv[argc - 1], one at a time:
 /// `for(Arguments args(argc, argv, usage); args.next();)` visits them; `-h` and `--help`
-/// print `usage` and exit with 0.
+/// print `usage` and exit with 0, and an option given twice is a `Usage_error`.
 class Arguments
 {
 public:
@@ -42,6 +42,13 @@ public:
     {
       std::cout << m_usage;
       std::exit(0);
+    }
+    if(is_option())
+    {
+      for(const std::string& seen : m_options)
+        if(seen == m_current)
+          throw Usage_error(m_current + " is given twice");
+      m_options.push_back(m_current);
     }
     return true;
   }
@@ -67,6 +74,7 @@ private:
   const char* m_usage;
   int m_index = 0;
   std::string m_current;
+  std::vector<std::string> m_options; // given so far
 };
 
 /// The comma-separated items of `text` (a trailing comma gives a last, empty item).
@@ -112,10 +120,16 @@ inline long parse_integer(const std::string& option, const std::string& text, lo
   return static_cast<long>(v);
 }
 
+/// `message` cut to at most 1000 characters (a message can quote a whole input line).
+inline std::string shortened(const std::string& message)
+{
+  return message.size() <= 1000 ? message : message.substr(0, 997) + "...";
+}
+
 /// The `main` of a program: runs `body()`, which returns the exit status, and reports what
-/// it throws as one line "PROGRAM: error: WHAT" on the standard error: a `Usage_error`
-/// followed by `after_usage_error` (e.g. the usage text), with status 2; any other
-/// exception with status 1.
+/// it throws as one line "PROGRAM: error: WHAT" (at most 1000 characters of WHAT) on the
+/// standard error: a `Usage_error` followed by `after_usage_error` (e.g. the usage text),
+/// with status 2; any other exception with status 1.
 template <class Body>
 int guarded_main(const char* program, Body&& body, const std::string& after_usage_error = std::string())
 {
@@ -125,14 +139,14 @@ int guarded_main(const char* program, Body&& body, const std::string& after_usag
   }
   catch(const Usage_error& e)
   {
-    std::cerr << program << ": error: " << e.what() << after_usage_error;
+    std::cerr << program << ": error: " << shortened(e.what()) << after_usage_error;
     if(after_usage_error.empty() || after_usage_error.back() != '\n')
       std::cerr << std::endl;
     return 2;
   }
   catch(const std::exception& e)
   {
-    std::cerr << program << ": error: " << e.what() << std::endl;
+    std::cerr << program << ": error: " << shortened(e.what()) << std::endl;
     return 1;
   }
 }

@@ -239,9 +239,12 @@ Camera fit_camera(const std::vector<Mesh>& meshes, const Options& o, double labe
       hi[i % 3] = std::max(hi[i % 3], m.points[i]);
     }
   const Vector center = 0.5 * (lo + hi);
-  double radius = 0.5 * std::sqrt(dot(hi - lo, hi - lo));
+  const double radius = 0.5 * std::sqrt(dot(hi - lo, hi - lo));
+  // The picture would be blank: nothing to frame, or a box that floats cannot draw.
   if(!(radius > 0))
-    radius = 1; // all the vertices coincide
+    throw std::runtime_error("the meshes' vertices all coincide: nothing to frame");
+  if(!(radius < 1e30))
+    throw std::runtime_error("the meshes span more than 1e30: too large to render in float");
 
   // Axes (X, Y, Z) a cyclic permutation of (x, y, z) with Y the up axis; azimuth 0 and
   // elevation 0 look along -Z.

@@ -24,12 +24,16 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -126,6 +130,10 @@ void check_options(const Options& o)
   {
     if(!o.poses.empty())
       throw Usage_error("--demo takes no pose files");
+    if(o.has_t || o.has_weights || o.frames > 0 || !o.keys.empty() || o.has_key_interpolation ||
+       o.independent_frames || !o.output.empty() || !o.glb.empty() || o.timings)
+      throw Usage_error("--demo takes only the hierarchy and refinement options (--seed, --patches, --leaf-faces, "
+                        "--sweeps, --refinement, --refinement-iterations)");
     return;
   }
   if(o.poses.size() < 2)
@@ -251,22 +259,30 @@ void check_frame_pattern(const std::string& pattern)
     throw Usage_error(pattern + ": with --frames or --keys, -o must contain exactly one %d");
 }
 
-// Writes all frames to temporary files beside their targets, then renames them: on any
-// failure nothing is left under the outputs.
+// Writes every output first into a private staging folder beside it (one per output folder,
+// ".shape_interpolate-XXXXXX", made by mkdtemp: unique, unpredictable and created
+// exclusively, so no planted file or link is ever written through), then, once all are
+// written and no target is a directory, renames them onto their targets. Each rename is
+// atomic, so a file that a run reports as written is complete, also when several runs write
+// it at once (the last rename wins). A failure before the renames leaves no output; the
+// staging folders are removed on every exit that runs destructors. A run killed by a signal
+// may leave a staging folder, which is safe to delete, but never a partial output.
 class Frame_writer
 {
 public:
   ~Frame_writer()
   {
-    for(const auto& f : m_pending)
+    for(const auto& staging : m_staging)
     {
       std::error_code ec;
-      fs::remove(f.first, ec);
+      fs::remove_all(staging.second, ec);
     }
   }
   void add(const Mesh& mesh, const std::string& path)
   {
     const std::string tmp = temporary(path);
+    if(!std::ofstream(tmp))
+      throw SI::Invalid_input(path + ": cannot be written (" + std::strerror(errno) + ")");
     if(!CGAL::IO::write_polygon_mesh(tmp, mesh, CGAL::parameters::stream_precision(17)))
       throw SI::Invalid_input(path + ": cannot be written");
   }
@@ -277,7 +293,7 @@ public:
   {
     std::ofstream out(temporary(path), std::ios::out | std::ios::binary | std::ios::trunc);
     if(!out)
-      throw SI::Invalid_input(path + ": cannot be written");
+      throw SI::Invalid_input(path + ": cannot be written (" + std::strerror(errno) + ")");
     try
     {
       SI::write_glb(out, faces, frames, times);
@@ -296,6 +312,12 @@ public:
     for(const auto& f : m_pending)
     {
       std::error_code ec;
+      if(fs::is_directory(fs::symlink_status(f.second, ec)))
+        throw SI::Invalid_input(f.second + ": cannot be written (a directory is in the way)");
+    }
+    for(const auto& f : m_pending)
+    {
+      std::error_code ec;
       fs::rename(f.first, f.second, ec);
       if(ec)
         throw SI::Invalid_input(f.second + ": cannot be written (" + ec.message() + ")");
@@ -304,7 +326,7 @@ public:
   }
 
 private:
-  // The temporary file written for `path`, registered for the rename or the clean-up.
+  // The staged file written for `path`, registered for the rename.
   std::string temporary(const std::string& path)
   {
     const fs::path target(path);
@@ -312,12 +334,23 @@ private:
     std::error_code ec;
     if(!fs::is_directory(dir, ec))
       throw SI::Invalid_input(path + ": the output folder does not exist");
-    const std::string tmp = (dir / (".tmp-" + target.filename().string() + target.extension().string())).string();
+    const std::string key = fs::absolute(dir, ec).lexically_normal().string();
+    auto staging = m_staging.find(key);
+    if(staging == m_staging.end())
+    {
+      std::string name = (dir / ".shape_interpolate-XXXXXX").string();
+      if(mkdtemp(&name[0]) == nullptr)
+        throw SI::Invalid_input(path + ": cannot be written (" + std::strerror(errno) + ")");
+      staging = m_staging.emplace(key, name).first;
+    }
+    const std::string tmp =
+      (fs::path(staging->second) / (std::to_string(m_pending.size()) + target.extension().string())).string();
     m_pending.push_back({tmp, path});
     return tmp;
   }
 
-  std::vector<std::pair<std::string, std::string> > m_pending;
+  std::map<std::string, std::string> m_staging;                 // output folder -> its staging folder
+  std::vector<std::pair<std::string, std::string> > m_pending; // staged file, target
 };
 
 std::string json_stages(const SI::Frame_timings& t)
@@ -365,18 +398,26 @@ auto named_parameters(const Options& o)
                                                                : SI::Selectable_refinement::default_iterations(o.refinement));
 }
 
+// A JSON number, or null where `x` is not finite (JSON has no NaN; e.g. the relative volume
+// change of a mesh of no volume).
+std::string json_number(double x)
+{
+  if(!std::isfinite(x))
+    return "null";
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
 std::string json_errors(const SI::Intrinsic_errors& e)
 {
   auto quantiles = [](const SI::Error_quantiles& q) {
-    std::ostringstream s;
-    s << "{\"p99\": " << q.p99 << ", \"p999\": " << q.p999 << ", \"max\": " << q.max << "}";
-    return s.str();
+    return "{\"p99\": " + json_number(q.p99) + ", \"p999\": " + json_number(q.p999) + ", \"max\": " +
+           json_number(q.max) + "}";
   };
-  std::ostringstream s;
-  s << "{\"energy\": " << e.energy << ", \"edge_length_relative\": " << quantiles(e.edge_length)
-    << ", \"dihedral_degrees\": " << quantiles(e.dihedral_degrees) << ", \"volume_relative\": " << e.volume_relative
-    << "}";
-  return s.str();
+  return "{\"energy\": " + json_number(e.energy) + ", \"edge_length_relative\": " + quantiles(e.edge_length) +
+         ", \"dihedral_degrees\": " + quantiles(e.dihedral_degrees) +
+         ", \"volume_relative\": " + json_number(e.volume_relative) + "}";
 }
 
 typedef SI::Multiscale_interpolation<Mesh> Interpolation;
@@ -470,8 +511,16 @@ std::vector<std::vector<double> > frame_weights(const Options& o, const SI::Key_
     frames.push_back({1 - o.t, o.t});
   else
     throw Usage_error("give --weights for more than two poses");
+  const std::string source = path ? o.keys : o.frames > 0 ? "--frames" : o.has_weights ? "--weights" : "--t";
   for(const std::vector<double>& w : frames)
-    SI::check_weights(w, number_of_poses);
+    try
+    {
+      SI::check_weights(w, number_of_poses);
+    }
+    catch(const SI::Invalid_input& e)
+    {
+      throw SI::Invalid_input(source + ": " + e.what());
+    }
   return frames;
 }
 

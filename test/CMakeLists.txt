@@ -71,6 +71,9 @@ if(TARGET shape_interpolate)
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
   endfunction()
   cli_test(cli_demo ARGS --demo ${out}/demo OUTPUT ${out}/demo/frame_4.obj)
+  add_test(NAME cli_output_files
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:shape_interpolate> -DPOSE_A=${data}/strip_a.off
+                   -DPOSE_B=${data}/strip_b.off -DOUT=${out}/output_files -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_outputs.cmake)
   cli_test(cli_two_poses ARGS --t 0.3 -o ${out}/t03.off ${data}/strip_a.off ${data}/strip_b.off
            OUTPUT ${out}/t03.off)
   cli_test(cli_frames ARGS --frames 3 -o ${out}/frame_%02d.obj --timings ${data}/strip_a.off ${data}/strip_b.off
@@ -101,6 +104,17 @@ if(TARGET shape_interpolate)
   cli_test(cli_bad_weights FAIL ERROR "sum to"
            ARGS --weights 0.5,0.6 -o ${out}/bw.off ${data}/strip_a.off ${data}/strip_b.off
            OUTPUT ${out}/bw.off ABSENT)
+  cli_test(cli_huge_weights FAIL ERROR "--weights: weight 1 is 1e.200, outside the supported range"
+           ARGS --weights 1e200,-1e200,1 --refinement none -o ${out}/hw.off ${data}/strip_a.off ${data}/strip_b.off
+           ${data}/strip_a.off OUTPUT ${out}/hw.off ABSENT)
+  cli_test(cli_trailing_comma FAIL ERROR "--weights expects a finite number"
+           ARGS --weights 0.5,0.5, -o ${out}/tc.off ${data}/strip_a.off ${data}/strip_b.off)
+  cli_test(cli_option_twice FAIL ERROR "--t is given twice"
+           ARGS --t 0.3 --t 0.5 -o ${out}/twice.off ${data}/strip_a.off ${data}/strip_b.off)
+  cli_test(cli_demo_with_frames FAIL ERROR "--demo takes only"
+           ARGS --demo ${out}/demo_frames --frames 3)
+  cli_test(cli_directory_pose FAIL ERROR "data: is a directory"
+           ARGS -o ${out}/dir.off ${data} ${data}/strip_b.off OUTPUT ${out}/dir.off ABSENT)
   cli_test(cli_bad_pattern FAIL ERROR "exactly one %d"
            ARGS --frames 3 -o ${out}/nopattern.off ${data}/strip_a.off ${data}/strip_b.off)
   cli_test(cli_bad_extension FAIL ERROR "must end in"
@@ -173,6 +187,8 @@ if(TARGET render_filmstrip)
               ARGS -o ${render_out}/missing.png ${render_data}/strip_a.off ${render_data}/missing.off)
   render_test(render_filmstrip_bad_view FAIL ERROR "--view expects" OUTPUT ${render_out}/bad_view.png
               ARGS --view 30 -o ${render_out}/bad_view.png ${render_data}/strip_a.off)
+  render_test(render_filmstrip_coincident FAIL ERROR "all coincide" OUTPUT ${render_out}/coincident.png
+              ARGS -o ${render_out}/coincident.png ${render_data}/coincident.off)
 endif()
 
 # Examples: a smoke test each, on their generated default input.

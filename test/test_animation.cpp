@@ -266,6 +266,22 @@ BOOST_AUTO_TEST_CASE(parser_names_the_bad_line)
   }
 }
 
+// The parser bounds what a file can make it hold, and quotes at most 40 characters of a token.
+BOOST_AUTO_TEST_CASE(parser_bounds_keys_weights_and_quotes)
+{
+  std::string many;
+  for(int i = 0; i <= 100000; ++i)
+    many += std::to_string(i) + " 0.5 0.5\n";
+  BOOST_TEST(parse_error(many) == "test.keys: line 100001: more than 100000 keys");
+  std::string wide = "0";
+  for(int i = 0; i < 10001; ++i)
+    wide += " 0";
+  BOOST_TEST(parse_error(wide + "\n").find("more than 10000 weights") != std::string::npos);
+  const std::string message = parse_error("0 1 " + std::string(5000, 'x') + "\n");
+  BOOST_TEST(message.find("is not a number") != std::string::npos);
+  BOOST_TEST(message.size() < 100u, message.size());
+}
+
 BOOST_AUTO_TEST_CASE(key_files)
 {
   const std::string file = temporary_path("path.keys");

@@ -684,6 +684,75 @@ BOOST_AUTO_TEST_CASE(invalid_parameters)
   }
 }
 
+// Weights beyond [-1e7, 1e7] are refused with a message naming the range; inside it, every
+// frame is finite or the call throws Numerical_failure, with and without refinement.
+BOOST_AUTO_TEST_CASE(weights_outside_the_supported_range)
+{
+  std::vector<Mesh> poses(3);
+  SI::make_triangle_strip(poses[0], 6, 0.3);
+  SI::make_triangle_strip(poses[1], 6, 1.2);
+  SI::make_triangle_strip(poses[2], 6, -0.5);
+  for(SI::Refinement_method method : {SI::Refinement_method::None, SI::Refinement_method::Wedge})
+  {
+    const Interpolation interp(poses, SIP::refinement(method));
+    try
+    {
+      interp.interpolate({1e200, -1e200, 1});
+      BOOST_ERROR("weights of 1e200 accepted");
+    }
+    catch(const SI::Invalid_input& e)
+    {
+      BOOST_TEST(std::string(e.what()).find("[-1e7, 1e7]") != std::string::npos, e.what());
+    }
+    BOOST_CHECK_THROW(interp.linear_blend({-2e7, 2e7, 1}), SI::Invalid_input);
+    for(const std::vector<double>& w : {std::vector<double>{1e7, -1e7, 1}, std::vector<double>{-1e7 + 1, 0, 1e7}})
+    {
+      try
+      {
+        BOOST_TEST(interp.interpolate(w).allFinite());
+      }
+      catch(const SI::Numerical_failure&)
+      {
+      }
+    }
+  }
+  BOOST_CHECK_THROW(SI::Selectable_refinement(static_cast<SI::Refinement_method>(77)), SI::Invalid_input);
+}
+
+// A Surface_mesh with removed but not collected elements is refused with a message that says
+// what to do; after collect_garbage() it gives the frames of the clean mesh.
+BOOST_AUTO_TEST_CASE(surface_mesh_with_garbage)
+{
+  const std::vector<Mesh> clean = SI::tube_and_helix<Mesh>(tube(8, 20, 0), 1);
+  std::vector<Mesh> poses = clean;
+  for(Mesh& pose : poses)
+    pose.remove_vertex(pose.add_vertex(Point(0, 0, 0)));
+  try
+  {
+    Interpolation interp(poses);
+    BOOST_ERROR("a mesh with garbage accepted");
+  }
+  catch(const SI::Invalid_input& e)
+  {
+    BOOST_TEST(std::string(e.what()).find("collect_garbage()") != std::string::npos, e.what());
+  }
+  Mesh out = poses[0];
+  BOOST_CHECK_THROW(Interpolation(clean).interpolate({0.5, 0.5}, out), SI::Invalid_input);
+  for(Mesh& pose : poses)
+    pose.collect_garbage();
+  BOOST_TEST(max_distance(Interpolation(poses).interpolate({0.5, 0.5}), Interpolation(clean).interpolate({0.5, 0.5})) == 0);
+}
+
+// One vertex_point_map for several Surface_mesh poses (whose vertex indices coincide) would
+// read the first pose's points for every pose: it is refused.
+BOOST_AUTO_TEST_CASE(one_point_map_for_several_surface_meshes)
+{
+  const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(tube(8, 20, 0), 1);
+  Mesh out;
+  BOOST_CHECK_THROW(SI::interpolate(poses, {0.5, 0.5}, out, SIP::vertex_point_map(poses[0].points())),
+                    SI::Invalid_input);
+}
+
 // read_pose() keeps the file's vertex order, and names the file and the defect of a bad one.
 BOOST_AUTO_TEST_CASE(read_pose_keeps_the_order_and_names_defects)
 {

@@ -233,7 +233,9 @@ BOOST_AUTO_TEST_CASE(bad_scales_throw)
   const std::size_t ne = interp.connectivity().number_of_edges();
   const std::vector<double> w{0.5, 0.5};
   BOOST_CHECK_THROW(interp.interpolate_scaled(w, std::vector<double>(ne - 1, 1.)), SI::Invalid_input);
-  for(double bad : {0., -1., std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+  // Outside the supported range [1e-6, 1e6] too: 1e-300 would underflow the blended lengths.
+  for(double bad : {0., -1., std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(), 1e-300,
+                    9e-7, 2e6})
   {
     std::vector<double> s(ne, 1.);
     s[ne / 2] = bad;

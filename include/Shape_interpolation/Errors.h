@@ -17,8 +17,9 @@ namespace Shape_interpolation {
 /// Thrown when the input violates a documented precondition: fewer than two poses,
 /// poses with different combinatorics, a non-triangle face, an empty mesh, a non-finite
 /// coordinate or one of magnitude above 1e50, a non-manifold or inconsistently oriented
-/// edge, weights that do not match the poses or do not sum to one, or an invalid parameter
-/// value.
+/// edge, a mesh whose vertex indices are not 0, ..., n - 1 (a `CGAL::Surface_mesh` with
+/// removed elements that were not collected), weights that do not match the poses, lie
+/// outside [-1e7, 1e7] or do not sum to one, or an invalid parameter value.
 /// These checks are made in release builds too.
 class Invalid_input : public std::invalid_argument
 {
@@ -29,7 +30,8 @@ public:
 
 /// \ingroup PkgShapeInterpolationRef
 /// Thrown when a numerical step fails although the input was valid, for example when
-/// a sparse factorization reports an error. Never silently ignored.
+/// a sparse factorization reports an error or a frame would not be finite. Never silently
+/// ignored.
 class Numerical_failure : public std::runtime_error
 {
 public:

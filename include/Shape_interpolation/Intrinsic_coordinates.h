@@ -257,7 +257,8 @@ inline double intrinsic_energy(const Triangle_connectivity& c, const Intrinsic_t
 }
 
 /// \ingroup PkgShapeInterpolationRef
-/// Checks interpolation weights: one per pose, finite, summing to 1 within 1e-9.
+/// Checks interpolation weights: one per pose, finite, of magnitude at most 1e7 (the
+/// supported range), summing to 1 within 1e-9.
 /// \throws Invalid_input otherwise.
 inline void check_weights(const std::vector<double>& weights, std::size_t number_of_poses)
 {

@@ -251,10 +251,18 @@ private:
 /// \endcode
 /// \param in the text to read.
 /// \param source names the input in messages (a file name, say).
+/// At most 100000 keys of at most 10000 weights each are read (bounds on the memory a file
+/// can take); messages quote at most 40 characters of a bad token.
 /// \throws Invalid_input naming `source` and the line number (from 1) of the first bad
 ///         line ("keys.txt: line 3: 'abc' is not a number"), or if there is no key.
 inline std::vector<Key_frame> parse_key_frames(std::istream& in, const std::string& source = "keys")
 {
+  // The most keys and weights per key a file may hold: bounds on the memory it takes.
+  const std::size_t max_keys = 100000, max_weights = 10000;
+  // A token as the messages quote it: at most 40 characters.
+  auto quoted = [](const std::string& token) {
+    return "'" + (token.size() <= 40 ? token : token.substr(0, 37) + "...") + "'";
+  };
   std::vector<Key_frame> keys;
   std::string line;
   std::size_t line_number = 0, first_line = 0;
@@ -283,11 +291,13 @@ inline std::vector<Key_frame> parse_key_frames(std::istream& in, const std::stri
       double value = 0;
       const std::from_chars_result r = std::from_chars(first, last, value);
       if(r.ec == std::errc::result_out_of_range)
-        throw Invalid_input(where + "'" + token + "' is out of range");
+        throw Invalid_input(where + quoted(token) + " is out of range");
       if(r.ec != std::errc() || r.ptr != last)
-        throw Invalid_input(where + "'" + token + "' is not a number");
+        throw Invalid_input(where + quoted(token) + " is not a number");
       if(!std::isfinite(value))
-        throw Invalid_input(where + "'" + token + "' is not a finite number");
+        throw Invalid_input(where + quoted(token) + " is not a finite number");
+      if(numbers.size() > max_weights)
+        throw Invalid_input(where + "more than " + std::to_string(max_weights) + " weights");
       numbers.push_back(value);
     }
     if(numbers.empty())
@@ -307,6 +317,8 @@ inline std::vector<Key_frame> parse_key_frames(std::istream& in, const std::stri
       throw Invalid_input(where + problem);
     if(keys.empty())
       first_line = line_number;
+    if(keys.size() == max_keys)
+      throw Invalid_input(where + "more than " + std::to_string(max_keys) + " keys");
     keys.push_back(std::move(key));
   }
   if(in.bad())
@@ -326,7 +338,15 @@ inline Key_frame_path read_key_frame_path(const std::string& path,
   std::ifstream in(path);
   if(!in)
     throw Invalid_input(path + ": cannot open the key file");
-  return Key_frame_path(parse_key_frames(in, path), mode);
+  std::vector<Key_frame> keys = parse_key_frames(in, path);
+  try
+  {
+    return Key_frame_path(std::move(keys), mode);
+  }
+  catch(const Invalid_input& e)
+  {
+    throw Invalid_input(path + ": " + e.what());
+  }
 }
 
 } // namespace Shape_interpolation

@@ -148,7 +148,11 @@ public:
   ///
   /// \cgalNamedParamsBegin
   ///   \cgalParamNBegin{vertex_point_map}
-  ///     \cgalParamDescription{the point of each vertex of each pose}
+  ///     \cgalParamDescription{the point of each vertex of each pose: one map read for every
+  ///                           pose, so the poses' vertex descriptors must differ from mesh to
+  ///                           mesh (`CGAL::Polyhedron_3` handles do; `CGAL::Surface_mesh` indices
+  ///                           do not, and are refused: poses that are point maps of one mesh
+  ///                           take the constructor below)}
   ///     \cgalParamType{`Vertex_point_map`}
   ///     \cgalParamDefault{`get(CGAL::vertex_point, pose)`}
   ///   \cgalParamNEnd
@@ -216,7 +220,10 @@ public:
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///
-  /// \throws Invalid_input for fewer than two poses, an empty mesh, a non-triangle face,
+  /// \throws Invalid_input for fewer than two poses, an empty mesh, a mesh whose vertex
+  ///         indices are not 0, ..., n - 1 (a `CGAL::Surface_mesh` with removed elements
+  ///         that were not collected), a `vertex_point_map` that cannot tell the poses apart
+  ///         (see above), a non-triangle face,
   ///         a non-finite coordinate or one of magnitude above 1e50, poses with different
   ///         combinatorics, a non-manifold or inconsistently oriented edge, an edge of zero
   ///         length in every pose, or an invalid parameter value.
@@ -279,11 +286,11 @@ public:
   /// rest keeps its blended lengths. The factors may depend on the weights (e.g. 1 + t);
   /// `edge_length_scales()` makes them from a property map on a mesh's edges.
   /// \param weights one weight per pose, summing to 1, as for `interpolate()`.
-  /// \param edge_length_scales one positive, finite factor per edge, indexed as
-  ///        `connectivity()` numbers edges.
+  /// \param edge_length_scales one factor in [1e-6, 1e6] (the supported range) per edge,
+  ///        indexed as `connectivity()` numbers edges.
   /// \param timings if not null, receives the times of the frame's stages.
-  /// \throws Invalid_input as `interpolate()`, or if there is not one positive, finite
-  ///         factor per edge.
+  /// \throws Invalid_input as `interpolate()`, or if there is not one factor in [1e-6, 1e6]
+  ///         per edge.
   Point_matrix interpolate_scaled(const std::vector<double>& weights, const std::vector<double>& edge_length_scales,
                                   Frame_timings* timings = nullptr) const
   {
@@ -430,12 +437,20 @@ private:
     std::vector<Point_matrix> points(k);
     std::vector<std::array<int, 3> > faces0, faces;
     std::size_t p = 0;
+    const TriangleMesh& first = *std::begin(poses);
     for(const TriangleMesh& pose : poses)
     {
       const Vertex_point_map vpm =
         choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                          CGAL::get_const_property_map(CGAL::vertex_point, pose));
       const std::string name = "pose " + std::to_string(p + 1);
+      if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_point_t>::value)
+        if(&pose != &first && vertices(pose).begin() != vertices(pose).end() &&
+           vertices(first).begin() != vertices(first).end() && *vertices(pose).begin() == *vertices(first).begin())
+          throw Invalid_input(name + ": one vertex_point_map is given for several meshes whose vertex descriptors "
+                                     "are equal (as indices are), so it would read the same points for every "
+                                     "pose; give every pose its points in its own mesh, or use the constructor "
+                                     "taking one mesh and one point map per pose");
       internal::read_face_graph(pose, vpm, name, p == 0 ? faces0 : faces, points[p]);
       if(p > 0)
         check_same_combinatorics(faces0, faces, points[0].rows(), points[p].rows(), name);
@@ -491,8 +506,9 @@ private:
       throw Invalid_input("got " + std::to_string(scales.size()) + " edge length scales for " +
                           std::to_string(connectivity().number_of_edges()) + " edges");
     for(std::size_t e = 0; e < scales.size(); ++e)
-      if(!(std::isfinite(scales[e]) && scales[e] > 0))
-        throw Invalid_input("the length scale of edge " + std::to_string(e) + " is not positive and finite");
+      if(!(scales[e] >= 1e-6 && scales[e] <= 1e6))
+        throw Invalid_input("the length scale of edge " + std::to_string(e) + " is " + std::to_string(scales[e]) +
+                            ", outside the supported range [1e-6, 1e6]");
   }
 
   static void check_same_combinatorics(const std::vector<std::array<int, 3> >& a,

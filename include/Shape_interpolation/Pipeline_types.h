@@ -70,15 +70,27 @@ struct Blending_stencil
 
 namespace internal {
 
+/// The largest magnitude of a pose weight: beyond it, blends of coordinates up to 1e50 and
+/// of dihedral angles lose all their digits to cancellation (an extrapolation as far as
+/// t = 1e6 along two poses, weights 1 - t and t, is inside).
+constexpr double max_weight_magnitude = 1e7;
+
 /// What is wrong with the pose weights `weights` (empty if nothing): every weight must be
-/// finite and their sum 1 within 1e-9.
+/// finite and of magnitude at most `max_weight_magnitude`, and their sum 1 within 1e-9.
 inline std::string weights_problem(const std::vector<double>& weights)
 {
   double sum = 0;
-  for(double w : weights)
+  for(std::size_t i = 0; i < weights.size(); ++i)
   {
+    const double w = weights[i];
     if(!std::isfinite(w))
       return "a weight is not finite";
+    if(!(std::abs(w) <= max_weight_magnitude))
+    {
+      std::ostringstream s;
+      s << "weight " << i + 1 << " is " << w << ", outside the supported range [-1e7, 1e7]";
+      return s.str();
+    }
     sum += w;
   }
   if(!(std::abs(sum - 1) <= 1e-9))

@@ -16,8 +16,11 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -32,8 +35,9 @@ namespace Shape_interpolation {
 /// oriented manifold triangle mesh whose every vertex is in a face.
 /// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map,
 ///         e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`.
-/// \throws Invalid_input, the message starting with `path`, if the file does not exist or
-///         cannot be read, holds no face, a face that is not a triangle or refers to a
+/// \throws Invalid_input, the message starting with `path`, if the file does not exist, is
+///         a directory or cannot be opened (the system's reason, e.g. permission denied) or
+///         read, holds no face, a face that is not a triangle or refers to a
 ///         missing vertex, a non-finite coordinate, a non-manifold edge or vertex, an
 ///         inconsistent orientation, or a vertex in no face.
 template <class TriangleMesh>
@@ -42,8 +46,15 @@ void read_pose(const std::string& path, TriangleMesh& mesh)
   typedef typename boost::property_traits<
     typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
   std::error_code ec;
-  if(!std::filesystem::is_regular_file(path, ec))
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if(!std::filesystem::exists(status))
     throw Invalid_input(path + ": no such file");
+  if(std::filesystem::is_directory(status))
+    throw Invalid_input(path + ": is a directory, not a mesh file");
+  if(!std::filesystem::is_regular_file(status))
+    throw Invalid_input(path + ": is not a regular file");
+  if(!std::ifstream(path))
+    throw Invalid_input(path + ": cannot be opened (" + std::strerror(errno) + ")");
   std::vector<Point> points;
   std::vector<std::vector<std::size_t> > polygons;
   if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)))

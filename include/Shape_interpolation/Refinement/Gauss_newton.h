@@ -226,6 +226,24 @@ private:
     Eigen::VectorXd gradient, diagonal, damping;
   };
 
+  // The damping lambda and its growth factor nu (Nielsen's update).
+  struct Damping
+  {
+    double lambda = initial_damping, nu = 2;
+    // After an accepted full step of gain ratio rho (actual over predicted decrease).
+    void accepted(double rho)
+    {
+      lambda *= (std::max)(0.1, 1 - std::pow(2 * rho - 1, 3));
+      nu = 2;
+    }
+    // After a rejected or shortened step.
+    void increase()
+    {
+      lambda *= nu;
+      nu *= 2;
+    }
+  };
+
   template <class Observer>
   void minimise(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
                 Point_matrix& x, int iterations, const Proximal_term& proximal, Observer&& observer) const
@@ -257,7 +275,7 @@ private:
     const double constant = state.m_all_movable || std::is_same<std::decay_t<Observer>, No_observer>::value
                               ? 0.
                               : intrinsic_energy(c, targets, x) - listed_energy(state, c, targets, x);
-    double lambda = initial_damping, nu = 2;
+    Damping schedule;
     int solves = 0;
     bool assembled = false;
     while(solves < iterations && energy > negligible_energy)
@@ -269,7 +287,7 @@ private:
         assembled = true;
       }
       for(Eigen::Index u = 0; u < size; ++u)
-        matrix.valuePtr()[state.m_diagonal[u]] = system.diagonal[u] + lambda * system.damping[u];
+        matrix.valuePtr()[state.m_diagonal[u]] = system.diagonal[u] + schedule.lambda * system.damping[u];
       solver.factorize(matrix);
       ++solves;
       const bool factorized = solver.info() == Eigen::Success;
@@ -287,16 +305,11 @@ private:
         if(full_step)
         {
           // Gain ratio: actual over predicted decrease of |r|^2.
-          const double predicted = step.dot(lambda * system.damping.cwiseProduct(step) - system.gradient);
-          const double rho = predicted > 0 ? (energy - candidate) * edges / predicted : 1.;
-          lambda *= (std::max)(0.1, 1 - std::pow(2 * rho - 1, 3));
-          nu = 2;
+          const double predicted = step.dot(schedule.lambda * system.damping.cwiseProduct(step) - system.gradient);
+          schedule.accepted(predicted > 0 ? (energy - candidate) * edges / predicted : 1.);
         }
         else
-        {
-          lambda *= nu;
-          nu *= 2;
-        }
+          schedule.increase();
         x.swap(trial);
         energy = candidate;
         assembled = false;
@@ -306,9 +319,8 @@ private:
         continue;
       }
       observer(solves, constant + energy, static_cast<const Point_matrix&>(x));
-      lambda *= nu;
-      nu *= 2;
-      if(lambda > 1e16)
+      schedule.increase();
+      if(schedule.lambda > 1e16)
       {
         if(!factorized)
           throw Numerical_failure("Gauss-Newton refinement: the damped normal equations cannot be factorized");
@@ -337,7 +349,7 @@ private:
       mean += system.diagonal[u] = values[state.m_diagonal[u]];
     mean /= static_cast<double>(size);
     for(Eigen::Index u = 0; u < size; u += 3)
-      system.damping.template segment<3>(u).setConstant(system.diagonal.template segment<3>(u).sum() / 3 + 1e-12 * mean);
+      system.damping.segment<3>(u).setConstant(system.diagonal.segment<3>(u).sum() / 3 + 1e-12 * mean);
     return mean > 0 && !converged(system.gradient, system.damping, squared_residuals);
   }
 

@@ -110,6 +110,7 @@ public:
 
   /// \param method the refinement to run.
   /// \param iterations its iteration count K; negative selects `default_iterations(method)`.
+  /// \throws Invalid_input if `method` is none of the `Refinement_method` values.
   explicit Selectable_refinement(Refinement_method method = default_method, int iterations = -1)
     : m_method(method), m_iterations(iterations < 0 ? default_iterations(method) : iterations),
       m_wedge(method == Refinement_method::Wedge || combined(method) ? m_iterations
@@ -121,6 +122,9 @@ public:
                                                                           : Gauss_newton_refinement::default_tolerance),
       m_localized(combined(method) ? second_stage_iterations() : 0)
   {
+    if(!(method == Refinement_method::None || method == Refinement_method::Wedge ||
+         method == Refinement_method::Gauss_newton || combined(method)))
+      throw Invalid_input("unknown refinement method " + std::to_string(static_cast<int>(method)));
   }
 
   /// The policy of the named parameters `refinement` (default `default_method`) and

@@ -25,6 +25,31 @@ namespace internal {
 /// differences; beyond about 1e77 they overflow to non-finite values.
 constexpr double max_coordinate_magnitude = 1e50;
 
+/// The number of vertices of `tm`, after checking that `vertices(tm)` lists `num_vertices(tm)`
+/// vertices whose indices in `vim` are 0, ..., n - 1, each once: a `CGAL::Surface_mesh` with
+/// removed but not collected elements (whose `num_vertices()` counts the removed ones) is
+/// refused, as is any index map with gaps.
+template <class TriangleMesh, class VertexIndexMap>
+std::size_t checked_vertex_count(const TriangleMesh& tm, const VertexIndexMap& vim, const std::string& name)
+{
+  const std::size_t nv = static_cast<std::size_t>(num_vertices(tm));
+  std::vector<char> seen(nv, 0);
+  std::size_t listed = 0;
+  for(auto v : vertices(tm))
+  {
+    const std::size_t i = static_cast<std::size_t>(get(vim, v));
+    if(i >= nv || seen[i])
+      throw Invalid_input(name + ": the vertex indices are not 0, ..., " + std::to_string(nv) + " - 1, each once " +
+                          "(a Surface_mesh with removed elements needs collect_garbage() first)");
+    seen[i] = 1;
+    ++listed;
+  }
+  if(listed != nv)
+    throw Invalid_input(name + ": num_vertices() counts " + std::to_string(nv) + " vertices, vertices() lists " +
+                        std::to_string(listed) + " (a Surface_mesh with removed elements needs collect_garbage() first)");
+  return nv;
+}
+
 /// Reads the faces (as vertex indices, in the order of `faces(tm)`) and the points (in the
 /// order of `vertices(tm)`) of a FaceListGraph, checking the documented preconditions.
 /// Uses only `vertices`, `num_vertices`, `faces`, `halfedge(f)`, `next`, `target` and the
@@ -38,7 +63,7 @@ void read_face_graph(const TriangleMesh& tm, VertexPointMap vpm, const std::stri
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
 
   const auto vim = CGAL::get_initialized_vertex_index_map(tm);
-  const std::size_t nv = static_cast<std::size_t>(num_vertices(tm));
+  const std::size_t nv = checked_vertex_count(tm, vim, name);
   if(nv == 0 || faces(tm).begin() == faces(tm).end())
     throw Invalid_input(name + ": the mesh is empty");
   points.resize(static_cast<Eigen::Index>(nv), 3);
@@ -117,9 +142,10 @@ void write_points(TriangleMesh& tm, VertexPointMap vpm, const Point_matrix& poin
 {
   typedef typename boost::property_traits<VertexPointMap>::value_type Point;
   const auto vim = CGAL::get_initialized_vertex_index_map(tm);
-  if(static_cast<Eigen::Index>(num_vertices(tm)) != points.rows())
-    throw Invalid_input("the output mesh has " + std::to_string(num_vertices(tm)) +
-                        " vertices, the poses have " + std::to_string(points.rows()));
+  const std::size_t nv = checked_vertex_count(tm, vim, "the output mesh");
+  if(static_cast<Eigen::Index>(nv) != points.rows())
+    throw Invalid_input("the output mesh has " + std::to_string(nv) + " vertices, the poses have " +
+                        std::to_string(points.rows()));
   for(auto v : vertices(tm))
   {
     const Eigen::Index i = static_cast<Eigen::Index>(get(vim, v));

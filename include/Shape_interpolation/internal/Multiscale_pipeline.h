@@ -9,6 +9,7 @@
 // blending of every inner node (Node_correspondences.h and the policies), the rigid
 // placement of the roots, and the refinement (Refinement_start.h).
 
+#include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Patch_hierarchy.h>
 #include <Shape_interpolation/Pipeline_types.h>
@@ -122,6 +123,8 @@ public:
     t.blending_ms += clock.lap();
     if(refined)
       m_refinement.refine(m_connectivity, targets, weights, out);
+    if(!out.allFinite())
+      throw Numerical_failure("interpolation: the frame has a non-finite coordinate");
     t.refinement_ms = clock.lap();
     t.total_ms = total.lap();
     if(timings != nullptr)

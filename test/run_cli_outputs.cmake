@@ -1,0 +1,59 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
+# The output promises of shape_interpolate: a planted link is never written through, no
+# staging folder is left, a directory in the way of one frame leaves no frame, and two runs
+# writing the same file at once leave it complete.
+#   -DCLI=path -DPOSE_A=a.off -DPOSE_B=b.off -DOUT=folder
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT}/outside ${OUT}/frames/f_1.off)
+
+function(expect_no_staging)
+  file(GLOB left LIST_DIRECTORIES true ${OUT}/.shape_interpolate-* ${OUT}/frames/.shape_interpolate-*)
+  if(left)
+    message(FATAL_ERROR "staging folders left: ${left}")
+  endif()
+endfunction()
+
+# A link planted where older versions put their temporary file, and one at the target.
+file(WRITE ${OUT}/outside/victim.txt "keep")
+file(CREATE_LINK ${OUT}/outside/victim.txt ${OUT}/.tmp-x.off.off SYMBOLIC)
+file(CREATE_LINK ${OUT}/outside/victim.txt ${OUT}/linked.off SYMBOLIC)
+foreach(target x linked)
+  execute_process(COMMAND ${CLI} --t 0.5 -o ${OUT}/${target}.off ${POSE_A} ${POSE_B} RESULT_VARIABLE status
+                  ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${target}: expected success, got ${status}: ${err}")
+  endif()
+  if(IS_SYMLINK ${OUT}/${target}.off OR NOT EXISTS ${OUT}/${target}.off)
+    message(FATAL_ERROR "${target}.off is not a regular file of its own")
+  endif()
+endforeach()
+file(READ ${OUT}/outside/victim.txt victim)
+if(NOT victim STREQUAL "keep")
+  message(FATAL_ERROR "a file outside the output folder was written through a link")
+endif()
+expect_no_staging()
+
+# A directory in the way of frame 1: no frame is written.
+execute_process(COMMAND ${CLI} --frames 3 -o ${OUT}/frames/f_%d.off ${POSE_A} ${POSE_B} RESULT_VARIABLE status
+                ERROR_VARIABLE err)
+if(status EQUAL 0 OR NOT err MATCHES "f_1.off: cannot be written \\(a directory is in the way\\)")
+  message(FATAL_ERROR "expected a failure naming f_1.off, got ${status}: ${err}")
+endif()
+if(EXISTS ${OUT}/frames/f_0.off OR EXISTS ${OUT}/frames/f_2.off)
+  message(FATAL_ERROR "frames were written although the run failed")
+endif()
+expect_no_staging()
+
+# Two runs writing one file at once (execute_process runs its commands concurrently): the
+# file is one run's complete output.
+execute_process(COMMAND ${CLI} --t 0.3 -o ${OUT}/reference.off ${POSE_A} ${POSE_B})
+file(READ ${OUT}/reference.off reference)
+foreach(round RANGE 3)
+  execute_process(COMMAND ${CLI} --t 0.3 -o ${OUT}/shared.off ${POSE_A} ${POSE_B}
+                  COMMAND ${CLI} --t 0.3 -o ${OUT}/shared.off ${POSE_A} ${POSE_B} RESULTS_VARIABLE statuses)
+  file(READ ${OUT}/shared.off shared)
+  if(NOT statuses STREQUAL "0;0" OR NOT shared STREQUAL reference)
+    message(FATAL_ERROR "concurrent runs: statuses ${statuses}, the file differs from one run's output")
+  endif()
+endforeach()
+expect_no_staging()
