@@ -24,8 +24,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -38,6 +40,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace SI = Shape_interpolation;
 namespace fs = std::filesystem;
@@ -259,17 +263,87 @@ void check_frame_pattern(const std::string& pattern)
     throw Usage_error(pattern + ": with --frames or --keys, -o must contain exactly one %d");
 }
 
+// What removes the staging folders of a run that SIGINT, SIGTERM or SIGHUP interrupts:
+// fixed storage, filled before each folder or file exists, and a handler that calls only
+// async-signal-safe functions (unlink, rmdir, signal, raise) and then lets the signal end
+// the run as it would have. A signal that arrives during the renames (in any thread) is
+// held until they are done, so that the outputs are all renamed or none.
+namespace interruption {
+
+constexpr int max_folders = 4, max_extensions = 4, max_path = 4096;
+char folders[max_folders][max_path];
+volatile std::sig_atomic_t folder_count = 0;
+char extensions[max_extensions][16];
+volatile std::sig_atomic_t extension_count = 0;
+volatile std::sig_atomic_t file_count = 0; // staged files are 0<ext>, 1<ext>, ... (in some folder)
+std::atomic<bool> renaming{false};
+std::atomic<int> held_signal{0};
+constexpr int signals[] = {SIGINT, SIGTERM, SIGHUP};
+
+extern "C" void remove_staging_folders(int signal)
+{
+  if(renaming)
+  {
+    held_signal = signal;
+    return;
+  }
+  char path[max_path + 64];
+  for(int f = 0; f < folder_count; ++f)
+  {
+    int end = 0;
+    while(folders[f][end] != 0)
+      path[end] = folders[f][end], ++end;
+    path[end++] = '/';
+    for(int i = 0; i < file_count; ++i)
+    {
+      char digits[16];
+      int n = 0;
+      for(int v = i; n == 0 || v > 0; v /= 10)
+        digits[n++] = static_cast<char>('0' + v % 10);
+      int p = end;
+      while(n > 0)
+        path[p++] = digits[--n];
+      for(int e = 0; e < extension_count; ++e)
+      {
+        int q = p;
+        for(const char* c = extensions[e]; *c != 0; ++c)
+          path[q++] = *c;
+        path[q] = 0;
+        unlink(path);
+      }
+    }
+    rmdir(folders[f]);
+  }
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+} // namespace interruption
+
 // Writes every output first into a private staging folder beside it (one per output folder,
 // ".shape_interpolate-XXXXXX", made by mkdtemp: unique, unpredictable and created
 // exclusively, so no planted file or link is ever written through), then, once all are
 // written and no target is a directory, renames them onto their targets. Each rename is
 // atomic, so a file that a run reports as written is complete, also when several runs write
 // it at once (the last rename wins). A failure before the renames leaves no output; the
-// staging folders are removed on every exit that runs destructors. A run killed by a signal
-// may leave a staging folder, which is safe to delete, but never a partial output.
+// staging folders are removed on every exit that runs destructors and on SIGINT, SIGTERM
+// and SIGHUP. Only a run killed otherwise (SIGKILL) leaves a staging folder, which is safe
+// to delete, but never a partial output.
 class Frame_writer
 {
 public:
+  Frame_writer()
+  {
+    for(int signal : interruption::signals)
+    {
+      struct sigaction action = {}, previous = {};
+      action.sa_handler = interruption::remove_staging_folders;
+      sigemptyset(&action.sa_mask);
+      sigaction(signal, nullptr, &previous);
+      if(previous.sa_handler != SIG_IGN) // a run started to ignore the signal keeps ignoring it
+        sigaction(signal, &action, nullptr);
+    }
+  }
   ~Frame_writer()
   {
     for(const auto& staging : m_staging)
@@ -277,6 +351,8 @@ public:
       std::error_code ec;
       fs::remove_all(staging.second, ec);
     }
+    interruption::folder_count = 0;
+    interruption::file_count = 0;
   }
   void add(const Mesh& mesh, const std::string& path)
   {
@@ -309,6 +385,17 @@ public:
 #endif
   void commit()
   {
+    // Signals are held from the first rename to the end of commit(), also when it throws.
+    struct Held_signals
+    {
+      Held_signals() { interruption::renaming = true; }
+      ~Held_signals()
+      {
+        interruption::renaming = false;
+        if(const int signal = interruption::held_signal.exchange(0))
+          interruption::remove_staging_folders(signal);
+      }
+    } held;
     for(const auto& f : m_pending)
     {
       std::error_code ec;
@@ -338,15 +425,38 @@ private:
     auto staging = m_staging.find(key);
     if(staging == m_staging.end())
     {
-      std::string name = (dir / ".shape_interpolate-XXXXXX").string();
-      if(mkdtemp(&name[0]) == nullptr)
+      const std::string name = (dir / ".shape_interpolate-XXXXXX").string();
+      const int slot = interruption::folder_count;
+      if(slot == interruption::max_folders || name.size() >= interruption::max_path)
+        throw SI::Invalid_input(path + ": cannot be written (too many output folders, or a path too long)");
+      std::memcpy(interruption::folders[slot], name.c_str(), name.size() + 1);
+      interruption::folder_count = slot + 1;
+      if(mkdtemp(interruption::folders[slot]) == nullptr)
+      {
+        interruption::folder_count = slot;
         throw SI::Invalid_input(path + ": cannot be written (" + std::strerror(errno) + ")");
-      staging = m_staging.emplace(key, name).first;
+      }
+      staging = m_staging.emplace(key, std::string(interruption::folders[slot])).first;
     }
+    register_extension(target.extension().string());
     const std::string tmp =
       (fs::path(staging->second) / (std::to_string(m_pending.size()) + target.extension().string())).string();
     m_pending.push_back({tmp, path});
+    interruption::file_count = static_cast<std::sig_atomic_t>(m_pending.size());
     return tmp;
+  }
+
+  // Makes `extension` known to the signal handler (outputs end in .off, .obj, .ply or .glb).
+  static void register_extension(const std::string& extension)
+  {
+    for(int e = 0; e < interruption::extension_count; ++e)
+      if(extension == interruption::extensions[e])
+        return;
+    const int slot = interruption::extension_count;
+    if(slot == interruption::max_extensions || extension.size() >= sizeof interruption::extensions[slot])
+      throw SI::Invalid_input(extension + ": unexpected output extension");
+    std::memcpy(interruption::extensions[slot], extension.c_str(), extension.size() + 1);
+    interruption::extension_count = slot + 1;
   }
 
   std::map<std::string, std::string> m_staging;                 // output folder -> its staging folder
@@ -524,7 +634,8 @@ std::vector<std::vector<double> > frame_weights(const Options& o, const SI::Key_
   return frames;
 }
 
-// The interpolation of the poses; an error about pose k names the k-th file.
+// The interpolation of the poses; an error about pose k names the k-th file (the others
+// are about all poses together, or the options).
 std::unique_ptr<Interpolation> make_interpolation(const Options& o, const std::vector<Mesh>& poses)
 {
   try
@@ -540,7 +651,7 @@ std::unique_ptr<Interpolation> make_interpolation(const Options& o, const std::v
       if(what.compare(0, tag.size(), tag) == 0)
         throw SI::Invalid_input(o.poses[p] + what.substr(tag.size()));
     }
-    throw SI::Invalid_input(o.poses[0] + ": " + what);
+    throw;
   }
 }
 

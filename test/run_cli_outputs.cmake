@@ -57,3 +57,27 @@ foreach(round RANGE 3)
   endif()
 endforeach()
 expect_no_staging()
+
+# A run interrupted by SIGINT, SIGTERM or SIGHUP while it writes its frames leaves neither a
+# staging folder nor a frame, and ends as the signal ends it (status 128 + signal). The run
+# starts with SIGINT at its default (a shell's background job would ignore it).
+foreach(signal INT TERM HUP)
+  file(REMOVE_RECURSE ${OUT}/interrupted)
+  file(MAKE_DIRECTORY ${OUT}/interrupted)
+  execute_process(COMMAND sh -c "
+    env --default-signal=INT '${CLI}' --frames 20000 -o '${OUT}/interrupted/f_%05d.off' '${POSE_A}' '${POSE_B}' &
+    pid=$!
+    for i in $(seq 6000); do
+      set -- '${OUT}'/interrupted/.shape_interpolate-*/1000.off
+      [ -e \"$1\" ] && break
+      sleep 0.01
+    done
+    kill -${signal} $pid
+    wait $pid
+    echo $?" OUTPUT_VARIABLE status ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  file(GLOB left LIST_DIRECTORIES true ${OUT}/interrupted/* ${OUT}/interrupted/.*)
+  list(LENGTH left left_count)
+  if(NOT status MATCHES "^[0-9]+$" OR status LESS 129 OR left_count GREATER 0)
+    message(FATAL_ERROR "SIG${signal}: status ${status}, ${left_count} files or folders left")
+  endif()
+endforeach()

@@ -928,6 +928,75 @@ BOOST_AUTO_TEST_CASE(scaled_and_translated_poses)
   }
 }
 
+// The numerics do not depend on the poses' size: at every scale of the supported range
+// (the largest coordinate magnitude in [1e-150, 1e50]) the frames of every refinement, the
+// unrefined frame, the frames along a path, the targets and the errors equal the unit-scale
+// ones scaled, to 1e-9 relative; a largest magnitude below the range is refused, naming it.
+BOOST_AUTO_TEST_CASE(results_do_not_depend_on_the_scale)
+{
+  const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(tube(8, 30, 0), 1);
+  auto scaled_poses = [&](double s) {
+    return std::vector<Mesh>{scaled(poses[0], s, 0), scaled(poses[1], s, 0)};
+  };
+  const std::vector<std::vector<double> > weights{{0.5, 0.5}, {-0.3, 1.3}, {1.2, -0.2}};
+  struct Results
+  {
+    std::vector<Point_matrix> frames;
+    std::vector<double> lengths, energies, volumes;
+  };
+  auto results = [&](const std::vector<Mesh>& p) {
+    Results r;
+    for(SI::Refinement_method method : {SI::Refinement_method::None, SI::Refinement_method::Wedge,
+                                        SI::Refinement_method::Wedge_then_gauss_newton})
+    {
+      const Interpolation interp(p, SIP::refinement(method));
+      for(const std::vector<double>& w : weights)
+      {
+        r.frames.push_back(interp.interpolate(w));
+        const SI::Intrinsic_errors errors = SI::intrinsic_errors(interp, w, r.frames.back());
+        r.energies.push_back(errors.energy);
+        r.volumes.push_back(errors.volume_relative);
+      }
+    }
+    const Interpolation interp(p);
+    r.frames.push_back(interp.unrefined_frame(weights[1]));
+    const std::vector<Point_matrix> path = interp.interpolate_frames({{1, 0}, {0.5, 0.5}, {0, 1}, {-0.25, 1.25}});
+    r.frames.insert(r.frames.end(), path.begin(), path.end());
+    r.lengths = interp.targets(weights[1]).edge_lengths;
+    return r;
+  };
+  const Results unit = results(poses);
+  const double size = SI::internal::largest_finite_magnitude(points_of(poses[0]));
+  for(double s : {1.01e-150 / size, 1e-80, 1e-20, 1e20, 0.99e50 / size})
+  {
+    const Results r = results(scaled_poses(s));
+    double worst = 0;
+    for(std::size_t f = 0; f < unit.frames.size(); ++f)
+    {
+      const double d = max_distance(r.frames[f] / s, unit.frames[f]) / diagonal_of(unit.frames[f]);
+      BOOST_TEST(d <= 1e-9, "scale " << s << ", frame " << f << ": " << d);
+      worst = (std::max)(worst, d);
+    }
+    BOOST_TEST_MESSAGE("  scale " << s << ": largest distance to the unit-scale frames / diagonal " << worst);
+    for(std::size_t e = 0; e < unit.lengths.size(); ++e)
+      BOOST_TEST(r.lengths[e] / s == unit.lengths[e], boost::test_tools::tolerance(1e-12));
+    for(std::size_t i = 0; i < unit.energies.size(); ++i)
+    {
+      BOOST_TEST(r.energies[i] == unit.energies[i], boost::test_tools::tolerance(1e-9));
+      BOOST_TEST(std::abs(r.volumes[i] - unit.volumes[i]) <= 1e-9, "relative volume error " << r.volumes[i]);
+    }
+  }
+  try
+  {
+    Interpolation interp(scaled_poses(1e-152 / size));
+    BOOST_ERROR("no exception below the supported range");
+  }
+  catch(const SI::Invalid_input& e)
+  {
+    BOOST_TEST(std::string(e.what()).find("below the supported range [1e-150, 1e50]") != std::string::npos, e.what());
+  }
+}
+
 // Degenerate second poses: a pose collapsed to a point, a pose flattened onto a line, two
 // vertices at one position (zero-length edges, zero-area faces), a third of the vertices
 // flattened into a plane (needles and folds). Every frame is finite.

@@ -19,6 +19,7 @@
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/internal/Power_of_two_scaling.h>
 #include <Shape_interpolation/internal/Stopwatch.h>
 
 #include <algorithm>
@@ -447,9 +448,17 @@ private:
   typedef Wedge_local_global_refinement::Energy_checks Energy_checks;
 
   // What the precomputation works with and the path does not keep: the samples' blended
-  // targets and the wedge corrector with its factored matrix.
+  // targets and the wedge corrector with its factored matrix. Like the interpolation's
+  // pipeline, it works on positions and lengths scaled by 2^-exponent (exactly), with
+  // `exponent` that of the poses' largest coordinate magnitude; the samples are scaled back.
   struct Work
   {
+    int exponent = 0;
+    template <class Quantity>
+    Quantity normalised(Quantity q) const
+    {
+      return internal::scaled_by_power_of_two(std::move(q), -exponent);
+    }
     std::vector<Intrinsic_targets> targets;
     Wedge_local_global_refinement wedge;
     Wedge_local_global_refinement::State wedge_state;
@@ -505,12 +514,14 @@ private:
     const std::size_t n = m_parameters.size();
     m_weights.resize(n);
     Work work;
+    work.exponent = internal::magnitude_exponent(interp.pose_points());
     work.targets.resize(n);
     for(std::size_t i = 0; i < n; ++i)
     {
       m_weights[i] = m_path.weights(m_parameters[i]);
       check_weights(m_weights[i], interp.number_of_poses());
       work.targets[i] = interp.targets(m_weights[i]);
+      work.targets[i].edge_lengths = work.normalised(std::move(work.targets[i].edge_lengths));
     }
     work.wedge_state = work.wedge.prepare(c);
 
@@ -524,7 +535,7 @@ private:
       {
         const std::size_t p = static_cast<std::size_t>(
           std::max_element(m_weights[i].begin(), m_weights[i].end()) - m_weights[i].begin());
-        m_samples[i] = interp.pose_points()[p];
+        m_samples[i] = work.normalised(interp.pose_points()[p]);
         pinned[i] = 1;
         anchors.push_back(i);
       }
@@ -533,7 +544,7 @@ private:
     {
       for(std::size_t i : {std::size_t(0), n - 1})
       {
-        m_samples[i] = interp.interpolate(m_weights[i]);
+        m_samples[i] = work.normalised(interp.interpolate(m_weights[i]));
         pinned[i] = 1;
       }
       anchors = {0, n - 1};
@@ -558,6 +569,7 @@ private:
     place_coherently(anchors);
     for(std::size_t i = 0; i < n; ++i)
     {
+      m_samples[i] = internal::scaled_by_power_of_two(std::move(m_samples[i]), work.exponent);
       if(!m_samples[i].allFinite())
         throw Numerical_failure("the path's sample at parameter " + internal::key_number(m_parameters[i]) +
                                 " is not finite");
@@ -573,7 +585,7 @@ private:
   // The hierarchy's frame of sample i, corrected by `hierarchy_iterations` wedge iterations.
   Point_matrix corrected_hierarchy_frame(const Work& work, std::size_t i) const
   {
-    Point_matrix x = m_interpolation->unrefined_frame(m_weights[i]);
+    Point_matrix x = work.normalised(m_interpolation->unrefined_frame(m_weights[i]));
     correct(work, i, x, hierarchy_iterations, Energy_checks::every_iteration);
     return x;
   }
@@ -729,7 +741,7 @@ private:
     {
       // The first step from an anchor has no secant: it goes `first_step_hierarchy_share` of
       // the way towards the hierarchy's frame, rigidly fitted onto the anchor.
-      const Point_matrix h = m_interpolation->unrefined_frame(m_weights[i]);
+      const Point_matrix h = work.normalised(m_interpolation->unrefined_frame(m_weights[i]));
       x += first_step_hierarchy_share * (best_rigid_motion(h, x).transformed(h) - x);
     }
     correct(work, i, x, iterations, checks);
@@ -764,7 +776,7 @@ private:
     continue_branch(work, backward, b, a, continuation_iterations, Energy_checks::last_iteration);
     for(std::size_t i = a; i <= b; ++i)
     {
-      const Point_matrix linear = m_interpolation->linear_blend(m_weights[i]);
+      const Point_matrix linear = work.normalised(m_interpolation->linear_blend(m_weights[i]));
       forward[i] = best_rigid_motion(forward[i], linear).transformed(forward[i]);
       backward[i] = best_rigid_motion(backward[i], linear).transformed(backward[i]);
     }

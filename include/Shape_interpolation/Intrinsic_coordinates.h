@@ -10,6 +10,7 @@
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Pipeline_types.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/internal/Power_of_two_scaling.h>
 
 #include <Eigen/Dense>
 
@@ -242,12 +243,20 @@ inline double squared_hinge_residual(const Triangle_connectivity& c, const Intri
 /// The intrinsic energy of positions `x` against `targets`:
 /// E = (sum_e ((l_e - l*_e) / l*_e)^2 + 0.25 sum_interior (wrap(theta_e - theta*_e))^2) / \#edges,
 /// with l* and theta* the target lengths and angles. Its minimum over x is the best any
-/// interpolation of these targets can reach.
+/// interpolation of these targets can reach. E does not depend on the scale: positions of
+/// tiny or huge magnitude are evaluated scaled, with their target lengths, by a power of two.
 inline double intrinsic_energy(const Triangle_connectivity& c, const Intrinsic_targets& targets,
                                const Point_matrix& x)
 {
   if(c.number_of_edges() == 0)
     return 0;
+  const int exponent = internal::magnitude_exponent(x);
+  if(!internal::is_moderate_exponent(exponent))
+  {
+    Intrinsic_targets scaled = targets;
+    scaled.edge_lengths = internal::scaled_by_power_of_two(std::move(scaled.edge_lengths), -exponent);
+    return intrinsic_energy(c, scaled, internal::scaled_by_power_of_two(x, -exponent));
+  }
   double sum = 0;
   for(std::size_t e = 0; e < c.number_of_edges(); ++e)
     sum += internal::squared_edge_residual(c, targets, x, e);

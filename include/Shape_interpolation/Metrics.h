@@ -85,11 +85,21 @@ inline double signed_volume(const Triangle_connectivity& c, const Point_matrix& 
 }
 
 /// \ingroup PkgShapeInterpolationMetrics
-/// Errors of positions `x` against `targets` and the target volume.
+/// Errors of positions `x` against `targets` and the target volume. They do not depend on
+/// the scale: positions of tiny or huge magnitude are evaluated scaled, with the target
+/// lengths and volume, by a power of two.
 inline Intrinsic_errors intrinsic_errors(const Triangle_connectivity& c,
                                          const Intrinsic_targets& targets, double target_volume,
                                          const Point_matrix& x)
 {
+  const int exponent = internal::magnitude_exponent(x);
+  if(!internal::is_moderate_exponent(exponent))
+  {
+    Intrinsic_targets scaled = targets;
+    scaled.edge_lengths = internal::scaled_by_power_of_two(std::move(scaled.edge_lengths), -exponent);
+    return intrinsic_errors(c, scaled, std::ldexp(target_volume, -3 * exponent),
+                            internal::scaled_by_power_of_two(x, -exponent));
+  }
   Intrinsic_errors out;
   for(Eigen::Index i = 0; i < x.size(); ++i)
     if(!std::isfinite(x.data()[i]))
@@ -110,15 +120,22 @@ inline Intrinsic_errors intrinsic_errors(const Triangle_connectivity& c,
 
 /// \ingroup PkgShapeInterpolationMetrics
 /// Errors of positions `x` (such as `interpolation.interpolate(weights)`) against the targets
-/// of `weights` for a `Multiscale_interpolation`.
+/// of `weights` for a `Multiscale_interpolation`, the target volume being the blend of the
+/// poses' volumes. Evaluated on everything scaled by the power of two that brings the poses'
+/// largest coordinate magnitude into [0.5, 1), so that no volume underflows.
 template <class Interpolation>
 Intrinsic_errors intrinsic_errors(const Interpolation& interpolation, const std::vector<double>& weights,
                                   const Point_matrix& x)
 {
+  const int exponent = internal::magnitude_exponent(interpolation.pose_points());
   double volume = 0;
   for(std::size_t p = 0; p < interpolation.number_of_poses(); ++p)
-    volume += weights[p] * signed_volume(interpolation.connectivity(), interpolation.pose_points()[p]);
-  return intrinsic_errors(interpolation.connectivity(), interpolation.targets(weights), volume, x);
+    volume += weights[p] * signed_volume(interpolation.connectivity(),
+                                         internal::scaled_by_power_of_two(interpolation.pose_points()[p], -exponent));
+  Intrinsic_targets targets = interpolation.targets(weights);
+  targets.edge_lengths = internal::scaled_by_power_of_two(std::move(targets.edge_lengths), -exponent);
+  return intrinsic_errors(interpolation.connectivity(), targets, volume,
+                          internal::scaled_by_power_of_two(x, -exponent));
 }
 
 /// \ingroup PkgShapeInterpolationMetrics

@@ -70,7 +70,9 @@ typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matri
 /// refinement is `Refinement_method::None`, the result and the linear blend of the poses
 /// (always a valid candidate) then each get one refinement iteration towards the minimum
 /// of the intrinsic energy (`intrinsic_energy()`), and the one of lower energy gets the
-/// full refinement.
+/// full refinement. Every stage works on the poses multiplied by the power of two (an exact
+/// scaling) that brings their largest coordinate magnitude into [0.5, 1), and the frames
+/// are scaled back, so that results do not depend on the poses' size.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` whose faces
 ///         are triangles (checked), e.g. `CGAL::Surface_mesh`, `CGAL::Polyhedron_3` or
@@ -223,9 +225,9 @@ public:
   /// \throws Invalid_input for fewer than two poses, an empty mesh, a mesh whose vertex
   ///         indices are not 0, ..., n - 1 (a `CGAL::Surface_mesh` with removed elements
   ///         that were not collected), a `vertex_point_map` that cannot tell the poses apart
-  ///         (see above), a non-triangle face,
-  ///         a non-finite coordinate or one of magnitude above 1e50, poses with different
-  ///         combinatorics, a non-manifold or inconsistently oriented edge, an edge of zero
+  ///         (see above), a non-triangle face, a non-finite coordinate, a largest
+  ///         coordinate magnitude outside [1e-150, 1e50] (within it, the results do not
+  ///         depend on the scale), poses with different combinatorics, a non-manifold or inconsistently oriented edge, an edge of zero
   ///         length in every pose, or an invalid parameter value.
   /// \throws Numerical_failure if a node system cannot be factored.
   template <class PoseRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -484,6 +486,7 @@ private:
     const int leaf_faces = choose_parameter(get_parameter(np, internal_np::leaf_faces), 0);
     internal::require_at_least("leaf_faces", leaf_faces, 0);
     const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+    check_magnitude(points);
     Registration_policy registration =
       internal::make_policy<Registration_policy, internal_np::registration_policy_t, internal_np::registration_sweeps_t,
                             internal_np::registration_start_t>(np, internal_np::registration_policy);
@@ -498,6 +501,16 @@ private:
     const double hierarchy_ms = clock.lap();
     return Pipeline(std::move(connectivity), std::move(points), std::move(hierarchy), hierarchy_ms, registration,
                     blending, refinement);
+  }
+
+  // The poses' largest coordinate magnitude must lie in the supported range (or be 0, which
+  // Intrinsic_coordinates refuses as edges of zero length).
+  static void check_magnitude(const std::vector<Point_matrix>& points)
+  {
+    const double largest = internal::largest_finite_magnitude(points);
+    if(largest > 0 && largest < internal::min_coordinate_magnitude)
+      throw Invalid_input("the poses' largest coordinate magnitude is " + internal::key_number(largest) +
+                          ", below the supported range [1e-150, 1e50]");
   }
 
   void check_edge_length_scales(const std::vector<double>& scales) const

@@ -21,8 +21,12 @@
 namespace Shape_interpolation {
 namespace internal {
 
-/// Largest magnitude of a pose coordinate. The dihedral angles multiply four coordinate
-/// differences; beyond about 1e77 they overflow to non-finite values.
+/// The supported range of the poses' largest coordinate magnitude: the pipeline works on the
+/// poses scaled by a power of two (Power_of_two_scaling.h), and its frames at any scale in
+/// this range equal the unit-scale frames scaled (to 1e-9 relative; the suite measures
+/// about 1e-13). Beyond it, blends of weights up to 1e7 or the measures of the frames
+/// (volumes are cubes) would leave the range of doubles.
+constexpr double min_coordinate_magnitude = 1e-150;
 constexpr double max_coordinate_magnitude = 1e50;
 
 /// The number of vertices of `tm`, after checking that `vertices(tm)` lists `num_vertices(tm)`

@@ -7,7 +7,8 @@
 // The orchestrator of the stages: the intrinsic coordinates (Intrinsic_coordinates.h), the
 // hierarchy (Patch_hierarchy.h), the leaves (Leaf_construction.h), the registration and
 // blending of every inner node (Node_correspondences.h and the policies), the rigid
-// placement of the roots, and the refinement (Refinement_start.h).
+// placement of the roots, and the refinement (Refinement_start.h). All of them work on the
+// poses scaled by one power of two (Power_of_two_scaling.h), and the frames are scaled back.
 
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
@@ -19,6 +20,7 @@
 #include <Shape_interpolation/internal/Leaf_construction.h>
 #include <Shape_interpolation/internal/Node_correspondences.h>
 #include <Shape_interpolation/internal/Parallel_for.h>
+#include <Shape_interpolation/internal/Power_of_two_scaling.h>
 #include <Shape_interpolation/internal/Refinement_start.h>
 #include <Shape_interpolation/internal/Stopwatch.h>
 
@@ -51,11 +53,12 @@ public:
   Multiscale_pipeline(Triangle_connectivity connectivity, std::vector<Point_matrix> poses, Patch_hierarchy hierarchy,
                       double hierarchy_ms, const Registration& registration, const Blending& blending,
                       const Refinement& refinement)
-    : m_connectivity(std::move(connectivity)), m_poses(std::move(poses)), m_hierarchy(std::move(hierarchy)),
-      m_registration(registration), m_blending(blending), m_refinement(refinement, m_connectivity, m_poses)
+    : m_connectivity(std::move(connectivity)), m_poses(std::move(poses)), m_exponent(magnitude_exponent(m_poses)),
+      m_hierarchy(std::move(hierarchy)), m_registration(registration), m_blending(blending), m_refinement(refinement)
   {
     Stopwatch clock;
-    m_intrinsic = Intrinsic_coordinates(m_connectivity, m_poses);
+    const std::vector<Point_matrix> normalised = scaled_by_power_of_two(m_poses, -m_exponent);
+    m_intrinsic = Intrinsic_coordinates(m_connectivity, normalised);
     const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
     for(std::size_t n = 0; n < nodes.size(); ++n)
     {
@@ -82,7 +85,7 @@ public:
     for_each_index<ConcurrencyTag>(m_inner.size(), [&](std::size_t i) {
       m_inner[i].system.emplace(m_blending.prepare(m_inner[i].correspondences.stencil));
     });
-    m_refinement.prepare(m_connectivity);
+    m_refinement.prepare(m_connectivity, normalised);
     m_timings.factorizing_ms = clock.lap();
   }
 
@@ -98,10 +101,8 @@ public:
   /// unless `length_scales` is empty.
   Intrinsic_targets targets(const std::vector<double>& weights, const std::vector<double>& length_scales) const
   {
-    Intrinsic_targets targets;
-    m_intrinsic.blend(weights, targets);
-    for(std::size_t e = 0; e < length_scales.size(); ++e)
-      targets.edge_lengths[e] *= length_scales[e];
+    Intrinsic_targets targets = normalised_targets(weights, length_scales);
+    targets.edge_lengths = scaled_by_power_of_two(std::move(targets.edge_lengths), m_exponent);
     return targets;
   }
 
@@ -112,17 +113,18 @@ public:
   {
     Stopwatch total, clock;
     Frame_timings t;
-    const Intrinsic_targets targets = this->targets(weights, length_scales);
+    const Intrinsic_targets targets = normalised_targets(weights, length_scales);
     std::vector<Point_matrix> coordinates(m_hierarchy.nodes().size()); // per node, until its parent is blended
     for_each_index<ConcurrencyTag>(m_leaves.size(), [&](std::size_t i) {
       build_leaf(m_leaves[i], targets, coordinates[m_leaves[i].node]);
     });
     t.targets_and_leaves_ms = clock.lap();
     register_and_blend(targets, coordinates, t, clock);
-    place_roots(coordinates, linear_blend(weights), out);
+    place_roots(coordinates, scaled_by_power_of_two(linear_blend(weights), -m_exponent), out);
     t.blending_ms += clock.lap();
     if(refined)
       m_refinement.refine(m_connectivity, targets, weights, out);
+    out = scaled_by_power_of_two(std::move(out), m_exponent);
     if(!out.allFinite())
       throw Numerical_failure("interpolation: the frame has a non-finite coordinate");
     t.refinement_ms = clock.lap();
@@ -132,6 +134,16 @@ public:
   }
 
 private:
+  // The targets of the poses scaled by 2^-m_exponent.
+  Intrinsic_targets normalised_targets(const std::vector<double>& weights, const std::vector<double>& length_scales) const
+  {
+    Intrinsic_targets targets;
+    m_intrinsic.blend(weights, targets);
+    for(std::size_t e = 0; e < length_scales.size(); ++e)
+      targets.edge_lengths[e] *= length_scales[e];
+    return targets;
+  }
+
   // Bottom-up, one level at a time (the nodes of a level are independent): every inner
   // node's children are registered and blended into its coordinates, and then released.
   void register_and_blend(const Intrinsic_targets& targets, std::vector<Point_matrix>& coordinates, Frame_timings& t,
@@ -192,6 +204,7 @@ private:
 
   Triangle_connectivity m_connectivity;
   std::vector<Point_matrix> m_poses;
+  int m_exponent; // the binary exponent of the poses' largest coordinate magnitude
   Patch_hierarchy m_hierarchy;
   Intrinsic_coordinates m_intrinsic;
   std::vector<Leaf_plan> m_leaves;

@@ -27,9 +27,14 @@ template <class Refinement>
 class Refinement_start
 {
 public:
-  Refinement_start(const Refinement& refinement, const Triangle_connectivity& c, const std::vector<Point_matrix>& poses)
-    : m_refinement(refinement)
+  explicit Refinement_start(const Refinement& refinement) : m_refinement(refinement) {}
+
+  /// Prepares the policy for `c` (the factorizations of the preprocessing) and the linear
+  /// start for `poses`.
+  void prepare(const Triangle_connectivity& c, const std::vector<Point_matrix>& poses)
   {
+    m_state = m_refinement.prepare(c);
+    m_aligned_poses.clear();
     m_aligned_poses.push_back(poses[0]);
     for(std::size_t p = 1; p < poses.size(); ++p)
       m_aligned_poses.push_back(best_rigid_motion(poses[p], poses[0]).transformed(poses[p]));
@@ -37,13 +42,11 @@ public:
     for(const std::array<int, 3>& f : c.faces())
       for(int v : f)
         in_a_face[v] = 1;
+    m_free_vertices.clear();
     for(std::size_t v = 0; v < in_a_face.size(); ++v)
       if(!in_a_face[v])
         m_free_vertices.push_back(static_cast<int>(v));
   }
-
-  /// Prepares the policy for `c` (the factorizations of the preprocessing).
-  void prepare(const Triangle_connectivity& c) { m_state = m_refinement.prepare(c); }
 
   /// Refines `x`, the hierarchy's frame of `weights`, from the better start; a policy
   /// that is not enabled leaves it as it is.

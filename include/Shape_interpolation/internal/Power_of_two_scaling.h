@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_INTERNAL_POWER_OF_TWO_SCALING_H
+#define SHAPE_INTERPOLATION_INTERNAL_POWER_OF_TWO_SCALING_H
+
+// The common scaling that makes the numerics independent of the poses' size: positions and
+// lengths are multiplied by a power of two, which is exact, so that the largest coordinate
+// magnitude lies in [0.5, 1) while the intrinsic quantities are computed and matched; the
+// results are multiplied back. Products of four coordinate differences (dihedral angles)
+// and squared lengths then neither underflow nor overflow.
+
+#include <Shape_interpolation/Pipeline_types.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace Shape_interpolation {
+namespace internal {
+
+/// The largest finite coordinate magnitude of `x` (0 if none is finite and non-zero).
+inline double largest_finite_magnitude(const Point_matrix& x)
+{
+  double largest = 0;
+  for(Eigen::Index i = 0; i < x.size(); ++i)
+  {
+    const double a = std::abs(x.data()[i]);
+    if(a > largest && a <= (std::numeric_limits<double>::max)())
+      largest = a;
+  }
+  return largest;
+}
+
+/// The largest finite coordinate magnitude of all `poses`.
+inline double largest_finite_magnitude(const std::vector<Point_matrix>& poses)
+{
+  double largest = 0;
+  for(const Point_matrix& x : poses)
+    largest = (std::max)(largest, largest_finite_magnitude(x));
+  return largest;
+}
+
+/// The binary exponent e of `m` = f 2^e, f in [0.5, 1); 0 for `m` = 0.
+inline int binary_exponent(double m)
+{
+  int e = 0;
+  std::frexp(m, &e);
+  return e;
+}
+
+/// The binary exponent of the largest finite coordinate magnitude of `x`.
+inline int magnitude_exponent(const Point_matrix& x) { return binary_exponent(largest_finite_magnitude(x)); }
+
+/// The binary exponent of the largest finite coordinate magnitude of all `poses`.
+inline int magnitude_exponent(const std::vector<Point_matrix>& poses)
+{
+  return binary_exponent(largest_finite_magnitude(poses));
+}
+
+/// Whether quantities of binary exponent `e` are computed as they are: squares and products
+/// of four of them stay far from underflow and overflow.
+inline bool is_moderate_exponent(int e) { return e >= -64 && e <= 64; }
+
+/// `x` times 2^e, exact unless a coordinate leaves the range of normal doubles.
+inline void scale_by_power_of_two(double* x, Eigen::Index n, int e)
+{
+  if(e == 0)
+    return;
+  if(e >= -1000 && e <= 1000)
+  {
+    const double factor = std::ldexp(1.0, e);
+    for(Eigen::Index i = 0; i < n; ++i)
+      x[i] *= factor;
+  }
+  else
+    for(Eigen::Index i = 0; i < n; ++i)
+      x[i] = std::ldexp(x[i], e);
+}
+
+inline Point_matrix scaled_by_power_of_two(Point_matrix x, int e)
+{
+  scale_by_power_of_two(x.data(), x.size(), e);
+  return x;
+}
+
+inline std::vector<double> scaled_by_power_of_two(std::vector<double> v, int e)
+{
+  scale_by_power_of_two(v.data(), static_cast<Eigen::Index>(v.size()), e);
+  return v;
+}
+
+inline std::vector<Point_matrix> scaled_by_power_of_two(std::vector<Point_matrix> poses, int e)
+{
+  for(Point_matrix& x : poses)
+    scale_by_power_of_two(x.data(), x.size(), e);
+  return poses;
+}
+
+} // namespace internal
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_INTERNAL_POWER_OF_TWO_SCALING_H
