@@ -1,6 +1,13 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 cmake_minimum_required(VERSION 3.16)
-project(Shape_interpolation VERSION 0.1.0 LANGUAGES CXX)
+# The version is that of include/Shape_interpolation/Version.h.
+file(STRINGS include/Shape_interpolation/Version.h version_lines
+     REGEX "^#define SHAPE_INTERPOLATION_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(line IN LISTS version_lines)
+  string(REGEX MATCH "(MAJOR|MINOR|PATCH) ([0-9]+)" _ "${line}")
+  set(version_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+endforeach()
+project(Shape_interpolation VERSION ${version_MAJOR}.${version_MINOR}.${version_PATCH} LANGUAGES CXX)
 
 option(SHAPE_INTERPOLATION_BUILD_EXAMPLES "Build the examples and the shape_interpolate program" ON)
 option(SHAPE_INTERPOLATION_BUILD_TESTS "Build the test suite" ON)
@@ -100,17 +107,22 @@ function(shape_interpolation_warnings target)
   endif()
 endfunction()
 
+# Installed (cmake --install build --prefix P), the package is found with
+# find_package(Shape_interpolation 0.2) under P; the build tree itself is a package too
+# (-DShape_interpolation_DIR=build). Releases of different 0.y versions are not compatible.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/Shape_interpolation DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS Shape_interpolation EXPORT Shape_interpolationTargets)
 install(EXPORT Shape_interpolationTargets NAMESPACE Shape_interpolation::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Shape_interpolation)
+export(EXPORT Shape_interpolationTargets NAMESPACE Shape_interpolation::
+       FILE ${CMAKE_CURRENT_BINARY_DIR}/Shape_interpolationTargets.cmake)
 configure_package_config_file(cmake/Shape_interpolationConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/Shape_interpolationConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Shape_interpolation)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Shape_interpolationConfigVersion.cmake
-  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Shape_interpolationConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/Shape_interpolationConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Shape_interpolation)

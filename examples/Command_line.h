@@ -8,8 +8,11 @@
 #ifndef SHAPE_INTERPOLATION_EXAMPLES_COMMAND_LINE_H
 #define SHAPE_INTERPOLATION_EXAMPLES_COMMAND_LINE_H
 
+#include <Shape_interpolation/Version.h>
+
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -26,7 +29,8 @@ struct Usage_error : std::runtime_error
 
 /// The arguments argv[1], ..., argv[argc - 1], one at a time:
 /// `for(Arguments args(argc, argv, usage); args.next();)` visits them; `-h` and `--help`
-/// print `usage` and exit with 0, and an option given twice is a `Usage_error`.
+/// print `usage`, `--version` the program's name and the library's version, and exit
+/// with 0; an option given twice is a `Usage_error`.
 class Arguments
 {
 public:
@@ -41,6 +45,11 @@ public:
     if(m_current == "-h" || m_current == "--help")
     {
       std::cout << m_usage;
+      std::exit(0);
+    }
+    if(m_current == "--version")
+    {
+      std::cout << std::filesystem::path(m_argv[0]).filename().string() << " " SHAPE_INTERPOLATION_VERSION_STRING "\n";
       std::exit(0);
     }
     if(is_option())

@@ -54,7 +54,8 @@ const char* const usage =
   "  --ortho               orthographic projection (default: perspective)\n"
   "  --labels L1,L2,...    one caption per mesh, printed under it\n"
   "  -o OUT.png            the picture\n"
-  "  -h, --help            this text\n";
+  "  -h, --help            this text\n"
+  "  --version             the version\n";
 
 constexpr int supersampling = 3;         // rendered at 3 x 3 samples per pixel, box-filtered
 constexpr int separator_width = 2;       // pixels between tiles

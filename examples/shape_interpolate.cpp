@@ -86,7 +86,8 @@ const char* const usage =
   "                        frame, the intrinsic energy E and error quantiles\n"
   "  --demo DIR            tube -> 3-turn helix demo: frames, an error table and, with\n"
   "                        TinyGLTF, DIR/helix.glb\n"
-  "  -h, --help            this text\n";
+  "  -h, --help            this text\n"
+  "  --version             the version\n";
 
 struct Options
 {

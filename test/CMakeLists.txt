@@ -14,7 +14,7 @@ else()
     test_animation.cpp)
   set(test_suites reproduction rigid_invariance identical_poses helix_fidelity small_meshes multiple_poses
     determinism bad_input rigid_motion degenerate_geometry gauss_newton_refinement localized_gauss_newton
-    wedge_refinement policies concept_archetypes fuzz_regressions concurrency metrics genericity
+    wedge_refinement policies concept_archetypes fuzz_regressions mesh_readers concurrency metrics genericity
     parallel_execution three_column_solve extrapolation edge_length_scale control_polygon key_frames
     coherent_paths)
   if(TARGET shape_interpolation_tinygltf)
@@ -120,6 +120,7 @@ if(TARGET shape_interpolate)
   cli_test(cli_bad_extension FAIL ERROR "must end in"
            ARGS -o ${out}/x.stl ${data}/strip_a.off ${data}/strip_b.off)
   cli_test(cli_one_pose FAIL ERROR "at least two pose files" ARGS -o ${out}/one.off ${data}/strip_a.off)
+  cli_test(cli_version STDOUT "^shape_interpolate ${PROJECT_VERSION}" ARGS --version)
   cli_test(cli_localized_refinement ARGS --refinement wedge+local-gauss-newton --refinement-iterations 4 --timings
            -o ${out}/local.off ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/local.off)
   cli_test(cli_bad_refinement FAIL ERROR "unknown refinement 'newton'"
@@ -227,4 +228,6 @@ endif()
 
 add_test(NAME install_and_find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DVERSION=${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)

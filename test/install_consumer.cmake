@@ -1,26 +1,46 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
-# Installs the library into a fresh prefix and builds and runs a tiny consumer project
-# that finds it with find_package(Shape_interpolation).
-#   -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=...
+# A user's project finds the library with find_package(Shape_interpolation 0.2 REQUIRED) in
+# two ways, and is built and run each time: installed into a fresh prefix (cmake --install),
+# and in the build tree (-DShape_interpolation_DIR=BUILD_DIR). A request for another 0.y
+# version is refused (releases of different 0.y versions are not compatible).
+#   -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DVERSION=major.minor
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
                 RESULT_VARIABLE status OUTPUT_QUIET)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "install failed")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/test/consumer -B ${WORK_DIR}/build
-                        -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
-                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "configuring the consumer failed:\n${out}${err}")
+
+# Configures, builds and runs the consumer of test/consumer in WORK_DIR/NAME with ARGN.
+function(consumer name)
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/test/consumer -B ${WORK_DIR}/${name}
+                          -DCMAKE_BUILD_TYPE=Release -DCONSUMER_VERSION=${VERSION} ${ARGN}
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${name}: configuring the consumer failed:\n${out}${err}")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/${name}
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${name}: building the consumer failed:\n${out}${err}")
+  endif()
+  execute_process(COMMAND ${WORK_DIR}/${name}/consumer RESULT_VARIABLE status OUTPUT_VARIABLE out)
+  if(NOT status EQUAL 0 OR NOT out MATCHES "Shape_interpolation ${VERSION}\\.")
+    message(FATAL_ERROR "${name}: the consumer failed:\n${out}")
+  endif()
+  message("${name}: ${out}")
+endfunction()
+
+consumer(from_prefix -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
+consumer(from_build_tree -DShape_interpolation_DIR=${BUILD_DIR})
+
+# Another minor version is not compatible.
+string(REGEX MATCH "^([0-9]+)\\.([0-9]+)$" _ "${VERSION}")
+set(major ${CMAKE_MATCH_1})
+math(EXPR minor "${CMAKE_MATCH_2} + 1")
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/test/consumer -B ${WORK_DIR}/other_version
+                        -DCONSUMER_VERSION=${major}.${minor} -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix
+                RESULT_VARIABLE status OUTPUT_QUIET ERROR_VARIABLE err)
+if(status EQUAL 0 OR NOT err MATCHES "compatible with requested version \"${major}\\.${minor}\"")
+  message(FATAL_ERROR "find_package(Shape_interpolation ${major}.${minor}) was not refused:\n${err}")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build
-                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "building the consumer failed:\n${out}${err}")
-endif()
-execute_process(COMMAND ${WORK_DIR}/build/consumer RESULT_VARIABLE status OUTPUT_VARIABLE out)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "the consumer failed:\n${out}")
-endif()
-message("${out}")

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 //
-// Robustness suites: the fuzz corpus replayed through the harness's code path
-// (fuzz/Fuzz_input.h), regressions of what the fuzzer found, and concurrent use of one
-// preprocessed interpolation (run under ThreadSanitizer in CI).
+// Robustness suites: the fuzz corpora replayed through the harnesses' code paths
+// (fuzz/Fuzz_input.h), regressions of what the fuzzers found, the mesh file readers on
+// malformed and oversized files, and concurrent use of one preprocessed interpolation (run
+// under ThreadSanitizer in CI).
 
 #include <boost/test/unit_test.hpp>
 
@@ -11,21 +12,27 @@
 #include "fuzz/Fuzz_input.h"
 
 #include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/IO/Read_pose.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Rigid_motion.h>
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
+
+#include <unistd.h>
 
 namespace SI = Shape_interpolation;
 namespace SIP = Shape_interpolation::parameters;
@@ -77,6 +84,30 @@ BOOST_AUTO_TEST_CASE(corpus_replays_cleanly)
   BOOST_TEST(files >= 12u);
 }
 
+// Every file of the readers' corpus (seeds, and inputs that once failed) is read or refused
+// with Invalid_input, never another exception or a mesh larger than its input.
+BOOST_AUTO_TEST_CASE(readers_corpus_replays_cleanly)
+{
+  std::size_t files = 0;
+  for(const std::filesystem::directory_entry& entry :
+      std::filesystem::directory_iterator(corpus_folder.parent_path() / "readers_corpus"))
+  {
+    ++files;
+    const std::vector<std::uint8_t> bytes = read_bytes(entry.path());
+    try
+    {
+      const SF::Reader_outcome outcome = SF::run_reader(bytes.data(), bytes.size());
+      BOOST_TEST_MESSAGE(entry.path().filename().string()
+                         << ": " << (outcome == SF::Reader_outcome::Read ? "read" : "Invalid_input"));
+    }
+    catch(const std::exception& e)
+    {
+      BOOST_ERROR(entry.path().filename().string() << ": unexpected exception: " << e.what());
+    }
+  }
+  BOOST_TEST(files >= 14u);
+}
+
 // The seeds end as their names say: valid pairs interpolate, bad files are refused by the
 // reader or by the library.
 BOOST_AUTO_TEST_CASE(seed_outcomes)
@@ -95,13 +126,13 @@ BOOST_AUTO_TEST_CASE(seed_outcomes)
     {"huge_coordinate", SF::Outcome::Interpolated},
     {"grid_scaled_1e45", SF::Outcome::Interpolated},
     {"grid_scaled_1e80", SF::Outcome::Invalid_input},
-    {"quad", SF::Outcome::Invalid_input},
-    {"nan_binary", SF::Outcome::Invalid_input},
+    {"nan", SF::Outcome::Invalid_input}, // read, then refused by the library as non-finite
     {"other_combinatorics", SF::Outcome::Invalid_input},
     {"vertex_count", SF::Outcome::Invalid_input},
+    {"quad", SF::Outcome::Rejected},       // the reader refuses faces of other than 3 vertices
+    {"nan_binary", SF::Outcome::Rejected}, // the reader refuses binary OFF
     {"non_manifold_edge", SF::Outcome::Rejected},
     {"huge_index", SF::Outcome::Rejected},
-    {"nan", SF::Outcome::Rejected}, // CGAL's text readers do not parse "nan"
     {"truncated", SF::Outcome::Rejected}};
   for(const auto& e : expected)
   {
@@ -169,6 +200,251 @@ BOOST_AUTO_TEST_CASE(closest_rotation_is_scale_invariant)
   for(int exponent : {-1000, -64, 64, 1000})
     BOOST_TEST((SI::closest_rotation_maximizing_trace(std::ldexp(1., exponent) * K) == reference),
                "2^" << exponent);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(mesh_readers)
+
+namespace {
+
+// A folder of mesh files, removed with it.
+struct Mesh_files
+{
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() /
+                                       ("shape_interpolation_mesh_readers_" + std::to_string(::getpid()));
+
+  Mesh_files() { std::filesystem::create_directories(folder); }
+  ~Mesh_files()
+  {
+    std::error_code ec;
+    std::filesystem::remove_all(folder, ec);
+  }
+
+  std::string write(const std::string& name, const std::string& bytes) const
+  {
+    const std::string path = (folder / name).string();
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  }
+};
+
+// read_pose(path) throws Invalid_input whose message starts with `path` and holds every
+// one of `defects`.
+void check_refused(const std::string& path, const std::vector<std::string>& defects)
+{
+  Mesh mesh;
+  try
+  {
+    SI::read_pose(path, mesh);
+    BOOST_ERROR(path << ": no exception");
+  }
+  catch(const SI::Invalid_input& e)
+  {
+    const std::string what = e.what();
+    BOOST_TEST(what.rfind(path, 0) == 0, what);
+    for(const std::string& defect : defects)
+      BOOST_TEST(what.find(defect) != std::string::npos, what << " (expected '" << defect << "')");
+  }
+}
+
+// The points and triangles of `path` as the reader of its extension reads them, and
+// read_pose() builds a mesh of as many vertices and faces from it.
+SI::internal::Triangle_soup read_soup(const std::string& path)
+{
+  SI::internal::Triangle_soup soup;
+  std::ifstream in(path, std::ios::binary);
+  SI::internal::read_pose_file(in, std::filesystem::file_size(path), path, *SI::internal::pose_file_format(path),
+                               soup);
+  Mesh mesh;
+  SI::read_pose(path, mesh);
+  BOOST_TEST(num_vertices(mesh) == soup.points.size());
+  BOOST_TEST(num_faces(mesh) == soup.triangles.size());
+  return soup;
+}
+
+// The strip of two triangles every good file below holds.
+const std::vector<std::array<double, 3> > strip_points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0.5}};
+const std::vector<std::array<std::size_t, 3> > strip_triangles{{0, 1, 2}, {1, 3, 2}};
+
+void check_strip(const SI::internal::Triangle_soup& soup, const std::string& name)
+{
+  BOOST_TEST((soup.points == strip_points), name);
+  BOOST_TEST((soup.triangles == strip_triangles), name);
+}
+
+// `value` in `big_endian` or little-endian byte order.
+template <class T>
+std::string bytes_of(T value, bool big_endian)
+{
+  std::string bytes(sizeof(T), '\0');
+  std::memcpy(&bytes[0], &value, sizeof(T));
+  const std::uint16_t one = 1;
+  unsigned char first = 0;
+  std::memcpy(&first, &one, 1);
+  if(big_endian == (first == 1))
+    std::reverse(bytes.begin(), bytes.end());
+  return bytes;
+}
+
+// The PLY header of the strip: vertices with a colour byte between x, y and z of three
+// types, faces with a flag after the indices, and an element of lists the readers skip.
+std::string strip_ply_header(const std::string& format)
+{
+  return "ply\nformat " + format +
+         " 1.0\ncomment written by a test\nelement vertex 4\nproperty float x\nproperty uchar red\n"
+         "property double y\nproperty short z_scaled\nproperty float z\nelement face 2\n"
+         "property list uchar int vertex_indices\nproperty uchar flags\nelement edge 1\n"
+         "property list ushort uint ends\nend_header\n";
+}
+
+std::string strip_binary_ply(bool big_endian)
+{
+  std::string ply = strip_ply_header(big_endian ? "binary_big_endian" : "binary_little_endian");
+  for(const std::array<double, 3>& p : strip_points)
+    ply += bytes_of(static_cast<float>(p[0]), big_endian) + bytes_of(std::uint8_t(7), big_endian) +
+           bytes_of(p[1], big_endian) + bytes_of(std::int16_t(-2), big_endian) +
+           bytes_of(static_cast<float>(p[2]), big_endian);
+  for(const std::array<std::size_t, 3>& t : strip_triangles)
+  {
+    ply += bytes_of(std::uint8_t(3), big_endian);
+    for(std::size_t v : t)
+      ply += bytes_of(static_cast<std::int32_t>(v), big_endian);
+    ply += bytes_of(std::uint8_t(1), big_endian);
+  }
+  return ply + bytes_of(std::uint16_t(2), big_endian) + bytes_of(std::uint32_t(0), big_endian) +
+         bytes_of(std::uint32_t(1), big_endian);
+}
+
+// A binary little-endian PLY of one triangle whose face list count is `face_count`, and an
+// element `extra` of one list of `extra_count` bytes.
+std::string triangle_ply(std::uint32_t face_count, std::uint32_t extra_count)
+{
+  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list uint int vertex_indices\nelement extra 1\n"
+                    "property list uint uchar data\nend_header\n";
+  for(float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
+    ply += bytes_of(c, false);
+  ply += bytes_of(face_count, false);
+  for(std::int32_t v : {0, 1, 2})
+    ply += bytes_of(v, false);
+  return ply + bytes_of(extra_count, false);
+}
+
+} // namespace
+
+// Counts beyond what the file can hold are refused before anything is allocated for them:
+// a face of 3e8 vertices, 4e8 vertices in a 24-byte file, PLY lists of 3e8 and 4e9 items.
+BOOST_AUTO_TEST_CASE(announced_counts_are_bounded_by_the_file_size)
+{
+  const Mesh_files files;
+  check_refused(files.write("huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n300000000 0 1 2\n"),
+                {"face 0 is not a triangle"});
+  check_refused(files.write("huge_counts.off", "OFF\n400000000 1 0\n0 0 0\n"),
+                {"line 2", "400000000 vertices", "bytes"});
+  check_refused(files.write("huge_face_list.ply", triangle_ply(300000000, 0)), {"face 0 is not a triangle"});
+  check_refused(files.write("huge_face_list_4e9.ply", triangle_ply(4000000000u, 0)), {"face 0 is not a triangle"});
+  check_refused(files.write("huge_list.ply", triangle_ply(3, 300000000)),
+                {"a list of 300000000 items", "'extra'", "bytes left"});
+  check_refused(files.write("huge_list_4e9.ply", triangle_ply(3, 4000000000u)),
+                {"a list of 4000000000 items", "bytes left"});
+  check_refused(files.write("huge_element.ply", "ply\nformat binary_big_endian 1.0\nelement vertex 4000000000\n"
+                                                "property double x\nproperty double y\nproperty double z\n"
+                                                "end_header\n"),
+                {"4000000000 elements 'vertex'", "bytes"});
+  // The good triangle reads, with its extra element of 0 items.
+  const SI::internal::Triangle_soup soup = read_soup(files.write("triangle.ply", triangle_ply(3, 0)));
+  BOOST_TEST(soup.points.size() == 3u);
+  BOOST_TEST(soup.triangles.size() == 1u);
+}
+
+// A sparse file of NUL bytes is refused at its first bytes, naming the file; so is a text
+// line longer than the readers take.
+BOOST_AUTO_TEST_CASE(binary_bytes_and_long_lines_are_refused_early)
+{
+  const Mesh_files files;
+  for(const char* name : {"zeros.off", "zeros.obj", "zeros.ply"})
+  {
+    const std::string path = files.write(name, "");
+    std::filesystem::resize_file(path, std::uintmax_t(1) << 30);
+    check_refused(path, {std::string(name).find(".ply") != std::string::npos ? "not a PLY file" : "not a text file"});
+  }
+  check_refused(files.write("control.obj", "v 0 0 0\nv 1 0\x01 0\n"), {"not a text file", "0x01"});
+  check_refused(files.write("long_line.obj", "v 0 0 0" + std::string(SI::internal::max_text_line + 10, ' ')),
+                {"line 1", "longer than"});
+  check_refused(files.write("long_header.ply", "ply\ncomment " + std::string(5000, 'c') + "\n"),
+                {"line 2", "longer than"});
+}
+
+// Number tokens are all numbers, lines hold nothing more than their statement, and unknown
+// statements are refused, each with the line.
+BOOST_AUTO_TEST_CASE(strict_obj_and_off)
+{
+  const Mesh_files files;
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  check_refused(files.write("real_index.obj", triangle + "f 2 4.5 3\n"), {"line 4", "'4.5'", "vertex reference"});
+  check_refused(files.write("vertex_garbage.obj", "v 0 0 0 junk\n"), {"line 1", "'junk' is not a number"});
+  check_refused(files.write("vertex_numbers.obj", "v 0 0 0 1 2\n"), {"line 1", "not 5 numbers"});
+  check_refused(files.write("number_garbage.obj", "v 0 0 0x\n"), {"line 1", "'0x' is not a number"});
+  check_refused(files.write("face_garbage.obj", triangle + "f 1 2 3 x\n"), {"line 4", "'x'"});
+  check_refused(files.write("face_slashes.obj", triangle + "f 1/ 2 3\n"), {"line 4", "'1/'"});
+  check_refused(files.write("quad.obj", triangle + "v 1 1 0\nf 1 2 4 3\n"), {"face 0 is not a triangle", "line 5"});
+  check_refused(files.write("line.obj", triangle + "l 1 2\n"), {"line 4", "unknown statement 'l'"});
+  check_refused(files.write("index_zero.obj", triangle + "f 0 1 2\n"), {"line 4", "vertex index 0"});
+  check_refused(files.write("before_first.obj", triangle + "f -4 1 2\n"), {"line 4", "vertex index -4"});
+  check_refused(files.write("nan.obj", triangle + "v nan 0 0\nf 1 2 3\nf 2 4 3\n"),
+                {"vertex 3 has a non-finite coordinate"});
+  check_refused(files.write("overflow.obj", "v 0 0 1e400\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+                {"vertex 0 has a non-finite coordinate"});
+  const std::string off = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
+  check_refused(files.write("vertex_garbage.off", "OFF\n3 1 0\n0 0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+                {"line 3", "3 numbers, not 4"});
+  check_refused(files.write("face_garbage.off", off + "3 0 1 2 junk\n"), {"line 6", "'junk' is not a number"});
+  check_refused(files.write("real_index.off", off + "3 0 1.5 2\n"), {"line 6", "'1.5' is not a vertex index"});
+  check_refused(files.write("trailing.off", off + "3 0 1 2\n3 0 1 2\n"), {"line 7", "after the last face"});
+  check_refused(files.write("binary.off", "OFF BINARY\n"), {"binary OFF is not supported"});
+  check_refused(files.write("mesh.stl", "solid\n"), {"unknown mesh file extension", ".obj, .off, .ply"});
+}
+
+// OBJ vertex references of every form, negative (relative) ones, the statements the
+// reader skips, CRLF line ends and an upper-case extension.
+BOOST_AUTO_TEST_CASE(obj_references_and_skipped_statements)
+{
+  const Mesh_files files;
+  check_strip(read_soup(files.write("strip.OBJ", "# a strip\r\nmtllib strip.mtl\r\no strip\r\n"
+                                                 "v 0 0 0 1\r\nv 1 0 0\r\nv 0 1 0\r\nv 1 1 0.5\r\n"
+                                                 "vt 0 0\r\nvn 0 0 1\r\nvp 0.5\r\ng top\r\ns 1\r\nusemtl red\r\n"
+                                                 "f 1/1/1 2/1/1 3/1/1\r\n\r\nf -3//1 -1//1 -2//1 # comment\r\n")),
+              "strip.OBJ");
+  check_strip(read_soup(files.write("strip_t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0.5\nf 1/1 2/2 3/3\nf 2 4 3")),
+              "strip_t.obj");
+  check_strip(read_soup(files.write("strip.off", "COFF # colours\n4 2 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n"
+                                                 "0 1 0 0 0 1\n1 1 0.5 1 1 1 1\n3 0 1 2 255 0 0\n3 1 3 2\n")),
+              "strip.off");
+}
+
+// PLY: ASCII and binary of both byte orders, with properties and elements to skip.
+BOOST_AUTO_TEST_CASE(ply_encodings_and_extra_properties)
+{
+  const Mesh_files files;
+  std::string ascii = strip_ply_header("ascii");
+  for(const std::array<double, 3>& p : strip_points)
+    ascii += std::to_string(p[0]) + " 7 " + std::to_string(p[1]) + " -2 " + std::to_string(p[2]) + "\n";
+  ascii += "3 0 1 2 1\n3 1 3 2 1\n2 0 1\n";
+  check_strip(read_soup(files.write("ascii.ply", ascii)), "ascii.ply");
+  const std::string little_endian = strip_binary_ply(false);
+  check_strip(read_soup(files.write("little_endian.ply", little_endian)), "little_endian.ply");
+  check_strip(read_soup(files.write("big_endian.ply", strip_binary_ply(true))), "big_endian.ply");
+  check_refused(files.write("truncated.ply", little_endian.substr(0, little_endian.size() - 11)),
+                {"the file ends in element 'face' 1 of 2"});
+  check_refused(files.write("truncated_list.ply", little_endian.substr(0, little_endian.size() - 20)),
+                {"a list of 3 items in element 'face' 1, more than the 3 bytes left hold"});
+  check_refused(files.write("trailing.ply", strip_binary_ply(true) + "x"), {"1 bytes after the last element"});
+  check_refused(files.write("ascii_garbage.ply", ascii + "junk\n"), {"content after the last element"});
+  check_refused(files.write("no_faces.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                            "property float y\nend_header\n0 0\n"),
+                {"no x, y and z"});
 }
 
 BOOST_AUTO_TEST_SUITE_END()

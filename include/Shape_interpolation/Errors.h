@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace Shape_interpolation {
 
@@ -55,6 +56,12 @@ inline void require_finite_non_negative(const char* what, double value)
 {
   if(!(value >= 0 && value < std::numeric_limits<double>::infinity()))
     throw Invalid_input(std::string(what) + " must be finite and non-negative");
+}
+
+/// A token as messages quote it, in single quotes: at most 40 bytes, longer ones cut.
+inline std::string quote_token(std::string_view token)
+{
+  return "'" + (token.size() <= 40 ? std::string(token) : std::string(token.substr(0, 37)) + "...") + "'";
 }
 
 } // namespace internal

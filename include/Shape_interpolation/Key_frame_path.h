@@ -259,10 +259,6 @@ inline std::vector<Key_frame> parse_key_frames(std::istream& in, const std::stri
 {
   // The most keys and weights per key a file may hold: bounds on the memory it takes.
   const std::size_t max_keys = 100000, max_weights = 10000;
-  // A token as the messages quote it: at most 40 characters.
-  auto quoted = [](const std::string& token) {
-    return "'" + (token.size() <= 40 ? token : token.substr(0, 37) + "...") + "'";
-  };
   std::vector<Key_frame> keys;
   std::string line;
   std::size_t line_number = 0, first_line = 0;
@@ -291,11 +287,11 @@ inline std::vector<Key_frame> parse_key_frames(std::istream& in, const std::stri
       double value = 0;
       const std::from_chars_result r = std::from_chars(first, last, value);
       if(r.ec == std::errc::result_out_of_range)
-        throw Invalid_input(where + quoted(token) + " is out of range");
+        throw Invalid_input(where + internal::quote_token(token) + " is out of range");
       if(r.ec != std::errc() || r.ptr != last)
-        throw Invalid_input(where + quoted(token) + " is not a number");
+        throw Invalid_input(where + internal::quote_token(token) + " is not a number");
       if(!std::isfinite(value))
-        throw Invalid_input(where + quoted(token) + " is not a finite number");
+        throw Invalid_input(where + internal::quote_token(token) + " is not a finite number");
       if(numbers.size() > max_weights)
         throw Invalid_input(where + "more than " + std::to_string(max_weights) + " weights");
       numbers.push_back(value);

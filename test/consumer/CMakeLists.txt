@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
-# A user's project: finds the installed library and links its target.
+# A user's project: finds the library and links its target (the manual shows this file).
 cmake_minimum_required(VERSION 3.16)
 project(Shape_interpolation_consumer LANGUAGES CXX)
-find_package(Shape_interpolation REQUIRED)
+set(CONSUMER_VERSION 0.2 CACHE STRING "the version asked for")
+find_package(Shape_interpolation ${CONSUMER_VERSION} REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE Shape_interpolation::Shape_interpolation)

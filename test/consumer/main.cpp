@@ -2,6 +2,7 @@
 // A minimal user of the installed library: interpolates a strip between two folds.
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Version.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -17,6 +18,7 @@ int main()
   Shape_interpolation::make_triangle_strip(poses[1], 6, 0.6);
   Mesh out;
   Shape_interpolation::interpolate(poses, {0.5, 0.5}, out);
-  std::cout << "consumer: interpolated " << num_vertices(out) << " vertices" << std::endl;
+  std::cout << "Shape_interpolation " SHAPE_INTERPOLATION_VERSION_STRING ": interpolated " << num_vertices(out)
+            << " vertices" << std::endl;
   return num_vertices(out) == num_vertices(poses[0]) ? 0 : 1;
 }

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 //
-// The input decoding and the run of the fuzz harness (fuzz_interpolation.cpp), shared with
-// the fuzz_regressions suite (test_robustness.cpp), which replays the corpus.
+// The input decoding and the runs of the fuzz harnesses (fuzz_interpolation.cpp,
+// fuzz_readers.cpp), shared with the fuzz_regressions suite (test_robustness.cpp), which
+// replays their corpora.
 //
-// Input layout:
+// Input layout of fuzz_interpolation:
 //   byte 0       options: bits 0-1 the refinement (None, Wedge, Gauss_newton,
 //                Wedge_then_gauss_newton), bits 2-3 its iterations (0, 1, 2 or the method's
 //                default), bits 4-5 patches_per_node - 2, bits 6-7 registration_sweeps
@@ -12,28 +13,26 @@
 //                or, for b == 0xff, the next 8 bytes as a double (native byte order,
 //                finite and |t| <= 1e6, else the input is rejected)
 //   the rest     two mesh texts split at the first `separator`; a text whose first word is
-//                "OFF" is read as OFF, any other as OBJ. (So the OFF variants with colours
-//                or textures, COFF, STOFF..., are not fuzzed: CGAL 5.5's OFF scanner reads
-//                their entries out of bounds on short vertex lines, File_scanner_OFF.h,
-//                scan_color() and scan_texture(). Upstream's bug; the program has it too.)
-// The meshes are read as the shape_interpolate program reads its files: a polygon soup
-// turned into a Surface_mesh without reordering. The checks it makes before the library
-// sees the soup (indices in range, an oriented manifold soup, every vertex in a face) are
-// made here too; non-triangle faces and non-finite points are left to the library. CGAL's
-// OFF reader allocates what the text announces: the header's counts and each face's size
-// are capped first. An exception from the reader (a CGAL assertion, a face too large),
-// which the program would report as an error, rejects the input too.
+//                "ply" is read as PLY, one whose first word ends in "OFF" as OFF, any other
+//                as OBJ.
+// The meshes are read as the shape_interpolate program reads its files: read_pose()'s
+// readers (internal/Pose_file_readers.h), the soup turned into a Surface_mesh without
+// reordering. The checks read_pose() makes before the library sees the soup (indices in
+// range, an oriented manifold soup, every vertex in a face) are made here too; non-finite
+// points are left to the library. A text the reader refuses rejects the input.
+//
+// Input layout of fuzz_readers: byte 0 % 4 picks the OBJ, OFF or PLY reader or
+// parse_key_frames(); the rest is the text (or binary PLY) it reads.
 
 #ifndef SHAPE_INTERPOLATION_TEST_FUZZ_INPUT_H
 #define SHAPE_INTERPOLATION_TEST_FUZZ_INPUT_H
 
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Key_frame_path.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
+#include <Shape_interpolation/internal/Pose_file_readers.h>
 
-#include <CGAL/IO/OBJ.h>
-#include <CGAL/IO/OFF.h>
-#include <CGAL/IO/OFF/File_header_OFF.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Simple_cartesian.h>
@@ -44,7 +43,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <exception>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -67,18 +65,6 @@ constexpr double max_weight = 1e6;
 /// The weights t selected by byte 1: ordinary, extrapolating, huge and tiny ones.
 constexpr std::array<double, 16> weight_table{0.5,  0,     1,      0.25,   -0.5, 1.5,  2,    -1,
                                               1e6,  -1e6,  1e-300, -1e-300, 1e-9, 1 - 1e-16, 10, -1e3};
-
-/// A face of the soup. CGAL's OFF reader resizes it to the vertex count written in the
-/// text: counts beyond `max_input_size` throw instead of allocating.
-struct Face : std::vector<std::size_t>
-{
-  void resize(std::size_t n)
-  {
-    if(n > max_input_size)
-      throw std::length_error("a face of " + std::to_string(n) + " vertices");
-    std::vector<std::size_t>::resize(n);
-  }
-};
 
 /// The decoded input of one run.
 struct Input
@@ -156,40 +142,34 @@ inline std::optional<Mesh> read_mesh(const std::string& text)
 {
   std::string first_word;
   std::istringstream(text) >> first_word;
-  const bool off = first_word == "OFF";
-  if(off)
-  {
-    // CGAL's OFF reader sizes its arrays from the header's counts: cap them first.
-    std::istringstream is(text);
-    CGAL::File_header_OFF header(false);
-    is >> header;
-    if(!is || header.size_of_vertices() > max_vertices || header.size_of_facets() > max_input_size)
-      return std::nullopt;
-  }
-  std::vector<Point> points;
-  std::vector<Face> polygons;
+  const internal::Pose_file_format format =
+    first_word == "ply" ? internal::Pose_file_format::ply
+    : first_word.size() >= 3 && first_word.compare(first_word.size() - 3, 3, "OFF") == 0
+      ? internal::Pose_file_format::off
+      : internal::Pose_file_format::obj;
+  internal::Triangle_soup soup;
   std::istringstream is(text);
   try
   {
-    const bool read = off ? CGAL::IO::read_OFF(is, points, polygons, CGAL::parameters::verbose(false))
-                          : CGAL::IO::read_OBJ(is, points, polygons, CGAL::parameters::verbose(false));
-    if(!read)
-      return std::nullopt;
+    internal::read_pose_file(is, text.size(), "mesh", format, soup);
   }
-  catch(const std::exception&) // a CGAL assertion, or a Face too large
+  catch(const Shape_interpolation::Invalid_input&)
   {
     return std::nullopt;
   }
-  if(points.empty() || polygons.empty() || points.size() > max_vertices)
+  if(soup.points.empty() || soup.triangles.empty() || soup.points.size() > max_vertices)
     return std::nullopt;
-  for(const Face& polygon : polygons)
-    for(std::size_t v : polygon)
-      if(v >= points.size())
+  for(const std::array<std::size_t, 3>& triangle : soup.triangles)
+    for(std::size_t v : triangle)
+      if(v >= soup.points.size())
         return std::nullopt;
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(soup.triangles))
     return std::nullopt;
+  std::vector<Point> points;
+  for(const std::array<double, 3>& p : soup.points)
+    points.emplace_back(p[0], p[1], p[2]);
   Mesh mesh;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.triangles, mesh);
   if(num_vertices(mesh) != points.size())
     return std::nullopt;
   return mesh;
@@ -229,6 +209,43 @@ inline Outcome run(const std::uint8_t* data, std::size_t size)
   catch(const Shape_interpolation::Numerical_failure&)
   {
     return Outcome::Numerical_failure;
+  }
+}
+
+/// What one run of fuzz_readers ended with: both are acceptable.
+enum class Reader_outcome
+{
+  Read,         ///< the reader returned
+  Invalid_input ///< the reader threw Shape_interpolation::Invalid_input
+};
+
+/// Runs the reader byte 0 picks on the rest of `data` (fuzz_readers' layout above); a read
+/// mesh holding more points or triangles than the input has bytes throws std::logic_error.
+/// Exceptions other than Invalid_input propagate.
+inline Reader_outcome run_reader(const std::uint8_t* data, std::size_t size)
+{
+  if(size == 0) // no byte to pick the reader
+    return Reader_outcome::Invalid_input;
+  const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
+  std::istringstream in(text);
+  try
+  {
+    if(data[0] % 4 == 3)
+    {
+      parse_key_frames(in, "keys");
+      return Reader_outcome::Read;
+    }
+    const internal::Pose_file_format formats[] = {internal::Pose_file_format::obj, internal::Pose_file_format::off,
+                                                  internal::Pose_file_format::ply};
+    internal::Triangle_soup soup;
+    internal::read_pose_file(in, text.size(), "mesh", formats[data[0] % 4], soup);
+    if(soup.points.size() > text.size() || soup.triangles.size() > text.size())
+      throw std::logic_error("a mesh larger than its input");
+    return Reader_outcome::Read;
+  }
+  catch(const Shape_interpolation::Invalid_input&)
+  {
+    return Reader_outcome::Invalid_input;
   }
 }
 

@@ -13,10 +13,10 @@
 #include <cstdio>
 #include <exception>
 
-// UBSan reports abort, except those of ubsan.supp (in CGAL's OFF reader).
+// UBSan reports abort.
 extern "C" const char* __ubsan_default_options()
 {
-  return "halt_on_error=1:print_stacktrace=1:suppressions=" SHAPE_INTERPOLATION_UBSAN_SUPPRESSIONS;
+  return "halt_on_error=1:print_stacktrace=1";
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)

@@ -6,21 +6,25 @@
 
 /// \file Read_pose.h
 /// Reading a pose from a file (OBJ, OFF or PLY) without reordering its vertices, with an
-/// error that names the file and the problem.
+/// error that names the file and the problem; the readers are internal/Pose_file_readers.h.
 
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/internal/Pose_file_readers.h>
 
-#include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Named_function_parameters.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <new>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -28,18 +32,33 @@
 namespace Shape_interpolation {
 
 /// \ingroup PkgShapeInterpolationRef
-/// Reads the triangle mesh in `path` (OBJ, OFF or PLY, through CGAL's
-/// `CGAL::IO::read_polygon_soup()`) into `mesh` (cleared first), keeping the file's vertex
+/// Reads the triangle mesh in `path` into `mesh` (cleared first), keeping the file's vertex
 /// and face order, so that poses written by one program with identical combinatorics
 /// read back with identical combinatorics. Nothing is repaired: the file must already be an
 /// oriented manifold triangle mesh whose every vertex is in a face.
+///
+/// The format is chosen by the extension, in any case: `.obj` (`v x y z [w]`, faces of the
+/// forms `i`, `i/t`, `i/t/n`, `i//n`, negative indices relative; `vt`, `vn`, `vp`, `g`, `o`,
+/// `s`, `usemtl`, `mtllib` and comments skipped), `.off` (ASCII `OFF`, `COFF`, `NOFF`,
+/// `STOFF` and their combinations, a face optionally followed by a colour) or `.ply` (ASCII,
+/// binary little or big endian; `vertex` x, y, z of any type, `face` `vertex_indices` or
+/// `vertex_index` of any integer types, other properties and elements skipped). The readers
+/// are strict: every number token must be all a number, and anything else (another OBJ
+/// statement, extra tokens on a line, content after the last OFF face or PLY element) is
+/// refused with the line. They are bounded: the counts an OFF or PLY file announces, and
+/// each PLY list count, are checked against the bytes left before anything is allocated,
+/// so that the memory taken stays proportional to the file's size; a text format is
+/// refused at the first byte that is neither printable nor white space (a file of NUL bytes
+/// within its first 64 KiB) and at the first line longer than 1 MiB; a PLY header is at most
+/// 1000 lines of at most 4096 bytes. Binary OFF, 4OFF and nOFF are refused.
 /// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map,
 ///         e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`.
 /// \throws Invalid_input, the message starting with `path`, if the file does not exist, is
 ///         a directory or cannot be opened (the system's reason, e.g. permission denied) or
-///         read, holds no face, a face that is not a triangle or refers to a
-///         missing vertex, a non-finite coordinate, a non-manifold edge or vertex, an
-///         inconsistent orientation, or a vertex in no face.
+///         read, has an extension other than .obj, .off or .ply, is refused by its reader as
+///         above, holds no face, a face that is not a triangle or refers to a missing
+///         vertex, a non-finite coordinate, a non-manifold edge or vertex, an inconsistent
+///         orientation, or a vertex in no face, or if memory runs out.
 template <class TriangleMesh>
 void read_pose(const std::string& path, TriangleMesh& mesh)
 {
@@ -53,39 +72,52 @@ void read_pose(const std::string& path, TriangleMesh& mesh)
     throw Invalid_input(path + ": is a directory, not a mesh file");
   if(!std::filesystem::is_regular_file(status))
     throw Invalid_input(path + ": is not a regular file");
-  if(!std::ifstream(path))
+  std::ifstream in(path, std::ios::binary);
+  if(!in)
     throw Invalid_input(path + ": cannot be opened (" + std::strerror(errno) + ")");
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t> > polygons;
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)))
-    throw Invalid_input(path + ": cannot be read as an OBJ, OFF or PLY mesh");
-  if(points.empty() || polygons.empty())
-    throw Invalid_input(path + ": the mesh is empty");
-  std::vector<char> used(points.size(), 0);
-  for(std::size_t f = 0; f < polygons.size(); ++f)
+  const std::optional<internal::Pose_file_format> format = internal::pose_file_format(path);
+  if(!format)
+    throw Invalid_input(path + ": unknown mesh file extension (supported: .obj, .off, .ply)");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if(ec)
+    throw Invalid_input(path + ": cannot be read (" + ec.message() + ")");
+  try // the soup and the mesh take memory in proportion to the file's size
   {
-    if(polygons[f].size() != 3)
-      throw Invalid_input(path + ": face " + std::to_string(f) + " is not a triangle");
-    for(std::size_t v : polygons[f])
-    {
-      if(v >= points.size())
-        throw Invalid_input(path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " of " +
-                            std::to_string(points.size()));
-      used[v] = 1;
-    }
+    internal::Triangle_soup soup;
+    internal::read_pose_file(in, size, path, *format, soup);
+    if(soup.points.empty() || soup.triangles.empty())
+      throw Invalid_input(path + ": the mesh is empty");
+    const std::vector<std::array<std::size_t, 3> >& polygons = soup.triangles;
+    std::vector<char> used(soup.points.size(), 0);
+    for(std::size_t f = 0; f < polygons.size(); ++f)
+      for(std::size_t v : polygons[f])
+      {
+        if(v >= soup.points.size())
+          throw Invalid_input(path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " of " +
+                              std::to_string(soup.points.size()));
+        used[v] = 1;
+      }
+    for(std::size_t v = 0; v < soup.points.size(); ++v)
+      if(!used[v])
+        throw Invalid_input(path + ": vertex " + std::to_string(v) + " is used by no face");
+    for(std::size_t v = 0; v < soup.points.size(); ++v)
+      if(!std::isfinite(soup.points[v][0]) || !std::isfinite(soup.points[v][1]) || !std::isfinite(soup.points[v][2]))
+        throw Invalid_input(path + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+    if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
+      throw Invalid_input(path + ": not an oriented manifold surface (non-manifold edge or vertex, "
+                                 "inconsistent orientation, or repeated vertex in a face)");
+    std::vector<Point> points;
+    points.reserve(soup.points.size());
+    for(const std::array<double, 3>& p : soup.points)
+      points.emplace_back(p[0], p[1], p[2]);
+    soup.points = std::vector<std::array<double, 3> >();
+    CGAL::clear(mesh);
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
   }
-  for(std::size_t v = 0; v < points.size(); ++v)
-    if(!used[v])
-      throw Invalid_input(path + ": vertex " + std::to_string(v) + " is used by no face");
-  for(std::size_t v = 0; v < points.size(); ++v)
-    if(!std::isfinite(CGAL::to_double(points[v].x())) || !std::isfinite(CGAL::to_double(points[v].y())) ||
-       !std::isfinite(CGAL::to_double(points[v].z())))
-      throw Invalid_input(path + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    throw Invalid_input(path + ": not an oriented manifold surface (non-manifold edge or vertex, "
-                               "inconsistent orientation, or repeated vertex in a face)");
-  CGAL::clear(mesh);
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  catch(const std::bad_alloc&)
+  {
+    throw Invalid_input(path + ": not enough memory to read the mesh");
+  }
 }
 
 } // namespace Shape_interpolation
