@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 //
-// render_filmstrip: renders meshes (OBJ, OFF, PLY), e.g. the frames written by
-// shape_interpolate, offscreen with OSMesa and tiles the pictures, in order, into one PNG.
+// render_filmstrip: renders triangle meshes (OBJ, OFF, PLY, read as read_pose() reads them),
+// e.g. the frames written by shape_interpolate, offscreen with OSMesa and tiles the pictures, in order, into one PNG.
 // One camera, fitted to all the meshes together, shows every mesh, so the frames are
 // comparable and the motion between them is visible.
 
 #include "Command_line.h"
 
-#include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Simple_cartesian.h>
+#include <Shape_interpolation/internal/Pose_file_readers.h>
+
 
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -19,12 +19,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -32,7 +34,7 @@
 #include <vector>
 
 namespace fs = std::filesystem;
-typedef CGAL::Simple_cartesian<double>::Point_3 Point;
+namespace SI = Shape_interpolation;
 typedef std::array<double, 3> Vector;
 
 namespace {
@@ -187,40 +189,40 @@ void compute_vertex_normals(Mesh& m)
       m.normals.push_back(static_cast<float>(x));
 }
 
-// Reads a polygon soup; polygons are split into triangle fans.
+// Reads a triangle mesh with the bounded, strict readers of read_pose().
 Mesh read_mesh(const std::string& path)
 {
   std::error_code ec;
   if(!fs::is_regular_file(path, ec))
     throw std::runtime_error(path + ": no such file");
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t> > polygons;
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)))
-    throw std::runtime_error(path + ": cannot be read as an OBJ, OFF or PLY mesh");
-  if(points.empty() || polygons.empty())
+  const std::optional<SI::internal::Pose_file_format> format = SI::internal::pose_file_format(path);
+  if(!format)
+    throw std::runtime_error(path + ": unknown mesh file extension (supported: .obj, .off, .ply)");
+  std::ifstream in(path, std::ios::binary);
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if(!in || ec)
+    throw std::runtime_error(path + ": cannot be opened");
+  SI::internal::Triangle_soup soup;
+  SI::internal::read_pose_file(in, size, path, *format, soup);
+  if(soup.points.empty() || soup.triangles.empty())
     throw std::runtime_error(path + ": the mesh has no faces");
-  if(points.size() > std::numeric_limits<GLuint>::max())
+  if(soup.points.size() > std::numeric_limits<GLuint>::max())
     throw std::runtime_error(path + ": too many vertices");
   Mesh m;
-  for(const Point& p : points)
+  for(const std::array<double, 3>& p : soup.points)
   {
-    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+    if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       throw std::runtime_error(path + ": a vertex has a non-finite coordinate");
-    m.points.insert(m.points.end(), {p.x(), p.y(), p.z()});
+    m.points.insert(m.points.end(), p.begin(), p.end());
   }
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-  {
-    const std::vector<std::size_t>& polygon = polygons[f];
-    if(polygon.size() < 3)
-      throw std::runtime_error(path + ": face " + std::to_string(f) + " has fewer than 3 vertices");
-    for(std::size_t v : polygon)
-      if(v >= points.size())
+  for(std::size_t f = 0; f < soup.triangles.size(); ++f)
+    for(std::size_t v : soup.triangles[f])
+    {
+      if(v >= soup.points.size())
         throw std::runtime_error(path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
-                                 " of " + std::to_string(points.size()));
-    for(std::size_t k = 1; k + 1 < polygon.size(); ++k)
-      m.triangles.insert(m.triangles.end(), {static_cast<GLuint>(polygon[0]), static_cast<GLuint>(polygon[k]),
-                                             static_cast<GLuint>(polygon[k + 1])});
-  }
+                                 " of " + std::to_string(soup.points.size()));
+      m.triangles.push_back(static_cast<GLuint>(v));
+    }
   compute_vertex_normals(m);
   return m;
 }

@@ -190,6 +190,8 @@ if(TARGET render_filmstrip)
               ARGS --view 30 -o ${render_out}/bad_view.png ${render_data}/strip_a.off)
   render_test(render_filmstrip_coincident FAIL ERROR "all coincide" OUTPUT ${render_out}/coincident.png
               ARGS -o ${render_out}/coincident.png ${render_data}/coincident.off)
+  render_test(render_filmstrip_quad FAIL ERROR "quad.off: face 0 is not a triangle" OUTPUT ${render_out}/quad.png
+              ARGS -o ${render_out}/quad.png ${render_data}/quad.off)
 endif()
 
 # Examples: a smoke test each, on their generated default input.
