@@ -69,7 +69,7 @@ const char* const usage =
   "                        default takes the frames from one coherent path,\n"
   "                        Interpolation_path, which never pops between frames)\n"
   "  -o OUT                output file (.off/.obj/.ply); with --frames or --keys a\n"
-  "                        pattern with %d\n"
+  "                        pattern with one %d, or %04d for 4 digits with zeros\n"
   "  --glb FILE.glb        also write the frames as one animated glTF 2.0 binary (morph\n"
   "                        targets, a step animation; frame times from the keys, else\n"
   "                        1/24 s apart); -o is then optional\n"
@@ -566,7 +566,7 @@ int run_demo(const Options& o)
       frame.point(v) = Point(x(v.idx(), 0), x(v.idx(), 1), x(v.idx(), 2));
     print_row(t, SI::intrinsic_errors(interpolation, w, x),
               SI::intrinsic_errors(interpolation, w, interpolation.linear_blend(w)));
-    writer.add(frame, frame_path((fs::path(o.demo) / "frame_%d.obj").string(), index++));
+    writer.add(frame, frame_path((fs::path(o.demo) / "frame_%04d.obj").string(), index++));
   }
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
   // The same frames as one animation, 0.5 s each.
@@ -574,7 +574,7 @@ int run_demo(const Options& o)
                  (fs::path(o.demo) / "helix.glb").string());
 #endif
   writer.commit();
-  std::printf("Frames written to %s/frame_0.obj .. frame_4.obj (t = 0, 0.25, 0.5, 0.75, 1)\n", o.demo.c_str());
+  std::printf("Frames written to %s/frame_0000.obj .. frame_0004.obj (t = 0, 0.25, 0.5, 0.75, 1)\n", o.demo.c_str());
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
   std::printf("Animation (glTF 2.0, 0.5 s per frame) written to %s/helix.glb\n", o.demo.c_str());
 #endif
@@ -786,5 +786,5 @@ int main(int argc, char** argv)
       const Options o = parse(argc, argv);
       return o.demo.empty() ? run(o) : run_demo(o);
     },
-    std::string("\n") + usage);
+    " (see --help)");
 }

@@ -35,7 +35,7 @@ trap 'rm -rf "$work"' EXIT
 echo "helix (demo)"
 "$build/shape_interpolate" --demo "$work/demo" >/dev/null
 "$build/render_filmstrip" --up z --view 20,50 --width 200 --height 480 \
-  --labels "t=0,t=0.25,t=0.5,t=0.75,t=1" -o "$out/filmstrip_helix.png" "$work"/demo/frame_{0,1,2,3,4}.obj
+  --labels "t=0,t=0.25,t=0.5,t=0.75,t=1" -o "$out/filmstrip_helix.png" "$work"/demo/frame_000{0,1,2,3,4}.obj
 
 echo "lion-poses 01 -> 05"
 "$build/shape_interpolate" --frames 5 -o "$work/lion_%d.obj" "$data/lion-poses/01.obj" "$data/lion-poses/05.obj"

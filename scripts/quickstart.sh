@@ -12,6 +12,6 @@ build/shape_interpolate --demo demo_output
 if [ -x build/render_filmstrip ]; then
   build/render_filmstrip --up z --view 20,50 --width 200 --height 480 \
     --labels "t=0,t=0.25,t=0.5,t=0.75,t=1" -o demo_output/filmstrip.png \
-    demo_output/frame_{0,1,2,3,4}.obj && echo "Picture of the frames: demo_output/filmstrip.png" ||
+    demo_output/frame_000{0,1,2,3,4}.obj && echo "Picture of the frames: demo_output/filmstrip.png" ||
     echo "render_filmstrip failed; no picture of the frames" >&2
 fi

@@ -70,7 +70,7 @@ if(TARGET shape_interpolate)
     endif()
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
   endfunction()
-  cli_test(cli_demo ARGS --demo ${out}/demo OUTPUT ${out}/demo/frame_4.obj)
+  cli_test(cli_demo ARGS --demo ${out}/demo OUTPUT ${out}/demo/frame_0004.obj)
   add_test(NAME cli_output_files
            COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:shape_interpolate> -DPOSE_A=${data}/strip_a.off
                    -DPOSE_B=${data}/strip_b.off -DOUT=${out}/output_files -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_outputs.cmake)
@@ -109,7 +109,7 @@ if(TARGET shape_interpolate)
            ${data}/strip_a.off OUTPUT ${out}/hw.off ABSENT)
   cli_test(cli_trailing_comma FAIL ERROR "--weights expects a finite number"
            ARGS --weights 0.5,0.5, -o ${out}/tc.off ${data}/strip_a.off ${data}/strip_b.off)
-  cli_test(cli_option_twice FAIL ERROR "--t is given twice"
+  cli_test(cli_option_twice FAIL ERROR "--t is given twice \\(see --help\\)"
            ARGS --t 0.3 --t 0.5 -o ${out}/twice.off ${data}/strip_a.off ${data}/strip_b.off)
   cli_test(cli_demo_with_frames FAIL ERROR "--demo takes only"
            ARGS --demo ${out}/demo_frames --frames 3)
