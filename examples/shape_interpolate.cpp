@@ -26,6 +26,7 @@
 #include <array>
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -84,6 +85,10 @@ const char* const usage =
   "                        refinement iterations (default: the method's own)\n"
   "  --timings             print one JSON object on stdout: stage times (ms) and, per\n"
   "                        frame, the intrinsic energy E and error quantiles\n"
+  "  --progress            show the progress on stderr also when it is not a terminal,\n"
+  "                        one line per update (a terminal gets one line, rewritten)\n"
+  "  --quiet               print nothing on stderr but errors: no progress, and no last\n"
+  "                        line naming what was written\n"
   "  --demo DIR            tube -> 3-turn helix demo: frames, an error table and, with\n"
   "                        TinyGLTF, DIR/helix.glb\n"
   "  -h, --help            this text\n"
@@ -94,7 +99,7 @@ struct Options
   std::vector<std::string> poses;
   std::vector<double> weights;
   bool has_t = false, has_weights = false, timings = false, has_key_interpolation = false;
-  bool independent_frames = false;
+  bool independent_frames = false, quiet = false, progress = false;
   double t = 0.5;
   int frames = 0, patches = 6, leaf_faces = 0, sweeps = 4, refinement_iterations = -1;
   SI::Refinement_method refinement = SI::Selectable_refinement::default_method;
@@ -131,6 +136,8 @@ SI::Key_interpolation parse_key_interpolation(const std::string& option, const s
 // The combinations of options that make sense.
 void check_options(const Options& o)
 {
+  if(o.quiet && o.progress)
+    throw Usage_error("--quiet and --progress exclude each other");
   if(!o.demo.empty())
   {
     if(!o.poses.empty())
@@ -138,7 +145,7 @@ void check_options(const Options& o)
     if(o.has_t || o.has_weights || o.frames > 0 || !o.keys.empty() || o.has_key_interpolation ||
        o.independent_frames || !o.output.empty() || !o.glb.empty() || o.timings)
       throw Usage_error("--demo takes only the hierarchy and refinement options (--seed, --patches, --leaf-faces, "
-                        "--sweeps, --refinement, --refinement-iterations)");
+                        "--sweeps, --refinement, --refinement-iterations) and --quiet or --progress");
     return;
   }
   if(o.poses.size() < 2)
@@ -213,6 +220,10 @@ Options parse(int argc, char** argv)
       o.glb = args.value();
     else if(a == "--independent-frames")
       o.independent_frames = true;
+    else if(a == "--quiet")
+      o.quiet = true;
+    else if(a == "--progress")
+      o.progress = true;
     else if(a == "--demo")
       o.demo = args.value();
     else if(args.is_option())
@@ -464,6 +475,134 @@ private:
   std::vector<std::pair<std::string, std::string> > m_pending; // staged file, target
 };
 
+// The progress of a run on the standard error: none, one line that every update rewrites in
+// place (on a terminal), or every update on a line of its own (--progress on a file or pipe).
+// A phase is either one step that cannot be observed ("preprocessing ...", then
+// "preprocessing: 1.2 s") or a count of steps ("frame 3 of 10, 4.2 s elapsed, about 9.8 s
+// left", with an estimate from the mean time of the steps done).
+class Progress
+{
+public:
+  enum Mode
+  {
+    off,
+    in_place,
+    lines
+  };
+
+  // The mode of the options: --quiet is off, --progress or a terminal shows the progress.
+  static Mode mode_of(const Options& o)
+  {
+    if(o.quiet)
+      return off;
+    if(isatty(STDERR_FILENO))
+      return in_place;
+    return o.progress ? lines : off;
+  }
+
+  explicit Progress(Mode mode) : m_mode(mode) {}
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  // A line left in place (by an error) is ended, so that what follows starts a line.
+  ~Progress()
+  {
+    if(m_width > 0)
+      std::cerr << std::endl;
+  }
+
+  // A phase of one step, `what`, begins.
+  void begin(const std::string& what)
+  {
+    start(what);
+    show(what + " ...", false);
+  }
+
+  // The phase begun by begin() ends: its time, kept on its line, or with `keep` false
+  // cleared from a terminal (where the standard output reports the phase).
+  void end(bool keep = true)
+  {
+    const std::string line = m_what + ": " + seconds(elapsed());
+    if(keep || m_mode != in_place)
+      show(line, true);
+    else if(m_width > 0)
+    {
+      std::cerr << '\r' << std::string(m_width, ' ') << '\r' << std::flush;
+      m_width = 0;
+    }
+  }
+
+  // A phase of counted steps, each a `what` ("frame"), begins.
+  void begin_steps(const std::string& what) { start(what); }
+
+  // Step `done` (from 1) of `total` is done. A terminal shows the first and the last step,
+  // and the others at most ten times a second.
+  void step(std::size_t done, std::size_t total)
+  {
+    if(m_mode == off)
+      return;
+    const double s = elapsed();
+    const bool last = done >= total;
+    if(m_mode == in_place && !last && done > 1 && s - m_shown < 0.1)
+      return;
+    m_shown = s;
+    std::string line = m_what + " " + std::to_string(done) + " of " + std::to_string(total) + ", " + seconds(s) +
+                       " elapsed";
+    if(!last)
+      line += ", about " + seconds(s / static_cast<double>(done) * static_cast<double>(total - done)) + " left";
+    show(line, last);
+  }
+
+private:
+  typedef std::chrono::steady_clock Clock;
+
+  void start(const std::string& what)
+  {
+    m_what = what;
+    m_start = Clock::now();
+    m_shown = 0;
+  }
+
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - m_start).count(); }
+
+  // "4.2 s", or "3 min 05 s" from a minute on.
+  static std::string seconds(double s)
+  {
+    char buffer[64];
+    if(s < 59.95)
+      std::snprintf(buffer, sizeof buffer, "%.1f s", s);
+    else
+    {
+      const long whole = std::lround(s);
+      std::snprintf(buffer, sizeof buffer, "%ld min %02ld s", whole / 60, whole % 60);
+    }
+    return buffer;
+  }
+
+  // Shows `line`, on a terminal over the line in place; a `last` line is ended there.
+  void show(const std::string& line, bool last)
+  {
+    if(m_mode == off)
+      return;
+    if(m_mode == lines)
+    {
+      std::cerr << line << std::endl;
+      return;
+    }
+    std::string text = "\r" + line;
+    if(line.size() < m_width)
+      text.append(m_width - line.size(), ' ');
+    m_width = last ? 0 : line.size();
+    std::cerr << text << (last ? "\n" : "") << std::flush;
+  }
+
+  Mode m_mode;
+  std::string m_what;
+  Clock::time_point m_start = Clock::now();
+  double m_shown = 0;       // seconds into the phase of the last step shown
+  std::size_t m_width = 0; // characters of the line in place, 0 if there is none
+};
+
 std::string json_stages(const SI::Frame_timings& t)
 {
   std::ostringstream s;
@@ -541,12 +680,19 @@ int run_demo(const Options& o)
   if(!fs::is_directory(o.demo, ec))
     throw SI::Invalid_input(o.demo + ": cannot create the demo folder");
   const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>();
+  // The progress of the two long phases, cleared from a terminal: the standard output
+  // reports their times.
+  Progress progress(Progress::mode_of(o));
+  progress.begin("preprocessing");
   const Interpolation interpolation(poses, named_parameters(o));
+  progress.end(false);
   std::printf("Tube (%zu vertices, %zu faces) -> helix of 3 turns; preprocessing %.1f ms\n",
               static_cast<std::size_t>(num_vertices(poses[0])), static_cast<std::size_t>(num_faces(poses[0])),
               interpolation.preprocessing_timings().splitting_ms + interpolation.preprocessing_timings().factorizing_ms);
   // The frames from one coherent path from the tube to the helix.
+  progress.begin("coherent path of " + std::to_string(Path::default_samples) + " samples");
   const Path coherent(interpolation, SI::Weight_path::two_poses());
+  progress.end(false);
   std::printf("Coherent path of %zu samples: %.1f ms\n", coherent.sample_parameters().size(),
               coherent.timings().total_ms);
   std::printf("Intrinsic errors against the blended lengths and dihedral angles:\n");
@@ -656,41 +802,47 @@ std::unique_ptr<Interpolation> make_interpolation(const Options& o, const std::v
   }
 }
 
-// The frames and their times: along one coherent path, or each solved on its own
-// (--independent-frames).
+// The frames and their times, made one at a time: along one coherent path, or each solved
+// on its own (--independent-frames).
 struct Frames
 {
   std::vector<SI::Point_matrix> points;
   std::vector<SI::Frame_timings> timings; // independent frames
   std::vector<double> path_frame_ms;      // frames of the path
   std::unique_ptr<Path> coherent;
+  std::vector<double> path_parameters; // of the frames of the path
+
+  // Makes the next frame, of weights `w` (along the path, at its next parameter).
+  void add(const Interpolation& interpolation, const std::vector<double>& w)
+  {
+    if(!coherent)
+    {
+      SI::Frame_timings t;
+      points.push_back(interpolation.interpolate(w, &t));
+      timings.push_back(t);
+      return;
+    }
+    SI::internal::Stopwatch clock;
+    points.push_back(coherent->frame(path_parameters[points.size()]));
+    path_frame_ms.push_back(clock.lap());
+  }
 };
 
-Frames make_frames(const Options& o, const Interpolation& interpolation, const SI::Key_frame_path* path,
-                   const std::vector<std::vector<double> >& weights, const std::vector<double>& times)
+// No frame yet, but the coherent path of the frames precomputed unless they are independent.
+Frames start_frames(const Options& o, const Interpolation& interpolation, const SI::Key_frame_path* path,
+                    const std::vector<std::vector<double> >& weights, const std::vector<double>& times,
+                    Progress& progress)
 {
   Frames frames;
   const bool along_a_path = !o.independent_frames && (o.frames > 0 || (path && path->number_of_keys() > 1));
   if(!along_a_path)
-  {
-    for(const std::vector<double>& w : weights)
-    {
-      SI::Frame_timings t;
-      frames.points.push_back(interpolation.interpolate(w, &t));
-      frames.timings.push_back(t);
-    }
     return frames;
-  }
   const SI::Weight_path weight_path = path ? SI::Weight_path::key_frames(*path) : SI::Weight_path::two_poses();
   const std::size_t samples = (std::max)(Path::default_samples, weights.size());
+  progress.begin("coherent path of " + std::to_string(samples) + " samples");
   frames.coherent.reset(new Path(interpolation, weight_path, SI::parameters::path_samples(samples)));
-  const std::vector<double> parameters = path ? times : frames.coherent->evenly_spaced_parameters(weights.size());
-  for(double s : parameters)
-  {
-    SI::internal::Stopwatch clock;
-    frames.points.push_back(frames.coherent->frame(s));
-    frames.path_frame_ms.push_back(clock.lap());
-  }
+  progress.end();
+  frames.path_parameters = path ? times : frames.coherent->evenly_spaced_parameters(weights.size());
   return frames;
 }
 
@@ -749,13 +901,20 @@ int run(const Options& o)
   }
   std::vector<double> times; // seconds of the frames in the .glb
   const std::vector<std::vector<double> > weights = frame_weights(o, path.get(), poses.size(), times);
+  Progress progress(Progress::mode_of(o));
+  progress.begin("preprocessing");
   const std::unique_ptr<Interpolation> interpolation = make_interpolation(o, poses);
-  const Frames frames = make_frames(o, *interpolation, path.get(), weights, times);
+  progress.end();
+  Frames frames = start_frames(o, *interpolation, path.get(), weights, times, progress);
 
+  // Every frame is made, measured and staged before the next one.
+  const bool numbered = o.frames > 0 || path;
   Frame_writer writer;
   std::vector<std::string> errors;
+  progress.begin_steps("frame");
   for(std::size_t f = 0; f < weights.size(); ++f)
   {
+    frames.add(*interpolation, weights[f]);
     const SI::Point_matrix& x = frames.points[f];
     Mesh frame = poses[0];
     for(Mesh::Vertex_index v : vertices(frame))
@@ -763,7 +922,8 @@ int run(const Options& o)
     if(o.timings)
       errors.push_back(json_errors(SI::intrinsic_errors(*interpolation, weights[f], x)));
     if(!o.output.empty())
-      writer.add(frame, o.frames > 0 || path ? frame_path(o.output, static_cast<int>(f)) : o.output);
+      writer.add(frame, numbered ? frame_path(o.output, static_cast<int>(f)) : o.output);
+    progress.step(f + 1, weights.size());
   }
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
   if(!o.glb.empty())
@@ -773,6 +933,31 @@ int run(const Options& o)
   writer.commit();
   if(o.timings)
     std::cout << timings_json(o, *interpolation, frames, errors) << std::endl;
+
+  // One line naming what was written, e.g. "wrote 10 frames to f_0.obj .. f_9.obj and
+  // a.glb (10 frames)".
+  if(!o.quiet)
+  {
+    const std::size_t n = weights.size();
+    const std::string count = std::to_string(n) + (n == 1 ? " frame" : " frames");
+    std::vector<std::string> written;
+    if(!o.output.empty() && !numbered)
+      written.push_back(o.output);
+    else if(!o.output.empty())
+    {
+      written.push_back(count + " to " + frame_path(o.output, 0));
+      if(n > 1)
+        written.back() += " .. " + frame_path(o.output, static_cast<int>(n - 1));
+    }
+    if(!o.glb.empty())
+      written.push_back(o.glb + " (" + count + ")");
+    if(o.timings)
+      written.push_back("the timings to the standard output");
+    std::string line = "wrote";
+    for(std::size_t i = 0; i < written.size(); ++i)
+      line += (i == 0 ? " " : i + 1 < written.size() ? ", " : " and ") + written[i];
+    std::cerr << line << std::endl;
+  }
   return 0;
 }
 

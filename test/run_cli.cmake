@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 # Runs shape_interpolate and checks its exit status, its error message and its outputs.
 #   -DCLI=path -DARGS="a|b|..." -DEXPECT_FAIL=ON|OFF [-DEXPECT_ERROR=regex] [-DOUTPUT=path]
-#   [-DOUTPUT_ABSENT=ON] [-DEXPECT_STDOUT=regex]
+#   [-DOUTPUT_ABSENT=ON] [-DEXPECT_STDOUT=regex] [-DEXPECT_STDERR=regex (on success)]
 if(DEFINED OUTPUT)
   file(REMOVE ${OUTPUT})
   get_filename_component(dir ${OUTPUT} DIRECTORY)
@@ -25,6 +25,9 @@ else()
   endif()
   if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
     message(FATAL_ERROR "standard output does not match '${EXPECT_STDOUT}':\n${out}")
+  endif()
+  if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
+    message(FATAL_ERROR "standard error does not match '${EXPECT_STDERR}':\n${err}")
   endif()
 endif()
 if(DEFINED OUTPUT)
