@@ -36,3 +36,17 @@ foreach(example shape_space constrained_scaling)
   target_link_libraries(${example} PRIVATE Shape_interpolation::Shape_interpolation)
   shape_interpolation_warnings(${example})
 endforeach()
+
+# minimal: the README's first example (read two poses, write the frame halfway).
+add_executable(minimal minimal.cpp)
+target_link_libraries(minimal PRIVATE Shape_interpolation::Shape_interpolation)
+shape_interpolation_warnings(minimal)
+
+# animation: the tutorial's coherent path over t in [0, 1] (numbered OBJ files, and an
+# animated .glb with TinyGLTF) and its extrapolation beyond the poses.
+add_executable(animation animation.cpp)
+target_link_libraries(animation PRIVATE Shape_interpolation::Shape_interpolation)
+shape_interpolation_warnings(animation)
+if(TARGET shape_interpolation_tinygltf)
+  target_link_libraries(animation PRIVATE shape_interpolation_tinygltf) # animation.glb
+endif()

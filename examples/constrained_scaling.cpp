@@ -108,6 +108,7 @@ int run(const Options& o)
     for(int k = 0; k < 2; ++k)
       SI::read_pose(o.files[k], poses[k]);
 
+  //! [region]
   // Per vertex of pose 1: 1 within the radius, fading smoothly to 0 at (1 + falloff) radius.
   const Mesh& mesh = poses[0];
   std::vector<double> weight(num_vertices(mesh), 0.);
@@ -117,17 +118,20 @@ int run(const Options& o)
     const double u = o.falloff > 0 ? std::clamp((d - o.radius) / (o.falloff * o.radius), 0., 1.) : (d <= o.radius ? 0. : 1.);
     weight[v.idx()] = 1 - u * u * (3 - 2 * u);
   }
+  //! [region]
 
   const SI::Multiscale_interpolation<Mesh> interpolation(poses);
   std::filesystem::create_directories(o.dir);
   for(double t : {0.25, 0.5, 0.75, 1.0})
   {
+    //! [scaled]
     // The factor depends on the weights: 1 + t on the region's edges, 1 far from it.
     const auto scale = boost::make_function_property_map<Mesh::Edge_index, double>([&](Mesh::Edge_index e) {
       return 1 + t * 0.5 * (weight[source(e, mesh).idx()] + weight[target(e, mesh).idx()]);
     });
     Mesh frame = mesh;
     interpolation.interpolate({1 - t, t}, frame, SI::parameters::edge_length_scale(scale));
+    //! [scaled]
     const std::filesystem::path file = o.dir / ("scaled_" + std::to_string(static_cast<int>(100 * t)) + ".obj");
     if(!CGAL::IO::write_polygon_mesh(file.string(), frame, CGAL::parameters::stream_precision(10)))
       throw std::runtime_error("cannot write " + file.string());

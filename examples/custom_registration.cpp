@@ -31,6 +31,7 @@ namespace SI = Shape_interpolation;
 typedef CGAL::Simple_cartesian<double> Kernel;
 typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
 
+//! [policy]
 /// A model of the `MultiRegistration` concept: incremental multi-view registration. Patches
 /// are placed one at a time in breadth-first order of the overlap graph, starting from patch
 /// 0; each newly placed patch is fitted (weighted Kabsch, `SI::best_rigid_motion`) onto the
@@ -62,6 +63,7 @@ public:
     if(queue.size() != m)
       throw SI::Numerical_failure("Incremental_registration: the overlaps do not connect the patches");
   }
+//! [policy]
 
 private:
   // Fits patch `k` onto the moved copies of its vertices in every placed patch.
@@ -99,8 +101,10 @@ private:
 template <class Registration>
 void report(const char* name, const std::vector<Mesh>& poses)
 {
+  //! [swap]
   const SI::Multiscale_interpolation<Mesh, Registration> interpolation(
     poses, SI::parameters::refinement(SI::Refinement_method::None));
+  //! [swap]
   const std::vector<double> w{0.5, 0.5};
   SI::Frame_timings timings;
   const SI::Point_matrix x = interpolation.interpolate(w, &timings);
@@ -128,9 +132,11 @@ int main(int argc, char** argv)
     return 2;
   }
   return command_line::guarded_main("custom_registration", [&]() -> int {
+    //! [models]
     report<SI::Williams_bennamoun_registration>("Williams-Bennamoun", poses);
     report<SI::Sequential_procrustes_registration>("sequential Procrustes", poses);
     report<Incremental_registration>("incremental (custom)", poses);
+    //! [models]
     return 0;
   });
 }

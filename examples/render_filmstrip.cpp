@@ -26,7 +26,6 @@
 #include <iostream>
 #include <limits>
 #include <memory>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -192,37 +191,17 @@ void compute_vertex_normals(Mesh& m)
 // Reads a triangle mesh with the bounded, strict readers of read_pose().
 Mesh read_mesh(const std::string& path)
 {
-  std::error_code ec;
-  if(!fs::is_regular_file(path, ec))
-    throw std::runtime_error(path + ": no such file");
-  const std::optional<SI::internal::Pose_file_format> format = SI::internal::pose_file_format(path);
-  if(!format)
-    throw std::runtime_error(path + ": unknown mesh file extension (supported: .obj, .off, .ply)");
-  std::ifstream in(path, std::ios::binary);
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if(!in || ec)
-    throw std::runtime_error(path + ": cannot be opened");
   SI::internal::Triangle_soup soup;
-  SI::internal::read_pose_file(in, size, path, *format, soup);
-  if(soup.points.empty() || soup.triangles.empty())
-    throw std::runtime_error(path + ": the mesh has no faces");
+  SI::internal::read_pose_file(path, soup);
+  SI::internal::check_triangle_soup(soup, path);
   if(soup.points.size() > std::numeric_limits<GLuint>::max())
     throw std::runtime_error(path + ": too many vertices");
   Mesh m;
   for(const std::array<double, 3>& p : soup.points)
-  {
-    if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw std::runtime_error(path + ": a vertex has a non-finite coordinate");
     m.points.insert(m.points.end(), p.begin(), p.end());
-  }
-  for(std::size_t f = 0; f < soup.triangles.size(); ++f)
-    for(std::size_t v : soup.triangles[f])
-    {
-      if(v >= soup.points.size())
-        throw std::runtime_error(path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
-                                 " of " + std::to_string(soup.points.size()));
+  for(const std::array<std::size_t, 3>& triangle : soup.triangles)
+    for(std::size_t v : triangle)
       m.triangles.push_back(static_cast<GLuint>(v));
-    }
   compute_vertex_normals(m);
   return m;
 }

@@ -68,8 +68,10 @@ std::vector<Kernel::Point_2> regular_polygon(std::size_t k)
 int run(int grid, const std::filesystem::path& dir, std::vector<Mesh> poses)
 {
   const auto start = std::chrono::steady_clock::now();
+  //! [polygon]
   const SI::Multiscale_interpolation<Mesh> interpolation(poses);
   const Control_polygon polygon(regular_polygon(poses.size()));
+  //! [polygon]
   const double preprocessing =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -85,11 +87,13 @@ int run(int grid, const std::filesystem::path& dir, std::vector<Mesh> poses)
   for(int i = 0; i < grid; ++i)
     for(int j = 0; j < grid; ++j)
     {
+      //! [grid]
       const Kernel::Point_2 q(-1 + 2. * i / (grid - 1), -1 + 2. * j / (grid - 1));
       if(!polygon.contains(q))
         continue;
       const std::vector<double> w = polygon.weights(q);
       interpolation.interpolate(w, frame);
+      //! [grid]
       const std::filesystem::path file = dir / ("frame_" + std::to_string(i) + "_" + std::to_string(j) + ".obj");
       if(!CGAL::IO::write_polygon_mesh(file.string(), frame, CGAL::parameters::stream_precision(10)))
         throw std::runtime_error("cannot write " + file.string());
@@ -101,11 +105,13 @@ int run(int grid, const std::filesystem::path& dir, std::vector<Mesh> poses)
     }
   const double frames = std::chrono::duration<double>(std::chrono::steady_clock::now() - frames_start).count();
 
+  //! [segment]
   // A coherent path across the polygon: corner 1 to corner k/2 + 1, through the middle.
   const std::vector<Kernel::Point_2>& corners = polygon.corners();
   const SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> > segment(
     interpolation, SI::Weight_path::polyline(polygon, {corners.front(), corners[corners.size() / 2]}));
   const std::vector<SI::Point_matrix> path_frames = segment.frames(11);
+  //! [segment]
   for(std::size_t f = 0; f < path_frames.size(); ++f)
   {
     for(Mesh::Vertex_index v : vertices(frame))

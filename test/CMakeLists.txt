@@ -56,7 +56,7 @@ if(TARGET shape_interpolate)
   set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_output)
   function(cli_test name)
-    cmake_parse_arguments(T "FAIL;ABSENT" "ERROR;OUTPUT;STDOUT" "ARGS" ${ARGN})
+    cmake_parse_arguments(T "FAIL;ABSENT" "ERROR;OUTPUT;STDOUT;STDERR" "ARGS" ${ARGN})
     string(REPLACE ";" "|" args "${T_ARGS}") # a CMake list cannot cross the command line
     set(defs -DCLI=$<TARGET_FILE:shape_interpolate> "-DARGS=${args}" -DEXPECT_FAIL=${T_FAIL})
     if(T_ERROR)
@@ -68,6 +68,9 @@ if(TARGET shape_interpolate)
     if(T_STDOUT)
       list(APPEND defs "-DEXPECT_STDOUT=${T_STDOUT}")
     endif()
+    if(T_STDERR)
+      list(APPEND defs "-DEXPECT_STDERR=${T_STDERR}")
+    endif()
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
   endfunction()
   cli_test(cli_demo ARGS --demo ${out}/demo OUTPUT ${out}/demo/frame_0004.obj)
@@ -75,7 +78,7 @@ if(TARGET shape_interpolate)
            COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:shape_interpolate> -DPOSE_A=${data}/strip_a.off
                    -DPOSE_B=${data}/strip_b.off -DOUT=${out}/output_files -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_outputs.cmake)
   cli_test(cli_two_poses ARGS --t 0.3 -o ${out}/t03.off ${data}/strip_a.off ${data}/strip_b.off
-           OUTPUT ${out}/t03.off)
+           OUTPUT ${out}/t03.off STDERR "^wrote [^\n]*/t03\\.off\n$")
   cli_test(cli_frames ARGS --frames 3 -o ${out}/frame_%02d.obj --timings ${data}/strip_a.off ${data}/strip_b.off
            OUTPUT ${out}/frame_02.obj STDOUT "\"path\": {\"samples\": 41")
   cli_test(cli_independent_frames ARGS --frames 3 --independent-frames -o ${out}/indep_%d.obj --timings
@@ -121,6 +124,18 @@ if(TARGET shape_interpolate)
            ARGS -o ${out}/x.stl ${data}/strip_a.off ${data}/strip_b.off)
   cli_test(cli_one_pose FAIL ERROR "at least two pose files" ARGS -o ${out}/one.off ${data}/strip_a.off)
   cli_test(cli_version STDOUT "^shape_interpolate ${PROJECT_VERSION}" ARGS --version)
+  # The standard error on success: progress (--progress, --quiet) and the summary of the outputs.
+  if(TARGET shape_interpolation_tinygltf)
+    set(progress_glb ON)
+  else()
+    set(progress_glb OFF)
+  endif()
+  add_test(NAME cli_progress
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:shape_interpolate> -DPOSE_A=${data}/strip_a.off
+                   -DPOSE_B=${data}/strip_b.off -DOUT=${out}/progress -DGLB=${progress_glb}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_progress.cmake)
+  cli_test(cli_quiet_and_progress FAIL ERROR "--quiet and --progress exclude each other \\(see --help\\)"
+           ARGS --quiet --progress -o ${out}/qp.off ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/qp.off ABSENT)
   cli_test(cli_localized_refinement ARGS --refinement wedge+local-gauss-newton --refinement-iterations 4 --timings
            -o ${out}/local.off ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/local.off)
   cli_test(cli_bad_refinement FAIL ERROR "unknown refinement 'newton'"
@@ -144,7 +159,8 @@ if(TARGET shape_interpolate)
     cli_test(cli_glb_keys ARGS --keys ${data}/strip.keys --glb ${out}/strip_keys.glb ${data}/strip_a.off
              ${data}/strip_b.off OUTPUT ${out}/strip_keys.glb)
     cli_test(cli_glb_frames ARGS --frames 4 --glb ${out}/strip_frames.glb -o ${out}/glbf_%d.off ${data}/strip_a.off
-             ${data}/strip_b.off OUTPUT ${out}/strip_frames.glb)
+             ${data}/strip_b.off OUTPUT ${out}/strip_frames.glb
+             STDERR "^wrote 4 frames to [^\n]*/glbf_0\\.off \\.\\. [^\n]*/glbf_3\\.off and [^\n]*/strip_frames\\.glb \\(4 frames\\)\n$")
     cli_test(cli_glb_extension FAIL ERROR "must end in .glb"
              ARGS --frames 4 --glb ${out}/strip.gltf ${data}/strip_a.off ${data}/strip_b.off)
     cli_test(cli_glb_bad_keys FAIL ERROR "bad_line.keys: line 4"
@@ -208,6 +224,51 @@ if(TARGET constrained_scaling)
            COMMAND constrained_scaling -o ${CMAKE_CURRENT_BINARY_DIR}/constrained_scaling_output)
   set_tests_properties(example_constrained_scaling PROPERTIES PASS_REGULAR_EXPRESSION "t = 1.00: factor 2.00")
 endif()
+# minimal and animation: run by run_example.cmake, which checks the files they write.
+if(TARGET minimal)
+  set(example_out ${CMAKE_CURRENT_BINARY_DIR}/minimal_output.off)
+  add_test(NAME example_minimal
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:minimal> -DCLEAN=${example_out}
+                   "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/data/strip_a.off|${CMAKE_CURRENT_SOURCE_DIR}/data/strip_b.off|${example_out}"
+                   -DFILES=${example_out} -DVERTICES=4 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
+endif()
+if(TARGET animation)
+  # On the generated tube (1200 vertices), and on the two-triangle strip read from files.
+  foreach(example_input generated poses)
+    set(example_out ${CMAKE_CURRENT_BINARY_DIR}/animation_${example_input}_output)
+    set(example_files "${example_out}/frame_000.obj|${example_out}/frame_024.obj|${example_out}/extrapolated_a.obj")
+    string(APPEND example_files "|${example_out}/extrapolated_b.obj|${example_out}/beyond_000.obj")
+    string(APPEND example_files "|${example_out}/beyond_024.obj")
+    if(TARGET shape_interpolation_tinygltf)
+      string(APPEND example_files "|${example_out}/animation.glb")
+    endif()
+    set(example_args "-o|${example_out}")
+    set(example_vertices 1200)
+    if(example_input STREQUAL "poses")
+      string(APPEND example_args "|${CMAKE_CURRENT_SOURCE_DIR}/data/strip_a.off|${CMAKE_CURRENT_SOURCE_DIR}/data/strip_b.off")
+      set(example_vertices 4)
+    endif()
+    add_test(NAME example_animation_${example_input}
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:animation> -DCLEAN=${example_out}
+                     "-DARGS=${example_args}" "-DFILES=${example_files}" -DVERTICES=${example_vertices}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
+  endforeach()
+endif()
+
+# The README shows examples/minimal.cpp verbatim.
+add_test(NAME readme_minimal_example
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_readme_example.cmake)
+
+# A mesh type that is not a FaceGraph: the compiler's first error is the library's sentence
+# (the program is built by the test only; not under the sanitizers, whose builds skip it).
+if(NOT SHAPE_INTERPOLATION_SANITIZE AND NOT SHAPE_INTERPOLATION_SANITIZE_THREAD)
+  add_executable(not_a_face_graph EXCLUDE_FROM_ALL compile_fail/not_a_face_graph.cpp)
+  target_link_libraries(not_a_face_graph PRIVATE Shape_interpolation::Shape_interpolation)
+  add_test(NAME concept_check_message
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DTARGET=not_a_face_graph
+                   "-DMESSAGE=the mesh type is not a model of CGAL's FaceGraph concept" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_compile_fail.cmake)
+endif()
 
 # Benchmark programs: a smoke test each on tiny inputs (their figures come from real meshes,
 # doc/benchmarks.md): the built-in tube -> helix, and a two-triangle strip subdivided once.
@@ -233,3 +294,12 @@ add_test(NAME install_and_find_package
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
                  -DVERSION=${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+
+# The benchmark poses data/*.tar.xz unpack (bash, xz, tar) and match data/SHA256SUMS.
+if(UNIX)
+  add_test(NAME data_unpack
+           COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/../scripts/unpack_data.sh
+                   -DDEST=${CMAKE_CURRENT_BINARY_DIR}/data_unpack
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_data_unpack.cmake)
+  set_tests_properties(data_unpack PROPERTIES TIMEOUT 60)
+endif()

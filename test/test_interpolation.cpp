@@ -597,7 +597,18 @@ BOOST_AUTO_TEST_CASE(non_triangle_face)
   Mesh quad2 = quad;
   quad2.point(v2) = Point(1, 1, 0.5);
   const std::vector<Mesh> poses{quad, quad2};
-  BOOST_CHECK_THROW(Interpolation{poses}, SI::Invalid_input);
+  try
+  {
+    Interpolation interpolation(poses);
+    BOOST_ERROR("a quad was accepted");
+  }
+  catch(const SI::Invalid_input& e)
+  {
+    // The message names the face and points to CGAL's triangulation.
+    const std::string what = e.what();
+    BOOST_TEST(what.find("face 0 is not a triangle") != std::string::npos, what);
+    BOOST_TEST(what.find("CGAL::Polygon_mesh_processing::triangulate_faces()") != std::string::npos, what);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(empty_mesh)

@@ -126,10 +126,10 @@ BOOST_AUTO_TEST_CASE(seed_outcomes)
     {"huge_coordinate", SF::Outcome::Interpolated},
     {"grid_scaled_1e45", SF::Outcome::Interpolated},
     {"grid_scaled_1e80", SF::Outcome::Invalid_input},
-    {"nan", SF::Outcome::Invalid_input}, // read, then refused by the library as non-finite
     {"other_combinatorics", SF::Outcome::Invalid_input},
     {"vertex_count", SF::Outcome::Invalid_input},
     {"quad", SF::Outcome::Rejected},       // the reader refuses faces of other than 3 vertices
+    {"nan", SF::Outcome::Rejected},        // read_pose() refuses non-finite coordinates, as the library does
     {"nan_binary", SF::Outcome::Rejected}, // the reader refuses binary OFF
     {"non_manifold_edge", SF::Outcome::Rejected},
     {"huge_index", SF::Outcome::Rejected},

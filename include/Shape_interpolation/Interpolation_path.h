@@ -8,7 +8,6 @@
 /// Coherent animation paths: frames along a path in weight space, precomputed on one branch
 /// of the energy's minima by continuation, then returned at any path parameter.
 
-#include <Shape_interpolation/Control_polygon.h>
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Key_frame_path.h>
@@ -22,6 +21,8 @@
 #include <Shape_interpolation/internal/Power_of_two_scaling.h>
 #include <Shape_interpolation/internal/Stopwatch.h>
 
+#include <CGAL/number_utils.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -33,6 +34,8 @@
 #include <vector>
 
 namespace Shape_interpolation {
+
+template <class GeomTraits> class Control_polygon; // Control_polygon.h, for Weight_path::polyline()
 
 /// \ingroup PkgShapeInterpolationRef
 /// A path through weight space: a parameter interval [`begin()`, `end()`], the weight vector
@@ -323,8 +326,7 @@ public:
   static constexpr double polish_seed_fraction = 0.01;
   /// The most residuals the polish seeds from: on large meshes the cost of its factorizations
   /// grows faster than the number of movable vertices, while its gain stays where few
-  /// residuals are large (on a 42k-vertex elephant, 1000 seeds instead of 2540 cut the
-  /// polish by three quarters and raised the path's mean E by 3 %).
+  /// residuals are large (the measured trade-off is on the benchmarks page).
   static constexpr std::size_t polish_largest_seeds = 1000;
   /// Rings of face neighbours added to the polish's seed vertices.
   static constexpr int polish_rings = 3;

@@ -18,6 +18,7 @@
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
 #include <Shape_interpolation/Registration/Williams_bennamoun.h>
 #include <Shape_interpolation/Timings.h>
+#include <Shape_interpolation/internal/Face_graph_check.h>
 #include <Shape_interpolation/internal/Face_graph_io.h>
 #include <Shape_interpolation/internal/Multiscale_pipeline.h>
 #include <Shape_interpolation/internal/Parallel_for.h>
@@ -122,12 +123,13 @@ template <class TriangleMesh, class Registration = CGAL::Default, class Blending
           class Refinement = CGAL::Default, class ConcurrencyTag = CGAL::Sequential_tag>
 class Multiscale_interpolation
 {
+  static_assert(internal::is_face_graph<TriangleMesh>::value, SHAPE_INTERPOLATION_FACE_GRAPH_MESSAGE);
   static_assert(std::is_same<SolverTraits, CGAL::Default>::value || std::is_same<Blending, CGAL::Default>::value,
                 "SolverTraits is the solver of the default blending only: give the solver to your Blending instead");
 
 public:
   /// \name Types
-  /// @{
+  /** @{ */
   /// The mesh type of the poses.
   typedef TriangleMesh Triangle_mesh;
   /// The sparse solver (`SolverTraits`, or `Default_solver_traits`).

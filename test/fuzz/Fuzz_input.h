@@ -28,13 +28,12 @@
 #define SHAPE_INTERPOLATION_TEST_FUZZ_INPUT_H
 
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/IO/Read_pose.h>
 #include <Shape_interpolation/Key_frame_path.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/internal/Pose_file_readers.h>
 
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -149,28 +148,21 @@ inline std::optional<Mesh> read_mesh(const std::string& text)
       : internal::Pose_file_format::obj;
   internal::Triangle_soup soup;
   std::istringstream is(text);
+  Mesh mesh;
+  std::size_t vertex_count = 0;
   try
   {
     internal::read_pose_file(is, text.size(), "mesh", format, soup);
+    vertex_count = soup.points.size();
+    if(vertex_count > max_vertices)
+      return std::nullopt;
+    internal::triangle_soup_to_pose(soup, "mesh", mesh);
   }
   catch(const Shape_interpolation::Invalid_input&)
   {
     return std::nullopt;
   }
-  if(soup.points.empty() || soup.triangles.empty() || soup.points.size() > max_vertices)
-    return std::nullopt;
-  for(const std::array<std::size_t, 3>& triangle : soup.triangles)
-    for(std::size_t v : triangle)
-      if(v >= soup.points.size())
-        return std::nullopt;
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(soup.triangles))
-    return std::nullopt;
-  std::vector<Point> points;
-  for(const std::array<double, 3>& p : soup.points)
-    points.emplace_back(p[0], p[1], p[2]);
-  Mesh mesh;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.triangles, mesh);
-  if(num_vertices(mesh) != points.size())
+  if(num_vertices(mesh) != vertex_count)
     return std::nullopt;
   return mesh;
 }

@@ -5,7 +5,7 @@
 #define SHAPE_INTERPOLATION_BLENDING_EDGE_LEAST_SQUARES_H
 
 /// \file Edge_least_squares.h
-/// Blending policy of equation (1) of the paper: the registered child edge vectors in least
+/// %Blending policy of equation (1) of the paper: the registered child edge vectors in least
 /// squares.
 
 #include <Shape_interpolation/internal/Edge_blending_system.h>
@@ -13,7 +13,7 @@
 namespace Shape_interpolation {
 
 /// \ingroup PkgShapeInterpolationBlending
-/// Blending policy (the paper's equation 1): the node's vertices solve, in least squares,
+/// %Blending policy (the paper's equation 1): the node's vertices solve, in least squares,
 /// v_i - v_j = R_k (x_i^k - x_j^k) for every node edge (i, j) and every registered child k
 /// holding it; one vertex is pinned. Unlike eq. (3) it keeps the children's edge lengths,
 /// so where the children disagree the least-squares average shortens edges (the paper's

@@ -5,7 +5,7 @@
 #define SHAPE_INTERPOLATION_BLENDING_LENGTH_PRESERVING_H
 
 /// \file Length_preserving.h
-/// Blending policy of equation (3) of the paper: child edge directions at the blended target
+/// %Blending policy of equation (3) of the paper: child edge directions at the blended target
 /// lengths.
 
 #include <Shape_interpolation/internal/Edge_blending_system.h>
@@ -13,7 +13,7 @@
 namespace Shape_interpolation {
 
 /// \ingroup PkgShapeInterpolationBlending
-/// Blending policy (the paper's equation 3, the default): the node's vertices solve, in
+/// %Blending policy (the paper's equation 3, the default): the node's vertices solve, in
 /// least squares, v_i - v_j = s_ij (x_i^k - x_j^k) / |x_i^k - x_j^k| for every node edge
 /// (i, j) and every registered child k holding it, where s_ij is the blended target length;
 /// one vertex is pinned. The normal matrix depends on connectivity only: `prepare()`

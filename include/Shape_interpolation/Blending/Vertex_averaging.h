@@ -5,7 +5,7 @@
 #define SHAPE_INTERPOLATION_BLENDING_VERTEX_AVERAGING_H
 
 /// \file Vertex_averaging.h
-/// Blending policy of the paper's first attempt (section 3.2): mean of the registered copies.
+/// %Blending policy of the paper's first attempt (section 3.2): mean of the registered copies.
 
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Pipeline_types.h>
@@ -17,7 +17,7 @@
 namespace Shape_interpolation {
 
 /// \ingroup PkgShapeInterpolationBlending
-/// Blending policy (paper section 3.2, the first attempt): every node vertex is the mean of
+/// %Blending policy (paper section 3.2, the first attempt): every node vertex is the mean of
 /// its copies in the registered children, R_k x_i^k + t_k. No system is solved; where the
 /// children disagree, the averaging shrinks the overlaps and leaves visible seams, which
 /// the paper replaced by eq. (1) and then eq. (3). A model of `Blending`.

@@ -16,20 +16,35 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include <array>
-#include <cerrno>
-#include <cmath>
-#include <cstddef>
-#include <cstdint>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <new>
-#include <optional>
 #include <string>
-#include <system_error>
 #include <vector>
 
 namespace Shape_interpolation {
+namespace internal {
+
+/// Checks `soup` (`check_triangle_soup()`, and that it is an oriented manifold surface) and
+/// makes `mesh` of it, its vertices in the soup's order; the soup's points are released.
+/// \throws Invalid_input naming `name` and the first problem.
+template <class TriangleMesh>
+void triangle_soup_to_pose(Triangle_soup& soup, const std::string& name, TriangleMesh& mesh)
+{
+  typedef typename boost::property_traits<
+    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
+  check_triangle_soup(soup, name);
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(soup.triangles))
+    throw Invalid_input(name + ": not an oriented manifold surface (non-manifold edge or vertex, "
+                               "inconsistent orientation, or repeated vertex in a face)");
+  std::vector<Point> points;
+  points.reserve(soup.points.size());
+  for(const std::array<double, 3>& p : soup.points)
+    points.emplace_back(p[0], p[1], p[2]);
+  soup.points = std::vector<std::array<double, 3> >();
+  CGAL::clear(mesh);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.triangles, mesh);
+}
+
+} // namespace internal
 
 /// \ingroup PkgShapeInterpolationRef
 /// Reads the triangle mesh in `path` into `mesh` (cleared first), keeping the file's vertex
@@ -62,57 +77,11 @@ namespace Shape_interpolation {
 template <class TriangleMesh>
 void read_pose(const std::string& path, TriangleMesh& mesh)
 {
-  typedef typename boost::property_traits<
-    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if(!std::filesystem::exists(status))
-    throw Invalid_input(path + ": no such file");
-  if(std::filesystem::is_directory(status))
-    throw Invalid_input(path + ": is a directory, not a mesh file");
-  if(!std::filesystem::is_regular_file(status))
-    throw Invalid_input(path + ": is not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if(!in)
-    throw Invalid_input(path + ": cannot be opened (" + std::strerror(errno) + ")");
-  const std::optional<internal::Pose_file_format> format = internal::pose_file_format(path);
-  if(!format)
-    throw Invalid_input(path + ": unknown mesh file extension (supported: .obj, .off, .ply)");
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if(ec)
-    throw Invalid_input(path + ": cannot be read (" + ec.message() + ")");
   try // the soup and the mesh take memory in proportion to the file's size
   {
     internal::Triangle_soup soup;
-    internal::read_pose_file(in, size, path, *format, soup);
-    if(soup.points.empty() || soup.triangles.empty())
-      throw Invalid_input(path + ": the mesh is empty");
-    const std::vector<std::array<std::size_t, 3> >& polygons = soup.triangles;
-    std::vector<char> used(soup.points.size(), 0);
-    for(std::size_t f = 0; f < polygons.size(); ++f)
-      for(std::size_t v : polygons[f])
-      {
-        if(v >= soup.points.size())
-          throw Invalid_input(path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " of " +
-                              std::to_string(soup.points.size()));
-        used[v] = 1;
-      }
-    for(std::size_t v = 0; v < soup.points.size(); ++v)
-      if(!used[v])
-        throw Invalid_input(path + ": vertex " + std::to_string(v) + " is used by no face");
-    for(std::size_t v = 0; v < soup.points.size(); ++v)
-      if(!std::isfinite(soup.points[v][0]) || !std::isfinite(soup.points[v][1]) || !std::isfinite(soup.points[v][2]))
-        throw Invalid_input(path + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
-    if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-      throw Invalid_input(path + ": not an oriented manifold surface (non-manifold edge or vertex, "
-                                 "inconsistent orientation, or repeated vertex in a face)");
-    std::vector<Point> points;
-    points.reserve(soup.points.size());
-    for(const std::array<double, 3>& p : soup.points)
-      points.emplace_back(p[0], p[1], p[2]);
-    soup.points = std::vector<std::array<double, 3> >();
-    CGAL::clear(mesh);
-    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+    internal::read_pose_file(path, soup);
+    internal::triangle_soup_to_pose(soup, path, mesh);
   }
   catch(const std::bad_alloc&)
   {

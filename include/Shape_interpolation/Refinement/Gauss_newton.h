@@ -5,7 +5,7 @@
 #define SHAPE_INTERPOLATION_REFINEMENT_GAUSS_NEWTON_H
 
 /// \file Gauss_newton.h
-/// Refinement policy minimising the intrinsic energy by Levenberg-Marquardt steps on the
+/// %Refinement policy minimising the intrinsic energy by Levenberg-Marquardt steps on the
 /// edge-length and dihedral-angle residuals, with a sparse Cholesky factorization whose
 /// symbolic analysis is done once per connectivity.
 
@@ -46,7 +46,7 @@ struct Proximal_term
 };
 
 /// \ingroup PkgShapeInterpolationRefinement
-/// Refinement policy: Levenberg-Marquardt minimisation of `intrinsic_energy()`.
+/// %Refinement policy: Levenberg-Marquardt minimisation of `intrinsic_energy()`.
 ///
 /// The residuals are r_e = (l_e - l*_e) / l*_e for every edge and
 /// r_k = wrap(theta_k - theta*_k) / 2 for every interior edge, so that |r|^2 / \#edges is

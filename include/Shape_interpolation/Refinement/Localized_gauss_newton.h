@@ -5,7 +5,7 @@
 #define SHAPE_INTERPOLATION_REFINEMENT_LOCALIZED_GAUSS_NEWTON_H
 
 /// \file Localized_gauss_newton.h
-/// Refinement policy: Levenberg-Marquardt solves restricted to the neighbourhood of the
+/// %Refinement policy: Levenberg-Marquardt solves restricted to the neighbourhood of the
 /// largest residuals, in rounds.
 
 #include <Shape_interpolation/Errors.h>
@@ -87,16 +87,16 @@ inline std::vector<bool> vertices_near_largest_residuals(
 } // namespace internal
 
 /// \ingroup PkgShapeInterpolationRefinement
-/// Refinement policy: rounds of `Gauss_newton_refinement` on the vertices near the largest
+/// %Refinement policy: rounds of `Gauss_newton_refinement` on the vertices near the largest
 /// residuals of `intrinsic_energy()`, all other vertices fixed.
 ///
 /// After the hierarchy and a few wedge iterations most of the remaining energy sits in
 /// few places: where the blended lengths and angles admit no embedding (a crumpled region,
-/// a fold), 0.1 % of the residuals hold 86-90 % of the energy on the horse and elephant
-/// gallops. A Levenberg-Marquardt solve on the whole mesh factors a matrix whose cost grows
-/// faster than the mesh (6-10 s at 42k vertices); restricted to those places it costs their
-/// size only. Where the energy is spread (on lion-poses the 0.1 % hold 22 % of it), the
-/// rounds help less.
+/// a fold), a small share of the residuals holds most of the energy. A Levenberg-Marquardt
+/// solve on the whole mesh factors a matrix whose cost grows faster than the mesh;
+/// restricted to those places it costs their size only. Where the energy is spread, the
+/// rounds help less (the shares and timings on three meshes are in
+/// \ref md_doc_benchmarks "Benchmarks").
 ///
 /// One round: the `seed_fraction()` of all residuals (edges and interior edges) with the
 /// largest magnitude, at least one, gives its vertices; `rings()` rings of face neighbours

@@ -64,7 +64,7 @@ inline Refinement_method refinement_method_from_name(const std::string& name)
 }
 
 /// \ingroup PkgShapeInterpolationRefinement
-/// Refinement policy (a model of `Refinement`, see doc/Concepts/Refinement.h) that runs the
+/// %Refinement policy (a model of `Refinement`, see doc/Concepts/Refinement.h) that runs the
 /// method chosen at run time with its iteration count K (`iterations()`); the default policy
 /// of `Multiscale_interpolation`, built from the named parameters `refinement` and
 /// `refinement_iterations` (`from_named_parameters()`).
@@ -94,8 +94,8 @@ public:
   /// Relative energy decrease below which the combined method's Gauss-Newton solves stop.
   static constexpr double combined_tolerance = 1e-3;
   /// Largest mesh (vertices) on which `Refinement_method::Wedge_then_gauss_newton` runs
-  /// Gauss-Newton solves on the whole mesh (one solve takes about 0.3 s at 8k vertices and
-  /// 10 s at 42k vertices on one core); larger meshes get localized rounds.
+  /// Gauss-Newton solves on the whole mesh (the cost of one solve grows faster than the mesh,
+  /// see \ref md_doc_benchmarks "Benchmarks"); larger meshes get localized rounds.
   static constexpr std::size_t gauss_newton_vertex_limit = 20000;
 
   /// The preprocessed data of the chosen method.

@@ -5,7 +5,7 @@
 #define SHAPE_INTERPOLATION_REFINEMENT_WEDGE_LOCAL_GLOBAL_H
 
 /// \file Wedge_local_global.h
-/// Refinement policy: local/global ("as-rigid-as-possible") alignment of rest wedges built
+/// %Refinement policy: local/global ("as-rigid-as-possible") alignment of rest wedges built
 /// from the blended intrinsic targets.
 
 #include <Shape_interpolation/Errors.h>
@@ -31,7 +31,7 @@
 namespace Shape_interpolation {
 
 /// \ingroup PkgShapeInterpolationRefinement
-/// Refinement policy: a local/global iteration aligning rest wedges built from the frame's
+/// %Refinement policy: a local/global iteration aligning rest wedges built from the frame's
 /// intrinsic targets (the "align all wedges" objective of the paper), which drives the
 /// result towards the minimum of `intrinsic_energy()`.
 ///
@@ -53,10 +53,10 @@ namespace Shape_interpolation {
 /// `prepare()` factors it once (Eigen `SimplicialLDLT`); an iteration then costs one
 /// assembly of the right-hand side and one back-substitution of its three columns
 /// together. Weights 1/l*^2 would make the energy scale-relative like E, but the matrix
-/// would depend on the targets: factored at every call they lowered the reached E by
-/// 10-40 % on scanned meshes at the price of a factorization per frame (0.4 s on an
-/// 85k-face mesh), and a few conjugate-gradient steps preconditioned by the uniform
-/// factorization converged too slowly on irregular meshes.
+/// would depend on the targets: factored at every call they lower the reached E somewhat
+/// at the price of a factorization per frame, and a few conjugate-gradient steps
+/// preconditioned by the uniform factorization converge too slowly on irregular meshes
+/// (figures in \ref md_doc_benchmarks "Benchmarks").
 ///
 /// Gauge: the energy is invariant under translating a connected piece of the mesh, so
 /// `prepare()` pins one vertex (the smallest index) of every vertex-connected component

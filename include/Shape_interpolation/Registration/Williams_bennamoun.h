@@ -93,33 +93,29 @@ public:
     if(m < 2)
       return;
 
-    // The default 6 patches get fixed-size matrices; other small nodes use stack matrices
-    // of bounded size; larger ones fall back to the heap.
+    // The default 6 patches get fixed-size matrices, other nodes dynamic ones (each variant
+    // costs compile time in every program that uses the registration: doc/benchmarks.md).
     if(m == 6)
-      sweep_and_translate<6, 6>(overlaps, moments, motions);
-    else if(m <= max_stack_patches)
-      sweep_and_translate<Eigen::Dynamic, max_stack_patches>(overlaps, moments, motions);
+      sweep_and_translate<6>(overlaps, moments, motions);
     else
-      sweep_and_translate<Eigen::Dynamic, Eigen::Dynamic>(overlaps, moments, motions);
+      sweep_and_translate<Eigen::Dynamic>(overlaps, moments, motions);
   }
 
 private:
-  static constexpr int max_stack_patches = 12;
-
   static constexpr int times(int factor, int size) { return size == Eigen::Dynamic ? Eigen::Dynamic : factor * size; }
   static constexpr int minus_one(int size) { return size == Eigen::Dynamic ? Eigen::Dynamic : size - 1; }
 
-  // Size patches (or Eigen::Dynamic with at most MaxSize, which may be Eigen::Dynamic too).
-  template <int Size, int MaxSize>
+  // Size patches, or any number with Size = Eigen::Dynamic.
+  template <int Size>
   void sweep_and_translate(const std::vector<Patch_overlap>& overlaps, const std::vector<internal::Overlap_moments>& moments,
                            std::vector<Rigid_motion>& motions) const
   {
-    typedef Eigen::Matrix<double, times(3, Size), times(3, Size), 0, times(3, MaxSize), times(3, MaxSize)> Matrix_rr;
-    typedef Eigen::Matrix<double, times(3, Size), Size, 0, times(3, MaxSize), MaxSize> Matrix_rt;
-    typedef Eigen::Matrix<double, Size, Size, 0, MaxSize, MaxSize> Matrix_tt;
-    typedef Eigen::Matrix<double, minus_one(Size), minus_one(Size), 0, minus_one(MaxSize), minus_one(MaxSize)> Matrix_reduced;
-    typedef Eigen::Matrix<double, minus_one(Size), times(3, Size), 0, minus_one(MaxSize), times(3, MaxSize)> Matrix_g;
-    typedef Eigen::Matrix<double, times(3, Size), 3, 0, times(3, MaxSize), 3> Matrix_r3;
+    typedef Eigen::Matrix<double, times(3, Size), times(3, Size)> Matrix_rr;
+    typedef Eigen::Matrix<double, times(3, Size), Size> Matrix_rt;
+    typedef Eigen::Matrix<double, Size, Size> Matrix_tt;
+    typedef Eigen::Matrix<double, minus_one(Size), minus_one(Size)> Matrix_reduced;
+    typedef Eigen::Matrix<double, minus_one(Size), times(3, Size)> Matrix_g;
+    typedef Eigen::Matrix<double, times(3, Size), 3> Matrix_r3;
     const int m = static_cast<int>(motions.size());
     // A = sum z z^T over corresponding pairs, z = [.. q_a .. -q_b ..], q = (p, 1).
     Matrix_rr Arr = Matrix_rr::Zero(3 * m, 3 * m);
@@ -172,7 +168,7 @@ private:
     Matrix_r3 Rt(3 * m, 3);
     for(int k = 0; k < m; ++k)
       Rt.template block<3, 3>(3 * k, 0) = motions[k].rotation.transpose();
-    const Eigen::Matrix<double, minus_one(Size), 3, 0, minus_one(MaxSize), 3> T = -G.lazyProduct(Rt); // (m-1) x 3
+    const Eigen::Matrix<double, minus_one(Size), 3> T = -G.lazyProduct(Rt); // (m-1) x 3
     motions[0].translation.setZero();
     for(int k = 1; k < m; ++k)
       motions[k].translation = T.row(k - 1).transpose();

@@ -29,6 +29,11 @@ namespace internal {
 constexpr double min_coordinate_magnitude = 1e-150;
 constexpr double max_coordinate_magnitude = 1e50;
 
+/// Appended to the refusal of a face that is not a triangle.
+constexpr const char* triangulation_hint =
+  " (the poses must be triangle meshes; CGAL::Polygon_mesh_processing::triangulate_faces() triangulates a mesh, "
+  "but it may split a face differently in each pose: split the faces of all poses the same way)";
+
 /// The number of vertices of `tm`, after checking that `vertices(tm)` lists `num_vertices(tm)`
 /// vertices whose indices in `vim` are 0, ..., n - 1, each once: a `CGAL::Surface_mesh` with
 /// removed but not collected elements (whose `num_vertices()` counts the removed ones) is
@@ -92,12 +97,12 @@ void read_face_graph(const TriangleMesh& tm, VertexPointMap vpm, const std::stri
     do
     {
       if(k == 3)
-        throw Invalid_input(name + ": face " + std::to_string(faces_out.size()) + " is not a triangle");
+        throw Invalid_input(name + ": face " + std::to_string(faces_out.size()) + " is not a triangle" + triangulation_hint);
       tri[k++] = static_cast<int>(get(vim, target(h, tm)));
       h = next(h, tm);
     } while(h != first);
     if(k != 3)
-      throw Invalid_input(name + ": face " + std::to_string(faces_out.size()) + " is not a triangle");
+      throw Invalid_input(name + ": face " + std::to_string(faces_out.size()) + " is not a triangle" + triangulation_hint);
     faces_out.push_back(tri);
   }
 }

@@ -17,10 +17,14 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <istream>
 #include <limits>
 #include <new>
@@ -900,6 +904,55 @@ inline void read_pose_file(std::istream& in, std::uintmax_t size, const std::str
     soup = Triangle_soup();
     throw Invalid_input(name + ": not enough memory to read the mesh");
   }
+}
+
+/// Reads the mesh file `path` (OBJ, OFF or PLY by its extension) into `soup`.
+/// \throws Invalid_input naming `path` if it is missing, not a regular file, has another
+///         extension, cannot be read, or as `read_pose_file()`.
+inline void read_pose_file(const std::string& path, Triangle_soup& soup)
+{
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if(!std::filesystem::exists(status))
+    throw Invalid_input(path + ": no such file");
+  if(std::filesystem::is_directory(status))
+    throw Invalid_input(path + ": is a directory, not a mesh file");
+  if(!std::filesystem::is_regular_file(status))
+    throw Invalid_input(path + ": is not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if(!in)
+    throw Invalid_input(path + ": cannot be opened (" + std::strerror(errno) + ")");
+  const std::optional<Pose_file_format> format = pose_file_format(path);
+  if(!format)
+    throw Invalid_input(path + ": unknown mesh file extension (supported: .obj, .off, .ply)");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if(ec)
+    throw Invalid_input(path + ": cannot be read (" + ec.message() + ")");
+  read_pose_file(in, size, path, *format, soup);
+}
+
+/// Checks that `soup` has a face, that every face refers to existing vertices, that every
+/// vertex is used by a face and that every coordinate is finite.
+/// \throws Invalid_input naming `name` and the first problem.
+inline void check_triangle_soup(const Triangle_soup& soup, const std::string& name)
+{
+  if(soup.points.empty() || soup.triangles.empty())
+    throw Invalid_input(name + ": the mesh is empty");
+  std::vector<char> used(soup.points.size(), 0);
+  for(std::size_t f = 0; f < soup.triangles.size(); ++f)
+    for(std::size_t v : soup.triangles[f])
+    {
+      if(v >= soup.points.size())
+        throw Invalid_input(name + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " of " +
+                            std::to_string(soup.points.size()));
+      used[v] = 1;
+    }
+  for(std::size_t v = 0; v < soup.points.size(); ++v)
+    if(!used[v])
+      throw Invalid_input(name + ": vertex " + std::to_string(v) + " is used by no face");
+  for(std::size_t v = 0; v < soup.points.size(); ++v)
+    if(!std::isfinite(soup.points[v][0]) || !std::isfinite(soup.points[v][1]) || !std::isfinite(soup.points[v][2]))
+      throw Invalid_input(name + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
 }
 
 } // namespace internal

@@ -27,8 +27,8 @@ bool solve_three_columns(const Solver& solver, Three_columns b)
 /// The same for Eigen's `SimplicialLDLT`, with one pass over its factor L per triangular
 /// solve for the three columns together. Eigen's own sparse triangular solves go column by
 /// column, reading the factor three times; this interleaves the coordinates of every
-/// unknown instead, about 2.7 x faster on a 42k-vertex mesh Laplacian, where the factor
-/// no longer fits in the cache. The results agree with Eigen's to rounding.
+/// unknown instead, which is faster once the factor no longer fits in the cache (figures in
+/// doc/benchmarks.md). The results agree with Eigen's to rounding.
 template <class MatrixType, int UpLo, class Ordering>
 bool solve_three_columns(const Eigen::SimplicialLDLT<MatrixType, UpLo, Ordering>& solver, Three_columns b)
 {
