@@ -52,8 +52,8 @@ def plot(methods, series, title, unit, scale, path, symmetric=False):
     def y_of(v):
         return TOP + (top - v) / (top - bottom) * plot_h
 
-    out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" '
-           'font-size="12">' % (WIDTH, HEIGHT),
+    out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" viewBox="0 0 %d %d" '
+           'font-family="sans-serif" font-size="12">' % (WIDTH, HEIGHT, WIDTH, HEIGHT),
            '<rect width="100%" height="100%" fill="white"/>',
            '<text x="%d" y="22" font-size="15">%s</text>' % (LEFT, title)]
     for i in range(5):
