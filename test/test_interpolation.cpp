@@ -6,6 +6,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "Mesh_file_checks.h"
 #include "Test_helpers.h"
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/IO/Read_pose.h>
@@ -28,13 +29,9 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 namespace SI = Shape_interpolation;
 namespace SIP = Shape_interpolation::parameters;
@@ -767,41 +764,20 @@ BOOST_AUTO_TEST_CASE(one_point_map_for_several_surface_meshes)
 // read_pose() keeps the file's vertex order, and names the file and the defect of a bad one.
 BOOST_AUTO_TEST_CASE(read_pose_keeps_the_order_and_names_defects)
 {
-  const std::string dir = std::filesystem::temp_directory_path().string() + "/shape_interpolation_read_pose_" +
-                          std::to_string(::getpid());
-  std::filesystem::create_directories(dir);
-  auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream(dir + "/" + name) << text;
-    return dir + "/" + name;
-  };
+  const Mesh_files files("read_pose");
   // Two triangles whose vertices are listed in an order no mesh builder would choose.
-  const std::string good = write("good.off", "OFF\n4 2 0\n0 0 1\n1 0 0\n0 1 0\n1 1 0\n3 1 2 0\n3 1 3 2\n");
+  const std::string good = files.write("good.off", "OFF\n4 2 0\n0 0 1\n1 0 0\n0 1 0\n1 1 0\n3 1 2 0\n3 1 3 2\n");
   Mesh mesh;
   SI::read_pose(good, mesh);
   BOOST_TEST(num_vertices(mesh) == 4u);
   BOOST_TEST(num_faces(mesh) == 2u);
   BOOST_TEST(points_of(mesh)(0, 2) == 1.0);
   BOOST_TEST(points_of(mesh)(3, 0) == 1.0);
-  const std::vector<std::pair<std::string, std::string> > bad = {
-    {write("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), "is not a triangle"},
-    {write("isolated.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n5 5 5\n3 0 1 2\n"), "used by no face"},
-    {write("flipped.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n"), "oriented manifold"},
-    {dir + "/missing.off", "no such file"}};
-  for(const auto& [file, defect] : bad)
-  {
-    try
-    {
-      SI::read_pose(file, mesh);
-      BOOST_ERROR(file << ": no exception");
-    }
-    catch(const SI::Invalid_input& e)
-    {
-      const std::string what = e.what();
-      BOOST_TEST(what.rfind(file, 0) == 0, what);
-      BOOST_TEST(what.find(defect) != std::string::npos, what);
-    }
-  }
-  std::filesystem::remove_all(dir);
+  check_refused(files.write("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), {"is not a triangle"});
+  check_refused(files.write("isolated.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n5 5 5\n3 0 1 2\n"), {"used by no face"});
+  check_refused(files.write("flipped.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n"),
+                {"oriented manifold"});
+  check_refused((files.folder / "missing.off").string(), {"no such file"});
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -8,6 +8,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include "Mesh_file_checks.h"
 #include "Test_helpers.h"
 #include "fuzz/Fuzz_input.h"
 
@@ -28,11 +29,8 @@
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <system_error>
 #include <thread>
 #include <vector>
-
-#include <unistd.h>
 
 namespace SI = Shape_interpolation;
 namespace SIP = Shape_interpolation::parameters;
@@ -209,46 +207,6 @@ BOOST_AUTO_TEST_SUITE(mesh_readers)
 
 namespace {
 
-// A folder of mesh files, removed with it.
-struct Mesh_files
-{
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() /
-                                       ("shape_interpolation_mesh_readers_" + std::to_string(::getpid()));
-
-  Mesh_files() { std::filesystem::create_directories(folder); }
-  ~Mesh_files()
-  {
-    std::error_code ec;
-    std::filesystem::remove_all(folder, ec);
-  }
-
-  std::string write(const std::string& name, const std::string& bytes) const
-  {
-    const std::string path = (folder / name).string();
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
-};
-
-// read_pose(path) throws Invalid_input whose message starts with `path` and holds every
-// one of `defects`.
-void check_refused(const std::string& path, const std::vector<std::string>& defects)
-{
-  Mesh mesh;
-  try
-  {
-    SI::read_pose(path, mesh);
-    BOOST_ERROR(path << ": no exception");
-  }
-  catch(const SI::Invalid_input& e)
-  {
-    const std::string what = e.what();
-    BOOST_TEST(what.rfind(path, 0) == 0, what);
-    for(const std::string& defect : defects)
-      BOOST_TEST(what.find(defect) != std::string::npos, what << " (expected '" << defect << "')");
-  }
-}
-
 // The points and triangles of `path` as the reader of its extension reads them, and
 // read_pose() builds a mesh of as many vertices and faces from it.
 SI::internal::Triangle_soup read_soup(const std::string& path)
@@ -338,18 +296,18 @@ std::string triangle_ply(std::uint32_t face_count, std::uint32_t extra_count)
 // a face of 3e8 vertices, 4e8 vertices in a 24-byte file, PLY lists of 3e8 and 4e9 items.
 BOOST_AUTO_TEST_CASE(announced_counts_are_bounded_by_the_file_size)
 {
-  const Mesh_files files;
-  check_refused(files.write("huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n300000000 0 1 2\n"),
+  const test_helpers::Mesh_files files("mesh_readers");
+  test_helpers::check_refused(files.write("huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n300000000 0 1 2\n"),
                 {"face 0 is not a triangle"});
-  check_refused(files.write("huge_counts.off", "OFF\n400000000 1 0\n0 0 0\n"),
+  test_helpers::check_refused(files.write("huge_counts.off", "OFF\n400000000 1 0\n0 0 0\n"),
                 {"line 2", "400000000 vertices", "bytes"});
-  check_refused(files.write("huge_face_list.ply", triangle_ply(300000000, 0)), {"face 0 is not a triangle"});
-  check_refused(files.write("huge_face_list_4e9.ply", triangle_ply(4000000000u, 0)), {"face 0 is not a triangle"});
-  check_refused(files.write("huge_list.ply", triangle_ply(3, 300000000)),
+  test_helpers::check_refused(files.write("huge_face_list.ply", triangle_ply(300000000, 0)), {"face 0 is not a triangle"});
+  test_helpers::check_refused(files.write("huge_face_list_4e9.ply", triangle_ply(4000000000u, 0)), {"face 0 is not a triangle"});
+  test_helpers::check_refused(files.write("huge_list.ply", triangle_ply(3, 300000000)),
                 {"a list of 300000000 items", "'extra'", "bytes left"});
-  check_refused(files.write("huge_list_4e9.ply", triangle_ply(3, 4000000000u)),
+  test_helpers::check_refused(files.write("huge_list_4e9.ply", triangle_ply(3, 4000000000u)),
                 {"a list of 4000000000 items", "bytes left"});
-  check_refused(files.write("huge_element.ply", "ply\nformat binary_big_endian 1.0\nelement vertex 4000000000\n"
+  test_helpers::check_refused(files.write("huge_element.ply", "ply\nformat binary_big_endian 1.0\nelement vertex 4000000000\n"
                                                 "property double x\nproperty double y\nproperty double z\n"
                                                 "end_header\n"),
                 {"4000000000 elements 'vertex'", "bytes"});
@@ -363,17 +321,17 @@ BOOST_AUTO_TEST_CASE(announced_counts_are_bounded_by_the_file_size)
 // line longer than the readers take.
 BOOST_AUTO_TEST_CASE(binary_bytes_and_long_lines_are_refused_early)
 {
-  const Mesh_files files;
+  const test_helpers::Mesh_files files("mesh_readers");
   for(const char* name : {"zeros.off", "zeros.obj", "zeros.ply"})
   {
     const std::string path = files.write(name, "");
     std::filesystem::resize_file(path, std::uintmax_t(1) << 30);
-    check_refused(path, {std::string(name).find(".ply") != std::string::npos ? "not a PLY file" : "not a text file"});
+    test_helpers::check_refused(path, {std::string(name).find(".ply") != std::string::npos ? "not a PLY file" : "not a text file"});
   }
-  check_refused(files.write("control.obj", "v 0 0 0\nv 1 0\x01 0\n"), {"not a text file", "0x01"});
-  check_refused(files.write("long_line.obj", "v 0 0 0" + std::string(SI::internal::max_text_line + 10, ' ')),
+  test_helpers::check_refused(files.write("control.obj", "v 0 0 0\nv 1 0\x01 0\n"), {"not a text file", "0x01"});
+  test_helpers::check_refused(files.write("long_line.obj", "v 0 0 0" + std::string(SI::internal::max_text_line + 10, ' ')),
                 {"line 1", "longer than"});
-  check_refused(files.write("long_header.ply", "ply\ncomment " + std::string(5000, 'c') + "\n"),
+  test_helpers::check_refused(files.write("long_header.ply", "ply\ncomment " + std::string(5000, 'c') + "\n"),
                 {"line 2", "longer than"});
 }
 
@@ -381,37 +339,37 @@ BOOST_AUTO_TEST_CASE(binary_bytes_and_long_lines_are_refused_early)
 // statements are refused, each with the line.
 BOOST_AUTO_TEST_CASE(strict_obj_and_off)
 {
-  const Mesh_files files;
+  const test_helpers::Mesh_files files("mesh_readers");
   const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
-  check_refused(files.write("real_index.obj", triangle + "f 2 4.5 3\n"), {"line 4", "'4.5'", "vertex reference"});
-  check_refused(files.write("vertex_garbage.obj", "v 0 0 0 junk\n"), {"line 1", "'junk' is not a number"});
-  check_refused(files.write("vertex_numbers.obj", "v 0 0 0 1 2\n"), {"line 1", "not 5 numbers"});
-  check_refused(files.write("number_garbage.obj", "v 0 0 0x\n"), {"line 1", "'0x' is not a number"});
-  check_refused(files.write("face_garbage.obj", triangle + "f 1 2 3 x\n"), {"line 4", "'x'"});
-  check_refused(files.write("face_slashes.obj", triangle + "f 1/ 2 3\n"), {"line 4", "'1/'"});
-  check_refused(files.write("quad.obj", triangle + "v 1 1 0\nf 1 2 4 3\n"), {"face 0 is not a triangle", "line 5"});
-  check_refused(files.write("line.obj", triangle + "l 1 2\n"), {"line 4", "unknown statement 'l'"});
-  check_refused(files.write("index_zero.obj", triangle + "f 0 1 2\n"), {"line 4", "vertex index 0"});
-  check_refused(files.write("before_first.obj", triangle + "f -4 1 2\n"), {"line 4", "vertex index -4"});
-  check_refused(files.write("nan.obj", triangle + "v nan 0 0\nf 1 2 3\nf 2 4 3\n"),
+  test_helpers::check_refused(files.write("real_index.obj", triangle + "f 2 4.5 3\n"), {"line 4", "'4.5'", "vertex reference"});
+  test_helpers::check_refused(files.write("vertex_garbage.obj", "v 0 0 0 junk\n"), {"line 1", "'junk' is not a number"});
+  test_helpers::check_refused(files.write("vertex_numbers.obj", "v 0 0 0 1 2\n"), {"line 1", "not 5 numbers"});
+  test_helpers::check_refused(files.write("number_garbage.obj", "v 0 0 0x\n"), {"line 1", "'0x' is not a number"});
+  test_helpers::check_refused(files.write("face_garbage.obj", triangle + "f 1 2 3 x\n"), {"line 4", "'x'"});
+  test_helpers::check_refused(files.write("face_slashes.obj", triangle + "f 1/ 2 3\n"), {"line 4", "'1/'"});
+  test_helpers::check_refused(files.write("quad.obj", triangle + "v 1 1 0\nf 1 2 4 3\n"), {"face 0 is not a triangle", "line 5"});
+  test_helpers::check_refused(files.write("line.obj", triangle + "l 1 2\n"), {"line 4", "unknown statement 'l'"});
+  test_helpers::check_refused(files.write("index_zero.obj", triangle + "f 0 1 2\n"), {"line 4", "vertex index 0"});
+  test_helpers::check_refused(files.write("before_first.obj", triangle + "f -4 1 2\n"), {"line 4", "vertex index -4"});
+  test_helpers::check_refused(files.write("nan.obj", triangle + "v nan 0 0\nf 1 2 3\nf 2 4 3\n"),
                 {"vertex 3 has a non-finite coordinate"});
-  check_refused(files.write("overflow.obj", "v 0 0 1e400\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+  test_helpers::check_refused(files.write("overflow.obj", "v 0 0 1e400\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
                 {"vertex 0 has a non-finite coordinate"});
   const std::string off = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
-  check_refused(files.write("vertex_garbage.off", "OFF\n3 1 0\n0 0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+  test_helpers::check_refused(files.write("vertex_garbage.off", "OFF\n3 1 0\n0 0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
                 {"line 3", "3 numbers, not 4"});
-  check_refused(files.write("face_garbage.off", off + "3 0 1 2 junk\n"), {"line 6", "'junk' is not a number"});
-  check_refused(files.write("real_index.off", off + "3 0 1.5 2\n"), {"line 6", "'1.5' is not a vertex index"});
-  check_refused(files.write("trailing.off", off + "3 0 1 2\n3 0 1 2\n"), {"line 7", "after the last face"});
-  check_refused(files.write("binary.off", "OFF BINARY\n"), {"binary OFF is not supported"});
-  check_refused(files.write("mesh.stl", "solid\n"), {"unknown mesh file extension", ".obj, .off, .ply"});
+  test_helpers::check_refused(files.write("face_garbage.off", off + "3 0 1 2 junk\n"), {"line 6", "'junk' is not a number"});
+  test_helpers::check_refused(files.write("real_index.off", off + "3 0 1.5 2\n"), {"line 6", "'1.5' is not a vertex index"});
+  test_helpers::check_refused(files.write("trailing.off", off + "3 0 1 2\n3 0 1 2\n"), {"line 7", "after the last face"});
+  test_helpers::check_refused(files.write("binary.off", "OFF BINARY\n"), {"binary OFF is not supported"});
+  test_helpers::check_refused(files.write("mesh.stl", "solid\n"), {"unknown mesh file extension", ".obj, .off, .ply"});
 }
 
 // OBJ vertex references of every form, negative (relative) ones, the statements the
 // reader skips, CRLF line ends and an upper-case extension.
 BOOST_AUTO_TEST_CASE(obj_references_and_skipped_statements)
 {
-  const Mesh_files files;
+  const test_helpers::Mesh_files files("mesh_readers");
   check_strip(read_soup(files.write("strip.OBJ", "# a strip\r\nmtllib strip.mtl\r\no strip\r\n"
                                                  "v 0 0 0 1\r\nv 1 0 0\r\nv 0 1 0\r\nv 1 1 0.5\r\n"
                                                  "vt 0 0\r\nvn 0 0 1\r\nvp 0.5\r\ng top\r\ns 1\r\nusemtl red\r\n"
@@ -427,7 +385,7 @@ BOOST_AUTO_TEST_CASE(obj_references_and_skipped_statements)
 // PLY: ASCII and binary of both byte orders, with properties and elements to skip.
 BOOST_AUTO_TEST_CASE(ply_encodings_and_extra_properties)
 {
-  const Mesh_files files;
+  const test_helpers::Mesh_files files("mesh_readers");
   std::string ascii = strip_ply_header("ascii");
   for(const std::array<double, 3>& p : strip_points)
     ascii += std::to_string(p[0]) + " 7 " + std::to_string(p[1]) + " -2 " + std::to_string(p[2]) + "\n";
@@ -436,13 +394,13 @@ BOOST_AUTO_TEST_CASE(ply_encodings_and_extra_properties)
   const std::string little_endian = strip_binary_ply(false);
   check_strip(read_soup(files.write("little_endian.ply", little_endian)), "little_endian.ply");
   check_strip(read_soup(files.write("big_endian.ply", strip_binary_ply(true))), "big_endian.ply");
-  check_refused(files.write("truncated.ply", little_endian.substr(0, little_endian.size() - 11)),
+  test_helpers::check_refused(files.write("truncated.ply", little_endian.substr(0, little_endian.size() - 11)),
                 {"the file ends in element 'face' 1 of 2"});
-  check_refused(files.write("truncated_list.ply", little_endian.substr(0, little_endian.size() - 20)),
+  test_helpers::check_refused(files.write("truncated_list.ply", little_endian.substr(0, little_endian.size() - 20)),
                 {"a list of 3 items in element 'face' 1, more than the 3 bytes left hold"});
-  check_refused(files.write("trailing.ply", strip_binary_ply(true) + "x"), {"1 bytes after the last element"});
-  check_refused(files.write("ascii_garbage.ply", ascii + "junk\n"), {"content after the last element"});
-  check_refused(files.write("no_faces.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+  test_helpers::check_refused(files.write("trailing.ply", strip_binary_ply(true) + "x"), {"1 bytes after the last element"});
+  test_helpers::check_refused(files.write("ascii_garbage.ply", ascii + "junk\n"), {"content after the last element"});
+  test_helpers::check_refused(files.write("no_faces.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
                                             "property float y\nend_header\n0 0\n"),
                 {"no x, y and z"});
 }

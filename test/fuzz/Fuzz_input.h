@@ -41,7 +41,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <exception>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -239,6 +241,28 @@ inline Reader_outcome run_reader(const std::uint8_t* data, std::size_t size)
   {
     return Reader_outcome::Invalid_input;
   }
+}
+
+/// Runs `run()` for one input of the harness `harness` and traps (a finding) on any
+/// exception it lets through, naming it on stderr.
+template <class Run>
+int guarded_fuzz_input(const char* harness, Run run)
+{
+  try
+  {
+    run();
+  }
+  catch(const std::exception& e)
+  {
+    std::fprintf(stderr, "%s: unexpected exception: %s\n", harness, e.what());
+    __builtin_trap();
+  }
+  catch(...)
+  {
+    std::fprintf(stderr, "%s: unexpected exception of a non-standard type\n", harness);
+    __builtin_trap();
+  }
+  return 0;
 }
 
 } // namespace fuzz

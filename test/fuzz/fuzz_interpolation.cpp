@@ -11,7 +11,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <exception>
 
 // UBSan reports abort.
 extern "C" const char* __ubsan_default_options()
@@ -22,24 +21,12 @@ extern "C" const char* __ubsan_default_options()
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   namespace SF = Shape_interpolation::fuzz;
-  try
-  {
+  return SF::guarded_fuzz_input("fuzz_interpolation", [&] {
     const SF::Outcome outcome = SF::run(data, size);
     if(outcome == SF::Outcome::Bad_result)
     {
       std::fprintf(stderr, "fuzz_interpolation: %s\n", SF::outcome_name(outcome));
       __builtin_trap();
     }
-  }
-  catch(const std::exception& e)
-  {
-    std::fprintf(stderr, "fuzz_interpolation: unexpected exception: %s\n", e.what());
-    __builtin_trap();
-  }
-  catch(...)
-  {
-    std::fprintf(stderr, "fuzz_interpolation: unexpected exception of a non-standard type\n");
-    __builtin_trap();
-  }
-  return 0;
+  });
 }

@@ -10,8 +10,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <exception>
 
 // UBSan reports abort.
 extern "C" const char* __ubsan_default_options()
@@ -21,19 +19,6 @@ extern "C" const char* __ubsan_default_options()
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  try
-  {
-    Shape_interpolation::fuzz::run_reader(data, size);
-  }
-  catch(const std::exception& e)
-  {
-    std::fprintf(stderr, "fuzz_readers: unexpected exception: %s\n", e.what());
-    __builtin_trap();
-  }
-  catch(...)
-  {
-    std::fprintf(stderr, "fuzz_readers: unexpected exception of a non-standard type\n");
-    __builtin_trap();
-  }
-  return 0;
+  return Shape_interpolation::fuzz::guarded_fuzz_input("fuzz_readers",
+                                                       [&] { Shape_interpolation::fuzz::run_reader(data, size); });
 }
