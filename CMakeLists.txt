@@ -39,6 +39,24 @@ target_include_directories(Shape_interpolation INTERFACE
 target_compile_features(Shape_interpolation INTERFACE cxx_std_17)
 target_link_libraries(Shape_interpolation INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 
+# The compiled library, optional: programs that link Shape_interpolation::Compiled instead
+# compile in a fraction of the time, because the non-template functions and the pipeline
+# of the default policies are compiled once, here (include/Shape_interpolation/internal/
+# Compiled_definitions.h). The library and its users must agree on Eigen's vectorization
+# flags (-march): the layout of fixed-size Eigen members depends on them.
+option(SHAPE_INTERPOLATION_BUILD_COMPILED_LIBRARY "Build the library Shape_interpolation::Compiled" ON)
+if(SHAPE_INTERPOLATION_BUILD_COMPILED_LIBRARY)
+  add_library(Shape_interpolation_compiled STATIC src/Shape_interpolation.cpp)
+  add_library(Shape_interpolation::Compiled ALIAS Shape_interpolation_compiled)
+  set_target_properties(Shape_interpolation_compiled PROPERTIES EXPORT_NAME Compiled
+                        OUTPUT_NAME shape_interpolation POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(Shape_interpolation_compiled PUBLIC Shape_interpolation)
+  target_compile_definitions(Shape_interpolation_compiled INTERFACE SHAPE_INTERPOLATION_COMPILED_LIBRARY)
+  set(shape_interpolation_library Shape_interpolation::Compiled) # what our programs link
+else()
+  set(shape_interpolation_library Shape_interpolation::Shape_interpolation)
+endif()
+
 # CHOLMOD (SuiteSparse), optional: Cholmod_solver_traits.h in the tests and benchmarks.
 option(SHAPE_INTERPOLATION_WITH_CHOLMOD "Test and benchmark CHOLMOD as a solver when SuiteSparse is found" ON)
 if(SHAPE_INTERPOLATION_WITH_CHOLMOD)
@@ -84,8 +102,8 @@ if(SHAPE_INTERPOLATION_WITH_TINYGLTF)
 endif()
 
 # Warnings for our own targets, and the sanitizers when SHAPE_INTERPOLATION_SANITIZE or
-# SHAPE_INTERPOLATION_SANITIZE_THREAD is on.
-function(shape_interpolation_warnings target)
+# SHAPE_INTERPOLATION_SANITIZE_THREAD is on; our programs also link CHOLMOD and TBB when found.
+function(shape_interpolation_compile_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
   if(SHAPE_INTERPOLATION_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
@@ -94,11 +112,17 @@ function(shape_interpolation_warnings target)
   endif()
   if(SHAPE_INTERPOLATION_SANITIZE_THREAD)
     # GCC 12 reports a spurious -Wfree-nonheap-object on a plain std::vector copy
-    # (Metrics.h, quantile()) in TSan-instrumented code only.
+    # (quantile(), internal/Metrics_impl.h) in TSan-instrumented code only.
     target_compile_options(${target} PRIVATE -fsanitize=thread -fno-omit-frame-pointer
                                              $<$<CXX_COMPILER_ID:GNU>:-Wno-free-nonheap-object>)
     target_link_options(${target} PRIVATE -fsanitize=thread)
   endif()
+endfunction()
+if(TARGET Shape_interpolation_compiled)
+  shape_interpolation_compile_options(Shape_interpolation_compiled)
+endif()
+function(shape_interpolation_warnings target)
+  shape_interpolation_compile_options(${target})
   if(TARGET shape_interpolation_cholmod)
     target_link_libraries(${target} PRIVATE shape_interpolation_cholmod)
   endif()
@@ -114,6 +138,9 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/Shape_interpolation DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS Shape_interpolation EXPORT Shape_interpolationTargets)
+if(TARGET Shape_interpolation_compiled)
+  install(TARGETS Shape_interpolation_compiled EXPORT Shape_interpolationTargets)
+endif()
 install(EXPORT Shape_interpolationTargets NAMESPACE Shape_interpolation::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Shape_interpolation)
 export(EXPORT Shape_interpolationTargets NAMESPACE Shape_interpolation::

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 add_executable(shape_interpolate shape_interpolate.cpp)
-target_link_libraries(shape_interpolate PRIVATE Shape_interpolation::Shape_interpolation)
+target_link_libraries(shape_interpolate PRIVATE ${shape_interpolation_library})
 shape_interpolation_warnings(shape_interpolate)
 if(TARGET shape_interpolation_tinygltf)
   target_link_libraries(shape_interpolate PRIVATE shape_interpolation_tinygltf) # --glb, demo's helix.glb
@@ -9,7 +9,7 @@ set_target_properties(shape_interpolate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CM
 install(TARGETS shape_interpolate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(custom_registration custom_registration.cpp)
-target_link_libraries(custom_registration PRIVATE Shape_interpolation::Shape_interpolation)
+target_link_libraries(custom_registration PRIVATE ${shape_interpolation_library})
 shape_interpolation_warnings(custom_registration)
 
 # render_filmstrip: offscreen pictures of meshes (OSMesa) tiled into one PNG (stb_image_write).
@@ -21,7 +21,7 @@ endif()
 if(TARGET PkgConfig::OSMESA AND TARGET PkgConfig::STB)
   message(STATUS "render_filmstrip: OSMesa and stb found")
   add_executable(render_filmstrip render_filmstrip.cpp)
-  target_link_libraries(render_filmstrip PRIVATE Shape_interpolation::Shape_interpolation PkgConfig::OSMESA
+  target_link_libraries(render_filmstrip PRIVATE ${shape_interpolation_library} PkgConfig::OSMESA
                                                  PkgConfig::STB)
   shape_interpolation_warnings(render_filmstrip)
   set_target_properties(render_filmstrip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -33,19 +33,25 @@ endif()
 # The shape space of k poses (control polygon) and constrained interpolation (edge scales).
 foreach(example shape_space constrained_scaling)
   add_executable(${example} ${example}.cpp)
-  target_link_libraries(${example} PRIVATE Shape_interpolation::Shape_interpolation)
+  target_link_libraries(${example} PRIVATE ${shape_interpolation_library})
   shape_interpolation_warnings(${example})
 endforeach()
 
-# minimal: the README's first example (read two poses, write the frame halfway).
+# minimal: the README's first example (read two poses, write the frame halfway), built
+# header-only, and as minimal_compiled with the compiled library.
 add_executable(minimal minimal.cpp)
 target_link_libraries(minimal PRIVATE Shape_interpolation::Shape_interpolation)
 shape_interpolation_warnings(minimal)
+if(TARGET Shape_interpolation_compiled)
+  add_executable(minimal_compiled minimal.cpp)
+  target_link_libraries(minimal_compiled PRIVATE Shape_interpolation::Compiled)
+  shape_interpolation_warnings(minimal_compiled)
+endif()
 
 # animation: the tutorial's coherent path over t in [0, 1] (numbered OBJ files, and an
 # animated .glb with TinyGLTF) and its extrapolation beyond the poses.
 add_executable(animation animation.cpp)
-target_link_libraries(animation PRIVATE Shape_interpolation::Shape_interpolation)
+target_link_libraries(animation PRIVATE ${shape_interpolation_library})
 shape_interpolation_warnings(animation)
 if(TARGET shape_interpolation_tinygltf)
   target_link_libraries(animation PRIVATE shape_interpolation_tinygltf) # animation.glb

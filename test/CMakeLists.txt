@@ -255,6 +255,17 @@ if(TARGET animation)
   endforeach()
 endif()
 
+# The compiled library: it includes every header with definitions to compile, and its
+# frames are the header-only ones.
+add_test(NAME compiled_library_sources
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_compiled_library_sources.cmake)
+if(TARGET minimal_compiled AND TARGET shape_interpolate)
+  add_test(NAME compiled_library_frames
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:shape_interpolate> -DHEADER_ONLY=$<TARGET_FILE:minimal>
+                   -DCOMPILED=$<TARGET_FILE:minimal_compiled> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/compiled_mode
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_compiled_mode.cmake)
+endif()
+
 # The README shows examples/minimal.cpp verbatim.
 add_test(NAME readme_minimal_example
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
@@ -293,6 +304,7 @@ add_test(NAME install_and_find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
                  -DVERSION=${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+                 -DCOMPILED=$<TARGET_EXISTS:Shape_interpolation_compiled>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 
 # The benchmark poses data/*.tar.xz unpack (bash, xz, tar) and match data/SHA256SUMS.

@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 # A user's project finds the library with find_package(Shape_interpolation 0.2 REQUIRED) in
 # two ways, and is built and run each time: installed into a fresh prefix (cmake --install),
-# and in the build tree (-DShape_interpolation_DIR=BUILD_DIR). A request for another 0.y
-# version is refused (releases of different 0.y versions are not compatible).
-#   -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DVERSION=major.minor
+# and in the build tree (-DShape_interpolation_DIR=BUILD_DIR), header-only, and with
+# COMPILED=ON also linked with Shape_interpolation::Compiled from the prefix. A request for
+# another 0.y version is refused (releases of different 0.y versions are not compatible).
+#   -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DVERSION=major.minor [-DCOMPILED=ON]
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
                 RESULT_VARIABLE status OUTPUT_QUIET)
@@ -33,6 +34,9 @@ endfunction()
 
 consumer(from_prefix -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
 consumer(from_build_tree -DShape_interpolation_DIR=${BUILD_DIR})
+if(COMPILED)
+  consumer(from_prefix_compiled -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCONSUMER_TARGET=Compiled)
+endif()
 
 # Another minor version is not compatible.
 string(REGEX MATCH "^([0-9]+)\\.([0-9]+)$" _ "${VERSION}")

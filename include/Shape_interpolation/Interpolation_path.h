@@ -18,6 +18,7 @@
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/internal/Compiled_definitions.h>
 #include <Shape_interpolation/internal/Power_of_two_scaling.h>
 #include <Shape_interpolation/internal/Stopwatch.h>
 
@@ -53,52 +54,16 @@ public:
   /// and t = 1 gives `b`; outside [0, 1] the segment extrapolates.
   /// \throws Invalid_input if `a` and `b` differ in size or hold fewer than 2 weights, a
   ///         weight or bound is not finite, or `t_begin >= t_end`.
-  static Weight_path segment(std::vector<double> a, std::vector<double> b, double t_begin = 0, double t_end = 1)
-  {
-    if(a.size() != b.size() || a.size() < 2)
-      throw Invalid_input("a weight segment needs two weight vectors of the same size (at least 2), got " +
-                          std::to_string(a.size()) + " and " + std::to_string(b.size()));
-    for(std::size_t i = 0; i < a.size(); ++i)
-      if(!std::isfinite(a[i]) || !std::isfinite(b[i]))
-        throw Invalid_input("a weight of the segment is not finite");
-    check_interval(t_begin, t_end);
-    Weight_path p;
-    p.m_begin = t_begin;
-    p.m_end = t_end;
-    p.m_weights = [a, b](double t) {
-      std::vector<double> w(a.size());
-      for(std::size_t i = 0; i < a.size(); ++i)
-        w[i] = (1 - t) * a[i] + t * b[i];
-      return w;
-    };
-    for(double t : {0., 1.})
-      if(t >= t_begin && t <= t_end && is_pose(t == 0 ? a : b))
-        p.m_pose_parameters.push_back(t);
-    return p;
-  }
+  static Weight_path segment(std::vector<double> a, std::vector<double> b, double t_begin = 0, double t_end = 1);
 
   /// The segment from pose 1 to pose 2 of two poses over t in [`t_begin`, `t_end`]:
   /// weights (1 - t, t).
   /// \throws Invalid_input as `segment()`.
-  static Weight_path two_poses(double t_begin = 0, double t_end = 1)
-  {
-    return segment({1., 0.}, {0., 1.}, t_begin, t_end);
-  }
+  static Weight_path two_poses(double t_begin = 0, double t_end = 1);
 
   /// The key-frame path `keys` over its times [`first_time()`, `last_time()`].
   /// \throws Invalid_input if the path has a single key (its interval is empty).
-  static Weight_path key_frames(const Key_frame_path& keys)
-  {
-    check_interval(keys.first_time(), keys.last_time());
-    Weight_path p;
-    p.m_begin = keys.first_time();
-    p.m_end = keys.last_time();
-    p.m_weights = [keys](double t) { return keys.weights_at(t); };
-    for(const Key_frame& k : keys.keys())
-      if(is_pose(k.weights))
-        p.m_pose_parameters.push_back(k.time);
-    return p;
-  }
+  static Weight_path key_frames(const Key_frame_path& keys);
 
   /// The polyline through `points` in the plane of `polygon`, with parameter s in
   /// [0, points.size() - 1]: s = i is points[i], and s between i and i + 1 the point
@@ -139,35 +104,7 @@ public:
   /// frames' weights becomes one path through them.
   /// \throws Invalid_input for fewer than 2 weight vectors, vectors of different sizes or
   ///         fewer than 2 weights, or a weight that is not finite.
-  static Weight_path through(const std::vector<std::vector<double> >& weights)
-  {
-    if(weights.size() < 2)
-      throw Invalid_input("a path through weight vectors needs at least 2 of them, got " +
-                          std::to_string(weights.size()));
-    for(const std::vector<double>& w : weights)
-    {
-      if(w.size() != weights.front().size() || w.size() < 2)
-        throw Invalid_input("a path through weight vectors needs vectors of one size (at least 2)");
-      for(double x : w)
-        if(!std::isfinite(x))
-          throw Invalid_input("a weight of the path is not finite");
-    }
-    Weight_path p;
-    p.m_begin = 0;
-    p.m_end = static_cast<double>(weights.size() - 1);
-    p.m_weights = [weights](double s) {
-      const std::size_t i = (std::min)(static_cast<std::size_t>(s), weights.size() - 2);
-      const double u = s - static_cast<double>(i);
-      std::vector<double> w(weights[i].size());
-      for(std::size_t k = 0; k < w.size(); ++k)
-        w[k] = u == 1 ? weights[i + 1][k] : (1 - u) * weights[i][k] + u * weights[i + 1][k];
-      return w;
-    };
-    for(std::size_t i = 0; i < weights.size(); ++i)
-      if(is_pose(weights[i]))
-        p.m_pose_parameters.push_back(static_cast<double>(i));
-    return p;
-  }
+  static Weight_path through(const std::vector<std::vector<double> >& weights);
 
   /// The first parameter of the path.
   double begin() const { return m_begin; }
@@ -179,27 +116,12 @@ public:
   const std::vector<double>& pose_parameters() const { return m_pose_parameters; }
 
   /// Whether `w` is the weight vector of a pose: one weight 1, the others 0 (exactly).
-  static bool is_pose(const std::vector<double>& w)
-  {
-    std::size_t ones = 0;
-    for(double x : w)
-    {
-      if(x == 1)
-        ++ones;
-      else if(x != 0)
-        return false;
-    }
-    return ones == 1;
-  }
+  static bool is_pose(const std::vector<double>& w);
 
 private:
   Weight_path() = default;
 
-  static void check_interval(double begin, double end)
-  {
-    if(!std::isfinite(begin) || !std::isfinite(end) || !(begin < end))
-      throw Invalid_input("a path needs finite parameters with begin < end");
-  }
+  static void check_interval(double begin, double end);
 
   double m_begin = 0, m_end = 1;
   std::function<std::vector<double>(double)> m_weights;
@@ -871,5 +793,9 @@ private:
 };
 
 } // namespace Shape_interpolation
+
+#if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
+#include <Shape_interpolation/internal/Interpolation_path_impl.h>
+#endif
 
 #endif // SHAPE_INTERPOLATION_INTERPOLATION_PATH_H

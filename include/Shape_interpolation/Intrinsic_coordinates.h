@@ -10,14 +10,13 @@
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Pipeline_types.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/internal/Compiled_definitions.h>
 #include <Shape_interpolation/internal/Power_of_two_scaling.h>
 
 #include <Eigen/Dense>
 
-#include <algorithm>
 #include <array>
 #include <cmath>
-#include <string>
 #include <vector>
 
 namespace Shape_interpolation {
@@ -27,17 +26,8 @@ namespace Shape_interpolation {
 /// triangle (i, j, k1) holds the halfedge i->j and the triangle (j, i, k2) the halfedge j->i.
 /// It is 0 for a flat wedge and positive where the wedge folds towards the normal of
 /// the first triangle's opposite side (the convention of `shapeeval.py`).
-inline double signed_dihedral_angle(const Eigen::Vector3d& i, const Eigen::Vector3d& j,
-                                    const Eigen::Vector3d& k1, const Eigen::Vector3d& k2)
-{
-  const Eigen::Vector3d e = j - i;
-  const Eigen::Vector3d n1 = e.cross(k1 - i);
-  const Eigen::Vector3d n2 = (k2 - i).cross(e);
-  const double len = e.norm();
-  if(!(len > 0))
-    return 0;
-  return std::atan2(n1.cross(n2).dot(e) / len, n1.dot(n2));
-}
+double signed_dihedral_angle(const Eigen::Vector3d& i, const Eigen::Vector3d& j,
+                             const Eigen::Vector3d& k1, const Eigen::Vector3d& k2);
 
 /// \ingroup PkgShapeInterpolationRef
 /// Wraps an angle difference into (-pi, pi].
@@ -98,36 +88,7 @@ public:
   /// \throws Invalid_input if an edge has zero length in every pose (no relative length
   ///         error, and no target length, can be defined for it).
   Intrinsic_coordinates(const Triangle_connectivity& connectivity,
-                        const std::vector<Point_matrix>& poses)
-  {
-    const std::size_t ne = connectivity.number_of_edges();
-    const std::size_t ni = connectivity.interior_edges().size();
-    m_lengths.assign(poses.size(), std::vector<double>(ne));
-    m_angles.assign(poses.size(), std::vector<double>(ni));
-    for(std::size_t p = 0; p < poses.size(); ++p)
-    {
-      m_lengths[p] = edge_lengths(connectivity, poses[p]);
-      m_angles[p] = dihedral_angles(connectivity, poses[p]);
-      if(p > 0)
-        for(std::size_t a = 0; a < ni; ++a)
-          m_angles[p][a] = m_angles[0][a] + wrap_angle(m_angles[p][a] - m_angles[0][a]);
-    }
-    m_angle_range.assign(ni, {-M_PI, M_PI});
-    for(std::size_t p = 0; p < poses.size(); ++p)
-      for(std::size_t a = 0; a < ni; ++a)
-        m_angle_range[a] = {(std::min)(m_angle_range[a][0], m_angles[p][a]),
-                            (std::max)(m_angle_range[a][1], m_angles[p][a])};
-    for(std::size_t e = 0; e < ne; ++e)
-    {
-      bool positive = false;
-      for(std::size_t p = 0; p < poses.size() && !positive; ++p)
-        positive = m_lengths[p][e] > 0;
-      if(!positive && !poses.empty())
-        throw Invalid_input("edge (" + std::to_string(connectivity.edge(static_cast<int>(e))[0]) + ", " +
-                            std::to_string(connectivity.edge(static_cast<int>(e))[1]) +
-                            ") has zero length in every pose");
-    }
-  }
+                        const std::vector<Point_matrix>& poses);
 
   /// Number of poses.
   std::size_t number_of_poses() const { return m_lengths.size(); }
@@ -140,69 +101,20 @@ public:
   /// checks that they sum to 1), with the extrapolation repairs of the class description:
   /// a blended length below `length_floor` times the edge's largest pose length is raised
   /// to it, and a blended angle beyond +-pi and beyond every pose's angle is clamped to +-pi.
-  void blend(const std::vector<double>& weights, Intrinsic_targets& out) const
-  {
-    const std::size_t ne = m_lengths.empty() ? 0 : m_lengths[0].size();
-    const std::size_t ni = m_angles.empty() ? 0 : m_angles[0].size();
-    out.edge_lengths.assign(ne, 0.);
-    out.dihedral_angles.assign(ni, 0.);
-    for(std::size_t p = 0; p < m_lengths.size(); ++p)
-    {
-      const double w = weights[p];
-      for(std::size_t e = 0; e < ne; ++e)
-        out.edge_lengths[e] += w * m_lengths[p][e];
-      for(std::size_t a = 0; a < ni; ++a)
-        out.dihedral_angles[a] += w * m_angles[p][a];
-    }
-    for(std::size_t e = 0; e < ne; ++e)
-    {
-      double largest = 0;
-      for(std::size_t p = 0; p < m_lengths.size(); ++p)
-        largest = (std::max)(largest, m_lengths[p][e]);
-      const double floor = length_floor * largest;
-      if(!(out.edge_lengths[e] >= floor))
-        out.edge_lengths[e] = floor;
-    }
-    for(std::size_t a = 0; a < ni; ++a)
-      out.dihedral_angles[a] = std::clamp(out.dihedral_angles[a], m_angle_range[a][0], m_angle_range[a][1]);
-  }
+  void blend(const std::vector<double>& weights, Intrinsic_targets& out) const;
 
   /// Edge lengths of positions `x`.
   static std::vector<double> edge_lengths(const Triangle_connectivity& c,
-                                          const Point_matrix& x)
-  {
-    std::vector<double> l(c.number_of_edges());
-    for(std::size_t e = 0; e < l.size(); ++e)
-      l[e] = (x.row(c.edge(static_cast<int>(e))[0]) - x.row(c.edge(static_cast<int>(e))[1])).norm();
-    return l;
-  }
+                                          const Point_matrix& x);
 
   /// Signed dihedral angles of positions `x` at the interior edges, in (-pi, pi].
   static std::vector<double> dihedral_angles(const Triangle_connectivity& c,
-                                             const Point_matrix& x)
-  {
-    std::vector<double> a(c.interior_edges().size());
-    for(std::size_t k = 0; k < a.size(); ++k)
-    {
-      const Interior_edge& ie = c.interior_edges()[k];
-      a[k] = signed_dihedral_angle(x.row(ie.i).transpose(), x.row(ie.j).transpose(),
-                                   x.row(ie.k1).transpose(), x.row(ie.k2).transpose());
-    }
-    return a;
-  }
+                                             const Point_matrix& x);
 
   /// Repairs the three side lengths of one triangle so that they satisfy the strict
   /// triangle inequality: a side longer than (1 - 1e-6) times the sum of the two others is
   /// shortened to that value. Lengths that already form a triangle are returned unchanged.
-  static std::array<double, 3> repaired_triangle(std::array<double, 3> l)
-  {
-    const double slack = 1 - 1e-6;
-    const int longest = static_cast<int>(std::max_element(l.begin(), l.end()) - l.begin());
-    const double others = l[(longest + 1) % 3] + l[(longest + 2) % 3];
-    if(l[longest] > slack * others)
-      l[longest] = slack * others;
-    return l;
-  }
+  static std::array<double, 3> repaired_triangle(std::array<double, 3> l);
 
 private:
   std::vector<std::vector<double> > m_lengths;
@@ -217,25 +129,13 @@ constexpr double dihedral_energy_weight = 0.25;
 namespace internal {
 
 /// The squared residual of edge `e` in `intrinsic_energy()`: ((l_e - l*_e) / l*_e)^2.
-inline double squared_edge_residual(const Triangle_connectivity& c, const Intrinsic_targets& targets,
-                                    const Point_matrix& x, std::size_t e)
-{
-  const std::array<int, 2>& ij = c.edge(static_cast<int>(e));
-  const double r = ((x.row(ij[0]) - x.row(ij[1])).norm() - targets.edge_lengths[e]) / targets.edge_lengths[e];
-  return r * r;
-}
+double squared_edge_residual(const Triangle_connectivity& c, const Intrinsic_targets& targets,
+                             const Point_matrix& x, std::size_t e);
 
 /// The weighted squared residual of interior edge `k` in `intrinsic_energy()`:
 /// 0.25 wrap(theta_k - theta*_k)^2.
-inline double squared_hinge_residual(const Triangle_connectivity& c, const Intrinsic_targets& targets,
-                                     const Point_matrix& x, std::size_t k)
-{
-  const Interior_edge& ie = c.interior_edges()[k];
-  const double d = wrap_angle(signed_dihedral_angle(x.row(ie.i).transpose(), x.row(ie.j).transpose(),
-                                                    x.row(ie.k1).transpose(), x.row(ie.k2).transpose()) -
-                              targets.dihedral_angles[k]);
-  return dihedral_energy_weight * d * d;
-}
+double squared_hinge_residual(const Triangle_connectivity& c, const Intrinsic_targets& targets,
+                              const Point_matrix& x, std::size_t k);
 
 } // namespace internal
 
@@ -245,40 +145,19 @@ inline double squared_hinge_residual(const Triangle_connectivity& c, const Intri
 /// with l* and theta* the target lengths and angles. Its minimum over x is the best any
 /// interpolation of these targets can reach. E does not depend on the scale: positions of
 /// tiny or huge magnitude are evaluated scaled, with their target lengths, by a power of two.
-inline double intrinsic_energy(const Triangle_connectivity& c, const Intrinsic_targets& targets,
-                               const Point_matrix& x)
-{
-  if(c.number_of_edges() == 0)
-    return 0;
-  const int exponent = internal::magnitude_exponent(x);
-  if(!internal::is_moderate_exponent(exponent))
-  {
-    Intrinsic_targets scaled = targets;
-    scaled.edge_lengths = internal::scaled_by_power_of_two(std::move(scaled.edge_lengths), -exponent);
-    return intrinsic_energy(c, scaled, internal::scaled_by_power_of_two(x, -exponent));
-  }
-  double sum = 0;
-  for(std::size_t e = 0; e < c.number_of_edges(); ++e)
-    sum += internal::squared_edge_residual(c, targets, x, e);
-  for(std::size_t k = 0; k < c.interior_edges().size(); ++k)
-    sum += internal::squared_hinge_residual(c, targets, x, k);
-  return sum / static_cast<double>(c.number_of_edges());
-}
+double intrinsic_energy(const Triangle_connectivity& c, const Intrinsic_targets& targets,
+                        const Point_matrix& x);
 
 /// \ingroup PkgShapeInterpolationRef
 /// Checks interpolation weights: one per pose, finite, of magnitude at most 1e7 (the
 /// supported range), summing to 1 within 1e-9.
 /// \throws Invalid_input otherwise.
-inline void check_weights(const std::vector<double>& weights, std::size_t number_of_poses)
-{
-  if(weights.size() != number_of_poses)
-    throw Invalid_input("got " + std::to_string(weights.size()) + " weights for " +
-                        std::to_string(number_of_poses) + " poses");
-  const std::string problem = internal::weights_problem(weights);
-  if(!problem.empty())
-    throw Invalid_input(problem);
-}
+void check_weights(const std::vector<double>& weights, std::size_t number_of_poses);
 
 } // namespace Shape_interpolation
+
+#if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
+#include <Shape_interpolation/internal/Intrinsic_coordinates_impl.h>
+#endif
 
 #endif // SHAPE_INTERPOLATION_INTRINSIC_COORDINATES_H

@@ -10,17 +10,11 @@
 
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Pipeline_types.h>
+#include <Shape_interpolation/internal/Compiled_definitions.h>
 
-#include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <cstddef>
-#include <fstream>
 #include <istream>
-#include <sstream>
 #include <string>
-#include <system_error>
-#include <utility>
 #include <vector>
 
 namespace Shape_interpolation {
@@ -55,29 +49,11 @@ struct Key_frame
 namespace internal {
 
 // `x` with all the digits needed to read it back.
-inline std::string key_number(double x)
-{
-  std::ostringstream s;
-  s.precision(17);
-  s << x;
-  return s.str();
-}
+std::string key_number(double x);
 
 // What is wrong with `key` (empty if nothing): `k` the expected number of weights,
 // `previous_time` the time of the key before (null for the first key).
-inline std::string key_problem(const Key_frame& key, std::size_t k, const double* previous_time)
-{
-  if(!std::isfinite(key.time))
-    return "the time is not finite";
-  if(previous_time && !(key.time > *previous_time))
-    return "time " + key_number(key.time) + " is not after the previous key's time " + key_number(*previous_time) +
-           " (times must increase strictly)";
-  if(key.weights.size() < 2)
-    return "a key needs at least 2 weights, got " + std::to_string(key.weights.size());
-  if(key.weights.size() != k)
-    return std::to_string(key.weights.size()) + " weights, but the first key has " + std::to_string(k);
-  return weights_problem(key.weights);
-}
+std::string key_problem(const Key_frame& key, std::size_t k, const double* previous_time);
 
 } // namespace internal
 
@@ -110,22 +86,7 @@ public:
   ///         weights of a key do not sum to 1 within 1e-9, or the times are not strictly
   ///         increasing, or if the weights change so fast that a tangent overflows.
   ///         The message names the key (counted from 1).
-  explicit Key_frame_path(std::vector<Key_frame> keys, Key_interpolation mode = Key_interpolation::Catmull_rom)
-    : m_keys(std::move(keys)), m_mode(mode)
-  {
-    if(m_keys.empty())
-      throw Invalid_input("a key-frame path needs at least one key");
-    for(std::size_t i = 0; i < m_keys.size(); ++i)
-    {
-      const std::string problem = internal::key_problem(m_keys[i], m_keys[0].weights.size(),
-                                                        i > 0 ? &m_keys[i - 1].time : nullptr);
-      if(!problem.empty())
-        throw Invalid_input("key " + std::to_string(i + 1) + ": " + problem);
-    }
-    if(!std::isfinite(last_time() - first_time()))
-      throw Invalid_input("the key times span more than the largest double");
-    compute_tangents();
-  }
+  explicit Key_frame_path(std::vector<Key_frame> keys, Key_interpolation mode = Key_interpolation::Catmull_rom);
 
   /// The keys, in increasing time.
   const std::vector<Key_frame>& keys() const { return m_keys; }
@@ -151,86 +112,20 @@ public:
   /// The weights at time `t`, clamped to [`first_time()`, `last_time()`]: a vector of
   /// `number_of_weights()` values summing to 1 (see the class description).
   /// \throws Invalid_input if `t` is not finite.
-  std::vector<double> weights_at(double t) const
-  {
-    if(!std::isfinite(t))
-      throw Invalid_input("the time of a key-frame path evaluation is not finite");
-    if(t <= first_time())
-      return m_keys.front().weights;
-    if(t >= last_time())
-      return m_keys.back().weights;
-    // The segment [t_i, t_{i+1}) holding t; t_0 < t < t_{n-1}, so 0 <= i < n - 1.
-    const auto after = std::upper_bound(m_keys.begin(), m_keys.end(), t,
-                                        [](double x, const Key_frame& k) { return x < k.time; });
-    const std::size_t i = static_cast<std::size_t>(after - m_keys.begin()) - 1;
-    const Key_frame& a = m_keys[i];
-    if(t == a.time)
-      return a.weights;
-    const Key_frame& b = m_keys[i + 1];
-    const double h = b.time - a.time;
-    const double s = (t - a.time) / h;
-    const std::size_t k = number_of_weights();
-    std::vector<double> w(k);
-    if(m_mode == Key_interpolation::Linear)
-    {
-      for(std::size_t j = 0; j < k; ++j)
-        w[j] = (1 - s) * a.weights[j] + s * b.weights[j];
-      return w;
-    }
-    const double s2 = s * s, s3 = s2 * s;
-    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s;
-    const double h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-    for(std::size_t j = 0; j < k; ++j)
-      w[j] = h00 * a.weights[j] + h10 * h * m_tangents[i][j] + h01 * b.weights[j] + h11 * h * m_tangents[i + 1][j];
-    return w;
-  }
+  std::vector<double> weights_at(double t) const;
 
   /// `n` evenly spaced times from `first_time()` to `last_time()`, both included (exactly);
   /// `{first_time()}` for n = 1.
   /// \throws Invalid_input if n = 0.
-  std::vector<double> sample_times(std::size_t n) const
-  {
-    if(n == 0)
-      throw Invalid_input("a key-frame path needs at least one sample");
-    std::vector<double> times(n, first_time());
-    for(std::size_t i = 1; i < n; ++i)
-      times[i] = i + 1 == n ? last_time()
-                            : first_time() + (last_time() - first_time()) * static_cast<double>(i) /
-                                               static_cast<double>(n - 1);
-    return times;
-  }
+  std::vector<double> sample_times(std::size_t n) const;
 
   /// The weights at the `n` times of `sample_times(n)`: one weight vector per frame, ready
   /// for `Multiscale_interpolation::interpolate_frames()`.
   /// \throws Invalid_input if n = 0.
-  std::vector<std::vector<double> > sample(std::size_t n) const
-  {
-    std::vector<std::vector<double> > frames;
-    for(double t : sample_times(n))
-      frames.push_back(weights_at(t));
-    return frames;
-  }
+  std::vector<std::vector<double> > sample(std::size_t n) const;
 
 private:
-  void compute_tangents()
-  {
-    const std::size_t n = m_keys.size(), k = number_of_weights();
-    m_tangents.assign(n, std::vector<double>(k, 0.0));
-    if(n < 2)
-      return;
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      const std::size_t lo = i == 0 ? 0 : i - 1, hi = i + 1 == n ? n - 1 : i + 1;
-      const double dt = m_keys[hi].time - m_keys[lo].time;
-      for(std::size_t j = 0; j < k; ++j)
-      {
-        m_tangents[i][j] = (m_keys[hi].weights[j] - m_keys[lo].weights[j]) / dt;
-        if(!std::isfinite(m_tangents[i][j]))
-          throw Invalid_input("key " + std::to_string(i + 1) + ": the weights change too fast in time "
-                              "(keys too close together)");
-      }
-    }
-  }
+  void compute_tangents();
 
   std::vector<Key_frame> m_keys;
   Key_interpolation m_mode;
@@ -255,96 +150,18 @@ private:
 /// can take); messages quote at most 40 characters of a bad token.
 /// \throws Invalid_input naming `source` and the line number (from 1) of the first bad
 ///         line ("keys.txt: line 3: 'abc' is not a number"), or if there is no key.
-inline std::vector<Key_frame> parse_key_frames(std::istream& in, const std::string& source = "keys")
-{
-  // The most keys and weights per key a file may hold: bounds on the memory it takes.
-  const std::size_t max_keys = 100000, max_weights = 10000;
-  std::vector<Key_frame> keys;
-  std::string line;
-  std::size_t line_number = 0, first_line = 0;
-  while(std::getline(in, line))
-  {
-    ++line_number;
-    const std::string where = source + ": line " + std::to_string(line_number) + ": ";
-    const std::size_t hash = line.find('#');
-    if(hash != std::string::npos)
-      line.erase(hash);
-    std::vector<double> numbers;
-    std::size_t pos = 0;
-    while(true)
-    {
-      pos = line.find_first_not_of(" \t\r\f\v,", pos);
-      if(pos == std::string::npos)
-        break;
-      std::size_t end = line.find_first_of(" \t\r\f\v,", pos);
-      if(end == std::string::npos)
-        end = line.size();
-      const std::string token = line.substr(pos, end - pos);
-      pos = end;
-      // std::from_chars is locale-independent; it does not take a leading '+'.
-      const char* first = token.data() + (token[0] == '+' && token.size() > 1 ? 1 : 0);
-      const char* last = token.data() + token.size();
-      double value = 0;
-      const std::from_chars_result r = std::from_chars(first, last, value);
-      if(r.ec == std::errc::result_out_of_range)
-        throw Invalid_input(where + internal::quote_token(token) + " is out of range");
-      if(r.ec != std::errc() || r.ptr != last)
-        throw Invalid_input(where + internal::quote_token(token) + " is not a number");
-      if(!std::isfinite(value))
-        throw Invalid_input(where + internal::quote_token(token) + " is not a finite number");
-      if(numbers.size() > max_weights)
-        throw Invalid_input(where + "more than " + std::to_string(max_weights) + " weights");
-      numbers.push_back(value);
-    }
-    if(numbers.empty())
-      continue;
-    if(numbers.size() < 3)
-      throw Invalid_input(where + "expected a time and at least 2 weights, got " + std::to_string(numbers.size()) +
-                          (numbers.size() == 1 ? " number" : " numbers"));
-    Key_frame key;
-    key.time = numbers[0];
-    key.weights.assign(numbers.begin() + 1, numbers.end());
-    if(!keys.empty() && key.weights.size() != keys[0].weights.size())
-      throw Invalid_input(where + std::to_string(key.weights.size()) + " weights, but the key on line " +
-                          std::to_string(first_line) + " has " + std::to_string(keys[0].weights.size()));
-    const std::string problem =
-      internal::key_problem(key, key.weights.size(), keys.empty() ? nullptr : &keys.back().time);
-    if(!problem.empty())
-      throw Invalid_input(where + problem);
-    if(keys.empty())
-      first_line = line_number;
-    if(keys.size() == max_keys)
-      throw Invalid_input(where + "more than " + std::to_string(max_keys) + " keys");
-    keys.push_back(std::move(key));
-  }
-  if(in.bad())
-    throw Invalid_input(source + ": read error");
-  if(keys.empty())
-    throw Invalid_input(source + ": no keys (expected lines 'time w1 w2 ...')");
-  return keys;
-}
+std::vector<Key_frame> parse_key_frames(std::istream& in, const std::string& source = "keys");
 
 /// \ingroup PkgShapeInterpolationRef
 /// Reads the key file at `path` (format of `parse_key_frames()`, messages prefixed with
 /// `path`) into a path evaluated with `mode`.
 /// \throws Invalid_input if the file cannot be opened or as `parse_key_frames()`.
-inline Key_frame_path read_key_frame_path(const std::string& path,
-                                          Key_interpolation mode = Key_interpolation::Catmull_rom)
-{
-  std::ifstream in(path);
-  if(!in)
-    throw Invalid_input(path + ": cannot open the key file");
-  std::vector<Key_frame> keys = parse_key_frames(in, path);
-  try
-  {
-    return Key_frame_path(std::move(keys), mode);
-  }
-  catch(const Invalid_input& e)
-  {
-    throw Invalid_input(path + ": " + e.what());
-  }
-}
+Key_frame_path read_key_frame_path(const std::string& path, Key_interpolation mode = Key_interpolation::Catmull_rom);
 
 } // namespace Shape_interpolation
+
+#if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
+#include <Shape_interpolation/internal/Key_frame_path_impl.h>
+#endif
 
 #endif // SHAPE_INTERPOLATION_KEY_FRAME_PATH_H

@@ -574,6 +574,17 @@ void interpolate(const std::vector<TriangleMesh>& poses, const std::vector<doubl
   interpolation.interpolate(weights, out);
 }
 
+/// \cond INTERNAL
+// The pipeline of the default policies, sequential: compiled once in the library
+// Shape_interpolation::Compiled (src/Shape_interpolation.cpp) for its users.
+#define SHAPE_INTERPOLATION_DEFAULT_PIPELINE                                                                      \
+  internal::Multiscale_pipeline<Williams_bennamoun_registration, Length_preserving_blending<Default_solver_traits>, \
+                                Selectable_refinement, CGAL::Sequential_tag>
+#if defined(SHAPE_INTERPOLATION_COMPILED_LIBRARY)
+extern template class SHAPE_INTERPOLATION_DEFAULT_PIPELINE;
+#endif
+/// \endcond
+
 } // namespace Shape_interpolation
 
 #endif // SHAPE_INTERPOLATION_MULTISCALE_INTERPOLATION_H

@@ -10,11 +10,11 @@
 /// (`Patch_overlap`) and the node connectivity that a blending policy solves on
 /// (`Blending_stencil`). Every other header of the library builds on this one.
 
+#include <Shape_interpolation/internal/Compiled_definitions.h>
+
 #include <Eigen/Dense>
 
 #include <array>
-#include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -77,42 +77,16 @@ constexpr double max_weight_magnitude = 1e7;
 
 /// What is wrong with the pose weights `weights` (empty if nothing): every weight must be
 /// finite and of magnitude at most `max_weight_magnitude`, and their sum 1 within 1e-9.
-inline std::string weights_problem(const std::vector<double>& weights)
-{
-  double sum = 0;
-  for(std::size_t i = 0; i < weights.size(); ++i)
-  {
-    const double w = weights[i];
-    if(!std::isfinite(w))
-      return "a weight is not finite";
-    if(!(std::abs(w) <= max_weight_magnitude))
-    {
-      std::ostringstream s;
-      s << "weight " << i + 1 << " is " << w << ", outside the supported range [-1e7, 1e7]";
-      return s.str();
-    }
-    sum += w;
-  }
-  if(!(std::abs(sum - 1) <= 1e-9))
-  {
-    std::ostringstream s;
-    s.precision(17);
-    s << "the weights sum to " << sum << ", not 1";
-    return s.str();
-  }
-  return std::string();
-}
+std::string weights_problem(const std::vector<double>& weights);
 
 /// The weighted sum of `points` (one matrix per pose, all of the same size).
-inline Point_matrix weighted_sum(const std::vector<Point_matrix>& points, const std::vector<double>& weights)
-{
-  Point_matrix x = Point_matrix::Zero(points.front().rows(), 3);
-  for(std::size_t p = 0; p < points.size(); ++p)
-    x += weights[p] * points[p];
-  return x;
-}
+Point_matrix weighted_sum(const std::vector<Point_matrix>& points, const std::vector<double>& weights);
 
 } // namespace internal
 } // namespace Shape_interpolation
+
+#if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
+#include <Shape_interpolation/internal/Pipeline_types_impl.h>
+#endif
 
 #endif // SHAPE_INTERPOLATION_PIPELINE_TYPES_H

@@ -11,6 +11,7 @@
 #include <Shape_interpolation/Pipeline_types.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/internal/Compiled_definitions.h>
 
 #include <vector>
 
@@ -33,40 +34,18 @@ public:
 
   /// Counts the copies of every node vertex.
   /// \throws Invalid_input if a node vertex is in no child.
-  Node_system prepare(const Blending_stencil& stencil) const
-  {
-    Node_system system;
-    system.inverse_copies.assign(stencil.number_of_vertices, 0.);
-    for(const std::vector<int>& to_node : stencil.to_node)
-      for(int v : to_node)
-        system.inverse_copies[v] += 1;
-    for(double& c : system.inverse_copies)
-    {
-      if(c == 0)
-        throw Invalid_input("blending: a node vertex is in no child patch");
-      c = 1 / c;
-    }
-    return system;
-  }
+  Node_system prepare(const Blending_stencil& stencil) const;
 
   /// Averages the moved copies of every node vertex (the target lengths are not used).
   void blend(const Node_system& system, const Blending_stencil& stencil, const std::vector<const Point_matrix*>& patches,
              const std::vector<Rigid_motion>& motions, const std::vector<double>& /* target_lengths */,
-             Point_matrix& out) const
-  {
-    out.setZero(stencil.number_of_vertices, 3);
-    for(std::size_t k = 0; k < patches.size(); ++k)
-    {
-      const Point_matrix moved = motions[k].transformed(*patches[k]);
-      const std::vector<int>& to_node = stencil.to_node[k];
-      for(std::size_t i = 0; i < to_node.size(); ++i)
-        out.row(to_node[i]) += moved.row(i);
-    }
-    for(Eigen::Index v = 0; v < out.rows(); ++v)
-      out.row(v) *= system.inverse_copies[v];
-  }
+             Point_matrix& out) const;
 };
 
 } // namespace Shape_interpolation
+
+#if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
+#include <Shape_interpolation/internal/Vertex_averaging_impl.h>
+#endif
 
 #endif // SHAPE_INTERPOLATION_BLENDING_VERTEX_AVERAGING_H

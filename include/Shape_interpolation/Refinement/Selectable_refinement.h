@@ -16,6 +16,7 @@
 #include <Shape_interpolation/Refinement/Localized_gauss_newton.h>
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/internal/Compiled_definitions.h>
 
 #include <cstddef>
 #include <optional>
@@ -37,31 +38,12 @@ enum class Refinement_method
 /// \ingroup PkgShapeInterpolationRefinement
 /// Name of a refinement method as the command-line program spells it: "none", "wedge",
 /// "gauss-newton", "wedge+gauss-newton", "wedge+local-gauss-newton".
-inline const char* refinement_method_name(Refinement_method method)
-{
-  switch(method)
-  {
-  case Refinement_method::None: return "none";
-  case Refinement_method::Wedge: return "wedge";
-  case Refinement_method::Gauss_newton: return "gauss-newton";
-  case Refinement_method::Wedge_then_gauss_newton: return "wedge+gauss-newton";
-  default: return "wedge+local-gauss-newton";
-  }
-}
+const char* refinement_method_name(Refinement_method method);
 
 /// \ingroup PkgShapeInterpolationRefinement
 /// The method that `refinement_method_name()` spells `name`.
 /// \throws Invalid_input if no method has that name.
-inline Refinement_method refinement_method_from_name(const std::string& name)
-{
-  for(Refinement_method m : {Refinement_method::None, Refinement_method::Wedge, Refinement_method::Gauss_newton,
-                             Refinement_method::Wedge_then_gauss_newton,
-                             Refinement_method::Wedge_then_localized_gauss_newton})
-    if(name == refinement_method_name(m))
-      return m;
-  throw Invalid_input("unknown refinement '" + name +
-                      "': expected none, wedge, gauss-newton, wedge+gauss-newton or wedge+local-gauss-newton");
-}
+Refinement_method refinement_method_from_name(const std::string& name);
 
 /// \ingroup PkgShapeInterpolationRefinement
 /// %Refinement policy (a model of `Refinement`, see doc/Concepts/Refinement.h) that runs the
@@ -111,21 +93,7 @@ public:
   /// \param method the refinement to run.
   /// \param iterations its iteration count K; negative selects `default_iterations(method)`.
   /// \throws Invalid_input if `method` is none of the `Refinement_method` values.
-  explicit Selectable_refinement(Refinement_method method = default_method, int iterations = -1)
-    : m_method(method), m_iterations(iterations < 0 ? default_iterations(method) : iterations),
-      m_wedge(method == Refinement_method::Wedge || combined(method) ? m_iterations
-                                                                      : Wedge_local_global_refinement().iterations()),
-      m_gauss_newton(method == Refinement_method::Gauss_newton              ? m_iterations
-                     : method == Refinement_method::Wedge_then_gauss_newton ? second_stage_iterations()
-                                                                            : Gauss_newton_refinement::default_iterations,
-                     method == Refinement_method::Wedge_then_gauss_newton ? combined_tolerance
-                                                                          : Gauss_newton_refinement::default_tolerance),
-      m_localized(combined(method) ? second_stage_iterations() : 0)
-  {
-    if(!(method == Refinement_method::None || method == Refinement_method::Wedge ||
-         method == Refinement_method::Gauss_newton || combined(method)))
-      throw Invalid_input("unknown refinement method " + std::to_string(static_cast<int>(method)));
-  }
+  explicit Selectable_refinement(Refinement_method method = default_method, int iterations = -1);
 
   /// The policy of the named parameters `refinement` (default `default_method`) and
   /// `refinement_iterations` (default: the method's `default_iterations()`).
@@ -147,16 +115,7 @@ public:
   /// The iteration count K that `Selectable_refinement(method)` runs with, the default of
   /// the named parameter `refinement_iterations`: `combined_iterations` for the combined
   /// methods, 10 for the wedge, 5 for Gauss-Newton, 0 for `Refinement_method::None`.
-  static int default_iterations(Refinement_method method)
-  {
-    switch(method)
-    {
-    case Refinement_method::None: return 0;
-    case Refinement_method::Wedge: return Wedge_local_global_refinement().iterations();
-    case Refinement_method::Gauss_newton: return Gauss_newton_refinement::default_iterations;
-    default: return combined_iterations;
-    }
-  }
+  static int default_iterations(Refinement_method method);
 
   /// Whether `method` on a mesh of `vertices` vertices runs localized rounds after its wedge
   /// iterations (rather than Gauss-Newton solves on the whole mesh).
@@ -181,44 +140,15 @@ public:
   bool is_enabled() const { return m_method != Refinement_method::None && m_iterations > 0; }
 
   /// Prepares what the chosen method runs on `c`.
-  State prepare(const Triangle_connectivity& c) const
-  {
-    State s;
-    if(m_method == Refinement_method::Wedge || combined(m_method))
-      s.m_wedge.emplace(m_wedge.prepare(c));
-    if(m_method == Refinement_method::Gauss_newton)
-      s.m_gauss_newton.emplace(m_gauss_newton.prepare(c));
-    else if(combined(m_method) && second_stage_iterations() > 0)
-    {
-      if(uses_localized_rounds(m_method, c.number_of_vertices()))
-        s.m_localized.emplace(m_localized.prepare(c));
-      else
-        s.m_gauss_newton.emplace(m_gauss_newton.prepare(c));
-    }
-    return s;
-  }
+  State prepare(const Triangle_connectivity& c) const;
 
   /// The probe of a start: one wedge iteration, or one solve for Gauss-Newton.
   void probe(const State& s, const Triangle_connectivity& c, const Intrinsic_targets& targets,
-             Point_matrix& x) const
-  {
-    if(s.m_wedge)
-      m_wedge.probe(*s.m_wedge, c, targets, x);
-    else if(m_method == Refinement_method::Gauss_newton)
-      m_gauss_newton.probe(*s.m_gauss_newton, c, targets, x);
-  }
+             Point_matrix& x) const;
 
   /// Runs the chosen method on `x`: K iterations, then the second stage of a combined method.
   void refine(const State& s, const Triangle_connectivity& c, const Intrinsic_targets& targets,
-              Point_matrix& x) const
-  {
-    if(s.m_wedge)
-      m_wedge.refine(*s.m_wedge, c, targets, x);
-    if(s.m_gauss_newton)
-      m_gauss_newton.refine(*s.m_gauss_newton, c, targets, x);
-    else if(s.m_localized)
-      m_localized.refine(*s.m_localized, c, targets, x);
-  }
+              Point_matrix& x) const;
 
 private:
   static bool combined(Refinement_method method)
@@ -235,5 +165,9 @@ private:
 };
 
 } // namespace Shape_interpolation
+
+#if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
+#include <Shape_interpolation/internal/Selectable_refinement_impl.h>
+#endif
 
 #endif // SHAPE_INTERPOLATION_REFINEMENT_SELECTABLE_REFINEMENT_H

@@ -8,6 +8,7 @@
 #include <Shape_interpolation/Pipeline_types.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/internal/Compiled_definitions.h>
 #include <Shape_interpolation/internal/Three_column_solve.h>
 
 #include <CGAL/Eigen_solver_traits.h>
@@ -166,17 +167,9 @@ private:
 /// The edge vector of eq. (1) (`preserve_length` false) or eq. (3) (true) for one row: the
 /// child's edge turned by the child's rotation, or its direction scaled to the target
 /// length. A degenerate child edge keeps its (zero) vector.
-inline Eigen::RowVector3d blending_edge_vector(const Blending_row& row, const std::vector<const Point_matrix*>& patches,
-                                               const std::vector<Rigid_motion>& motions,
-                                               const std::vector<double>& target_lengths, bool preserve_length)
-{
-  const Point_matrix& x = *patches[row.patch];
-  const Eigen::Vector3d d = motions[row.patch].rotation * (x.row(row.pi) - x.row(row.pj)).transpose();
-  if(!preserve_length)
-    return d.transpose();
-  const double len = d.norm();
-  return len > 0 ? Eigen::RowVector3d(d.transpose() * (target_lengths[row.edge] / len)) : Eigen::RowVector3d(d.transpose());
-}
+Eigen::RowVector3d blending_edge_vector(const Blending_row& row, const std::vector<const Point_matrix*>& patches,
+                                        const std::vector<Rigid_motion>& motions,
+                                        const std::vector<double>& target_lengths, bool preserve_length);
 
 /// The blending of eqs. (1) and (3): one pre-factored `Edge_blending_system` per node whose
 /// right-hand side holds the child edge vectors of `blending_edge_vector()`.
@@ -204,5 +197,9 @@ public:
 
 } // namespace internal
 } // namespace Shape_interpolation
+
+#if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
+#include <Shape_interpolation/internal/Edge_blending_system_impl.h>
+#endif
 
 #endif // SHAPE_INTERPOLATION_INTERNAL_EDGE_BLENDING_SYSTEM_H

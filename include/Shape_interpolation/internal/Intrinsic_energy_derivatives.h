@@ -12,6 +12,7 @@
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/internal/Compiled_definitions.h>
 
 #include <Eigen/Dense>
 
@@ -30,6 +31,7 @@ constexpr double degenerate_face_height = 1e-12;
 
 /// Length of the edge from `a` to `b`; `gradient_a` receives its gradient with respect to
 /// `a` (the gradient with respect to `b` is its opposite), zero for a zero-length edge.
+/// This and `dihedral_angle_gradient()` stay inline in every mode: the residual loops call them.
 inline double edge_length_gradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b, Eigen::Vector3d& gradient_a)
 {
   const Eigen::Vector3d d = a - b;
@@ -132,39 +134,19 @@ void visit_intrinsic_residuals(const Triangle_connectivity& c, const Intrinsic_t
 /// \throws Invalid_input, its message starting with `who`, if `targets` or `x` do not match
 ///         `c`, if a target length is not positive or a target angle not finite, or if `x`
 ///         is not finite.
-inline void check_refinement_input(const std::string& who, const Triangle_connectivity& c,
-                                   const Intrinsic_targets& targets, const Point_matrix& x)
-{
-  if(targets.edge_lengths.size() != c.number_of_edges() ||
-     targets.dihedral_angles.size() != c.interior_edges().size())
-    throw Invalid_input(who + ": the targets do not match the connectivity");
-  if(static_cast<std::size_t>(x.rows()) != c.number_of_vertices())
-    throw Invalid_input(who + ": got " + std::to_string(x.rows()) + " points for " +
-                        std::to_string(c.number_of_vertices()) + " vertices");
-  if(!x.allFinite())
-    throw Invalid_input(who + ": a coordinate is not finite");
-  for(double l : targets.edge_lengths)
-    if(!(l > 0) || !std::isfinite(l))
-      throw Invalid_input(who + ": a target edge length is not positive");
-  for(double a : targets.dihedral_angles)
-    if(!std::isfinite(a))
-      throw Invalid_input(who + ": a target dihedral angle is not finite");
-}
+void check_refinement_input(const std::string& who, const Triangle_connectivity& c,
+                            const Intrinsic_targets& targets, const Point_matrix& x);
 
 /// The residual vector of `intrinsic_energy(c, targets, x)`: the edge residuals in edge
 /// order, then the interior-edge residuals (see `visit_intrinsic_residuals()`).
-inline Eigen::VectorXd intrinsic_residuals(const Triangle_connectivity& c, const Intrinsic_targets& targets,
-                                           const Point_matrix& x)
-{
-  const Eigen::Index ne = static_cast<Eigen::Index>(c.number_of_edges());
-  Eigen::VectorXd r(ne + static_cast<Eigen::Index>(c.interior_edges().size()));
-  visit_intrinsic_residuals(
-    c, targets, x, [&](int e, double re, const Eigen::Vector3d&) { r[e] = re; },
-    [&](int k, double rk, const std::array<Eigen::Vector3d, 4>&) { r[ne + k] = rk; });
-  return r;
-}
+Eigen::VectorXd intrinsic_residuals(const Triangle_connectivity& c, const Intrinsic_targets& targets,
+                                    const Point_matrix& x);
 
 } // namespace internal
 } // namespace Shape_interpolation
+
+#if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
+#include <Shape_interpolation/internal/Intrinsic_energy_derivatives_impl.h>
+#endif
 
 #endif // SHAPE_INTERPOLATION_INTERNAL_INTRINSIC_ENERGY_DERIVATIVES_H

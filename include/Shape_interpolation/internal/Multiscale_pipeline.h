@@ -52,42 +52,7 @@ public:
   /// `hierarchy_ms` milliseconds, which count as splitting time).
   Multiscale_pipeline(Triangle_connectivity connectivity, std::vector<Point_matrix> poses, Patch_hierarchy hierarchy,
                       double hierarchy_ms, const Registration& registration, const Blending& blending,
-                      const Refinement& refinement)
-    : m_connectivity(std::move(connectivity)), m_poses(std::move(poses)), m_exponent(magnitude_exponent(m_poses)),
-      m_hierarchy(std::move(hierarchy)), m_registration(registration), m_blending(blending), m_refinement(refinement)
-  {
-    Stopwatch clock;
-    const std::vector<Point_matrix> normalised = scaled_by_power_of_two(m_poses, -m_exponent);
-    m_intrinsic = Intrinsic_coordinates(m_connectivity, normalised);
-    const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
-    for(std::size_t n = 0; n < nodes.size(); ++n)
-    {
-      const Patch_node& node = nodes[n];
-      if(node.children.empty())
-      {
-        m_leaves.emplace_back();
-        m_leaves.back().node = static_cast<int>(n);
-        continue;
-      }
-      if(m_levels.size() <= static_cast<std::size_t>(node.level))
-        m_levels.resize(node.level + 1);
-      m_levels[node.level].push_back(static_cast<int>(m_inner.size()));
-      m_inner.push_back(Inner_node{static_cast<int>(n), Node_correspondences(), std::nullopt});
-    }
-    for_each_index<ConcurrencyTag>(m_leaves.size(), [&](std::size_t i) {
-      const int n = m_leaves[i].node;
-      m_leaves[i] = make_leaf_plan(m_connectivity, nodes[n], n);
-    });
-    for_each_index<ConcurrencyTag>(m_inner.size(), [&](std::size_t i) {
-      m_inner[i].correspondences = make_node_correspondences(m_connectivity, nodes, nodes[m_inner[i].node]);
-    });
-    m_timings.splitting_ms = hierarchy_ms + clock.lap();
-    for_each_index<ConcurrencyTag>(m_inner.size(), [&](std::size_t i) {
-      m_inner[i].system.emplace(m_blending.prepare(m_inner[i].correspondences.stencil));
-    });
-    m_refinement.prepare(m_connectivity, normalised);
-    m_timings.factorizing_ms = clock.lap();
-  }
+                      const Refinement& refinement);
 
   const Triangle_connectivity& connectivity() const { return m_connectivity; }
   const std::vector<Point_matrix>& poses() const { return m_poses; }
@@ -99,108 +64,26 @@ public:
 
   /// The blended targets of `weights`, each length multiplied by `length_scales[e]`
   /// unless `length_scales` is empty.
-  Intrinsic_targets targets(const std::vector<double>& weights, const std::vector<double>& length_scales) const
-  {
-    Intrinsic_targets targets = normalised_targets(weights, length_scales);
-    targets.edge_lengths = scaled_by_power_of_two(std::move(targets.edge_lengths), m_exponent);
-    return targets;
-  }
+  Intrinsic_targets targets(const std::vector<double>& weights, const std::vector<double>& length_scales) const;
 
   /// One frame. `weights` and `length_scales` (empty, or one positive factor per edge)
   /// are already validated. Without `refined` the hierarchy's result is returned as it is.
   void interpolate(const std::vector<double>& weights, const std::vector<double>& length_scales, Point_matrix& out,
-                   Frame_timings* timings, bool refined = true) const
-  {
-    Stopwatch total, clock;
-    Frame_timings t;
-    const Intrinsic_targets targets = normalised_targets(weights, length_scales);
-    std::vector<Point_matrix> coordinates(m_hierarchy.nodes().size()); // per node, until its parent is blended
-    for_each_index<ConcurrencyTag>(m_leaves.size(), [&](std::size_t i) {
-      build_leaf(m_leaves[i], targets, coordinates[m_leaves[i].node]);
-    });
-    t.targets_and_leaves_ms = clock.lap();
-    register_and_blend(targets, coordinates, t, clock);
-    place_roots(coordinates, scaled_by_power_of_two(linear_blend(weights), -m_exponent), out);
-    t.blending_ms += clock.lap();
-    if(refined)
-      m_refinement.refine(m_connectivity, targets, weights, out);
-    out = scaled_by_power_of_two(std::move(out), m_exponent);
-    if(!out.allFinite())
-      throw Numerical_failure("interpolation: the frame has a non-finite coordinate");
-    t.refinement_ms = clock.lap();
-    t.total_ms = total.lap();
-    if(timings != nullptr)
-      *timings = t;
-  }
+                   Frame_timings* timings, bool refined = true) const;
 
 private:
   // The targets of the poses scaled by 2^-m_exponent.
-  Intrinsic_targets normalised_targets(const std::vector<double>& weights, const std::vector<double>& length_scales) const
-  {
-    Intrinsic_targets targets;
-    m_intrinsic.blend(weights, targets);
-    for(std::size_t e = 0; e < length_scales.size(); ++e)
-      targets.edge_lengths[e] *= length_scales[e];
-    return targets;
-  }
+  Intrinsic_targets normalised_targets(const std::vector<double>& weights,
+                                       const std::vector<double>& length_scales) const;
 
   // Bottom-up, one level at a time (the nodes of a level are independent): every inner
   // node's children are registered and blended into its coordinates, and then released.
   void register_and_blend(const Intrinsic_targets& targets, std::vector<Point_matrix>& coordinates, Frame_timings& t,
-                          Stopwatch& clock) const
-  {
-    const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
-    for(std::size_t l = m_levels.size(); l-- > 0;)
-    {
-      const std::vector<int>& level = m_levels[l];
-      auto children_of = [&](const Inner_node& inner) {
-        std::vector<const Point_matrix*> patches;
-        for(int c : nodes[inner.node].children)
-          patches.push_back(&coordinates[c]);
-        return patches;
-      };
-      std::vector<std::vector<Rigid_motion> > motions(level.size());
-      for_each_index<ConcurrencyTag>(level.size(), [&](std::size_t i) {
-        const Inner_node& inner = m_inner[level[i]];
-        m_registration(children_of(inner), inner.correspondences.overlaps, motions[i]);
-      });
-      t.registration_ms += clock.lap();
-      for_each_index<ConcurrencyTag>(level.size(), [&](std::size_t i) {
-        const Inner_node& inner = m_inner[level[i]];
-        m_blending.blend(*inner.system, inner.correspondences.stencil, children_of(inner), motions[i],
-                         targets.edge_lengths, coordinates[inner.node]);
-        for(int c : nodes[inner.node].children)
-          coordinates[c] = Point_matrix();
-      });
-      t.blending_ms += clock.lap();
-    }
-  }
+                          Stopwatch& clock) const;
 
   // Each root is placed rigidly onto the linear blend of its vertices; vertices of no face
   // keep the linear blend, vertices of several components get the mean placement.
-  void place_roots(const std::vector<Point_matrix>& coordinates, const Point_matrix& linear, Point_matrix& out) const
-  {
-    const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
-    out = linear;
-    std::vector<int> count(m_connectivity.number_of_vertices(), 0);
-    for(int root : m_hierarchy.roots())
-    {
-      const std::vector<int>& vertices = nodes[root].vertices;
-      Point_matrix target(vertices.size(), 3);
-      for(std::size_t i = 0; i < vertices.size(); ++i)
-        target.row(i) = linear.row(vertices[i]);
-      const Point_matrix placed = best_rigid_motion(coordinates[root], target).transformed(coordinates[root]);
-      for(std::size_t i = 0; i < vertices.size(); ++i)
-      {
-        const int v = vertices[i];
-        out.row(v) = (count[v] == 0 ? placed.row(i) : Eigen::RowVector3d(out.row(v) + placed.row(i)));
-        ++count[v];
-      }
-    }
-    for(std::size_t v = 0; v < count.size(); ++v)
-      if(count[v] > 1)
-        out.row(v) /= count[v];
-  }
+  void place_roots(const std::vector<Point_matrix>& coordinates, const Point_matrix& linear, Point_matrix& out) const;
 
   Triangle_connectivity m_connectivity;
   std::vector<Point_matrix> m_poses;
@@ -215,6 +98,150 @@ private:
   Refinement_start<Refinement> m_refinement;
   Preprocessing_timings m_timings;
 };
+
+template <class Registration, class Blending, class Refinement, class ConcurrencyTag>
+Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::Multiscale_pipeline(
+  Triangle_connectivity connectivity, std::vector<Point_matrix> poses, Patch_hierarchy hierarchy, double hierarchy_ms,
+  const Registration& registration, const Blending& blending, const Refinement& refinement)
+  : m_connectivity(std::move(connectivity)), m_poses(std::move(poses)), m_exponent(magnitude_exponent(m_poses)),
+    m_hierarchy(std::move(hierarchy)), m_registration(registration), m_blending(blending), m_refinement(refinement)
+{
+  Stopwatch clock;
+  const std::vector<Point_matrix> normalised = scaled_by_power_of_two(m_poses, -m_exponent);
+  m_intrinsic = Intrinsic_coordinates(m_connectivity, normalised);
+  const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
+  for(std::size_t n = 0; n < nodes.size(); ++n)
+  {
+    const Patch_node& node = nodes[n];
+    if(node.children.empty())
+    {
+      m_leaves.emplace_back();
+      m_leaves.back().node = static_cast<int>(n);
+      continue;
+    }
+    if(m_levels.size() <= static_cast<std::size_t>(node.level))
+      m_levels.resize(node.level + 1);
+    m_levels[node.level].push_back(static_cast<int>(m_inner.size()));
+    m_inner.push_back(Inner_node{static_cast<int>(n), Node_correspondences(), std::nullopt});
+  }
+  for_each_index<ConcurrencyTag>(m_leaves.size(), [&](std::size_t i) {
+    const int n = m_leaves[i].node;
+    m_leaves[i] = make_leaf_plan(m_connectivity, nodes[n], n);
+  });
+  for_each_index<ConcurrencyTag>(m_inner.size(), [&](std::size_t i) {
+    m_inner[i].correspondences = make_node_correspondences(m_connectivity, nodes, nodes[m_inner[i].node]);
+  });
+  m_timings.splitting_ms = hierarchy_ms + clock.lap();
+  for_each_index<ConcurrencyTag>(m_inner.size(), [&](std::size_t i) {
+    m_inner[i].system.emplace(m_blending.prepare(m_inner[i].correspondences.stencil));
+  });
+  m_refinement.prepare(m_connectivity, normalised);
+  m_timings.factorizing_ms = clock.lap();
+}
+
+template <class Registration, class Blending, class Refinement, class ConcurrencyTag>
+Intrinsic_targets Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::targets(
+  const std::vector<double>& weights, const std::vector<double>& length_scales) const
+{
+  Intrinsic_targets targets = normalised_targets(weights, length_scales);
+  targets.edge_lengths = scaled_by_power_of_two(std::move(targets.edge_lengths), m_exponent);
+  return targets;
+}
+
+template <class Registration, class Blending, class Refinement, class ConcurrencyTag>
+void Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::interpolate(
+  const std::vector<double>& weights, const std::vector<double>& length_scales, Point_matrix& out,
+  Frame_timings* timings, bool refined) const
+{
+  Stopwatch total, clock;
+  Frame_timings t;
+  const Intrinsic_targets targets = normalised_targets(weights, length_scales);
+  std::vector<Point_matrix> coordinates(m_hierarchy.nodes().size()); // per node, until its parent is blended
+  for_each_index<ConcurrencyTag>(m_leaves.size(), [&](std::size_t i) {
+    build_leaf(m_leaves[i], targets, coordinates[m_leaves[i].node]);
+  });
+  t.targets_and_leaves_ms = clock.lap();
+  register_and_blend(targets, coordinates, t, clock);
+  place_roots(coordinates, scaled_by_power_of_two(linear_blend(weights), -m_exponent), out);
+  t.blending_ms += clock.lap();
+  if(refined)
+    m_refinement.refine(m_connectivity, targets, weights, out);
+  out = scaled_by_power_of_two(std::move(out), m_exponent);
+  if(!out.allFinite())
+    throw Numerical_failure("interpolation: the frame has a non-finite coordinate");
+  t.refinement_ms = clock.lap();
+  t.total_ms = total.lap();
+  if(timings != nullptr)
+    *timings = t;
+}
+
+template <class Registration, class Blending, class Refinement, class ConcurrencyTag>
+Intrinsic_targets Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::normalised_targets(
+  const std::vector<double>& weights, const std::vector<double>& length_scales) const
+{
+  Intrinsic_targets targets;
+  m_intrinsic.blend(weights, targets);
+  for(std::size_t e = 0; e < length_scales.size(); ++e)
+    targets.edge_lengths[e] *= length_scales[e];
+  return targets;
+}
+
+template <class Registration, class Blending, class Refinement, class ConcurrencyTag>
+void Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::register_and_blend(
+  const Intrinsic_targets& targets, std::vector<Point_matrix>& coordinates, Frame_timings& t, Stopwatch& clock) const
+{
+  const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
+  for(std::size_t l = m_levels.size(); l-- > 0;)
+  {
+    const std::vector<int>& level = m_levels[l];
+    auto children_of = [&](const Inner_node& inner) {
+      std::vector<const Point_matrix*> patches;
+      for(int c : nodes[inner.node].children)
+        patches.push_back(&coordinates[c]);
+      return patches;
+    };
+    std::vector<std::vector<Rigid_motion> > motions(level.size());
+    for_each_index<ConcurrencyTag>(level.size(), [&](std::size_t i) {
+      const Inner_node& inner = m_inner[level[i]];
+      m_registration(children_of(inner), inner.correspondences.overlaps, motions[i]);
+    });
+    t.registration_ms += clock.lap();
+    for_each_index<ConcurrencyTag>(level.size(), [&](std::size_t i) {
+      const Inner_node& inner = m_inner[level[i]];
+      m_blending.blend(*inner.system, inner.correspondences.stencil, children_of(inner), motions[i],
+                       targets.edge_lengths, coordinates[inner.node]);
+      for(int c : nodes[inner.node].children)
+        coordinates[c] = Point_matrix();
+    });
+    t.blending_ms += clock.lap();
+  }
+}
+
+template <class Registration, class Blending, class Refinement, class ConcurrencyTag>
+void Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::place_roots(
+  const std::vector<Point_matrix>& coordinates, const Point_matrix& linear, Point_matrix& out) const
+{
+  const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
+  out = linear;
+  std::vector<int> count(m_connectivity.number_of_vertices(), 0);
+  for(int root : m_hierarchy.roots())
+  {
+    const std::vector<int>& vertices = nodes[root].vertices;
+    Point_matrix target(vertices.size(), 3);
+    for(std::size_t i = 0; i < vertices.size(); ++i)
+      target.row(i) = linear.row(vertices[i]);
+    const Point_matrix placed = best_rigid_motion(coordinates[root], target).transformed(coordinates[root]);
+    for(std::size_t i = 0; i < vertices.size(); ++i)
+    {
+      const int v = vertices[i];
+      out.row(v) = (count[v] == 0 ? placed.row(i) : Eigen::RowVector3d(out.row(v) + placed.row(i)));
+      ++count[v];
+    }
+  }
+  for(std::size_t v = 0; v < count.size(); ++v)
+    if(count[v] > 1)
+      out.row(v) /= count[v];
+}
 
 } // namespace internal
 } // namespace Shape_interpolation

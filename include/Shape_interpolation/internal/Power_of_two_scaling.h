@@ -11,44 +11,21 @@
 // and squared lengths then neither underflow nor overflow.
 
 #include <Shape_interpolation/Pipeline_types.h>
+#include <Shape_interpolation/internal/Compiled_definitions.h>
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
 #include <vector>
 
 namespace Shape_interpolation {
 namespace internal {
 
 /// The largest finite coordinate magnitude of `x` (0 if none is finite and non-zero).
-inline double largest_finite_magnitude(const Point_matrix& x)
-{
-  double largest = 0;
-  for(Eigen::Index i = 0; i < x.size(); ++i)
-  {
-    const double a = std::abs(x.data()[i]);
-    if(a > largest && a <= (std::numeric_limits<double>::max)())
-      largest = a;
-  }
-  return largest;
-}
+double largest_finite_magnitude(const Point_matrix& x);
 
 /// The largest finite coordinate magnitude of all `poses`.
-inline double largest_finite_magnitude(const std::vector<Point_matrix>& poses)
-{
-  double largest = 0;
-  for(const Point_matrix& x : poses)
-    largest = (std::max)(largest, largest_finite_magnitude(x));
-  return largest;
-}
+double largest_finite_magnitude(const std::vector<Point_matrix>& poses);
 
 /// The binary exponent e of `m` = f 2^e, f in [0.5, 1); 0 for `m` = 0.
-inline int binary_exponent(double m)
-{
-  int e = 0;
-  std::frexp(m, &e);
-  return e;
-}
+int binary_exponent(double m);
 
 /// The binary exponent of the largest finite coordinate magnitude of `x`.
 inline int magnitude_exponent(const Point_matrix& x) { return binary_exponent(largest_finite_magnitude(x)); }
@@ -64,41 +41,19 @@ inline int magnitude_exponent(const std::vector<Point_matrix>& poses)
 inline bool is_moderate_exponent(int e) { return e >= -64 && e <= 64; }
 
 /// `x` times 2^e, exact unless a coordinate leaves the range of normal doubles.
-inline void scale_by_power_of_two(double* x, Eigen::Index n, int e)
-{
-  if(e == 0)
-    return;
-  if(e >= -1000 && e <= 1000)
-  {
-    const double factor = std::ldexp(1.0, e);
-    for(Eigen::Index i = 0; i < n; ++i)
-      x[i] *= factor;
-  }
-  else
-    for(Eigen::Index i = 0; i < n; ++i)
-      x[i] = std::ldexp(x[i], e);
-}
+void scale_by_power_of_two(double* x, Eigen::Index n, int e);
 
-inline Point_matrix scaled_by_power_of_two(Point_matrix x, int e)
-{
-  scale_by_power_of_two(x.data(), x.size(), e);
-  return x;
-}
+Point_matrix scaled_by_power_of_two(Point_matrix x, int e);
 
-inline std::vector<double> scaled_by_power_of_two(std::vector<double> v, int e)
-{
-  scale_by_power_of_two(v.data(), static_cast<Eigen::Index>(v.size()), e);
-  return v;
-}
+std::vector<double> scaled_by_power_of_two(std::vector<double> v, int e);
 
-inline std::vector<Point_matrix> scaled_by_power_of_two(std::vector<Point_matrix> poses, int e)
-{
-  for(Point_matrix& x : poses)
-    scale_by_power_of_two(x.data(), x.size(), e);
-  return poses;
-}
+std::vector<Point_matrix> scaled_by_power_of_two(std::vector<Point_matrix> poses, int e);
 
 } // namespace internal
 } // namespace Shape_interpolation
+
+#if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
+#include <Shape_interpolation/internal/Power_of_two_scaling_impl.h>
+#endif
 
 #endif // SHAPE_INTERPOLATION_INTERNAL_POWER_OF_TWO_SCALING_H
