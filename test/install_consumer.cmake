@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 # A user's project finds the library with find_package(Shape_interpolation 0.2 REQUIRED) in
 # two ways, and is built and run each time: installed into a fresh prefix (cmake --install),
-# and in the build tree (-DShape_interpolation_DIR=BUILD_DIR), header-only, and with
-# COMPILED=ON also linked with Shape_interpolation::Compiled from the prefix. A request for
-# another 0.y version is refused (releases of different 0.y versions are not compatible).
-#   -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DVERSION=major.minor [-DCOMPILED=ON]
+# and in the build tree (-DShape_interpolation_DIR=BUILD_DIR), linked with
+# Shape_interpolation::Compiled (COMPILED=ON: the library was built) and, from the prefix,
+# header-only. A request for another 0.y version is refused (releases of different 0.y
+# versions are not compatible).
+#   -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DVERSION=major.minor -DCOMPILED=ON|OFF
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
                 RESULT_VARIABLE status OUTPUT_QUIET)
@@ -32,10 +33,15 @@ function(consumer name)
   message("${name}: ${out}")
 endfunction()
 
-consumer(from_prefix -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
-consumer(from_build_tree -DShape_interpolation_DIR=${BUILD_DIR})
 if(COMPILED)
-  consumer(from_prefix_compiled -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCONSUMER_TARGET=Compiled)
+  set(target Compiled)
+else()
+  set(target Shape_interpolation)
+endif()
+consumer(from_prefix -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCONSUMER_TARGET=${target})
+consumer(from_build_tree -DShape_interpolation_DIR=${BUILD_DIR} -DCONSUMER_TARGET=${target})
+if(COMPILED)
+  consumer(from_prefix_header_only -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCONSUMER_TARGET=Shape_interpolation)
 endif()
 
 # Another minor version is not compatible.
