@@ -57,8 +57,10 @@ else()
   set(shape_interpolation_library Shape_interpolation::Shape_interpolation)
 endif()
 
-# CHOLMOD (SuiteSparse), optional: Cholmod_solver_traits.h in the tests and benchmarks.
-option(SHAPE_INTERPOLATION_WITH_CHOLMOD "Test and benchmark CHOLMOD as a solver when SuiteSparse is found" ON)
+# CHOLMOD (SuiteSparse), optional: the supernodal factorization of Gauss_newton_refinement in
+# the compiled library (Cholesky_factorization::Supernodal), and Cholmod_solver_traits.h in the
+# tests and benchmarks.
+option(SHAPE_INTERPOLATION_WITH_CHOLMOD "Use CHOLMOD in the compiled library, tests and benchmarks when SuiteSparse is found" ON)
 if(SHAPE_INTERPOLATION_WITH_CHOLMOD)
   find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
   find_library(CHOLMOD_LIBRARY cholmod)
@@ -68,8 +70,14 @@ if(SHAPE_INTERPOLATION_WITH_CHOLMOD)
     target_include_directories(shape_interpolation_cholmod INTERFACE ${CHOLMOD_INCLUDE_DIR})
     target_link_libraries(shape_interpolation_cholmod INTERFACE ${CHOLMOD_LIBRARY})
     target_compile_definitions(shape_interpolation_cholmod INTERFACE SHAPE_INTERPOLATION_HAS_CHOLMOD)
+    if(TARGET Shape_interpolation_compiled)
+      # Private: the library's users need no CHOLMOD header, only its library to link.
+      target_include_directories(Shape_interpolation_compiled PRIVATE ${CHOLMOD_INCLUDE_DIR})
+      target_compile_definitions(Shape_interpolation_compiled PRIVATE SHAPE_INTERPOLATION_HAS_CHOLMOD)
+      target_link_libraries(Shape_interpolation_compiled PRIVATE ${CHOLMOD_LIBRARY})
+    endif()
   else()
-    message(STATUS "CHOLMOD: not found (install libsuitesparse-dev); Cholmod_solver_traits is not tested")
+    message(STATUS "CHOLMOD: not found (install libsuitesparse-dev); Gauss-Newton factorizes with Eigen only")
   endif()
 endif()
 

@@ -33,6 +33,7 @@
 #include <Shape_interpolation/internal/Overlap_moments.h>
 #include <Shape_interpolation/internal/Power_of_two_scaling.h>
 #include <Shape_interpolation/internal/Rest_wedges.h>
+#include <Shape_interpolation/internal/Sparse_cholesky.h>
 
 namespace Shape_interpolation {
 

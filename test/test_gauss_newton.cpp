@@ -381,25 +381,73 @@ BOOST_AUTO_TEST_CASE(concurrent_calls_match_sequential_ones)
   const std::vector<Mesh> poses = tube_and_helix<Mesh>(8, 40, 2);
   const Interpolation interp = unrefined(poses);
   const SI::Triangle_connectivity& c = interp.connectivity();
-  const Refinement refinement(6);
-  const Refinement::State state = refinement.prepare(c);
   const std::vector<double> w{0.5, 0.5};
   const SI::Intrinsic_targets t = interp.targets(w);
   const std::array<Point_matrix, 2> starts{interp.interpolate(w), perturbed(interp.interpolate(w), 0.005, 7)};
-
-  std::array<Point_matrix, 2> sequential = starts, concurrent = starts;
-  for(Point_matrix& x : sequential)
-    refinement.refine(state, c, t, x);
-  for(int round = 0; round < 2; ++round)
+  std::vector<SI::Cholesky_factorization> kinds{SI::Cholesky_factorization::Simplicial};
+  if(SI::has_supernodal_cholesky())
+    kinds.push_back(SI::Cholesky_factorization::Supernodal);
+  for(SI::Cholesky_factorization kind : kinds)
   {
-    concurrent = starts;
-    std::thread other([&] { refinement.refine(state, c, t, concurrent[1]); });
-    refinement.refine(state, c, t, concurrent[0]);
-    other.join();
-    for(int k = 0; k < 2; ++k)
-      BOOST_TEST((concurrent[k] == sequential[k]), "round " << round << ", start " << k);
+    const Refinement refinement(6, Refinement::default_tolerance, kind);
+    const Refinement::State state = refinement.prepare(c);
+    BOOST_TEST((state.factorization() == kind));
+    std::array<Point_matrix, 2> sequential = starts, concurrent = starts;
+    for(Point_matrix& x : sequential)
+      refinement.refine(state, c, t, x);
+    for(int round = 0; round < 2; ++round)
+    {
+      concurrent = starts;
+      std::thread other([&] { refinement.refine(state, c, t, concurrent[1]); });
+      refinement.refine(state, c, t, concurrent[0]);
+      other.join();
+      for(int k = 0; k < 2; ++k)
+        BOOST_TEST((concurrent[k] == sequential[k]), "round " << round << ", start " << k);
+    }
+    BOOST_TEST(SI::intrinsic_energy(c, t, sequential[1]) < SI::intrinsic_energy(c, t, starts[1]));
   }
-  BOOST_TEST(SI::intrinsic_energy(c, t, sequential[1]) < SI::intrinsic_energy(c, t, starts[1]));
+}
+
+// Automatic takes the supernodal factorization (when built with it) from
+// supernodal_unknowns unknowns on, and both factorizations lower the energy alike.
+BOOST_AUTO_TEST_CASE(factorizations_agree)
+{
+  const bool available = SI::has_supernodal_cholesky();
+  const SI::Cholesky_factorization large = available ? SI::Cholesky_factorization::Supernodal
+                                                     : SI::Cholesky_factorization::Simplicial;
+  BOOST_TEST((Refinement::resolved_factorization(SI::Cholesky_factorization::Automatic,
+                                                 Refinement::supernodal_unknowns) == large));
+  BOOST_TEST((Refinement::resolved_factorization(SI::Cholesky_factorization::Automatic,
+                                                 Refinement::supernodal_unknowns - 1) ==
+              SI::Cholesky_factorization::Simplicial));
+  BOOST_TEST((Refinement().factorization() == SI::Cholesky_factorization::Automatic));
+  if(!available)
+  {
+    BOOST_CHECK_THROW(Refinement(4, Refinement::default_tolerance, SI::Cholesky_factorization::Supernodal),
+                      SI::Invalid_input);
+    return;
+  }
+  std::vector<Mesh> poses(2);
+  SI::make_torus(poses[0], 96, 24, 1, 0.3, 0.2);
+  SI::make_torus(poses[1], 96, 24, 1, 0.3, 1.4);
+  const Interpolation interp = unrefined(poses);
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const std::vector<double> w{0.5, 0.5};
+  const SI::Intrinsic_targets t = interp.targets(w);
+  const Point_matrix start = interp.interpolate(w);
+  const double before = SI::intrinsic_energy(c, t, start);
+  double decrease[2];
+  int k = 0;
+  for(SI::Cholesky_factorization kind : {SI::Cholesky_factorization::Simplicial, SI::Cholesky_factorization::Supernodal})
+  {
+    const Refinement refinement(4, Refinement::default_tolerance, kind);
+    const Refinement::State state = refinement.prepare(c);
+    BOOST_TEST((state.factorization() == kind));
+    Point_matrix x = start;
+    decrease[k++] = before - refine_checked(refinement, state, c, t, x, kind == SI::Cholesky_factorization::Simplicial ? "simplicial" : "supernodal");
+  }
+  BOOST_TEST(decrease[0] > 0.5 * before);
+  BOOST_TEST(std::abs(decrease[1] - decrease[0]) <= 1e-6 * decrease[0]);
 }
 
 // The solver pool hands out distinct analysed solvers and takes them back.

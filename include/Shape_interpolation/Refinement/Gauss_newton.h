@@ -15,10 +15,9 @@
 #include <Shape_interpolation/internal/Compiled_definitions.h>
 #include <Shape_interpolation/internal/Counted_refinement.h>
 #include <Shape_interpolation/internal/Intrinsic_energy_derivatives.h>
+#include <Shape_interpolation/internal/Sparse_cholesky.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
 
-#include <Eigen/OrderingMethods>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
@@ -28,6 +27,27 @@
 #include <vector>
 
 namespace Shape_interpolation {
+
+/// \ingroup PkgShapeInterpolationRefinement
+/// The sparse Cholesky factorization of the Levenberg-Marquardt systems of
+/// `Gauss_newton_refinement`.
+enum class Cholesky_factorization
+{
+  /// `Supernodal` when it is available and the system has at least
+  /// `Gauss_newton_refinement::supernodal_unknowns` unknowns, `Simplicial` otherwise.
+  Automatic,
+  /// Eigen's `SimplicialLDLT`, always available.
+  Simplicial,
+  /// CHOLMOD's supernodal LL^T (SuiteSparse, with the BLAS it is linked with), available when
+  /// `has_supernodal_cholesky()`.
+  Supernodal
+};
+
+/// \ingroup PkgShapeInterpolationRefinement
+/// Whether `Cholesky_factorization::Supernodal` is available: the compiled library (for the
+/// users of Shape_interpolation::Compiled) or the program (header-only) was built with
+/// SHAPE_INTERPOLATION_HAS_CHOLMOD and is linked with CHOLMOD.
+bool has_supernodal_cholesky();
 
 /// \ingroup PkgShapeInterpolationRefinement
 /// A term that `Gauss_newton_refinement::refine()` can add to the energy to keep its result
@@ -67,10 +87,16 @@ struct Proximal_term
 /// edge and of every interior edge's four-vertex stencil), orders it by approximate
 /// minimum degree on the vertex graph, precomputes where every Jacobian product lands in
 /// the compressed matrix, and analyses one `Solver` on it. `refine()` then only fills
-/// values and factorizes numerically. A state prepared for a subset of movable vertices
-/// keeps the others fixed: its system has only their unknowns and only the residuals that
-/// involve them, so that a small region is refined at the cost of its size (see
-/// `Localized_gauss_newton_refinement`).
+/// values and factorizes numerically. The factorization is Eigen's simplicial LDL^T or,
+/// in a build with CHOLMOD (`has_supernodal_cholesky()`), CHOLMOD's supernodal LL^T, whose
+/// dense blocks go through the BLAS: `Cholesky_factorization::Automatic` takes it from
+/// `supernodal_unknowns` unknowns on (a 42k-vertex system factorizes in 0.8 s instead of
+/// 6-10 s on one core). The supernodal factorizations and solves of concurrent calls take
+/// turns (the BLAS need not be thread-safe); the rest of the calls runs in parallel.
+///
+/// A state prepared for a subset of movable vertices keeps the others fixed: its system has
+/// only their unknowns and only the residuals that involve them, so that a small region is
+/// refined at the cost of its size (see `Localized_gauss_newton_refinement`).
 ///
 /// Thread safety: `refine()` may be called concurrently with one `State`; each call takes
 /// its own analysed solver from the state's pool (analysing a new one only when all are
@@ -78,17 +104,22 @@ struct Proximal_term
 class Gauss_newton_refinement : public internal::Counted_refinement<Gauss_newton_refinement>
 {
 public:
-  /// The sparse Cholesky solver. The matrix is pre-permuted by `prepare()`, so the solver
-  /// uses the natural ordering and reads the upper triangle in place, without a copy.
-  typedef Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int> > Solver;
+  /// The sparse Cholesky solver, of the kind `factorization()` says. The matrix is
+  /// pre-permuted by `prepare()`, so the solver keeps its order and reads the upper triangle
+  /// in place.
+  typedef internal::Sparse_cholesky Solver;
 
   /// Default number of linear solves per `refine()`.
   static constexpr int default_iterations = 5;
   /// Default convergence tolerance on the relative decrease of the energy.
   static constexpr double default_tolerance = 1e-10;
-  /// Damping lambda of the first solve of every `refine()`: small, as starts from the
-  /// hierarchy are close to a minimum and Gauss-Newton steps converge fastest there.
-  static constexpr double initial_damping = 1e-6;
+  /// Damping lambda of the first solve of every `refine()`. Smaller values let the first
+  /// steps follow the Gauss-Newton model where a few residuals are far from linear (folded
+  /// regions of a start), which the energy then rejects, and every rejected step costs a
+  /// factorization: from 1e-6 the elephant pair's first five solves are rejected, from 1e-3
+  /// the first is accepted, and the default refinement ends lower on the three benchmark
+  /// pairs (\ref md_doc_benchmarks "Benchmarks").
+  static constexpr double initial_damping = 1e-3;
   /// Number of times a step that does not lower the energy is halved before the solve
   /// counts as rejected.
   static constexpr int step_halvings = 3;
@@ -115,6 +146,8 @@ public:
     {
       return m_movable == 0 ? 0 : m_pool.pattern().nonZeros();
     }
+    /// The factorization of its systems: `Simplicial` or `Supernodal`.
+    Cholesky_factorization factorization() const { return m_factorization; }
 
   private:
     friend class Gauss_newton_refinement;
@@ -138,23 +171,35 @@ public:
     std::vector<Slot> m_edge_slots;     // 3 per listed edge: pairs (0,0), (1,1), (0,1)
     std::vector<Slot> m_hinge_slots;    // 10 per listed interior edge: pairs (p,q), p <= q, of (i,j,k1,k2)
     std::vector<int> m_diagonal;        // value index of the diagonal entry of every unknown
+    Cholesky_factorization m_factorization = Cholesky_factorization::Simplicial;
     internal::Analysed_solver_pool<Solver> m_pool;
   };
 
   /// A policy making at most `iterations` linear solves per `refine()` (accepted or not;
   /// `iterations()`, and one for `probe()`), stopping earlier once an accepted step lowers
-  /// the energy by less than `tolerance` times its value. Use many iterations (e.g. 1000) to
-  /// run to convergence.
-  /// \throws Invalid_input if `iterations < 0` or `tolerance` is negative or not finite.
-  explicit Gauss_newton_refinement(int iterations = default_iterations, double tolerance = default_tolerance)
-    : internal::Counted_refinement<Gauss_newton_refinement>("the number of refinement iterations", iterations),
-      m_tolerance(tolerance)
-  {
-    internal::require_finite_non_negative("the refinement tolerance", tolerance);
-  }
+  /// the energy by less than `tolerance` times its value, factorizing its systems with
+  /// `factorization`. Use many iterations (e.g. 1000) to run to convergence.
+  /// \throws Invalid_input if `iterations < 0` or `tolerance` is negative or not finite, or
+  ///         if `factorization` is `Supernodal` and `has_supernodal_cholesky()` is false.
+  explicit Gauss_newton_refinement(int iterations = default_iterations, double tolerance = default_tolerance,
+                                   Cholesky_factorization factorization = Cholesky_factorization::Automatic);
 
   /// The relative decrease of the energy below which `refine()` stops.
   double tolerance() const { return m_tolerance; }
+
+  /// The factorization asked for (`State::factorization()` tells which one a state uses).
+  Cholesky_factorization factorization() const { return m_factorization; }
+
+  /// The factorization that `factorization` (the value asked for) resolves to on a system of
+  /// `unknowns` unknowns: `Supernodal` for `Automatic` when it is available and `unknowns`
+  /// is at least `supernodal_unknowns`.
+  static Cholesky_factorization resolved_factorization(Cholesky_factorization factorization, Eigen::Index unknowns);
+
+  /// Smallest system (unknowns) that `Cholesky_factorization::Automatic` factorizes with
+  /// CHOLMOD's supernodal LL^T when it is available: 1000 vertices. Smaller systems, such
+  /// as most regions of `Localized_gauss_newton_refinement`, factorize faster with the
+  /// simplicial factorization, which concurrent calls also run in parallel.
+  static constexpr Eigen::Index supernodal_unknowns = 3000;
 
   /// Builds the sparsity pattern of J^T J for `c`, its fill-reducing ordering and value
   /// slots, and analyses one solver on it. Every vertex in a face is movable.
@@ -411,6 +456,7 @@ private:
   static void apply(const State& state, const Point_matrix& x, const Eigen::VectorXd& step, Point_matrix& trial);
 
   double m_tolerance;
+  Cholesky_factorization m_factorization;
 };
 
 } // namespace Shape_interpolation

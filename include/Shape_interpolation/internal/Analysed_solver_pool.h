@@ -6,6 +6,7 @@
 
 #include <Eigen/SparseCore>
 
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <utility>
@@ -17,9 +18,10 @@ namespace internal {
 /// A thread-safe pool of sparse solvers that have all run `analyzePattern()` on one
 /// sparsity pattern, each with its own matrix of that pattern to fill and factorize.
 /// Eigen solvers are neither copyable nor usable from two threads at once; `acquire()`
-/// hands out an idle one (analysing a new one when none is idle) and the returned
-/// `Lease` gives it back when destroyed. Moving the pool keeps outstanding leases valid.
-/// \tparam Solver an Eigen sparse solver with `analyzePattern()` and `factorize()`.
+/// hands out an idle one (analysing a new one, made by the pool's factory, when none is
+/// idle) and the returned `Lease` gives it back when destroyed. Moving the pool keeps
+/// outstanding leases valid.
+/// \tparam Solver a sparse solver with the `analyzePattern()` and `factorize()` of Eigen's.
 template <class Solver>
 class Analysed_solver_pool
 {
@@ -28,6 +30,8 @@ class Analysed_solver_pool
 public:
   /// The sparse matrix type of `Solver`.
   typedef typename Solver::MatrixType Matrix;
+  /// Makes an unanalysed solver.
+  typedef std::function<std::unique_ptr<Solver>()> Factory;
 
   /// One analysed solver and its own matrix with the pool's pattern.
   struct Entry
@@ -35,7 +39,7 @@ public:
     /// The matrix to fill with values and factorize (its pattern must not change).
     Matrix matrix;
     /// The solver, analysed on `matrix`'s pattern.
-    Solver solver;
+    std::unique_ptr<Solver> solver;
   };
 
   /// Exclusive use of one entry; gives it back to the pool when destroyed.
@@ -59,7 +63,7 @@ public:
     /// The leased matrix.
     Matrix& matrix() { return m_entry->matrix; }
     /// The leased solver.
-    Solver& solver() { return m_entry->solver; }
+    Solver& solver() { return *m_entry->solver; }
 
   private:
     friend class Analysed_solver_pool;
@@ -74,10 +78,13 @@ public:
   /// An empty pool; `acquire()` must not be called on it.
   Analysed_solver_pool() = default;
 
-  /// A pool for `pattern` (square; its values are irrelevant), holding one analysed entry.
-  explicit Analysed_solver_pool(Matrix pattern) : m_shared(new Shared)
+  /// A pool for `pattern` (square; its values are irrelevant), holding one analysed entry,
+  /// whose solvers `factory` makes (default-constructed ones when not given).
+  explicit Analysed_solver_pool(Matrix pattern, Factory factory = [] { return std::make_unique<Solver>(); })
+    : m_shared(new Shared)
   {
     m_shared->pattern = std::move(pattern);
+    m_shared->factory = std::move(factory);
     m_shared->idle.push_back(make_entry());
   }
 
@@ -110,6 +117,7 @@ private:
   struct Shared
   {
     Matrix pattern;
+    Factory factory;
     std::mutex mutex;
     std::vector<std::unique_ptr<Entry> > idle;
     std::size_t entries = 0; // idle or leased
@@ -120,7 +128,8 @@ private:
   {
     std::unique_ptr<Entry> entry(new Entry);
     entry->matrix = m_shared->pattern;
-    entry->solver.analyzePattern(entry->matrix);
+    entry->solver = m_shared->factory();
+    entry->solver->analyzePattern(entry->matrix);
     const std::lock_guard<std::mutex> lock(m_shared->mutex);
     m_shared->idle.reserve(++m_shared->entries);
     return entry;

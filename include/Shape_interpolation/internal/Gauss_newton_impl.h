@@ -13,6 +13,29 @@
 
 namespace Shape_interpolation {
 
+SHAPE_INTERPOLATION_INLINE bool has_supernodal_cholesky() { return internal::has_supernodal_factorization(); }
+
+SHAPE_INTERPOLATION_INLINE
+Gauss_newton_refinement::Gauss_newton_refinement(int iterations, double tolerance,
+                                                 Cholesky_factorization factorization)
+  : internal::Counted_refinement<Gauss_newton_refinement>("the number of refinement iterations", iterations),
+    m_tolerance(tolerance), m_factorization(factorization)
+{
+  internal::require_finite_non_negative("the refinement tolerance", tolerance);
+  if(factorization == Cholesky_factorization::Supernodal && !has_supernodal_cholesky())
+    throw Invalid_input("Gauss-Newton refinement: the supernodal Cholesky factorization needs a build with "
+                        "CHOLMOD (SHAPE_INTERPOLATION_HAS_CHOLMOD)");
+}
+
+SHAPE_INTERPOLATION_INLINE Cholesky_factorization
+Gauss_newton_refinement::resolved_factorization(Cholesky_factorization factorization, Eigen::Index unknowns)
+{
+  if(factorization == Cholesky_factorization::Automatic)
+    return has_supernodal_cholesky() && unknowns >= supernodal_unknowns ? Cholesky_factorization::Supernodal
+                                                                         : Cholesky_factorization::Simplicial;
+  return factorization;
+}
+
 SHAPE_INTERPOLATION_INLINE Gauss_newton_refinement::State
 Gauss_newton_refinement::prepare(const Triangle_connectivity& c, const std::vector<bool>& movable) const
 {
@@ -77,7 +100,11 @@ Gauss_newton_refinement::prepare_movable(const Triangle_connectivity& c, const s
     p = std::make_pair(position[static_cast<std::size_t>(p.first)], position[static_cast<std::size_t>(p.second)]);
   const Block_pattern pattern(m, pairs);
   place_value_slots(c, pattern, s);
-  s.m_pool = internal::Analysed_solver_pool<Solver>(pattern.matrix());
+  s.m_factorization = resolved_factorization(m_factorization, s.number_of_unknowns());
+  const bool supernodal = s.m_factorization == Cholesky_factorization::Supernodal;
+  s.m_pool = internal::Analysed_solver_pool<Solver>(pattern.matrix(), [supernodal] {
+    return internal::make_sparse_cholesky(supernodal);
+  });
   return s;
 }
 

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+#ifndef SHAPE_INTERPOLATION_INTERNAL_SPARSE_CHOLESKY_IMPL_H
+#define SHAPE_INTERPOLATION_INTERNAL_SPARSE_CHOLESKY_IMPL_H
+
+// The definitions of internal/Sparse_cholesky.h (see internal/Compiled_definitions.h).
+
+#include <Shape_interpolation/internal/Sparse_cholesky.h>
+
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
+#ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
+#include <Eigen/CholmodSupport>
+#include <mutex>
+#endif
+
+namespace Shape_interpolation {
+namespace internal {
+
+// Eigen's simplicial LDL^T, reading the upper triangle in the given order.
+class Simplicial_cholesky final : public Sparse_cholesky
+{
+public:
+  void analyzePattern(const MatrixType& upper) override { m_solver.analyzePattern(upper); }
+  void factorize(const MatrixType& upper) override { m_solver.factorize(upper); }
+  Eigen::ComputationInfo info() const override { return m_solver.info(); }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) override { return m_solver.solve(b); }
+
+private:
+  Eigen::SimplicialLDLT<MatrixType, Eigen::Upper, Eigen::NaturalOrdering<int> > m_solver;
+};
+
+#ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
+// CHOLMOD's supernodal LL^T in the given order (CHOLMOD only postorders its elimination
+// tree). The BLAS under CHOLMOD need not be thread-safe, so the factorizations and solves of
+// all instances take turns.
+class Supernodal_cholesky final : public Sparse_cholesky
+{
+public:
+  Supernodal_cholesky()
+  {
+    cholmod_common& common = m_solver.cholmod();
+    common.nmethods = 1;
+    common.method[0].ordering = CHOLMOD_NATURAL;
+    common.print = 0; // failures are reported by info()
+  }
+  void analyzePattern(const MatrixType& upper) override { m_solver.analyzePattern(upper); }
+  void factorize(const MatrixType& upper) override
+  {
+    const std::lock_guard<std::mutex> lock(blas_mutex());
+    m_solver.factorize(upper);
+  }
+  Eigen::ComputationInfo info() const override { return m_solver.info(); }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) override
+  {
+    const std::lock_guard<std::mutex> lock(blas_mutex());
+    return m_solver.solve(b);
+  }
+
+private:
+  static std::mutex& blas_mutex()
+  {
+    static std::mutex mutex;
+    return mutex;
+  }
+  Eigen::CholmodSupernodalLLT<MatrixType, Eigen::Upper> m_solver;
+};
+#endif
+
+SHAPE_INTERPOLATION_INLINE bool has_supernodal_factorization()
+{
+#ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
+  return true;
+#else
+  return false;
+#endif
+}
+
+SHAPE_INTERPOLATION_INLINE std::unique_ptr<Sparse_cholesky> make_sparse_cholesky(bool supernodal)
+{
+#ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
+  if(supernodal)
+    return std::make_unique<Supernodal_cholesky>();
+#else
+  (void)supernodal; // false: the caller checks has_supernodal_factorization()
+#endif
+  return std::make_unique<Simplicial_cholesky>();
+}
+
+} // namespace internal
+} // namespace Shape_interpolation
+
+#endif // SHAPE_INTERPOLATION_INTERNAL_SPARSE_CHOLESKY_IMPL_H
