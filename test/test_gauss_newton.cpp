@@ -486,6 +486,9 @@ BOOST_AUTO_TEST_CASE(invalid_input)
 {
   BOOST_CHECK_THROW(Refinement(-1), SI::Invalid_input);
   BOOST_CHECK_THROW(Refinement(5, -1.), SI::Invalid_input);
+  for(double damping : {0., -1., std::nan(""), HUGE_VAL})
+    BOOST_CHECK_THROW(Refinement(5, 1e-10, SI::Cholesky_factorization::Automatic, damping), SI::Invalid_input);
+  BOOST_TEST(Refinement().initial_damping() == Refinement::default_initial_damping);
   BOOST_TEST(Refinement().iterations() == Refinement::default_iterations);
 
   const std::vector<Mesh> poses = torus_pair(0.0, 0.3);
@@ -680,6 +683,34 @@ BOOST_AUTO_TEST_CASE(combined_method_improves_on_its_wedge)
   const SI::Selectable_refinement six(SI::Refinement_method::Wedge_then_localized_gauss_newton, 6);
   BOOST_TEST(six.iterations() == 6);
   BOOST_TEST(six.second_stage_iterations() == 3);
+}
+
+// The default method's second stage follows the predicted cost of a whole-mesh solve, which
+// grows faster than the mesh; the localized method always runs rounds.
+BOOST_AUTO_TEST_CASE(second_stage_follows_the_predicted_cost)
+{
+  std::vector<Mesh> small(2), large(2);
+  SI::make_torus(small[0], 24, 12, 1, 0.3, 0.5);
+  SI::make_torus(small[1], 24, 12, 1, 0.3, 1);
+  SI::make_torus(large[0], 96, 48, 1, 0.3, 0.5);
+  SI::make_torus(large[1], 96, 48, 1, 0.3, 1);
+  const Interpolation i_small = unrefined(small), i_large = unrefined(large);
+  const SI::Triangle_connectivity& c_small = i_small.connectivity();
+  const SI::Triangle_connectivity& c_large = i_large.connectivity();
+  const Refinement::State s_small = Refinement().prepare(c_small), s_large = Refinement().prepare(c_large);
+  BOOST_TEST(s_small.factorization_flops() > 0);
+  BOOST_TEST(s_large.factorization_flops() > 16 * s_small.factorization_flops()); // 16 x the vertices
+  BOOST_TEST(s_large.predicted_solve_seconds() > 0);
+  for(const SI::Triangle_connectivity* c : {&c_small, &c_large})
+  {
+    const double predicted = Refinement().prepare(*c).predicted_solve_seconds();
+    const SI::Selectable_refinement::State chosen = SI::Selectable_refinement().prepare(*c);
+    BOOST_TEST(chosen.uses_localized_rounds() == (predicted > SI::Selectable_refinement::whole_mesh_solve_seconds));
+    BOOST_TEST(SI::Selectable_refinement(SI::Refinement_method::Wedge_then_localized_gauss_newton)
+                 .prepare(*c)
+                 .uses_localized_rounds());
+  }
+  BOOST_TEST(!SI::Selectable_refinement().prepare(c_small).uses_localized_rounds());
 }
 
 BOOST_AUTO_TEST_CASE(method_names_round_trip)

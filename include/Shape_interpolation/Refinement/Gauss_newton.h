@@ -113,13 +113,11 @@ public:
   static constexpr int default_iterations = 5;
   /// Default convergence tolerance on the relative decrease of the energy.
   static constexpr double default_tolerance = 1e-10;
-  /// Damping lambda of the first solve of every `refine()`. Smaller values let the first
-  /// steps follow the Gauss-Newton model where a few residuals are far from linear (folded
-  /// regions of a start), which the energy then rejects, and every rejected step costs a
-  /// factorization: from 1e-6 the elephant pair's first five solves are rejected, from 1e-3
-  /// the first is accepted, and the default refinement ends lower on the three benchmark
-  /// pairs (\ref md_doc_benchmarks "Benchmarks").
-  static constexpr double initial_damping = 1e-3;
+  /// Default damping lambda of the first solve of every `refine()`: small, as starts from
+  /// the hierarchy and the wedge are close to a minimum on most of the mesh, where
+  /// Gauss-Newton steps converge fastest (`Localized_gauss_newton_refinement`, which solves
+  /// around the largest residuals, starts at `Localized_gauss_newton_refinement::initial_damping`).
+  static constexpr double default_initial_damping = 1e-6;
   /// Number of times a step that does not lower the energy is halved before the solve
   /// counts as rejected.
   static constexpr int step_halvings = 3;
@@ -148,6 +146,18 @@ public:
     }
     /// The factorization of its systems: `Simplicial` or `Supernodal`.
     Cholesky_factorization factorization() const { return m_factorization; }
+    /// The floating-point operations of one factorization, from the symbolic analysis
+    /// (0 without unknowns).
+    double factorization_flops() const { return m_factorization_flops; }
+    /// The predicted time of one linear solve on one core: `factorization_flops()` at the
+    /// nominal rate of the factorization (`simplicial_flops_per_second` or
+    /// `supernodal_flops_per_second`). Deterministic: it does not time anything.
+    double predicted_solve_seconds() const
+    {
+      return m_factorization_flops / (m_factorization == Cholesky_factorization::Supernodal
+                                        ? supernodal_flops_per_second
+                                        : simplicial_flops_per_second);
+    }
 
   private:
     friend class Gauss_newton_refinement;
@@ -172,20 +182,27 @@ public:
     std::vector<Slot> m_hinge_slots;    // 10 per listed interior edge: pairs (p,q), p <= q, of (i,j,k1,k2)
     std::vector<int> m_diagonal;        // value index of the diagonal entry of every unknown
     Cholesky_factorization m_factorization = Cholesky_factorization::Simplicial;
+    double m_factorization_flops = 0;
     internal::Analysed_solver_pool<Solver> m_pool;
   };
 
   /// A policy making at most `iterations` linear solves per `refine()` (accepted or not;
   /// `iterations()`, and one for `probe()`), stopping earlier once an accepted step lowers
   /// the energy by less than `tolerance` times its value, factorizing its systems with
-  /// `factorization`. Use many iterations (e.g. 1000) to run to convergence.
-  /// \throws Invalid_input if `iterations < 0` or `tolerance` is negative or not finite, or
-  ///         if `factorization` is `Supernodal` and `has_supernodal_cholesky()` is false.
+  /// `factorization`, from the damping `initial_damping`. Use many iterations (e.g. 1000) to
+  /// run to convergence.
+  /// \throws Invalid_input if `iterations < 0`, if `tolerance` is negative or not finite, if
+  ///         `initial_damping` is not positive and finite, or if `factorization` is
+  ///         `Supernodal` and `has_supernodal_cholesky()` is false.
   explicit Gauss_newton_refinement(int iterations = default_iterations, double tolerance = default_tolerance,
-                                   Cholesky_factorization factorization = Cholesky_factorization::Automatic);
+                                   Cholesky_factorization factorization = Cholesky_factorization::Automatic,
+                                   double initial_damping = default_initial_damping);
 
   /// The relative decrease of the energy below which `refine()` stops.
   double tolerance() const { return m_tolerance; }
+
+  /// The damping lambda of the first solve of every `refine()`.
+  double initial_damping() const { return m_initial_damping; }
 
   /// The factorization asked for (`State::factorization()` tells which one a state uses).
   Cholesky_factorization factorization() const { return m_factorization; }
@@ -200,6 +217,13 @@ public:
   /// as most regions of `Localized_gauss_newton_refinement`, factorize faster with the
   /// simplicial factorization, which concurrent calls also run in parallel.
   static constexpr Eigen::Index supernodal_unknowns = 3000;
+  /// Nominal rate (floating-point operations per second, one core) of the simplicial
+  /// factorization in `State::predicted_solve_seconds()`: 2.1-3.0e9 were measured on the
+  /// benchmark pairs (\ref md_doc_benchmarks "Benchmarks").
+  static constexpr double simplicial_flops_per_second = 2.5e9;
+  /// Nominal rate of the supernodal factorization: 1.2e10 was measured on the elephant pair
+  /// (4-6e9 on the smaller pairs, whose supernodes are smaller).
+  static constexpr double supernodal_flops_per_second = 1e10;
 
   /// Builds the sparsity pattern of J^T J for `c`, its fill-reducing ordering and value
   /// slots, and analyses one solver on it. Every vertex in a face is movable.
@@ -261,7 +285,8 @@ private:
   // The damping lambda and its growth factor nu (Nielsen's update).
   struct Damping
   {
-    double lambda = initial_damping, nu = 2;
+    explicit Damping(double first) : lambda(first) {}
+    double lambda, nu = 2;
     // After an accepted full step of gain ratio rho (actual over predicted decrease).
     void accepted(double rho)
     {
@@ -307,7 +332,7 @@ private:
     const double constant = state.m_all_movable || std::is_same<std::decay_t<Observer>, No_observer>::value
                               ? 0.
                               : intrinsic_energy(c, targets, x) - listed_energy(state, c, targets, x);
-    Damping schedule;
+    Damping schedule(m_initial_damping);
     int solves = 0;
     bool assembled = false;
     while(solves < iterations && energy > negligible_energy)
@@ -457,6 +482,7 @@ private:
 
   double m_tolerance;
   Cholesky_factorization m_factorization;
+  double m_initial_damping;
 };
 
 } // namespace Shape_interpolation

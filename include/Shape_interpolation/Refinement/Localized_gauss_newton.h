@@ -71,6 +71,12 @@ public:
   static constexpr double default_seed_fraction = 0.01;
   /// Default number of rings of face neighbours added to the seed vertices.
   static constexpr int default_rings = 3;
+  /// Damping lambda of the first solve of every round, larger than
+  /// `Gauss_newton_refinement::default_initial_damping`: rounds solve around the largest
+  /// residuals, where the Gauss-Newton model is poorest, and from 1e-6 the steps of most
+  /// rounds on the elephant pair are rejected (each rejection costs a factorization) and the
+  /// rounds stop early (\ref md_doc_benchmarks "Benchmarks").
+  static constexpr double initial_damping = 1e-3;
   /// Default relative energy decrease of a round below which `refine()` stops.
   static constexpr double default_tolerance = 1e-3;
 

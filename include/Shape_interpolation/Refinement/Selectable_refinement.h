@@ -18,7 +18,6 @@
 #include <Shape_interpolation/Triangle_connectivity.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
 
-#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -31,7 +30,7 @@ enum class Refinement_method
   None,                   ///< the hierarchy's result is final (the paper's method)
   Wedge,                  ///< `Wedge_local_global_refinement`
   Gauss_newton,           ///< `Gauss_newton_refinement`
-  Wedge_then_gauss_newton, ///< the wedge, then Gauss-Newton: on the whole mesh up to `Selectable_refinement::gauss_newton_vertex_limit` vertices, localized above (the default)
+  Wedge_then_gauss_newton, ///< the wedge, then Gauss-Newton: on the whole mesh while a solve is predicted to take at most `Selectable_refinement::whole_mesh_solve_seconds`, localized beyond (the default)
   Wedge_then_localized_gauss_newton ///< the wedge, then `Localized_gauss_newton_refinement` on meshes of any size
 };
 
@@ -59,10 +58,15 @@ Refinement_method refinement_method_from_name(const std::string& name);
 /// from poor starts), then up to `second_stage_iterations()` = ceil(K / 2)
 /// Levenberg-Marquardt solves (which converge onto the minimum of the energy), stopping
 /// once a solve lowers the energy by less than `combined_tolerance` times its value. Each of
-/// those solves factors a sparse matrix whose fill grows faster than the mesh: on meshes of
-/// more than `gauss_newton_vertex_limit` vertices (`uses_localized_rounds()`), the second
-/// stage is ceil(K / 2) rounds of `Localized_gauss_newton_refinement` (with its default
-/// settings) instead, which solve only near the largest residuals.
+/// those solves factors a sparse matrix whose fill grows faster than the mesh, so `prepare()`
+/// analyses it and predicts the time of a solve from its operation count
+/// (`Gauss_newton_refinement::State::predicted_solve_seconds()`): beyond
+/// `whole_mesh_solve_seconds` (`State::uses_localized_rounds()`), the second stage is
+/// ceil(K / 2) rounds of `Localized_gauss_newton_refinement` (with its default settings)
+/// instead, which solve only near the largest residuals. With CHOLMOD's supernodal
+/// factorization this keeps the whole-mesh solves up to about 5e9 operations (the horse pair,
+/// 8k vertices, needs 6.5e8; the elephant pair, 42k vertices, 1.6e10), with Eigen's simplicial
+/// one up to about 1.2e9.
 ///
 /// `Refinement_method::Wedge_then_localized_gauss_newton` runs K wedge iterations, then up to
 /// ceil(K / 2) localized rounds, on meshes of any size.
@@ -75,14 +79,18 @@ public:
   static constexpr int combined_iterations = 20;
   /// Relative energy decrease below which the combined method's Gauss-Newton solves stop.
   static constexpr double combined_tolerance = 1e-3;
-  /// Largest mesh (vertices) on which `Refinement_method::Wedge_then_gauss_newton` runs
-  /// Gauss-Newton solves on the whole mesh (the cost of one solve grows faster than the mesh,
-  /// see \ref md_doc_benchmarks "Benchmarks"); larger meshes get localized rounds.
-  static constexpr std::size_t gauss_newton_vertex_limit = 20000;
+  /// Longest predicted whole-mesh solve (seconds on one core) with which
+  /// `Refinement_method::Wedge_then_gauss_newton` runs its second stage on the whole mesh;
+  /// beyond, it runs localized rounds (see \ref md_doc_benchmarks "Benchmarks").
+  static constexpr double whole_mesh_solve_seconds = 0.5;
 
   /// The preprocessed data of the chosen method.
   class State
   {
+  public:
+    /// Whether the second stage runs localized rounds rather than whole-mesh solves.
+    bool uses_localized_rounds() const { return m_localized.has_value(); }
+
   private:
     friend class Selectable_refinement;
     std::optional<Wedge_local_global_refinement::State> m_wedge;
@@ -116,14 +124,6 @@ public:
   /// the named parameter `refinement_iterations`: `combined_iterations` for the combined
   /// methods, 10 for the wedge, 5 for Gauss-Newton, 0 for `Refinement_method::None`.
   static int default_iterations(Refinement_method method);
-
-  /// Whether `method` on a mesh of `vertices` vertices runs localized rounds after its wedge
-  /// iterations (rather than Gauss-Newton solves on the whole mesh).
-  static bool uses_localized_rounds(Refinement_method method, std::size_t vertices)
-  {
-    return method == Refinement_method::Wedge_then_localized_gauss_newton ||
-           (method == Refinement_method::Wedge_then_gauss_newton && vertices > gauss_newton_vertex_limit);
-  }
 
   /// The chosen method.
   Refinement_method method() const { return m_method; }

@@ -17,11 +17,14 @@ SHAPE_INTERPOLATION_INLINE bool has_supernodal_cholesky() { return internal::has
 
 SHAPE_INTERPOLATION_INLINE
 Gauss_newton_refinement::Gauss_newton_refinement(int iterations, double tolerance,
-                                                 Cholesky_factorization factorization)
+                                                 Cholesky_factorization factorization, double initial_damping)
   : internal::Counted_refinement<Gauss_newton_refinement>("the number of refinement iterations", iterations),
-    m_tolerance(tolerance), m_factorization(factorization)
+    m_tolerance(tolerance), m_factorization(factorization), m_initial_damping(initial_damping)
 {
   internal::require_finite_non_negative("the refinement tolerance", tolerance);
+  if(!(initial_damping > 0) || !std::isfinite(initial_damping))
+    throw Invalid_input("Gauss-Newton refinement: the initial damping must be positive and finite, got " +
+                        std::to_string(initial_damping));
   if(factorization == Cholesky_factorization::Supernodal && !has_supernodal_cholesky())
     throw Invalid_input("Gauss-Newton refinement: the supernodal Cholesky factorization needs a build with "
                         "CHOLMOD (SHAPE_INTERPOLATION_HAS_CHOLMOD)");
@@ -105,6 +108,7 @@ Gauss_newton_refinement::prepare_movable(const Triangle_connectivity& c, const s
   s.m_pool = internal::Analysed_solver_pool<Solver>(pattern.matrix(), [supernodal] {
     return internal::make_sparse_cholesky(supernodal);
   });
+  s.m_factorization_flops = s.m_pool.acquire().solver().factorization_flops();
   return s;
 }
 

@@ -103,7 +103,8 @@ Localized_gauss_newton_refinement::refine(const State& state, const Triangle_con
   internal::check_refinement_input("localized Gauss-Newton refinement", c, targets, x);
   if(c.number_of_edges() == 0)
     return;
-  const Gauss_newton_refinement gauss_newton(m_solves_per_round, Gauss_newton_refinement::default_tolerance);
+  const Gauss_newton_refinement gauss_newton(m_solves_per_round, Gauss_newton_refinement::default_tolerance,
+                                             Cholesky_factorization::Automatic, initial_damping);
   Eigen::VectorXd residuals = internal::intrinsic_residuals(c, targets, x);
   double energy = residuals.squaredNorm();
   for(int round = 0; round < rounds && energy > 0; ++round)

@@ -68,13 +68,17 @@ Selectable_refinement::prepare(const Triangle_connectivity& c) const
     s.m_wedge.emplace(m_wedge.prepare(c));
   if(m_method == Refinement_method::Gauss_newton)
     s.m_gauss_newton.emplace(m_gauss_newton.prepare(c));
-  else if(combined(m_method) && second_stage_iterations() > 0)
+  else if(m_method == Refinement_method::Wedge_then_gauss_newton && second_stage_iterations() > 0)
   {
-    if(uses_localized_rounds(m_method, c.number_of_vertices()))
+    s.m_gauss_newton.emplace(m_gauss_newton.prepare(c));
+    if(s.m_gauss_newton->predicted_solve_seconds() > whole_mesh_solve_seconds)
+    {
+      s.m_gauss_newton.reset();
       s.m_localized.emplace(m_localized.prepare(c));
-    else
-      s.m_gauss_newton.emplace(m_gauss_newton.prepare(c));
+    }
   }
+  else if(m_method == Refinement_method::Wedge_then_localized_gauss_newton && second_stage_iterations() > 0)
+    s.m_localized.emplace(m_localized.prepare(c));
   return s;
 }
 

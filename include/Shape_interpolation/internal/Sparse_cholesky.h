@@ -34,6 +34,9 @@ public:
   virtual Eigen::ComputationInfo info() const = 0;
   /// The solution of A x = b with the last factorization.
   virtual Eigen::VectorXd solve(const Eigen::VectorXd& b) = 0;
+  /// After `analyzePattern()`: the floating-point operations of a factorization, the sum over
+  /// the columns of L of the square of their entry count (the diagonal included).
+  virtual double factorization_flops() const = 0;
 };
 
 /// Whether the supernodal factorization is compiled in (SHAPE_INTERPOLATION_HAS_CHOLMOD).

@@ -22,13 +22,30 @@ namespace internal {
 class Simplicial_cholesky final : public Sparse_cholesky
 {
 public:
-  void analyzePattern(const MatrixType& upper) override { m_solver.analyzePattern(upper); }
+  void analyzePattern(const MatrixType& upper) override
+  {
+    m_solver.analyzePattern(upper);
+    m_flops = m_solver.factorization_flops();
+  }
   void factorize(const MatrixType& upper) override { m_solver.factorize(upper); }
   Eigen::ComputationInfo info() const override { return m_solver.info(); }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) override { return m_solver.solve(b); }
+  double factorization_flops() const override { return m_flops; }
 
 private:
-  Eigen::SimplicialLDLT<MatrixType, Eigen::Upper, Eigen::NaturalOrdering<int> > m_solver;
+  // The column counts of L that Eigen's symbolic analysis computes are a protected member.
+  struct Counting_ldlt : Eigen::SimplicialLDLT<MatrixType, Eigen::Upper, Eigen::NaturalOrdering<int> >
+  {
+    double factorization_flops() const
+    {
+      double flops = 0;
+      for(Eigen::Index j = 0; j < this->m_nonZerosPerCol.size(); ++j)
+        flops += (this->m_nonZerosPerCol[j] + 1.) * (this->m_nonZerosPerCol[j] + 1.);
+      return flops;
+    }
+  };
+  Counting_ldlt m_solver;
+  double m_flops = 0;
 };
 
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
@@ -45,7 +62,11 @@ public:
     common.method[0].ordering = CHOLMOD_NATURAL;
     common.print = 0; // failures are reported by info()
   }
-  void analyzePattern(const MatrixType& upper) override { m_solver.analyzePattern(upper); }
+  void analyzePattern(const MatrixType& upper) override
+  {
+    m_solver.analyzePattern(upper);
+    m_flops = m_solver.cholmod().fl;
+  }
   void factorize(const MatrixType& upper) override
   {
     const std::lock_guard<std::mutex> lock(blas_mutex());
@@ -57,6 +78,7 @@ public:
     const std::lock_guard<std::mutex> lock(blas_mutex());
     return m_solver.solve(b);
   }
+  double factorization_flops() const override { return m_flops; }
 
 private:
   static std::mutex& blas_mutex()
@@ -65,6 +87,7 @@ private:
     return mutex;
   }
   Eigen::CholmodSupernodalLLT<MatrixType, Eigen::Upper> m_solver;
+  double m_flops = 0;
 };
 #endif
 
