@@ -50,6 +50,11 @@ endif()
 foreach(suite ${test_suites})
   add_test(NAME ${suite} COMMAND test_shape_interpolation --run_test=${suite})
 endforeach()
+if(SHAPE_INTERPOLATION_SANITIZE_THREAD)
+  # CHOLMOD's OpenMP loops (see tsan.supp).
+  set_tests_properties(${test_suites} PROPERTIES
+                       ENVIRONMENT "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+endif()
 
 # CLI and install tests
 if(TARGET shape_interpolate)
