@@ -9,6 +9,7 @@
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
+#include <Shape_interpolation/internal/Solver_mutex.h>
 #include <Shape_interpolation/internal/Three_column_solve.h>
 
 #include <CGAL/Eigen_solver_traits.h>
@@ -36,9 +37,8 @@ struct Is_eigen_solver_traits<CGAL::Eigen_solver_traits<EigenSolver> > : std::tr
 
 /// Whether concurrent back-substitutions are safe: Eigen's simplicial Cholesky solvers only
 /// read their factorization. Solves of any other solver are serialised, across all nodes
-/// and interpolators: CHOLMOD keeps workspace in its solver object and calls a BLAS that
-/// need not be thread-safe (OpenBLAS's serial build is not), and a user's traits may do
-/// anything.
+/// and interpolators (`non_reentrant_solver_mutex()`): CHOLMOD keeps workspace in its solver
+/// object and calls a BLAS that need not be thread-safe, and a user's traits may do anything.
 template <class T>
 struct Solver_is_reentrant : std::false_type
 {
@@ -129,7 +129,7 @@ public:
     auto b = out.bottomRows(m_unknowns);
     std::unique_lock<std::mutex> lock;
     if constexpr(!Solver_is_reentrant<SolverTraits>::value)
-      lock = std::unique_lock<std::mutex>(solve_mutex());
+      lock = std::unique_lock<std::mutex>(non_reentrant_solver_mutex());
     if constexpr(Is_eigen_solver_traits<SolverTraits>::value)
     {
       // One solve for the three coordinates at once, in place.
@@ -153,12 +153,6 @@ public:
   }
 
 private:
-  static std::mutex& solve_mutex()
-  {
-    static std::mutex mutex; // one per solver type, see Solver_is_reentrant
-    return mutex;
-  }
-
   mutable SolverTraits m_solver; // back-substitution only reads the factorization
   std::unique_ptr<Matrix> m_matrix; // kept alive: the solver traits may refer to it
   int m_unknowns;

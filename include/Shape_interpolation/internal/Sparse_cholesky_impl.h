@@ -11,8 +11,9 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
+#include <Shape_interpolation/internal/Solver_mutex.h>
+
 #include <Eigen/CholmodSupport>
-#include <mutex>
 #endif
 
 namespace Shape_interpolation {
@@ -50,8 +51,8 @@ private:
 
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
 // CHOLMOD's supernodal LL^T in the given order (CHOLMOD only postorders its elimination
-// tree). The BLAS under CHOLMOD need not be thread-safe, so the factorizations and solves of
-// all instances take turns.
+// tree). The BLAS under CHOLMOD need not be thread-safe, so its factorizations and solves
+// take turns with those of every other such solver (non_reentrant_solver_mutex()).
 class Supernodal_cholesky final : public Sparse_cholesky
 {
 public:
@@ -69,23 +70,18 @@ public:
   }
   void factorize(const MatrixType& upper) override
   {
-    const std::lock_guard<std::mutex> lock(blas_mutex());
+    const std::lock_guard<std::mutex> lock(non_reentrant_solver_mutex());
     m_solver.factorize(upper);
   }
   Eigen::ComputationInfo info() const override { return m_solver.info(); }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) override
   {
-    const std::lock_guard<std::mutex> lock(blas_mutex());
+    const std::lock_guard<std::mutex> lock(non_reentrant_solver_mutex());
     return m_solver.solve(b);
   }
   double factorization_flops() const override { return m_flops; }
 
 private:
-  static std::mutex& blas_mutex()
-  {
-    static std::mutex mutex;
-    return mutex;
-  }
   Eigen::CholmodSupernodalLLT<MatrixType, Eigen::Upper> m_solver;
   double m_flops = 0;
 };
