@@ -162,6 +162,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Shape_interpolationConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/Shape_interpolationConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Shape_interpolation)
 
+# The Python module (python/), not in the sanitized builds: their runtimes would have to be
+# preloaded into the interpreter.
+option(SHAPE_INTERPOLATION_BUILD_PYTHON "Build the Python module when pybind11, Python and numpy are found" ON)
+if(SHAPE_INTERPOLATION_BUILD_PYTHON AND NOT SHAPE_INTERPOLATION_SANITIZE AND NOT SHAPE_INTERPOLATION_SANITIZE_THREAD)
+  add_subdirectory(python)
+endif()
 if(SHAPE_INTERPOLATION_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -5,7 +5,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_dependencies.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# The Python module is built for Debian's interpreter, for which install_dependencies.sh
+# installed numpy and pytest (a python3 earlier in PATH, such as pyenv's, may lack them).
+python=()
+[ -x /usr/bin/python3 ] && python=(-DPython3_EXECUTABLE=/usr/bin/python3)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${python[@]}"
 cmake --build build -j"$(nproc)"
 build/shape_interpolate --demo demo_output
 # A picture of the demo frames, when render_filmstrip was built (it needs OSMesa and stb).

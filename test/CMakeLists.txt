@@ -305,11 +305,54 @@ if(TARGET path_benchmark)
   set_tests_properties(benchmark_path_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"pair\": \"tube-helix\".*\"independent_frame_ms\"")
 endif()
 
+# The Python module (python/): its pytest suite, and the example script on the strip. pytest
+# keeps no cache and Python writes no bytecode into the source tree.
+if(SHAPE_INTERPOLATION_PYTHON_EXECUTABLE)
+  execute_process(COMMAND ${SHAPE_INTERPOLATION_PYTHON_EXECUTABLE} -c "import pytest" RESULT_VARIABLE pytest_status
+                  OUTPUT_QUIET ERROR_QUIET)
+  set(python_environment PYTHONPATH=${SHAPE_INTERPOLATION_PYTHON_MODULE_DIR} PYTHONDONTWRITEBYTECODE=1)
+  if(pytest_status EQUAL 0)
+    set(python_test_environment ${python_environment})
+    if(TARGET minimal)
+      list(APPEND python_test_environment SHAPE_INTERPOLATION_MINIMAL=$<TARGET_FILE:minimal>)
+    endif()
+    add_test(NAME python_module
+             COMMAND ${SHAPE_INTERPOLATION_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_module PROPERTIES ENVIRONMENT "${python_test_environment}")
+  else()
+    message(STATUS "Python module: its tests need pytest (install python3-pytest)")
+  endif()
+  if(TARGET shape_interpolation_tinygltf)
+    set(example_out ${CMAKE_CURRENT_BINARY_DIR}/python_example.glb)
+    add_test(NAME example_python_interpolate
+             COMMAND ${SHAPE_INTERPOLATION_PYTHON_EXECUTABLE} ${CMAKE_SOURCE_DIR}/examples/python/interpolate.py
+                     ${CMAKE_CURRENT_SOURCE_DIR}/data/strip_a.off ${CMAKE_CURRENT_SOURCE_DIR}/data/strip_b.off
+                     ${example_out} --frames 9)
+    set_tests_properties(example_python_interpolate PROPERTIES ENVIRONMENT "${python_environment}"
+                         PASS_REGULAR_EXPRESSION "9 frames of 4 vertices written to .*python_example.glb")
+  endif()
+  # The Blender add-on (blender/), headless in Blender's own Python (Debian's blender uses
+  # the system's Python 3, the one of the module).
+  find_program(BLENDER_EXECUTABLE blender)
+  if(BLENDER_EXECUTABLE)
+    add_test(NAME blender_addon
+             COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1
+                     --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_addon.py)
+    set_tests_properties(blender_addon PROPERTIES
+                         ENVIRONMENT "SHAPE_INTERPOLATION_PYTHONPATH=${SHAPE_INTERPOLATION_PYTHON_MODULE_DIR};SHAPE_INTERPOLATION_ADDON=${CMAKE_SOURCE_DIR}/blender;PYTHONDONTWRITEBYTECODE=1"
+                         PASS_REGULAR_EXPRESSION "blender add-on: all tests passed")
+  else()
+    message(STATUS "Blender: not found (install blender); the add-on is not tested")
+  endif()
+endif()
+
 add_test(NAME install_and_find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
                  -DVERSION=${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                  -DCOMPILED=$<TARGET_EXISTS:Shape_interpolation_compiled>
+                 -DPYTHON=${SHAPE_INTERPOLATION_PYTHON_EXECUTABLE} -DPYTHON_INSTALL_DIR=${SHAPE_INTERPOLATION_PYTHON_INSTALL_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 
 # The benchmark poses data/*.tar.xz unpack (bash, xz, tar) and match data/SHA256SUMS.

@@ -4,13 +4,31 @@
 # and in the build tree (-DShape_interpolation_DIR=BUILD_DIR), linked with
 # Shape_interpolation::Compiled (COMPILED=ON: the library was built) and, from the prefix,
 # header-only. A request for another 0.y version is refused (releases of different 0.y
-# versions are not compatible).
+# versions are not compatible). With PYTHON (the Python module was built), the install
+# component "python" is installed under a DESTDIR, outside the system's site directory
+# PYTHON_INSTALL_DIR, and the module imports from there.
 #   -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DVERSION=major.minor -DCOMPILED=ON|OFF
+#   [-DPYTHON=interpreter -DPYTHON_INSTALL_DIR=...]
 file(REMOVE_RECURSE ${WORK_DIR})
-execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix --component Unspecified
                 RESULT_VARIABLE status OUTPUT_QUIET)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "install failed")
+endif()
+if(PYTHON)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env DESTDIR=${WORK_DIR}/destdir
+                          ${CMAKE_COMMAND} --install ${BUILD_DIR} --component python
+                  RESULT_VARIABLE status OUTPUT_QUIET)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "installing the Python module failed")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${WORK_DIR}/destdir${PYTHON_INSTALL_DIR}
+                          ${PYTHON} -c "import shape_interpolation as si; print(si.__file__, si.__version__)"
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0 OR NOT out MATCHES "^${WORK_DIR}/destdir${PYTHON_INSTALL_DIR}/shape_interpolation.* ${VERSION}\\.")
+    message(FATAL_ERROR "the installed Python module does not import from ${PYTHON_INSTALL_DIR}:\n${out}${err}")
+  endif()
+  message("python: ${out}")
 endif()
 
 # Configures, builds and runs the consumer of test/consumer in WORK_DIR/NAME with ARGN.

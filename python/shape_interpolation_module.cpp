@@ -1,0 +1,472 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Copyright (c) 2026 Shape_interpolation contributors
+
+// The Python module shape_interpolation: the library's default pipeline
+// (Multiscale_interpolation over CGAL::Surface_mesh), its coherent paths, metrics and glTF
+// export, in numpy terms. Every function converts its arguments while it holds the GIL,
+// releases the GIL for the library's work, and takes it back to make its results, so that
+// Python threads run frames in parallel. Invalid_input raises ValueError and
+// Numerical_failure RuntimeError, with the library's message.
+
+#include <Shape_interpolation/IO/Read_pose.h>
+#include <Shape_interpolation/Interpolation_path.h>
+#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Version.h>
+#if defined(SHAPE_INTERPOLATION_HAS_TINYGLTF)
+#  include <Shape_interpolation/IO/Write_gltf.h>
+#endif
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace py = pybind11;
+namespace SI = Shape_interpolation;
+
+namespace {
+
+typedef CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3> Mesh;
+typedef SI::Multiscale_interpolation<Mesh> Interpolation;
+typedef SI::Interpolation_path<Interpolation> Path;
+typedef std::vector<std::array<int, 3> > Faces;
+
+std::string shape_of(const py::array& a)
+{
+  std::string s = "(";
+  for(py::ssize_t d = 0; d < a.ndim(); ++d)
+    s += (d > 0 ? ", " : "") + std::to_string(a.shape(d));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+// The rows of an (n, 3) array of numbers as points; `name` names it in the error.
+std::vector<std::array<double, 3> > point_rows(const py::handle& object, const std::string& name)
+{
+  const py::array a = py::array::ensure(object);
+  if(!a || a.dtype().kind() == 'O' || a.dtype().kind() == 'U' || a.dtype().kind() == 'S')
+    throw SI::Invalid_input(name + ": expected an (n, 3) array of numbers");
+  if(a.ndim() != 2 || a.shape(1) != 3)
+    throw SI::Invalid_input(name + ": expected an (n, 3) array of vertex positions, got shape " + shape_of(a));
+  const auto x = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+  if(!x)
+    throw SI::Invalid_input(name + ": expected an (n, 3) array of numbers");
+  std::vector<std::array<double, 3> > rows(static_cast<std::size_t>(x.shape(0)));
+  const auto view = x.unchecked<2>();
+  for(py::ssize_t i = 0; i < x.shape(0); ++i)
+    rows[static_cast<std::size_t>(i)] = {view(i, 0), view(i, 1), view(i, 2)};
+  return rows;
+}
+
+// An (f, 3) array of integer vertex indices; floats are refused rather than truncated.
+Faces face_rows(const py::handle& object)
+{
+  const py::array a = py::array::ensure(object);
+  if(!a || (a.dtype().kind() != 'i' && a.dtype().kind() != 'u'))
+    throw SI::Invalid_input("faces: expected an (f, 3) array of integer vertex indices");
+  if(a.ndim() != 2 || a.shape(1) != 3)
+    throw SI::Invalid_input("faces: expected an (f, 3) array of vertex indices, got shape " + shape_of(a));
+  const auto f = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(a);
+  Faces faces(static_cast<std::size_t>(f.shape(0)));
+  const auto view = f.unchecked<2>();
+  for(py::ssize_t i = 0; i < f.shape(0); ++i)
+    for(int j = 0; j < 3; ++j)
+    {
+      const long long v = view(i, j);
+      if(v < 0 || v > std::numeric_limits<int>::max())
+        throw SI::Invalid_input("faces: face " + std::to_string(i) + " has the vertex index " + std::to_string(v));
+      faces[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = static_cast<int>(v);
+    }
+  return faces;
+}
+
+// A Point_matrix as a new (n, 3) C-ordered float64 array.
+py::array_t<double> to_numpy(const SI::Point_matrix& x)
+{
+  py::array_t<double> a({static_cast<py::ssize_t>(x.rows()), py::ssize_t(3)});
+  auto view = a.mutable_unchecked<2>();
+  for(Eigen::Index i = 0; i < x.rows(); ++i)
+    for(int j = 0; j < 3; ++j)
+      view(i, j) = x(i, j);
+  return a;
+}
+
+SI::Point_matrix to_point_matrix(const py::handle& object, const std::string& name)
+{
+  const std::vector<std::array<double, 3> > rows = point_rows(object, name);
+  SI::Point_matrix x(static_cast<Eigen::Index>(rows.size()), 3);
+  for(std::size_t i = 0; i < rows.size(); ++i)
+    for(int j = 0; j < 3; ++j)
+      x(static_cast<Eigen::Index>(i), j) = rows[i][static_cast<std::size_t>(j)];
+  return x;
+}
+
+std::vector<SI::Point_matrix> to_point_matrices(const py::sequence& frames, const std::string& name)
+{
+  std::vector<SI::Point_matrix> out;
+  for(std::size_t i = 0; i < frames.size(); ++i)
+    out.push_back(to_point_matrix(frames[i], name + " " + std::to_string(i)));
+  return out;
+}
+
+py::array_t<std::int64_t> faces_to_numpy(const Faces& faces)
+{
+  py::array_t<std::int64_t> a({static_cast<py::ssize_t>(faces.size()), py::ssize_t(3)});
+  auto view = a.mutable_unchecked<2>();
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    for(int j = 0; j < 3; ++j)
+      view(static_cast<py::ssize_t>(f), j) = faces[f][static_cast<std::size_t>(j)];
+  return a;
+}
+
+// The preprocessed poses, with the faces they were given (for write_glb and the add-on).
+class Python_interpolation
+{
+public:
+  Python_interpolation(const py::sequence& poses, const py::handle& faces_object, int patches_per_node,
+                       int leaf_faces, int registration_sweeps, unsigned int random_seed, const std::string& refinement,
+                       std::optional<int> refinement_iterations)
+    : m_faces(face_rows(faces_object))
+  {
+    if(refinement_iterations && *refinement_iterations < 0)
+      throw SI::Invalid_input("refinement_iterations must be at least 0, got " +
+                              std::to_string(*refinement_iterations));
+    std::vector<SI::internal::Triangle_soup> soups(poses.size());
+    for(std::size_t p = 0; p < soups.size(); ++p)
+    {
+      soups[p].points = point_rows(poses[p], "pose " + std::to_string(p + 1));
+      soups[p].triangles.reserve(m_faces.size());
+      for(const std::array<int, 3>& f : m_faces)
+        soups[p].triangles.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
+    }
+    const SI::Refinement_method method = SI::refinement_method_from_name(refinement);
+    py::gil_scoped_release release;
+    std::vector<Mesh> meshes(soups.size());
+    for(std::size_t p = 0; p < soups.size(); ++p)
+      SI::internal::triangle_soup_to_pose(soups[p], "pose " + std::to_string(p + 1), meshes[p]);
+    m_interpolation = std::make_unique<Interpolation>(
+      meshes, SI::parameters::patches_per_node(patches_per_node)
+                .leaf_faces(leaf_faces)
+                .registration_sweeps(registration_sweeps)
+                .random_seed(random_seed)
+                .refinement_policy(SI::Selectable_refinement(method, refinement_iterations.value_or(-1))));
+  }
+
+  const Interpolation& interpolation() const { return *m_interpolation; }
+  const Faces& faces() const { return m_faces; }
+
+private:
+  Faces m_faces;
+  std::unique_ptr<Interpolation> m_interpolation;
+};
+
+// A coherent path, holding its interpolation alive.
+struct Python_path
+{
+  std::shared_ptr<const Python_interpolation> owner;
+  std::unique_ptr<Path> path;
+};
+
+SI::Weight_path make_weight_path(const Interpolation& interpolation,
+                                 const std::optional<std::vector<std::vector<double> > >& weights)
+{
+  if(weights)
+    return SI::Weight_path::through(*weights);
+  if(interpolation.number_of_poses() != 2)
+    throw SI::Invalid_input("a path without weights goes from pose 1 to pose 2 of two poses; these are " +
+                            std::to_string(interpolation.number_of_poses()) +
+                            " poses: give the weights the path goes through");
+  return SI::Weight_path::two_poses();
+}
+
+py::tuple read_mesh(const std::string& path)
+{
+  Mesh mesh;
+  {
+    py::gil_scoped_release release;
+    SI::read_pose(path, mesh);
+  }
+  SI::Point_matrix points(static_cast<Eigen::Index>(num_vertices(mesh)), 3);
+  for(Mesh::Vertex_index v : mesh.vertices())
+    for(int j = 0; j < 3; ++j)
+      points(static_cast<Eigen::Index>(v.idx()), j) = mesh.point(v)[j];
+  Faces faces;
+  for(Mesh::Face_index f : mesh.faces())
+  {
+    std::array<int, 3> t{};
+    int j = 0;
+    for(Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(f), mesh))
+      t[static_cast<std::size_t>(j++)] = static_cast<int>(v.idx());
+    faces.push_back(t);
+  }
+  return py::make_tuple(to_numpy(points), faces_to_numpy(faces));
+}
+
+} // namespace
+
+PYBIND11_MODULE(shape_interpolation, m)
+{
+  m.doc() = "Multi-scale interpolation of triangle meshes with identical combinatorics (Winkler, Drieseberg, "
+            "Alexa, Hormann 2010): blended edge lengths and dihedral angles, rebuilt by hierarchical shape "
+            "matching and refined towards the minimum of the intrinsic energy.\n\n"
+            "Poses are (n, 3) float arrays of vertex positions, faces one (f, 3) integer array shared by all "
+            "poses. Invalid input raises ValueError, a numerical failure RuntimeError, with the library's "
+            "message. The GIL is released while the library works.";
+  m.attr("__version__") = SHAPE_INTERPOLATION_VERSION_STRING;
+
+  py::register_exception_translator([](std::exception_ptr p) {
+    try
+    {
+      if(p)
+        std::rethrow_exception(p);
+    }
+    catch(const SI::Invalid_input& e)
+    {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+    catch(const SI::Numerical_failure& e)
+    {
+      PyErr_SetString(PyExc_RuntimeError, e.what());
+    }
+  });
+
+  m.def("read_mesh", &read_mesh, py::arg("path"),
+        "Reads the triangle mesh in `path` (.obj, .off or .ply) in the file's vertex and face order.\n"
+        "Returns (vertices, faces): an (n, 3) float64 array and an (f, 3) int64 array.\n"
+        "Raises ValueError naming the file and the problem (missing, unreadable, not an oriented\n"
+        "manifold triangle mesh, ...).");
+
+  py::class_<SI::Error_quantiles>(m, "ErrorQuantiles", "Quantiles of absolute errors.")
+    .def_readonly("p99", &SI::Error_quantiles::p99, "99 % of the errors are at most this")
+    .def_readonly("p999", &SI::Error_quantiles::p999, "99.9 % of the errors are at most this")
+    .def_readonly("max", &SI::Error_quantiles::max, "the largest error")
+    .def("__repr__", [](const SI::Error_quantiles& q) {
+      return "ErrorQuantiles(p99=" + py::repr(py::float_(q.p99)).cast<std::string>() +
+             ", p999=" + py::repr(py::float_(q.p999)).cast<std::string>() +
+             ", max=" + py::repr(py::float_(q.max)).cast<std::string>() + ")";
+    });
+
+  py::class_<SI::Intrinsic_errors>(m, "IntrinsicErrors", "Intrinsic errors of one frame against its blended targets.")
+    .def_readonly("edge_length", &SI::Intrinsic_errors::edge_length, "|l - l*| / l* over all edges")
+    .def_readonly("dihedral_degrees", &SI::Intrinsic_errors::dihedral_degrees,
+                  "|theta - theta*| in degrees over interior edges")
+    .def_readonly("volume_relative", &SI::Intrinsic_errors::volume_relative,
+                  "(V - V*) / V*, V* the weighted blend of the poses' signed volumes")
+    .def_readonly("energy", &SI::Intrinsic_errors::energy,
+                  "the intrinsic energy E = (sum_e ((l - l*)/l*)^2 + 0.25 sum_interior (theta - theta*)^2) / edges")
+    .def_readonly("nonfinite_coordinates", &SI::Intrinsic_errors::nonfinite_coordinates,
+                  "number of non-finite coordinates in the frame")
+    .def("__repr__", [](const SI::Intrinsic_errors& e) {
+      return "IntrinsicErrors(energy=" + py::repr(py::float_(e.energy)).cast<std::string>() + ", ...)";
+    });
+
+  py::class_<SI::Step_ratios>(m, "StepRatios", "How much the largest step of an animation stands out.")
+    .def_readonly("rms", &SI::Step_ratios::rms, "the largest per-step RMS vertex displacement over its median")
+    .def_readonly("largest", &SI::Step_ratios::largest,
+                  "the same for the largest single-vertex displacement of each step");
+
+  m.def(
+    "step_ratios",
+    [](const py::sequence& frames) {
+      const std::vector<SI::Point_matrix> x = to_point_matrices(frames, "frame");
+      py::gil_scoped_release release;
+      return SI::step_ratios(x);
+    },
+    py::arg("frames"),
+    "The step ratios of a sequence of frames ((n, 3) arrays): about 1 along a smooth animation, large where\n"
+    "a part of the mesh pops. Raises ValueError for fewer than 3 frames or frames of different sizes.");
+
+  py::class_<Python_interpolation, std::shared_ptr<Python_interpolation> >(
+    m, "Interpolation",
+    "Multi-scale interpolation of k >= 2 poses of one triangle mesh. The constructor preprocesses the\n"
+    "poses (edge lengths, dihedral angles, the patch hierarchy, the prefactored blending systems);\n"
+    "every frame then costs a fraction of that. All methods may be called from several threads at once.")
+    .def(py::init<const py::sequence&, const py::handle&, int, int, int, unsigned int, const std::string&,
+                  std::optional<int> >(),
+         py::arg("poses"), py::arg("faces"), py::arg("patches_per_node") = 6, py::arg("leaf_faces") = 0,
+         py::arg("registration_sweeps") = 4, py::arg("random_seed") = 0u,
+         py::arg("refinement") = std::string(SI::refinement_method_name(SI::Selectable_refinement::default_method)),
+         py::arg("refinement_iterations") = py::none(),
+         "poses: a list of k >= 2 (n, 3) float arrays; faces: one (f, 3) integer array, the triangles of\n"
+         "every pose (an oriented manifold surface, open or closed, every vertex in a face).\n"
+         "patches_per_node: seed patches per split (m of the paper), at least 2.\n"
+         "leaf_faces: patches of fewer faces are leaves (0: fewer than patches_per_node, as in the paper).\n"
+         "registration_sweeps: sweeps of the Williams-Bennamoun multi-registration.\n"
+         "random_seed: seed of the random seed faces; equal seeds give bit-identical frames.\n"
+         "refinement: 'none', 'wedge', 'gauss-newton', 'wedge+gauss-newton' or 'wedge+local-gauss-newton'.\n"
+         "refinement_iterations: the refinement's iteration count K (None: the method's default).\n"
+         "Raises ValueError for invalid poses, faces or parameters, RuntimeError if a system cannot be factored.")
+    .def_property_readonly("number_of_poses",
+                           [](const Python_interpolation& self) { return self.interpolation().number_of_poses(); })
+    .def_property_readonly("number_of_vertices",
+                           [](const Python_interpolation& self) { return self.interpolation().number_of_vertices(); })
+    .def_property_readonly(
+      "faces", [](const Python_interpolation& self) { return faces_to_numpy(self.faces()); },
+      "the (f, 3) int64 array of faces")
+    .def_property_readonly(
+      "poses",
+      [](const Python_interpolation& self) {
+        py::list out;
+        for(const SI::Point_matrix& x : self.interpolation().pose_points())
+          out.append(to_numpy(x));
+        return out;
+      },
+      "the poses, as (n, 3) float64 arrays")
+    .def(
+      "interpolate",
+      [](const Python_interpolation& self, const std::vector<double>& weights) {
+        SI::Point_matrix x;
+        {
+          py::gil_scoped_release release;
+          x = self.interpolation().interpolate(weights);
+        }
+        return to_numpy(x);
+      },
+      py::arg("weights"),
+      "The frame of `weights` (one per pose, summing to 1; values outside [0, 1] extrapolate): an (n, 3)\n"
+      "float64 array. Weights (1, 0, ...) return pose 1.")
+    .def(
+      "interpolate_frames",
+      [](const Python_interpolation& self, const std::vector<std::vector<double> >& weights,
+         bool independent_frames) {
+        std::vector<SI::Point_matrix> frames;
+        {
+          py::gil_scoped_release release;
+          frames = self.interpolation().interpolate_frames(
+            weights, SI::parameters::independent_frames(independent_frames));
+        }
+        py::list out;
+        for(const SI::Point_matrix& x : frames)
+          out.append(to_numpy(x));
+        return out;
+      },
+      py::arg("weights"), py::arg("independent_frames") = false,
+      "The frames of a list of weight vectors (an animation), as a list of (n, 3) arrays: frames of one\n"
+      "coherent path through the weights (Interpolation.path()), so that neighbouring frames never pop;\n"
+      "with independent_frames=True, every frame is interpolate(weights[i]).")
+    .def(
+      "unrefined_frame",
+      [](const Python_interpolation& self, const std::vector<double>& weights) {
+        SI::Point_matrix x;
+        {
+          py::gil_scoped_release release;
+          x = self.interpolation().unrefined_frame(weights);
+        }
+        return to_numpy(x);
+      },
+      py::arg("weights"), "The hierarchy's frame of `weights` before the refinement (refinement='none').")
+    .def(
+      "linear_blend",
+      [](const Python_interpolation& self, const std::vector<double>& weights) {
+        return to_numpy(self.interpolation().linear_blend(weights));
+      },
+      py::arg("weights"), "The weighted average of the poses' positions (for comparison).")
+    .def(
+      "intrinsic_errors",
+      [](const Python_interpolation& self, const std::vector<double>& weights, const py::handle& positions) {
+        const SI::Point_matrix x = to_point_matrix(positions, "positions");
+        py::gil_scoped_release release;
+        SI::check_weights(weights, self.interpolation().number_of_poses());
+        if(x.rows() != static_cast<Eigen::Index>(self.interpolation().number_of_vertices()))
+          throw SI::Invalid_input("positions: " + std::to_string(x.rows()) + " rows for a mesh of " +
+                                  std::to_string(self.interpolation().number_of_vertices()) + " vertices");
+        return SI::intrinsic_errors(self.interpolation(), weights, x);
+      },
+      py::arg("weights"), py::arg("positions"),
+      "The errors of `positions` (an (n, 3) array, e.g. a frame) against the blended edge lengths, dihedral\n"
+      "angles and volume of `weights`, and the intrinsic energy E (IntrinsicErrors.energy).")
+    .def(
+      "path",
+      [](const std::shared_ptr<Python_interpolation>& self,
+         const std::optional<std::vector<std::vector<double> > >& weights, std::size_t samples, int polish_solves) {
+        Python_path out;
+        out.owner = self;
+        py::gil_scoped_release release;
+        out.path = std::make_unique<Path>(self->interpolation(), make_weight_path(self->interpolation(), weights),
+                                          SI::parameters::path_samples(samples).path_polish_solves(polish_solves));
+        return out;
+      },
+      py::arg("weights") = py::none(), py::arg("samples") = Path::default_samples,
+      py::arg("polish_solves") = Path::default_polish_solves,
+      "A coherent animation path (no pops between neighbouring frames): the polyline through the weight\n"
+      "vectors `weights` (a list of at least 2, parameter s = i at weights[i]), or, when None, from pose 1\n"
+      "to pose 2 of two poses (s from 0 to 1). `samples` evenly spaced samples are precomputed; Path.frame(s)\n"
+      "then returns the frame at any s.");
+
+  py::class_<Python_path>(m, "Path", "A coherent animation path of an Interpolation (Interpolation.path()).")
+    .def_property_readonly("begin", [](const Python_path& self) { return self.path->path().begin(); },
+                           "the first parameter")
+    .def_property_readonly("end", [](const Python_path& self) { return self.path->path().end(); },
+                           "the last parameter")
+    .def_property_readonly("sample_parameters", [](const Python_path& self) { return self.path->sample_parameters(); },
+                           "the parameters of the precomputed samples, increasing")
+    .def_property_readonly("sample_weights", [](const Python_path& self) { return self.path->sample_weights(); },
+                           "the pose weights of every sample")
+    .def_property_readonly("pose_parameters",
+                           [](const Python_path& self) { return self.path->path().pose_parameters(); },
+                           "the parameters at which the path passes exactly through a pose")
+    .def(
+      "weights", [](const Python_path& self, double s) { return self.path->path().weights(s); }, py::arg("s"),
+      "The pose weights at parameter s.")
+    .def(
+      "frame",
+      [](const Python_path& self, double s) {
+        SI::Point_matrix x;
+        {
+          py::gil_scoped_release release;
+          x = self.path->frame(s);
+        }
+        return to_numpy(x);
+      },
+      py::arg("s"), "The frame at parameter s in [begin, end]: an (n, 3) float64 array.")
+    .def(
+      "frames",
+      [](const Python_path& self, std::size_t count) {
+        if(count < 2)
+          throw SI::Invalid_input("frames: the count must be at least 2, got " + std::to_string(count));
+        std::vector<SI::Point_matrix> frames(count);
+        {
+          py::gil_scoped_release release;
+          const double b = self.path->path().begin(), e = self.path->path().end();
+          for(std::size_t i = 0; i < count; ++i)
+            frames[i] = self.path->frame(i + 1 == count ? e : b + (e - b) * double(i) / double(count - 1));
+        }
+        py::list out;
+        for(const SI::Point_matrix& x : frames)
+          out.append(to_numpy(x));
+        return out;
+      },
+      py::arg("count"), "`count` frames at evenly spaced parameters from begin to end, both included.");
+
+#if defined(SHAPE_INTERPOLATION_HAS_TINYGLTF)
+  m.def(
+    "write_glb",
+    [](const std::string& path, const py::sequence& frames, const py::handle& faces_object, double frames_per_second,
+       bool normals, const std::string& name) {
+      const std::vector<SI::Point_matrix> x = to_point_matrices(frames, "frame");
+      const Faces faces = face_rows(faces_object);
+      SI::Gltf_animation_options options;
+      options.normals = normals;
+      options.name = name;
+      py::gil_scoped_release release;
+      SI::write_glb(path, faces, x, SI::evenly_spaced_frame_times(x.size(), frames_per_second), options);
+    },
+    py::arg("path"), py::arg("frames"), py::arg("faces"), py::arg("frames_per_second") = 24.0,
+    py::arg("normals") = true, py::arg("name") = SI::Gltf_animation_options().name,
+    "Writes `frames` ((n, 3) arrays) with `faces` as one animated glTF 2.0 binary (.glb): the first frame\n"
+    "is the mesh, the others morph targets switched on in turn, `frames_per_second` apart.");
+  m.attr("has_glb_export") = true;
+#else
+  m.attr("has_glb_export") = false;
+#endif
+}

@@ -1,0 +1,140 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
+# The Blender add-on blender/shape_interpolation_keys.py, headless (CTest: blender_addon):
+#   blender -b --factory-startup --python-exit-code 1 --python test/blender/test_addon.py
+# SHAPE_INTERPOLATION_PYTHONPATH is the directory of the Python module, SHAPE_INTERPOLATION_ADDON
+# that of the add-on; Blender ignores PYTHONPATH. Any failure raises, and Blender exits with 1.
+import math
+import os
+import sys
+
+for variable in ("SHAPE_INTERPOLATION_PYTHONPATH", "SHAPE_INTERPOLATION_ADDON"):
+    sys.path.insert(0, os.environ[variable])
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "python"))
+
+import bpy
+import numpy as np
+
+import shape_interpolation as si
+import shape_interpolation_keys as addon
+from meshes import pair
+
+
+def mesh_object(name, poses, faces, key_names):
+    """A mesh object whose Basis is poses[0] and whose further shape keys are the other poses."""
+    mesh = bpy.data.meshes.new(name)
+    mesh.from_pydata(poses[0].tolist(), [], faces.tolist())
+    mesh.update()
+    obj = bpy.data.objects.new(name, mesh)
+    bpy.context.scene.collection.objects.link(obj)
+    obj.shape_key_add(name="Basis")
+    for key_name, pose in zip(key_names, poses[1:]):
+        key = obj.shape_key_add(name=key_name, from_mix=False)
+        key.data.foreach_set("co", pose.astype(np.float32).ravel())
+    bpy.context.view_layer.objects.active = obj
+    return obj
+
+
+def positions(block):
+    co = np.empty(len(block.data) * 3, dtype=np.float32)
+    block.data.foreach_get("co", co)
+    return co.reshape(-1, 3)
+
+
+def run_operator():
+    result = bpy.ops.object.shape_interpolation_inbetweens()
+    assert result == {'FINISHED'}, result
+
+
+def expect_refusal(message):
+    try:
+        bpy.ops.object.shape_interpolation_inbetweens()
+    except RuntimeError as error:  # an operator's error report arrives as RuntimeError
+        assert message in str(error), str(error)
+        return
+    raise AssertionError("the operator did not refuse: expected '%s'" % message)
+
+
+def test_two_keys():
+    poses, faces = pair()
+    obj = mesh_object("strip", poses, faces, ["Bent"])
+    settings = obj.data.shape_interpolation
+    settings.inbetweens = 3
+    run_operator()
+    blocks = obj.data.shape_keys.key_blocks
+    names = [b.name for b in blocks]
+    assert names == ["Basis", "Bent", "Basis > Bent 1/4", "Basis > Bent 2/4", "Basis > Bent 3/4"], names
+    # The module's frames of the same float32 positions, at the same path parameters.
+    inputs = [positions(blocks["Basis"]).astype(np.float64), positions(blocks["Bent"]).astype(np.float64)]
+    path = si.Interpolation(inputs, faces).path(weights=[[1, 0], [0, 1]], samples=41)
+    for name, s in zip(names[2:], (0.25, 0.5, 0.75)):
+        expected = path.frame(s).astype(np.float32)
+        assert np.array_equal(positions(blocks[name]), expected), name
+        assert blocks[name].relative_key == blocks["Basis"] and blocks[name].value == 0.0
+    errors = si.Interpolation(inputs, faces).intrinsic_errors([0.5, 0.5], positions(blocks[names[3]]))
+    assert errors.energy < 1e-3, errors.energy
+
+
+def test_all_keys_keyframed_along_the_path():
+    poses, faces = pair(10, 5)
+    twisted = poses[1].copy()
+    twisted[:, 2] *= -1.0  # rolled the other way
+    obj = mesh_object("three", [poses[0], poses[1], twisted], faces, ["Up", "Down"])
+    settings = obj.data.shape_interpolation
+    settings.mode, settings.inbetweens, settings.quality, settings.animate = "ALL", 1, "GOOD", True
+    scene = bpy.context.scene
+    scene.frame_start, scene.frame_end = 1, 9
+    run_operator()
+    blocks = obj.data.shape_keys.key_blocks
+    assert [b.name for b in blocks][3:] == ["Basis > Up 1/2", "Up > Down 1/2"]
+    # Sequence Basis, Basis > Up, Up, Up > Down, Down at frames 1, 3, 5, 7, 9.
+    for frame, shown in ((1, None), (3, "Basis > Up 1/2"), (5, "Up"), (7, "Up > Down 1/2"), (9, "Down")):
+        scene.frame_set(frame)
+        values = {b.name: b.value for b in blocks if b != obj.data.shape_keys.reference_key}
+        assert all(math.isclose(v, 1.0 if n == shown else 0.0, abs_tol=1e-6) for n, v in values.items()), values
+    scene.frame_set(4)
+    assert math.isclose(blocks["Basis > Up 1/2"].value, 0.5, abs_tol=1e-6)
+    assert math.isclose(blocks["Up"].value, 0.5, abs_tol=1e-6)
+
+
+def test_refusals():
+    poses, faces = pair(6, 3)
+    loose = [np.vstack([p, [[5.0, 5.0, 5.0]]]) for p in poses]  # a vertex in no face
+    obj = mesh_object("loose", loose, faces, ["Bent"])
+    expect_refusal("pose 1: vertex 18 is used by no face (poses: 1 = 'Basis', 2 = 'Bent')")
+    assert len(obj.data.shape_keys.key_blocks) == 2  # nothing added
+    obj = mesh_object("same", poses, faces, ["Bent"])
+    obj.data.shape_interpolation.key_from = "Bent"
+    obj.data.shape_interpolation.key_to = "Bent"
+    expect_refusal("pick two different shape keys")
+    obj.data.shape_interpolation.key_to = "Missing"
+    expect_refusal("there is no shape key 'Missing'")
+
+
+def test_quads_are_triangulated():
+    # A quad grid: the add-on interpolates Blender's triangulation of it.
+    columns, rows = 8, 4
+    poses, _ = pair(columns, rows)
+    quads = [(j * columns + i, j * columns + i + 1, (j + 1) * columns + i + 1, (j + 1) * columns + i)
+             for j in range(rows - 1) for i in range(columns - 1)]
+    mesh = bpy.data.meshes.new("quads")
+    mesh.from_pydata(poses[0].tolist(), [], quads)
+    obj = bpy.data.objects.new("quads", mesh)
+    bpy.context.scene.collection.objects.link(obj)
+    obj.shape_key_add(name="Basis")
+    obj.shape_key_add(name="Bent", from_mix=False).data.foreach_set("co", poses[1].astype(np.float32).ravel())
+    bpy.context.view_layer.objects.active = obj
+    obj.data.shape_interpolation.inbetweens = 1
+    run_operator()
+    middle = positions(obj.data.shape_keys.key_blocks[2])
+    assert np.isfinite(middle).all() and not np.array_equal(middle, positions(obj.data.shape_keys.key_blocks[0]))
+
+
+bpy.ops.wm.read_factory_settings(use_empty=True)
+addon.register()
+try:
+    for test in (test_two_keys, test_all_keys_keyframed_along_the_path, test_refusals, test_quads_are_triangulated):
+        test()
+        print("blender add-on:", test.__name__, "passed")
+finally:
+    addon.unregister()
+print("blender add-on: all tests passed")

@@ -1,0 +1,264 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
+# Tests of the Python module shape_interpolation (run by CTest: test python_module), on meshes
+# the tests build (meshes.py).
+# SHAPE_INTERPOLATION_MINIMAL names the C++ example program `minimal`, whose frame the module
+# must reproduce bit for bit.
+import os
+import struct
+import subprocess
+import sys
+import threading
+import json
+
+import numpy as np
+import pytest
+
+import shape_interpolation as si
+from meshes import pair
+
+
+def write_obj(path, vertices, faces):
+    with open(path, "w") as f:
+        for p in vertices:
+            f.write("v %r %r %r\n" % tuple(float(c) for c in p))
+        for t in faces:
+            f.write("f %d %d %d\n" % tuple(int(i) + 1 for i in t))
+
+
+def rss_bytes():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+@pytest.fixture(scope="module")
+def interpolation():
+    poses, faces = pair()
+    return si.Interpolation(poses, faces)
+
+
+def test_poses_are_reproduced(interpolation):
+    poses = interpolation.poses
+    for p, w in enumerate(([1.0, 0.0], [0.0, 1.0])):
+        frame = interpolation.interpolate(w)
+        assert frame.shape == (interpolation.number_of_vertices, 3) and frame.dtype == np.float64
+        assert np.abs(frame - poses[p]).max() < 1e-9
+
+
+def test_frames_equal_the_cpp_api_bit_for_bit(tmp_path):
+    program = os.environ.get("SHAPE_INTERPOLATION_MINIMAL")
+    if not program:
+        pytest.skip("SHAPE_INTERPOLATION_MINIMAL (the example program minimal) is not set")
+    poses, faces = pair(16, 8)
+    for p, x in enumerate(poses):
+        write_obj(tmp_path / ("pose%d.obj" % p), x, faces)
+    out = tmp_path / "frame.off"
+    subprocess.run([program, str(tmp_path / "pose0.obj"), str(tmp_path / "pose1.obj"), str(out)], check=True)
+    cpp_frame, cpp_faces = si.read_mesh(str(out))
+    frame = si.Interpolation(poses, faces).interpolate([0.5, 0.5])
+    assert np.array_equal(cpp_faces, faces)
+    assert np.array_equal(frame, cpp_frame)  # minimal writes 17 significant digits: exact
+    # The same poses read back through read_mesh give the same interpolation.
+    read = [si.read_mesh(str(tmp_path / ("pose%d.obj" % p))) for p in range(2)]
+    assert all(np.array_equal(r[0], x) and np.array_equal(r[1], faces) for r, x in zip(read, poses))
+
+
+def test_parameters_are_passed_and_deterministic():
+    poses, faces = pair()
+    w = [0.3, 0.7]
+    a = si.Interpolation(poses, faces, patches_per_node=4, leaf_faces=24, registration_sweeps=2, random_seed=7,
+                         refinement="wedge", refinement_iterations=3)
+    b = si.Interpolation(poses, faces, patches_per_node=4, leaf_faces=24, registration_sweeps=2, random_seed=7,
+                         refinement="wedge", refinement_iterations=3)
+    assert np.array_equal(a.interpolate(w), b.interpolate(w))
+    unrefined = si.Interpolation(poses, faces, refinement="none")
+    assert np.array_equal(unrefined.interpolate(w), unrefined.unrefined_frame(w))
+    default = si.Interpolation(poses, faces)
+    assert np.array_equal(default.unrefined_frame(w), unrefined.unrefined_frame(w))
+    assert not np.array_equal(default.interpolate(w), unrefined.interpolate(w))
+
+
+def test_intrinsic_errors_and_energy(interpolation):
+    w = [0.5, 0.5]
+    frame = interpolation.interpolate(w)
+    errors = interpolation.intrinsic_errors(w, frame)
+    linear = interpolation.intrinsic_errors(w, interpolation.linear_blend(w))
+    assert 0 < errors.energy < 0.1 * linear.energy
+    assert errors.nonfinite_coordinates == 0
+    assert errors.edge_length.p99 <= errors.edge_length.p999 <= errors.edge_length.max
+    assert errors.dihedral_degrees.max < linear.dihedral_degrees.max
+    assert interpolation.intrinsic_errors([1.0, 0.0], interpolation.poses[0]).energy < 1e-24
+
+
+def test_interpolate_frames_equal_single_frames(interpolation):
+    weights = [[1 - t, t] for t in (0.0, 0.25, 0.5, 1.25)]
+    independent = interpolation.interpolate_frames(weights, independent_frames=True)
+    assert len(independent) == 4
+    for w, x in zip(weights, independent):
+        assert np.array_equal(x, interpolation.interpolate(w))
+    along_a_path = interpolation.interpolate_frames(weights)
+    assert np.array_equal(along_a_path[0], interpolation.poses[0])
+    energy = [interpolation.intrinsic_errors(w, x).energy for w, x in zip(weights, along_a_path)]
+    assert energy[2] < 2 * interpolation.intrinsic_errors(weights[2], independent[2]).energy
+    assert si.step_ratios(along_a_path[:3]).rms < 1.5  # t = 0, 0.25, 0.5: equal steps
+
+
+def test_coherent_path(interpolation):
+    path = interpolation.path(samples=9)
+    assert (path.begin, path.end) == (0.0, 1.0)
+    assert path.pose_parameters == [0.0, 1.0]
+    assert len(path.sample_parameters) == 9
+    assert np.array_equal(path.frame(0.0), interpolation.poses[0])
+    assert np.array_equal(path.frame(1.0), interpolation.poses[1])
+    assert path.weights(0.25) == [0.75, 0.25]
+    frames = path.frames(21)
+    assert len(frames) == 21 and np.array_equal(frames[-1], interpolation.poses[1])
+    ratios = si.step_ratios(frames)
+    assert 1 <= ratios.rms < 2 and 1 <= ratios.largest < 3
+    middle = interpolation.intrinsic_errors([0.5, 0.5], path.frame(0.5))
+    assert middle.energy < interpolation.intrinsic_errors([0.5, 0.5], interpolation.linear_blend([0.5, 0.5])).energy
+    through = interpolation.path(weights=[[1, 0], [0, 1], [1.2, -0.2]], samples=7)
+    assert (through.begin, through.end) == (0.0, 2.0)
+    assert np.isfinite(through.frame(1.5)).all()
+
+
+@pytest.mark.skipif(not si.has_glb_export, reason="built without TinyGLTF")
+def test_write_glb(tmp_path, interpolation):
+    frames = [interpolation.interpolate([1 - t, t]) for t in np.linspace(0, 1, 5)]
+    out = tmp_path / "frames.glb"
+    si.write_glb(str(out), frames, interpolation.faces, frames_per_second=12)
+    data = out.read_bytes()
+    magic, version, length = struct.unpack_from("<4sII", data, 0)
+    assert (magic, version, length) == (b"glTF", 2, len(data))
+    json_length, json_type = struct.unpack_from("<II", data, 12)
+    assert json_type == 0x4E4F534A
+    model = json.loads(data[20:20 + json_length])
+    assert len(model["meshes"][0]["primitives"][0]["targets"]) == 4
+    with pytest.raises(ValueError, match="cannot be written"):
+        si.write_glb(str(tmp_path / "missing" / "x.glb"), frames, interpolation.faces)
+
+
+def test_read_mesh_errors(tmp_path):
+    with pytest.raises(ValueError, match="missing.obj"):
+        si.read_mesh(str(tmp_path / "missing.obj"))
+    bad = tmp_path / "bad.obj"
+    bad.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n")
+    with pytest.raises(ValueError, match="bad.obj"):
+        si.read_mesh(str(bad))
+
+
+def test_bad_input_raises_value_error_with_the_library_message():
+    poses, faces = pair()
+    with pytest.raises(ValueError, match="at least two poses"):
+        si.Interpolation(poses[:1], faces)
+    with pytest.raises(ValueError, match=r"pose 2: expected an \(n, 3\) array of vertex positions, got shape \(72, 2\)"):
+        si.Interpolation([poses[0], poses[1][:, :2]], faces)
+    with pytest.raises(ValueError, match="integer vertex indices"):
+        si.Interpolation(poses, faces.astype(np.float64))
+    with pytest.raises(ValueError, match="vertex index -1"):
+        si.Interpolation(poses, np.where(faces == 5, -1, faces))
+    with pytest.raises(ValueError, match="refers to vertex 72"):
+        si.Interpolation(poses, np.where(faces == 5, 72, faces))
+    with pytest.raises(ValueError, match="pose 2"):
+        si.Interpolation([poses[0], poses[1][:-1]], faces)  # a vertex fewer: the last face refers to it
+    nan = poses[1].copy()
+    nan[3, 1] = float("nan")
+    with pytest.raises(ValueError, match="non-finite"):
+        si.Interpolation([poses[0], nan], faces)
+    flipped = faces.copy()
+    flipped[0] = flipped[0][::-1]
+    with pytest.raises(ValueError, match="oriented manifold"):
+        si.Interpolation(poses, flipped)
+    with pytest.raises(ValueError, match="unknown refinement 'fast'"):
+        si.Interpolation(poses, faces, refinement="fast")
+    with pytest.raises(ValueError, match="refinement_iterations must be at least 0"):
+        si.Interpolation(poses, faces, refinement_iterations=-2)
+    with pytest.raises(ValueError, match="patches_per_node must be at least 2, got 1"):
+        si.Interpolation(poses, faces, patches_per_node=1)
+    interpolation = si.Interpolation(poses, faces, refinement="none")
+    with pytest.raises(ValueError, match="got 3 weights for 2 poses"):
+        interpolation.interpolate([0.2, 0.3, 0.5])
+    with pytest.raises(ValueError, match="sum"):
+        interpolation.interpolate([0.2, 0.3])
+    with pytest.raises(ValueError, match="rows"):
+        interpolation.intrinsic_errors([0.5, 0.5], poses[0][:-1])
+    with pytest.raises(ValueError, match="at least 3 frames"):
+        si.step_ratios(poses)
+    with pytest.raises(TypeError):
+        interpolation.interpolate("half")
+    three = si.Interpolation(poses + [poses[0] * 1.1], faces, refinement="none")
+    with pytest.raises(ValueError, match="give the weights the path goes through"):
+        three.path()
+    path = interpolation.path(samples=3, polish_solves=0)
+    with pytest.raises(ValueError):
+        path.frame(1.5)
+
+
+def test_extreme_weights_give_finite_frames_or_runtime_error():
+    # Weights at the edge of the supported range: every frame is finite or the library throws
+    # Numerical_failure, which must arrive as RuntimeError.
+    poses, faces = pair()
+    interpolation = si.Interpolation(poses + [poses[0] * 0.5], faces, refinement="none")
+    for w in ([1e7, -1e7, 1.0], [-1e7 + 1, 0.0, 1e7]):
+        try:
+            assert np.isfinite(interpolation.interpolate(w)).all()
+        except RuntimeError as e:
+            assert "non-finite" in str(e) or "failed" in str(e)
+
+
+def test_threads_give_the_sequential_frames(interpolation):
+    weights = [[1 - t, t] for t in np.linspace(-0.2, 1.2, 8)]
+    expected = [interpolation.interpolate(w) for w in weights]
+    results = [None] * len(weights)
+
+    def run(i):
+        results[i] = interpolation.interpolate(weights[i])
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(len(weights))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert all(np.array_equal(a, b) for a, b in zip(results, expected))
+
+
+def test_the_gil_is_released_during_a_frame():
+    # With a switch interval of 100 s, another Python thread runs while a frame is computed
+    # only if the module released the GIL: the main thread sees the frame unfinished.
+    poses, faces = pair(60, 30)
+    interpolation = si.Interpolation(poses, faces)
+    state = {"finished": False}
+    entered = threading.Event()
+
+    def frame():
+        entered.set()
+        interpolation.interpolate([0.5, 0.5])
+        state["finished"] = True
+
+    previous = sys.getswitchinterval()
+    sys.setswitchinterval(100)
+    try:
+        worker = threading.Thread(target=frame)
+        worker.start()
+        entered.wait()
+        ran_during_the_frame = not state["finished"]
+        worker.join()
+    finally:
+        sys.setswitchinterval(previous)
+    assert ran_during_the_frame and state["finished"]
+
+
+def test_no_memory_growth_over_1000_frames():
+    poses, faces = pair(10, 5)
+    interpolation = si.Interpolation(poses, faces, refinement="wedge")
+    path = interpolation.path(samples=5)
+    for i in range(100):
+        interpolation.interpolate([1 - i / 100, i / 100])
+        path.frame(i / 100)
+    before = rss_bytes()
+    for i in range(1000):
+        t = i / 1000
+        interpolation.interpolate([1 - t, t])
+        path.frame(t)
+        interpolation.intrinsic_errors([1 - t, t], interpolation.linear_blend([1 - t, t]))
+    growth = rss_bytes() - before
+    assert growth < 1 << 20, "resident memory grew by %d bytes over 1000 frames" % growth
