@@ -262,3 +262,19 @@ def test_no_memory_growth_over_1000_frames():
         interpolation.intrinsic_errors([1 - t, t], interpolation.linear_blend([1 - t, t]))
     growth = rss_bytes() - before
     assert growth < 1 << 20, "resident memory grew by %d bytes over 1000 frames" % growth
+
+
+@pytest.mark.skipif(not si.has_glb_export, reason="built without TinyGLTF")
+@pytest.mark.parametrize("document", ["README.md", "doc/python.md"])
+def test_documented_python_programs_run(document, tmp_path, monkeypatch):
+    # The first ```python block of README.md and of the manual page, on two generated poses.
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, os.pardir)
+    with open(os.path.join(root, document)) as f:
+        text = f.read()
+    block = text.split("```python\n", 1)[1].split("```", 1)[0]
+    poses, faces = pair()
+    for name, x in zip(("A.obj", "B.obj"), poses):
+        write_obj(tmp_path / name, x, faces)
+    monkeypatch.chdir(tmp_path)
+    exec(compile(block, document, "exec"), {})
+    assert (tmp_path / "animation.glb").stat().st_size > 1000
