@@ -2,7 +2,8 @@
 """In-between shape keys made by Shape_interpolation's multi-scale interpolation.
 
 In the Object Data properties of a mesh, panel Shape Keys, sub-panel Shape Interpolation: pick
-two keys, or all keys in their order, a number of in-betweens and a quality, and press
+two keys (and whether the path passes through the keys listed between them), or all keys in
+their order, a number of in-betweens and a quality, and press
 "Make In-betweens". The add-on interpolates the keys' vertex positions along one coherent
 path (no pops between neighbouring in-betweens) with the Python module shape_interpolation,
 adds the in-betweens as shape keys, and optionally keyframes the key values so that the
@@ -48,11 +49,14 @@ def shape_interpolation_module():
 class ShapeInterpolationSettings(bpy.types.PropertyGroup):
     mode: bpy.props.EnumProperty(
         name="Keys", description="Which shape keys are interpolated",
-        items=[("PAIR", "Two Keys", "From one key to another"),
+        items=[("PAIR", "From - To", "From one key to another (and through the keys between them)"),
                ("ALL", "All Keys", "Through all keys in their order, Basis first")],
         default="PAIR")
     key_from: bpy.props.StringProperty(name="From", description="The first key of the in-betweens (empty: the first key)")
     key_to: bpy.props.StringProperty(name="To", description="The last key of the in-betweens (empty: the second key)")
+    through_between: bpy.props.BoolProperty(
+        name="Through Keys Between",
+        description="Also pass through the keys listed between From and To, in the list's order", default=False)
     inbetweens: bpy.props.IntProperty(
         name="In-betweens", description="New shape keys between every two neighbouring keys",
         default=3, min=1, max=MAX_INBETWEENS)
@@ -83,7 +87,11 @@ def chosen_keys(mesh, settings):
             raise ValueError("there is no shape key '%s': pick two keys" % name)
     if names[0] == names[1]:
         raise ValueError("pick two different shape keys")
-    return [blocks[names[0]], blocks[names[1]]]
+    first, last = blocks.find(names[0]), blocks.find(names[1])
+    if not settings.through_between:
+        return [blocks[first], blocks[last]]
+    step = 1 if first < last else -1
+    return [blocks[i] for i in range(first, last + step, step)]
 
 
 def key_positions(block):
@@ -186,7 +194,8 @@ def gather_input(obj, settings):
     if obj is None or obj.type != 'MESH':
         raise ValueError("the active object is not a mesh")
     if obj.mode == 'EDIT':
-        obj.update_from_editmode()
+        raise ValueError("the mesh is in Edit Mode: switch to Object Mode to add shape keys")
+    shape_interpolation_module()  # says how to install it if it is missing
     mesh = obj.data
     if mesh.shape_keys is None:
         raise ValueError("the mesh has no shape keys")
@@ -214,7 +223,7 @@ class OBJECT_OT_shape_interpolation_inbetweens(bpy.types.Operator):
         settings = obj.data.shape_interpolation
         try:
             keys, poses, faces = gather_input(obj, settings)
-        except ValueError as error:
+        except (ValueError, RuntimeError) as error:
             self.report({'ERROR'}, str(error))
             return {'CANCELLED'}
         wm = context.window_manager
@@ -240,7 +249,7 @@ class OBJECT_OT_shape_interpolation_inbetweens(bpy.types.Operator):
         self._settings = obj.data.shape_interpolation
         try:
             self._keys, poses, faces = gather_input(obj, self._settings)
-        except ValueError as error:
+        except (ValueError, RuntimeError) as error:
             self.report({'ERROR'}, str(error))
             return {'CANCELLED'}
         self._object_name = obj.name
@@ -331,6 +340,7 @@ class DATA_PT_shape_interpolation(bpy.types.Panel):
         if settings.mode == "PAIR":
             layout.prop_search(settings, "key_from", mesh.shape_keys, "key_blocks")
             layout.prop_search(settings, "key_to", mesh.shape_keys, "key_blocks")
+            layout.prop(settings, "through_between")
         layout.prop(settings, "inbetweens")
         layout.prop(settings, "quality")
         layout.prop(settings, "animate")

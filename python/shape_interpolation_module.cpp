@@ -54,13 +54,11 @@ std::string shape_of(const py::array& a)
 std::vector<std::array<double, 3> > point_rows(const py::handle& object, const std::string& name)
 {
   const py::array a = py::array::ensure(object);
-  if(!a || a.dtype().kind() == 'O' || a.dtype().kind() == 'U' || a.dtype().kind() == 'S')
-    throw SI::Invalid_input(name + ": expected an (n, 3) array of numbers");
+  if(!a || (a.dtype().kind() != 'f' && a.dtype().kind() != 'i' && a.dtype().kind() != 'u'))
+    throw SI::Invalid_input(name + ": expected an (n, 3) array of real numbers");
   if(a.ndim() != 2 || a.shape(1) != 3)
     throw SI::Invalid_input(name + ": expected an (n, 3) array of vertex positions, got shape " + shape_of(a));
   const auto x = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
-  if(!x)
-    throw SI::Invalid_input(name + ": expected an (n, 3) array of numbers");
   std::vector<std::array<double, 3> > rows(static_cast<std::size_t>(x.shape(0)));
   const auto view = x.unchecked<2>();
   for(py::ssize_t i = 0; i < x.shape(0); ++i)
@@ -306,10 +304,13 @@ PYBIND11_MODULE(shape_interpolation, m)
          "refinement: 'none', 'wedge', 'gauss-newton', 'wedge+gauss-newton' or 'wedge+local-gauss-newton'.\n"
          "refinement_iterations: the refinement's iteration count K (None: the method's default).\n"
          "Raises ValueError for invalid poses, faces or parameters, RuntimeError if a system cannot be factored.")
-    .def_property_readonly("number_of_poses",
-                           [](const Python_interpolation& self) { return self.interpolation().number_of_poses(); })
-    .def_property_readonly("number_of_vertices",
-                           [](const Python_interpolation& self) { return self.interpolation().number_of_vertices(); })
+    .def_property_readonly(
+      "number_of_poses", [](const Python_interpolation& self) { return self.interpolation().number_of_poses(); },
+      "the number of poses k")
+    .def_property_readonly(
+      "number_of_vertices",
+      [](const Python_interpolation& self) { return self.interpolation().number_of_vertices(); },
+      "the number of vertices n of every pose")
     .def_property_readonly(
       "faces", [](const Python_interpolation& self) { return faces_to_numpy(self.faces()); },
       "the (f, 3) int64 array of faces")

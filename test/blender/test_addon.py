@@ -96,6 +96,21 @@ def test_all_keys_keyframed_along_the_path():
     assert math.isclose(blocks["Up"].value, 0.5, abs_tol=1e-6)
 
 
+def test_keys_between():
+    # From "Down" back to Basis through "Up": the keys listed between, in reverse order.
+    poses, faces = pair(8, 4)
+    down = poses[1].copy()
+    down[:, 2] *= -1.0
+    obj = mesh_object("between", [poses[0], poses[1], down], faces, ["Up", "Down"])
+    settings = obj.data.shape_interpolation
+    settings.key_from, settings.key_to, settings.through_between, settings.inbetweens = "Down", "Basis", True, 1
+    run_operator()
+    assert [b.name for b in obj.data.shape_keys.key_blocks][3:] == ["Down > Up 1/2", "Up > Basis 1/2"]
+    settings.through_between = False
+    run_operator()
+    assert obj.data.shape_keys.key_blocks[-1].name == "Down > Basis 1/2"
+
+
 def test_refusals():
     poses, faces = pair(6, 3)
     loose = [np.vstack([p, [[5.0, 5.0, 5.0]]]) for p in poses]  # a vertex in no face
@@ -108,6 +123,11 @@ def test_refusals():
     expect_refusal("pick two different shape keys")
     obj.data.shape_interpolation.key_to = "Missing"
     expect_refusal("there is no shape key 'Missing'")
+    obj.data.shape_interpolation.key_to = ""
+    bpy.ops.object.mode_set(mode='EDIT')
+    expect_refusal("switch to Object Mode")
+    bpy.ops.object.mode_set(mode='OBJECT')
+    assert len(obj.data.shape_keys.key_blocks) == 2
 
 
 def test_quads_are_triangulated():
@@ -132,7 +152,8 @@ def test_quads_are_triangulated():
 bpy.ops.wm.read_factory_settings(use_empty=True)
 addon.register()
 try:
-    for test in (test_two_keys, test_all_keys_keyframed_along_the_path, test_refusals, test_quads_are_triangulated):
+    for test in (test_two_keys, test_all_keys_keyframed_along_the_path, test_keys_between, test_refusals,
+                 test_quads_are_triangulated):
         test()
         print("blender add-on:", test.__name__, "passed")
 finally:

@@ -152,6 +152,8 @@ def test_bad_input_raises_value_error_with_the_library_message():
         si.Interpolation(poses[:1], faces)
     with pytest.raises(ValueError, match=r"pose 2: expected an \(n, 3\) array of vertex positions, got shape \(72, 2\)"):
         si.Interpolation([poses[0], poses[1][:, :2]], faces)
+    with pytest.raises(ValueError, match="pose 1: expected an \\(n, 3\\) array of real numbers"):
+        si.Interpolation([poses[0].astype(complex), poses[1]], faces)
     with pytest.raises(ValueError, match="integer vertex indices"):
         si.Interpolation(poses, faces.astype(np.float64))
     with pytest.raises(ValueError, match="vertex index -1"):
