@@ -5,6 +5,7 @@
 #   xvfb-run -a -s "-screen 0 1600x1000x24" blender --factory-startup --enable-event-simulate \
 #     --python scripts/blender_panel_screenshot.py -- MODULE_DIR DATA_DIR OUT.png
 # MODULE_DIR holds the Python module (BUILD_DIR/python), DATA_DIR lion-poses/ (scripts/unpack_data.sh).
+import math
 import os
 import sys
 
@@ -26,7 +27,7 @@ mesh = bpy.data.meshes.new("lion")
 mesh.from_pydata(basis.tolist(), [], faces.tolist())
 obj = bpy.data.objects.new("lion", mesh)
 bpy.context.scene.collection.objects.link(obj)
-obj.rotation_euler = (1.5708, 0, 0)  # the poses are y-up
+obj.rotation_euler = (math.pi / 2, 0, 0)  # the poses are y-up
 obj.shape_key_add(name="Basis")
 obj.shape_key_add(name="Pose 05", from_mix=False).data.foreach_set("co", pose.astype(np.float32).ravel())
 bpy.context.view_layer.objects.active = obj
