@@ -25,7 +25,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -86,9 +88,10 @@ void run(const std::string& name, const std::vector<Mesh>& poses, double t, int 
       Mesh out = poses[0];
       for(Mesh::Vertex_index v : vertices(out))
         out.point(v) = Kernel::Point_3(x(v.idx(), 0), x(v.idx(), 1), x(v.idx(), 2));
-      CGAL::IO::write_polygon_mesh(write_dir + "/" + name + "_" + SI::refinement_method_name(configuration.method) +
-                                     ".obj",
-                                   out, CGAL::parameters::stream_precision(17));
+      const std::string file =
+        write_dir + "/" + name + "_" + SI::refinement_method_name(configuration.method) + ".obj";
+      if(!CGAL::IO::write_polygon_mesh(file, out, CGAL::parameters::stream_precision(17)))
+        throw std::runtime_error("cannot write " + file);
     }
     if(&configuration == &configurations.back())
     {
@@ -148,6 +151,8 @@ int main(int argc, char** argv)
               "| E | preprocessing ms (split + factor) | frame ms | non-finite |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   return command_line::guarded_main("fidelity_benchmark", [&]() -> int {
+    if(!write_dir.empty())
+      std::filesystem::create_directories(write_dir);
     const benchmark::Named_pair tube = benchmark::tube_helix_pair();
     run(tube.name, tube.poses, t, frames, hierarchy, configurations, write_dir);
     for(const std::string& spec : pairs)
