@@ -305,8 +305,9 @@ if(TARGET path_benchmark)
   set_tests_properties(benchmark_path_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"pair\": \"tube-helix\".*\"independent_frame_ms\"")
 endif()
 
-# The Python module (python/): its pytest suite, and the example script on the strip. pytest
-# keeps no cache and Python writes no bytecode into the source tree.
+# The Python module (python/): its pytest suite (with the tests of benchmark/cut_poses.py),
+# and the example script on the strip. pytest keeps no cache and Python writes no bytecode
+# into the source tree.
 if(SHAPE_INTERPOLATION_PYTHON_EXECUTABLE)
   execute_process(COMMAND ${SHAPE_INTERPOLATION_PYTHON_EXECUTABLE} -c "import pytest" RESULT_VARIABLE pytest_status
                   OUTPUT_QUIET ERROR_QUIET)

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 # Meshes of the Python and Blender tests: a grid strip, flat in one pose and rolled into a
-# twisted half cylinder in the other.
+# twisted half cylinder in the other; and an OBJ writer.
 import math
 
 import numpy as np
@@ -35,3 +35,12 @@ def pair(columns=12, rows=6):
     a, faces = strip(columns, rows)
     b, _ = strip(columns, rows, bend=math.pi, twist=0.8)
     return [a, b], faces
+
+
+def write_obj(path, vertices, faces):
+    """Writes vertices (n, 3) and faces (f, 3), 0-based, as an OBJ file with exact coordinates."""
+    with open(path, "w") as f:
+        for p in vertices:
+            f.write("v %r %r %r\n" % tuple(float(c) for c in p))
+        for t in faces:
+            f.write("f %d %d %d\n" % tuple(int(i) + 1 for i in t))

@@ -14,15 +14,7 @@ import numpy as np
 import pytest
 
 import shape_interpolation as si
-from meshes import pair
-
-
-def write_obj(path, vertices, faces):
-    with open(path, "w") as f:
-        for p in vertices:
-            f.write("v %r %r %r\n" % tuple(float(c) for c in p))
-        for t in faces:
-            f.write("f %d %d %d\n" % tuple(int(i) + 1 for i in t))
+from meshes import pair, write_obj
 
 
 def rss_bytes():
