@@ -75,12 +75,10 @@ class ShapeInterpolationSettings(bpy.types.PropertyGroup):
 def chosen_keys(mesh, settings):
     """The key blocks to interpolate, in path order."""
     blocks = mesh.shape_keys.key_blocks
-    if settings.mode == "ALL":
-        if len(blocks) < 2:
-            raise ValueError("the mesh needs at least two shape keys (Basis and one more)")
-        return list(blocks)
     if len(blocks) < 2:
         raise ValueError("the mesh needs at least two shape keys (Basis and one more)")
+    if settings.mode == "ALL":
+        return list(blocks)
     names = (settings.key_from or blocks[0].name, settings.key_to or blocks[1].name)
     for name in names:
         if name not in blocks:
@@ -182,10 +180,10 @@ def keyframe_path(obj, keys, new_keys, inbetweens, scene):
                 point.interpolation = "LINEAR"
 
 
-def apply_inbetweens(context, obj, keys, frames, settings):
-    new_keys = add_inbetween_keys(obj, keys, frames, settings.inbetweens)
-    if settings.animate:
-        keyframe_path(obj, keys, new_keys, settings.inbetweens, context.scene)
+def apply_inbetweens(context, obj, keys, frames, inbetweens, animate):
+    new_keys = add_inbetween_keys(obj, keys, frames, inbetweens)
+    if animate:
+        keyframe_path(obj, keys, new_keys, inbetweens, context.scene)
     return new_keys
 
 
@@ -236,7 +234,7 @@ class OBJECT_OT_shape_interpolation_inbetweens(bpy.types.Operator):
             return {'CANCELLED'}
         finally:
             wm.progress_end()
-        new_keys = apply_inbetweens(context, obj, keys, frames, settings)
+        new_keys = apply_inbetweens(context, obj, keys, frames, settings.inbetweens, settings.animate)
         self.report({'INFO'}, "%d in-between shape keys added" % len(new_keys))
         return {'FINISHED'}
 
@@ -246,18 +244,20 @@ class OBJECT_OT_shape_interpolation_inbetweens(bpy.types.Operator):
         if context.window is None:
             return self.execute(context)
         obj = context.object
-        self._settings = obj.data.shape_interpolation
+        settings = obj.data.shape_interpolation
         try:
-            self._keys, poses, faces = gather_input(obj, self._settings)
+            keys, poses, faces = gather_input(obj, settings)
         except (ValueError, RuntimeError) as error:
             self.report({'ERROR'}, str(error))
             return {'CANCELLED'}
         self._object_name = obj.name
-        self._key_names = [k.name for k in self._keys]
+        self._key_names = [k.name for k in keys]
         self._result = {}
         state = context.window_manager.shape_interpolation_progress
         state.stage, state.percent, state.running = "Starting", 0.0, True
-        inbetweens, quality = self._settings.inbetweens, self._settings.quality
+        # The settings as they were when the operator started (the panel stays editable).
+        inbetweens, quality = settings.inbetweens, settings.quality
+        self._inbetweens, self._animate = inbetweens, settings.animate
 
         def progress(stage, fraction):
             self._result["progress"] = (stage, 100.0 * fraction)
@@ -295,11 +295,18 @@ class OBJECT_OT_shape_interpolation_inbetweens(bpy.types.Operator):
         if "error" in self._result:
             self.report({'ERROR'}, self._result["error"])
             return {'CANCELLED'}
+        # The scene may have changed while the worker ran: look the object and its keys up again.
         obj = bpy.data.objects.get(self._object_name)
-        if obj is None:
-            self.report({'ERROR'}, "the object was removed while the in-betweens were computed")
+        blocks = obj.data.shape_keys.key_blocks if obj is not None and obj.data.shape_keys is not None else None
+        keys = [blocks.get(name) for name in self._key_names] if blocks is not None else [None]
+        frames = self._result["frames"]
+        if None in keys:
+            self.report({'ERROR'}, "the object or its shape keys were removed while the in-betweens were computed")
             return {'CANCELLED'}
-        new_keys = apply_inbetweens(context, obj, self._keys, self._result["frames"], self._settings)
+        if obj.mode == 'EDIT' or len(obj.data.vertices) != len(frames[0]):
+            self.report({'ERROR'}, "the mesh was edited while the in-betweens were computed: nothing added")
+            return {'CANCELLED'}
+        new_keys = apply_inbetweens(context, obj, keys, frames, self._inbetweens, self._animate)
         self.report({'INFO'}, "%d in-between shape keys added" % len(new_keys))
         return {'FINISHED'}
 
