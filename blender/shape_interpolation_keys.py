@@ -297,8 +297,8 @@ class OBJECT_OT_shape_interpolation_inbetweens(bpy.types.Operator):
             return {'CANCELLED'}
         # The scene may have changed while the worker ran: look the object and its keys up again.
         obj = bpy.data.objects.get(self._object_name)
-        blocks = obj.data.shape_keys.key_blocks if obj is not None and obj.data.shape_keys is not None else None
-        keys = [blocks.get(name) for name in self._key_names] if blocks is not None else [None]
+        shape_keys = obj.data.shape_keys if obj is not None and obj.type == 'MESH' else None
+        keys = [shape_keys.key_blocks.get(name) for name in self._key_names] if shape_keys is not None else [None]
         frames = self._result["frames"]
         if None in keys:
             self.report({'ERROR'}, "the object or its shape keys were removed while the in-betweens were computed")

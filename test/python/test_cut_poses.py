@@ -9,18 +9,14 @@ import pytest
 
 from meshes import pair, write_obj
 
-SCRIPT = os.path.join(os.path.dirname(__file__), "..", "..", "benchmark", "cut_poses.py")
+BENCHMARK = os.path.join(os.path.dirname(__file__), "..", "..", "benchmark")
+SCRIPT = os.path.join(BENCHMARK, "cut_poses.py")
+sys.path.insert(0, BENCHMARK)
+import cut_poses  # noqa: E402  (its OBJ reader reads the outputs back)
 
 
 def read_obj(path):
-    points, faces = [], []
-    with open(path) as lines:
-        for line in lines:
-            fields = line.split()
-            if fields and fields[0] == "v":
-                points.append([float(x) for x in fields[1:4]])
-            elif fields and fields[0] == "f":
-                faces.append([int(x) - 1 for x in fields[1:4]])
+    points, faces = cut_poses.read_obj(path)
     return np.array(points), np.array(faces)
 
 
