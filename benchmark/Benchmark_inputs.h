@@ -12,6 +12,7 @@
 #include <Shape_interpolation/IO/Read_pose.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Named_parameters.h>
+#include <Shape_interpolation/Patch_hierarchy.h>
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
 
 #include <CGAL/Simple_cartesian.h>
@@ -19,6 +20,7 @@
 #include <CGAL/subdivision_method_3.h>
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,11 +29,11 @@ namespace benchmark {
 typedef CGAL::Simple_cartesian<double> Kernel;
 typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
 
-/// The hierarchy's named parameters set by `--patches M` and `--leaf-faces F`.
+/// The hierarchy's named parameters set by `--patches M` and `--leaf-faces F`; a setting not
+/// given is the library's default (`Patch_hierarchy_settings::defaults_for`).
 struct Hierarchy_settings
 {
-  int patches_per_node = 6;
-  int leaf_faces = 0;
+  std::optional<int> patches_per_node, leaf_faces;
 
   /// Reads `--patches` or `--leaf-faces` at argv[i] (and its value, advancing i); false for
   /// any other argument.
@@ -44,10 +46,24 @@ struct Hierarchy_settings
     return true;
   }
 
-  /// The named parameters with `method` as the refinement.
-  auto parameters(Shape_interpolation::Refinement_method method) const
+  /// The settings for a mesh of `faces` faces, `refined` or not.
+  Shape_interpolation::Patch_hierarchy_settings for_mesh(std::size_t faces, bool refined) const
   {
-    return Shape_interpolation::parameters::refinement(method).patches_per_node(patches_per_node).leaf_faces(leaf_faces);
+    Shape_interpolation::Patch_hierarchy_settings s =
+      Shape_interpolation::Patch_hierarchy_settings::defaults_for(faces, refined);
+    s.patches_per_node = patches_per_node.value_or(s.patches_per_node);
+    s.leaf_faces = leaf_faces.value_or(s.leaf_faces);
+    return s;
+  }
+
+  /// The named parameters for the poses `poses`, with `refinement` as the refinement policy.
+  template <class Mesh>
+  auto parameters(const Shape_interpolation::Selectable_refinement& refinement, const std::vector<Mesh>& poses) const
+  {
+    const Shape_interpolation::Patch_hierarchy_settings s = for_mesh(num_faces(poses.at(0)), refinement.is_enabled());
+    return Shape_interpolation::parameters::refinement_policy(refinement)
+      .patches_per_node(s.patches_per_node)
+      .leaf_faces(s.leaf_faces);
   }
 };
 

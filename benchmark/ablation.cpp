@@ -61,11 +61,12 @@ struct Settings
   int frames = 5;
 };
 
-// The parameters of a row: the registration gets those of its own that it reads.
+// The parameters of a row: the paper's leaves on every mesh, and the registration gets those
+// of its own that it reads.
 template <class Registration>
 auto row_parameters(const Row& row)
 {
-  const auto common = SIP::refinement(SI::Refinement_method::None).patches_per_node(row.m);
+  const auto common = SIP::refinement(SI::Refinement_method::None).patches_per_node(row.m).leaf_faces(0);
   if constexpr(std::is_same<Registration, SI::Williams_bennamoun_registration>::value)
     return common.registration_sweeps(row.sweeps).registration_start(
       row.start == "identity" ? SI::Registration_start::Identity : SI::Registration_start::Spanning_tree);

@@ -13,9 +13,11 @@
 // (default: none, wedge, wedge+gauss-newton).
 // Per pair: edge-length error p99 / p99.9 / max (%), dihedral error p99 / p99.9 / max (deg),
 // volume error (%), the energy E, preprocessing (splitting + factorizing) and the median
-// per-frame time of N frames (default 5), each at the same T. Prints a Markdown table.
-// --patches M and --leaf-faces F set the named parameters patches_per_node (default 6) and
-// leaf_faces (default 0: leaves of fewer than M faces).
+// per-frame time of N frames (default 5), each at the same T, and the hierarchy's settings.
+// Prints a Markdown table.
+// --patches M and --leaf-faces F set the named parameters patches_per_node and leaf_faces
+// (default: the library's for the mesh, see Patch_hierarchy_settings::defaults_for;
+// --patches 6 --leaf-faces 0 is the paper's hierarchy on every mesh).
 
 #include "Benchmark_inputs.h"
 #include "Command_line.h"
@@ -62,7 +64,7 @@ void run(const std::string& name, const std::vector<Mesh>& poses, double t, int 
                              : SI::Selectable_refinement::default_iterations(configuration.method);
     SI::internal::Stopwatch clock;
     const SI::Multiscale_interpolation<Mesh> interpolation(
-      poses, hierarchy.parameters(configuration.method).refinement_iterations(iterations));
+      poses, hierarchy.parameters(SI::Selectable_refinement(configuration.method, iterations), poses));
     const double preprocessing = clock.lap();
     std::vector<double> totals;
     SI::Point_matrix x;
@@ -80,8 +82,9 @@ void run(const std::string& name, const std::vector<Mesh>& poses, double t, int 
                                   : ":" + std::to_string(iterations));
     std::printf("| %-16s ", name.c_str());
     print_errors(method, ours);
-    std::printf(" %8.0f (%0.0f + %0.0f) | %8.1f | %zu |\n", preprocessing, p.splitting_ms, p.factorizing_ms,
-                benchmark::median(totals), ours.nonfinite_coordinates);
+    const SI::Patch_hierarchy_settings settings = interpolation.hierarchy().settings();
+    std::printf(" %8.0f (%0.0f + %0.0f) | %8.1f | %zu | %d, %d |\n", preprocessing, p.splitting_ms, p.factorizing_ms,
+                benchmark::median(totals), ours.nonfinite_coordinates, settings.patches_per_node, settings.leaf_faces);
     std::fflush(stdout);
     if(!write_dir.empty())
     {
@@ -97,7 +100,7 @@ void run(const std::string& name, const std::vector<Mesh>& poses, double t, int 
     {
       std::printf("| %-16s ", name.c_str());
       print_errors("linear blend", SI::intrinsic_errors(interpolation, w, interpolation.linear_blend(w)));
-      std::printf(" | | |\n");
+      std::printf(" | | | |\n");
     }
   }
 }
@@ -148,8 +151,8 @@ int main(int argc, char** argv)
                       {SI::Refinement_method::Wedge_then_gauss_newton, -1}};
   std::printf("t = %g, per-frame time = median of %d frames, one thread\n\n", t, frames);
   std::printf("| pair | method | edge p99 %% | p99.9 %% | max %% | dihedral p99 deg | p99.9 deg | max deg | volume %% "
-              "| E | preprocessing ms (split + factor) | frame ms | non-finite |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "| E | preprocessing ms (split + factor) | frame ms | non-finite | patches per node, leaf faces |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   return command_line::guarded_main("fidelity_benchmark", [&]() -> int {
     if(!write_dir.empty())
       std::filesystem::create_directories(write_dir);

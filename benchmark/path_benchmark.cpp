@@ -5,7 +5,7 @@
 // frames and the deformation-gradient peer, measured in the same run.
 //
 //   path_benchmark [--frames N] [--t0 T0] [--t1 T1] [--samples S] [--polish K] [--no-independent]
-//                  [--subdivide L] [--write DIR] [NAME=A.obj,B.obj ...]
+//                  [--subdivide L] [--patches M] [--leaf-faces F] [--write DIR] [NAME=A.obj,B.obj ...]
 //
 // For every pair (default: the generated tube -> 3-turn helix), one JSON object per line:
 //   pair, vertices, frames           the pair and N (default 41) frames at t = T0 .. T1
@@ -26,7 +26,8 @@
 //   independent_frame_ms             median time of an independent default frame
 //   dg_frame_ms                      median frame time of the deformation-gradient peer
 // --no-independent skips the independent frames (their keys are then absent); --subdivide L
-// Loop-subdivides every pair L times first (default 0: as read); --write DIR
+// Loop-subdivides every pair L times first (default 0: as read); --patches and --leaf-faces
+// set the hierarchy as in fidelity_benchmark (default: the library's for the mesh); --write DIR
 // writes the path's frames as DIR/NAME_%d.obj (for an outside check of the ratios).
 
 #include "Benchmark_inputs.h"
@@ -74,10 +75,10 @@ void write_frames(const std::string& dir, const std::string& name, const Mesh& p
   }
 }
 
-void run(const benchmark::Named_pair& pair, int frames, double t0, double t1, std::size_t samples, int polish,
-         bool independent, const std::string& write_dir)
+void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings& hierarchy, int frames, double t0,
+         double t1, std::size_t samples, int polish, bool independent, const std::string& write_dir)
 {
-  const Interpolation interpolation(pair.poses);
+  const Interpolation interpolation(pair.poses, hierarchy.parameters(SI::Selectable_refinement(), pair.poses));
   std::vector<double> ts(static_cast<std::size_t>(frames));
   std::vector<std::vector<double> > weights;
   for(int f = 0; f < frames; ++f)
@@ -170,10 +171,13 @@ int main(int argc, char** argv)
     bool independent = true;
     int subdivisions = 0;
     std::string write_dir;
+    benchmark::Hierarchy_settings hierarchy;
     std::vector<benchmark::Named_pair> pairs;
     for(int i = 1; i < argc; ++i)
     {
       const std::string a = argv[i];
+      if(hierarchy.parse(argc, argv, i))
+        continue;
       if(a == "--frames" && i + 1 < argc)
         frames = std::stoi(argv[++i]);
       else if(a == "--t0" && i + 1 < argc)
@@ -205,7 +209,7 @@ int main(int argc, char** argv)
     {
       for(int k = 0; k < subdivisions; ++k)
         pair.poses = benchmark::subdivided(pair.poses);
-      run(pair, frames, t0, t1, samples, polish, independent, write_dir);
+      run(pair, hierarchy, frames, t0, t1, samples, polish, independent, write_dir);
     }
     return 0;
   });

@@ -17,14 +17,16 @@
 // CGAL::Parallel_if_available_tag (TBB): preprocessing, one frame, and interpolate_frames()
 // over the N frames. The pipeline runs with refinement METHOD (default none: the paper's
 // method; also wedge, gauss-newton, wedge+gauss-newton, wedge+local-gauss-newton) and the named parameters
-// patches_per_node M (default 6) and leaf_faces F (default 0: leaves of fewer than M faces,
-// as in the paper).
+// patches_per_node M and leaf_faces F (default: the library's for the mesh, see
+// Patch_hierarchy_settings::defaults_for; --patches 6 --leaf-faces 0 is the paper's hierarchy on
+// every mesh); each row names the settings it ran.
 // Ground truth (--horse-gallop DIR): for k = 1..20, frames k and k+4 at t = 0.5 against
 // frame k+2: RMS distance after rigid alignment / bounding-box diagonal of frame k+2, for
 // ours (hierarchy only and default refinement) and both peers.
 // Envelopes (--envelopes): for the first pair, t = 0, 0.05, ..., 1: edge-length error
 // (p99, p99.9, max), dihedral error and volume error of ours (default refinement and
-// hierarchy only) and the peers, as CSV (plotted by benchmark/plot_envelopes.py).
+// hierarchy only) and the peers, as CSV (plotted by benchmark/plot_envelopes.py). Both use
+// the hierarchy settings above.
 
 #include "Benchmark_inputs.h"
 #include "Command_line.h"
@@ -74,6 +76,7 @@ struct Timing_row
 {
   std::string mesh;
   std::size_t vertices = 0, faces = 0;
+  SI::Patch_hierarchy_settings hierarchy;
   SI::Preprocessing_timings preprocessing;
   SI::Frame_timings frame; // medians
   double peak_preprocessing_mib = 0, peak_mib = 0; // after preprocessing; then while making frames
@@ -96,7 +99,7 @@ void measure_parallel(const std::vector<Mesh>& poses, int frames, SI::Refinement
                       const benchmark::Hierarchy_settings& hierarchy, Timing_row& row)
 {
   SI::internal::Stopwatch clock;
-  const Parallel_interpolation interpolation(poses, hierarchy.parameters(method));
+  const Parallel_interpolation interpolation(poses, hierarchy.parameters(SI::Selectable_refinement(method), poses));
   row.parallel_preprocessing_ms = clock.lap();
   std::vector<double> totals;
   std::vector<std::vector<double> > weights;
@@ -122,8 +125,9 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
   row.faces = num_faces(poses[0]);
   reset_peak_resident();
   {
-    const Interpolation interpolation(poses, hierarchy.parameters(method));
+    const Interpolation interpolation(poses, hierarchy.parameters(SI::Selectable_refinement(method), poses));
     row.preprocessing = interpolation.preprocessing_timings();
+    row.hierarchy = interpolation.hierarchy().settings();
     row.peak_preprocessing_mib = peak_resident_mib();
     reset_peak_resident();
     std::vector<double> interp, reg, blend, refine, total, linear, dg;
@@ -168,23 +172,22 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
   return row;
 }
 
-std::string markdown(const std::vector<Timing_row>& rows, SI::Refinement_method method,
-                     const benchmark::Hierarchy_settings& hierarchy)
+std::string markdown(const std::vector<Timing_row>& rows, SI::Refinement_method method)
 {
   std::ostringstream out;
-  out << "Refinement: " << SI::refinement_method_name(method) << "; patches per node " << hierarchy.patches_per_node
-      << ", leaf faces " << hierarchy.leaf_faces << "\n\n"
-      << "| mesh | vertices | faces | splitting ms | factorizing ms | interpolation ms | registration ms | blending ms "
+  out << "Refinement: " << SI::refinement_method_name(method) << "\n\n"
+      << "| mesh | vertices | faces | patches per node, leaf faces | splitting ms | factorizing ms | interpolation ms | registration ms | blending ms "
          "| refinement ms | frame ms | peak MiB (preprocessing, frames) | linear ms | deformation gradient ms (pre) | frame / DG "
          "| parallel: preprocessing ms, frame ms, batch ms per frame |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char buffer[512];
   for(const Timing_row& r : rows)
   {
     std::snprintf(buffer, sizeof buffer,
-                  "| %s | %zu | %zu | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f, %.0f | %.2f | %.1f (%.0f) | %.1f "
+                  "| %s | %zu | %zu | %d, %d | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f, %.0f | %.2f | %.1f (%.0f) | %.1f "
                   "| %.0f, %.1f, %.1f |\n",
-                  r.mesh.c_str(), r.vertices, r.faces, r.preprocessing.splitting_ms, r.preprocessing.factorizing_ms,
+                  r.mesh.c_str(), r.vertices, r.faces, r.hierarchy.patches_per_node, r.hierarchy.leaf_faces,
+                  r.preprocessing.splitting_ms, r.preprocessing.factorizing_ms,
                   r.frame.targets_and_leaves_ms, r.frame.registration_ms, r.frame.blending_ms, r.frame.refinement_ms,
                   r.frame.total_ms, r.peak_preprocessing_mib, r.peak_mib, r.linear_ms, r.dg_ms, r.dg_preprocessing_ms, r.frame.total_ms / r.dg_ms,
                   r.parallel_preprocessing_ms, r.parallel_frame_ms, r.parallel_batch_ms);
@@ -193,17 +196,16 @@ std::string markdown(const std::vector<Timing_row>& rows, SI::Refinement_method 
   return out.str();
 }
 
-std::string json(const std::vector<Timing_row>& rows, SI::Refinement_method method,
-                 const benchmark::Hierarchy_settings& hierarchy)
+std::string json(const std::vector<Timing_row>& rows, SI::Refinement_method method)
 {
   std::ostringstream out;
-  out << "{\"refinement\": \"" << SI::refinement_method_name(method) << "\", \"patches_per_node\": "
-      << hierarchy.patches_per_node << ", \"leaf_faces\": " << hierarchy.leaf_faces << ", \"meshes\": [";
+  out << "{\"refinement\": \"" << SI::refinement_method_name(method) << "\", \"meshes\": [";
   for(std::size_t i = 0; i < rows.size(); ++i)
   {
     const Timing_row& r = rows[i];
     out << (i ? ", " : "") << "{\"mesh\": \"" << r.mesh << "\", \"vertices\": " << r.vertices
-        << ", \"faces\": " << r.faces << ", \"splitting_ms\": " << r.preprocessing.splitting_ms
+        << ", \"faces\": " << r.faces << ", \"patches_per_node\": " << r.hierarchy.patches_per_node
+        << ", \"leaf_faces\": " << r.hierarchy.leaf_faces << ", \"splitting_ms\": " << r.preprocessing.splitting_ms
         << ", \"factorizing_ms\": " << r.preprocessing.factorizing_ms
         << ", \"targets_and_leaves_ms\": " << r.frame.targets_and_leaves_ms << ", \"registration_ms\": " << r.frame.registration_ms
         << ", \"blending_ms\": " << r.frame.blending_ms << ", \"refinement_ms\": " << r.frame.refinement_ms
@@ -226,7 +228,7 @@ double relative_rms(const SI::Point_matrix& x, const SI::Point_matrix& reference
   return SI::aligned_rms_distance(x, reference) / diagonal;
 }
 
-std::string ground_truth(const std::string& dir)
+std::string ground_truth(const std::string& dir, const benchmark::Hierarchy_settings& settings)
 {
   std::ostringstream out;
   out << "| k | hierarchy | default refinement | linear | deformation gradient |\n|---|---|---|---|---|\n";
@@ -240,8 +242,8 @@ std::string ground_truth(const std::string& dir)
   {
     const benchmark::Named_pair pair = benchmark::read_pair("gt=" + frame_path(k) + "," + frame_path(k + 4));
     const SI::Point_matrix reference = benchmark::points_of(benchmark::read_mesh(frame_path(k + 2)));
-    const Interpolation hierarchy(pair.poses, SIP::refinement(SI::Refinement_method::None));
-    const Interpolation refined(pair.poses);
+    const Interpolation hierarchy(pair.poses, settings.parameters(SI::Selectable_refinement(SI::Refinement_method::None), pair.poses));
+    const Interpolation refined(pair.poses, settings.parameters(SI::Selectable_refinement(), pair.poses));
     const benchmark::Deformation_gradient_peer peer(hierarchy.connectivity(), hierarchy.pose_points()[0],
                                                     hierarchy.pose_points()[1]);
     const double values[4] = {relative_rms(hierarchy.interpolate({0.5, 0.5}), reference),
@@ -261,13 +263,13 @@ std::string ground_truth(const std::string& dir)
   return out.str();
 }
 
-std::string envelopes(const benchmark::Named_pair& pair)
+std::string envelopes(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings& settings)
 {
   std::ostringstream out;
   out.precision(9);
   out << "method,t,edge_p99,edge_p999,edge_max,dihedral_p99_deg,dihedral_p999_deg,dihedral_max_deg,volume_relative,energy\n";
-  const Interpolation hierarchy(pair.poses, SIP::refinement(SI::Refinement_method::None));
-  const Interpolation refined(pair.poses);
+  const Interpolation hierarchy(pair.poses, settings.parameters(SI::Selectable_refinement(SI::Refinement_method::None), pair.poses));
+  const Interpolation refined(pair.poses, settings.parameters(SI::Selectable_refinement(), pair.poses));
   const benchmark::Deformation_gradient_peer peer(hierarchy.connectivity(), hierarchy.pose_points()[0],
                                                   hierarchy.pose_points()[1]);
   for(int i = 0; i <= 20; ++i)
@@ -340,7 +342,7 @@ int main(int argc, char** argv)
     for(const std::string& spec : pairs)
       inputs.push_back(benchmark::read_pair(spec));
     if(!envelope_file.empty() && !inputs.empty())
-      std::ofstream(envelope_file) << envelopes(inputs.front());
+      std::ofstream(envelope_file) << envelopes(inputs.front(), hierarchy);
     std::vector<Timing_row> rows;
     for(const benchmark::Named_pair& pair : inputs)
       rows.push_back(time_pair(pair.name, pair.poses, frames, method, hierarchy));
@@ -353,12 +355,12 @@ int main(int argc, char** argv)
         rows.push_back(time_pair(inputs.back().name + " x" + std::to_string(s), poses, frames, method, hierarchy));
       }
     }
-    std::string text = markdown(rows, method, hierarchy);
+    std::string text = markdown(rows, method);
     if(!horse_dir.empty())
-      text += "\nGround truth (horse-gallop, RMS after rigid alignment / bbox diagonal)\n\n" + ground_truth(horse_dir);
+      text += "\nGround truth (horse-gallop, RMS after rigid alignment / bbox diagonal)\n\n" + ground_truth(horse_dir, hierarchy);
     write_or_print(markdown_file, text);
     if(!json_file.empty())
-      std::ofstream(json_file) << json(rows, method, hierarchy);
+      std::ofstream(json_file) << json(rows, method);
     return 0;
   });
 }

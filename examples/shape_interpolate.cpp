@@ -75,9 +75,11 @@ const char* const usage =
   "                        targets, a step animation; frame times from the keys, else\n"
   "                        1/24 s apart); -o is then optional\n"
   "  --seed S              hierarchy seed (default 0)\n"
-  "  --patches M           patches per node (default 6)\n"
+  "  --patches M           patches per node (default 6; 24 on refined meshes of 20,000\n"
+  "                        faces or more)\n"
   "  --leaf-faces F        patches of fewer than F faces are leaves (default 0: fewer\n"
-  "                        than M); larger leaves give faster frames\n"
+  "                        than M; 192 on refined meshes of 20,000 faces or more);\n"
+  "                        larger leaves give faster frames\n"
   "  --sweeps K            registration sweeps (default 4)\n"
   "  --refinement R        none, wedge, gauss-newton, wedge+gauss-newton (default) or\n"
   "                        wedge+local-gauss-newton\n"
@@ -101,7 +103,7 @@ struct Options
   bool has_t = false, has_weights = false, timings = false, has_key_interpolation = false;
   bool independent_frames = false, quiet = false, progress = false;
   double t = 0.5;
-  int frames = 0, patches = 6, leaf_faces = 0, sweeps = 4, refinement_iterations = -1;
+  int frames = 0, patches = -1, leaf_faces = -1, sweeps = 4, refinement_iterations = -1; // -1: the default
   SI::Refinement_method refinement = SI::Selectable_refinement::default_method;
   SI::Key_interpolation key_interpolation = SI::Key_interpolation::Catmull_rom;
   unsigned int seed = 0;
@@ -637,15 +639,17 @@ void print_row(double t, const SI::Intrinsic_errors& e, const SI::Intrinsic_erro
               linear.dihedral_degrees.p99);
 }
 
-auto named_parameters(const Options& o)
+// The named parameters of the options, for poses of `faces` faces.
+auto named_parameters(const Options& o, std::size_t faces)
 {
-  auto np = SI::parameters::random_seed(o.seed)
-              .patches_per_node(o.patches)
-              .leaf_faces(o.leaf_faces)
-              .registration_sweeps(o.sweeps)
-              .refinement(o.refinement);
-  return np.refinement_iterations(o.refinement_iterations >= 0 ? o.refinement_iterations
-                                                               : SI::Selectable_refinement::default_iterations(o.refinement));
+  const SI::Selectable_refinement refinement(o.refinement, o.refinement_iterations);
+  const SI::Patch_hierarchy_settings hierarchy =
+    SI::Patch_hierarchy_settings::defaults_for(faces, refinement.is_enabled());
+  return SI::parameters::random_seed(o.seed)
+    .patches_per_node(o.patches >= 0 ? o.patches : hierarchy.patches_per_node)
+    .leaf_faces(o.leaf_faces >= 0 ? o.leaf_faces : hierarchy.leaf_faces)
+    .registration_sweeps(o.sweeps)
+    .refinement_policy(refinement);
 }
 
 // A JSON number, or null where `x` is not finite (JSON has no NaN; e.g. the relative volume
@@ -684,7 +688,7 @@ int run_demo(const Options& o)
   // reports their times.
   Progress progress(Progress::mode_of(o));
   progress.begin("preprocessing");
-  const Interpolation interpolation(poses, named_parameters(o));
+  const Interpolation interpolation(poses, named_parameters(o, num_faces(poses.at(0))));
   progress.end(false);
   std::printf("Tube (%zu vertices, %zu faces) -> helix of 3 turns; preprocessing %.1f ms\n",
               static_cast<std::size_t>(num_vertices(poses[0])), static_cast<std::size_t>(num_faces(poses[0])),
@@ -787,7 +791,7 @@ std::unique_ptr<Interpolation> make_interpolation(const Options& o, const std::v
 {
   try
   {
-    return std::unique_ptr<Interpolation>(new Interpolation(poses, named_parameters(o)));
+    return std::unique_ptr<Interpolation>(new Interpolation(poses, named_parameters(o, num_faces(poses.at(0)))));
   }
   catch(const SI::Invalid_input& e)
   {

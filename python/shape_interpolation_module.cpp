@@ -132,9 +132,9 @@ py::array_t<std::int64_t> faces_to_numpy(const Faces& faces)
 class Python_interpolation
 {
 public:
-  Python_interpolation(const py::sequence& poses, const py::handle& faces_object, int patches_per_node,
-                       int leaf_faces, int registration_sweeps, unsigned int random_seed, const std::string& refinement,
-                       std::optional<int> refinement_iterations)
+  Python_interpolation(const py::sequence& poses, const py::handle& faces_object, std::optional<int> patches_per_node,
+                       std::optional<int> leaf_faces, int registration_sweeps, unsigned int random_seed,
+                       const std::string& refinement, std::optional<int> refinement_iterations)
     : m_faces(face_rows(faces_object))
   {
     if(refinement_iterations && *refinement_iterations < 0)
@@ -153,12 +153,15 @@ public:
     std::vector<Mesh> meshes(soups.size());
     for(std::size_t p = 0; p < soups.size(); ++p)
       SI::internal::triangle_soup_to_pose(soups[p], "pose " + std::to_string(p + 1), meshes[p]);
+    const SI::Selectable_refinement policy(method, refinement_iterations.value_or(-1));
+    const SI::Patch_hierarchy_settings hierarchy =
+      SI::Patch_hierarchy_settings::defaults_for(m_faces.size(), policy.is_enabled());
     m_interpolation = std::make_unique<Interpolation>(
-      meshes, SI::parameters::patches_per_node(patches_per_node)
-                .leaf_faces(leaf_faces)
+      meshes, SI::parameters::patches_per_node(patches_per_node.value_or(hierarchy.patches_per_node))
+                .leaf_faces(leaf_faces.value_or(hierarchy.leaf_faces))
                 .registration_sweeps(registration_sweeps)
                 .random_seed(random_seed)
-                .refinement_policy(SI::Selectable_refinement(method, refinement_iterations.value_or(-1))));
+                .refinement_policy(policy));
   }
 
   const Interpolation& interpolation() const { return *m_interpolation; }
@@ -290,16 +293,18 @@ PYBIND11_MODULE(shape_interpolation, m)
     "Multi-scale interpolation of k >= 2 poses of one triangle mesh. The constructor preprocesses the\n"
     "poses (edge lengths, dihedral angles, the patch hierarchy, the prefactored blending systems);\n"
     "every frame then costs a fraction of that. All methods may be called from several threads at once.")
-    .def(py::init<const py::sequence&, const py::handle&, int, int, int, unsigned int, const std::string&,
-                  std::optional<int> >(),
-         py::arg("poses"), py::arg("faces"), py::arg("patches_per_node") = 6, py::arg("leaf_faces") = 0,
+    .def(py::init<const py::sequence&, const py::handle&, std::optional<int>, std::optional<int>, int, unsigned int,
+                  const std::string&, std::optional<int> >(),
+         py::arg("poses"), py::arg("faces"), py::arg("patches_per_node") = py::none(), py::arg("leaf_faces") = py::none(),
          py::arg("registration_sweeps") = 4, py::arg("random_seed") = 0u,
          py::arg("refinement") = std::string(SI::refinement_method_name(SI::Selectable_refinement::default_method)),
          py::arg("refinement_iterations") = py::none(),
          "poses: a list of k >= 2 (n, 3) float arrays; faces: one (f, 3) integer array, the triangles of\n"
          "every pose (an oriented manifold surface, open or closed, every vertex in a face).\n"
-         "patches_per_node: seed patches per split (m of the paper), at least 2.\n"
-         "leaf_faces: patches of fewer faces are leaves (0: fewer than patches_per_node, as in the paper).\n"
+         "patches_per_node: seed patches per split (m of the paper), at least 2 (None: 6, the paper's;\n"
+         "24 on refined meshes of 20,000 faces or more).\n"
+         "leaf_faces: patches of fewer faces are leaves (0: fewer than patches_per_node, as in the paper;\n"
+         "None: 0, or 192 on refined meshes of 20,000 faces or more).\n"
          "registration_sweeps: sweeps of the Williams-Bennamoun multi-registration.\n"
          "random_seed: seed of the random seed faces; equal seeds give bit-identical frames.\n"
          "refinement: 'none', 'wedge', 'gauss-newton', 'wedge+gauss-newton' or 'wedge+local-gauss-newton'.\n"

@@ -225,6 +225,43 @@ BOOST_AUTO_TEST_CASE(larger_leaves)
   BOOST_TEST(e.dihedral_degrees.p99 <= 0.5, "dihedral p99 (degrees) " << e.dihedral_degrees.p99);
 }
 
+// The hierarchy's defaults: the wide hierarchy for refined meshes of at least
+// Patch_hierarchy_settings::wide_from_faces faces, the paper's otherwise; a setting given by
+// name wins over its default, the other keeps its own.
+BOOST_AUTO_TEST_CASE(hierarchy_defaults_follow_the_face_count_and_the_refinement)
+{
+  typedef SI::Patch_hierarchy_settings Settings;
+  const std::size_t wide = Settings::wide_from_faces;
+  auto is = [](const Settings& s, int m, int leaf) { return s.patches_per_node == m && s.leaf_faces == leaf; };
+  BOOST_TEST(is(Settings::defaults_for(wide - 1, true), 6, 0));
+  BOOST_TEST(is(Settings::defaults_for(wide, true), 24, 192));
+  BOOST_TEST(is(Settings::defaults_for(wide, false), 6, 0));
+
+  std::vector<Mesh> small(2);
+  SI::make_torus(small[0], 24, 12, 1, 0.3, 0.1);
+  SI::make_torus(small[1], 24, 12, 1, 0.3, 0.4);
+  BOOST_TEST(is(Interpolation(small).hierarchy().settings(), 6, 0));
+
+  std::vector<Mesh> large(2); // 100 x 100 quads, 20,000 faces
+  SI::make_torus(large[0], 100, 100, 1, 0.3, 0.1);
+  SI::make_torus(large[1], 100, 100, 1, 0.3, 0.4);
+  BOOST_TEST(num_faces(large[0]) == wide);
+  const auto refined = SIP::refinement(SI::Refinement_method::Wedge).refinement_iterations(1);
+  const Interpolation defaults(large, refined);
+  BOOST_TEST(is(defaults.hierarchy().settings(), 24, 192));
+  for(const SI::Patch_node& node : defaults.hierarchy().nodes())
+  {
+    BOOST_TEST(node.children.size() <= 24u);
+    if(node.children.empty() && node.parent >= 0)
+      BOOST_TEST(node.faces.size() < 192u);
+  }
+  const Point_matrix ref = points_of(large[1]);
+  BOOST_TEST(max_distance(defaults.interpolate({0, 1}), ref) <= 1e-9 * diagonal_of(ref));
+  BOOST_TEST(is(Interpolation(large, refined.patches_per_node(8)).hierarchy().settings(), 8, 192));
+  BOOST_TEST(is(Interpolation(large, SIP::refinement(SI::Refinement_method::None)).hierarchy().settings(), 6, 0));
+  BOOST_TEST(is(Interpolation(large, SIP::refinement_iterations(0)).hierarchy().settings(), 6, 0));
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 // =======================================================================================

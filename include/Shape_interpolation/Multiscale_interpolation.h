@@ -163,7 +163,8 @@ public:
   ///   \cgalParamNBegin{patches_per_node}
   ///     \cgalParamDescription{seed patches per split (m of the paper); patches of fewer faces are leaves}
   ///     \cgalParamType{`int`, at least 2}
-  ///     \cgalParamDefault{6}
+  ///     \cgalParamDefault{`Patch_hierarchy_settings::defaults_for()`: 6 (the paper's), or 24 on
+  ///                       refined meshes of 20,000 faces or more}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{leaf_faces}
   ///     \cgalParamDescription{patches of fewer faces than this (or than `patches_per_node`) are
@@ -172,7 +173,9 @@ public:
   ///                           eight settings on three meshes; `patches_per_node(24)` with
   ///                           `leaf_faces(384)` is its fast setting)}
   ///     \cgalParamType{`int`, at least 0}
-  ///     \cgalParamDefault{0 (leaves of fewer than `patches_per_node` faces, as in the paper)}
+  ///     \cgalParamDefault{`Patch_hierarchy_settings::defaults_for()`: 0 (leaves of fewer than
+  ///                       `patches_per_node` faces, as in the paper), or 192 on refined meshes of 20,000
+  ///                       faces or more}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{random_seed}
   ///     \cgalParamDescription{seed of the random seed faces; equal seeds give bit-identical results}
@@ -483,9 +486,14 @@ private:
   {
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
-    const int m = choose_parameter(get_parameter(np, internal_np::patches_per_node), 6);
+    Refinement_policy refinement =
+      internal::make_policy<Refinement_policy, internal_np::refinement_policy_t, internal_np::refinement_t,
+                            internal_np::refinement_iterations_t>(np, internal_np::refinement_policy);
+    const Patch_hierarchy_settings defaults =
+      Patch_hierarchy_settings::defaults_for(faces.size(), refinement.is_enabled());
+    const int m = choose_parameter(get_parameter(np, internal_np::patches_per_node), defaults.patches_per_node);
     internal::require_at_least("patches_per_node", m, 2);
-    const int leaf_faces = choose_parameter(get_parameter(np, internal_np::leaf_faces), 0);
+    const int leaf_faces = choose_parameter(get_parameter(np, internal_np::leaf_faces), defaults.leaf_faces);
     internal::require_at_least("leaf_faces", leaf_faces, 0);
     const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
     check_magnitude(points);
@@ -494,9 +502,6 @@ private:
                             internal_np::registration_start_t>(np, internal_np::registration_policy);
     Blending_policy blending =
       internal::make_policy<Blending_policy, internal_np::blending_policy_t>(np, internal_np::blending_policy);
-    Refinement_policy refinement =
-      internal::make_policy<Refinement_policy, internal_np::refinement_policy_t, internal_np::refinement_t,
-                            internal_np::refinement_iterations_t>(np, internal_np::refinement_policy);
     Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces));
     internal::Stopwatch clock;
     Patch_hierarchy hierarchy(connectivity, m, seed, leaf_faces);

@@ -19,8 +19,8 @@
 ///
 /// | parameter | value | read by |
 /// |-----------|-------|---------|
-/// | `patches_per_node` | `int`, at least 2 (default 6) | `Multiscale_interpolation` |
-/// | `leaf_faces` | `int`, at least 0 (default 0) | `Multiscale_interpolation` |
+/// | `patches_per_node` | `int`, at least 2 (default 6; 24 on refined meshes of 20,000 faces or more) | `Multiscale_interpolation` |
+/// | `leaf_faces` | `int`, at least 0 (default 0; 192 on refined meshes of 20,000 faces or more) | `Multiscale_interpolation` |
 /// | `random_seed` | `unsigned int` (default 0) | `Multiscale_interpolation` |
 /// | `vertex_point_map` | a vertex point map | `Multiscale_interpolation`, its `interpolate()` into a mesh, `interpolate()` |
 /// | `registration_sweeps` | `int`, at least 0 (default 4) | `Williams_bennamoun_registration`, `Alternating_procrustes_registration` |

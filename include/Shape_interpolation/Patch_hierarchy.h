@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <vector>
 
 namespace Shape_interpolation {
@@ -47,6 +48,36 @@ inline int local_index(const std::vector<int>& sorted, int global)
 } // namespace internal
 
 /// \ingroup PkgShapeInterpolationRef
+/// The two settings of a `Patch_hierarchy`: seed patches per split (m of the paper) and the
+/// face count below which a patch is a leaf.
+struct Patch_hierarchy_settings
+{
+  /// Seed patches per split, at least 2.
+  int patches_per_node = 6;
+  /// Patches of fewer faces than this (or than `patches_per_node`) are leaves; 0 gives the
+  /// paper's leaves, of fewer than `patches_per_node` faces.
+  int leaf_faces = 0;
+
+  /// Refined meshes of at least this many faces get the wide hierarchy by default.
+  static constexpr std::size_t wide_from_faces = 20000;
+
+  /// The defaults of `Multiscale_interpolation` for a mesh of `number_of_faces` faces whose
+  /// frames are refined (`refined`: the refinement policy's `is_enabled()`) or not: the wide
+  /// hierarchy (24, 192) for refined meshes of at least `wide_from_faces` faces, the paper's
+  /// (6, 0) otherwise. On such meshes the wide hierarchy made frames faster (its own part
+  /// 10-20 x) in less memory, and the refined E as low or lower, on every mesh of 25k-340k faces
+  /// measured; on the lion (10k faces) wide leaves raise the refined E by a third. Without
+  /// refinement the hierarchy's result is final, and there the wide hierarchy was better
+  /// on some large meshes and worse on others, so the paper's method stays the paper's
+  /// (`doc/benchmarks.md`, "Patches per node and leaf size").
+  static Patch_hierarchy_settings defaults_for(std::size_t number_of_faces, bool refined)
+  {
+    return refined && number_of_faces >= wide_from_faces ? Patch_hierarchy_settings{24, 192}
+                                                         : Patch_hierarchy_settings{6, 0};
+  }
+};
+
+/// \ingroup PkgShapeInterpolationRef
 /// Recursive split of every face-connected component into `m` overlapping, connected
 /// patches (paper section 3.3). A patch of fewer than `m` faces (or of fewer than
 /// `leaf_faces`, if that is larger) is a leaf. Otherwise `m`
@@ -73,6 +104,8 @@ public:
   const std::vector<Patch_node>& nodes() const { return m_nodes; }
   /// One root per face-connected component, in order of the components.
   const std::vector<int>& roots() const { return m_roots; }
+  /// The settings the hierarchy was built with.
+  Patch_hierarchy_settings settings() const { return {m_patches_per_node, m_leaf_faces}; }
 
 private:
   void add_node(std::vector<int> faces, int parent, int level);
@@ -92,7 +125,7 @@ private:
 
   const Triangle_connectivity* m_connectivity = nullptr;
   int m_patches_per_node = 6;
-  int m_leaf_faces = 6; // patches of fewer faces are leaves
+  int m_leaf_faces = 0; // patches of fewer faces than this or m_patches_per_node are leaves
   CGAL::Random m_random;
   std::vector<Patch_node> m_nodes;
   std::vector<int> m_roots;

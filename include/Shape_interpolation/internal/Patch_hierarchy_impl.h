@@ -16,7 +16,7 @@ namespace Shape_interpolation {
 SHAPE_INTERPOLATION_INLINE
 Patch_hierarchy::Patch_hierarchy(const Triangle_connectivity& c, int patches_per_node, unsigned int seed,
                                  int leaf_faces)
-  : m_connectivity(&c), m_patches_per_node(patches_per_node), m_leaf_faces((std::max)(patches_per_node, leaf_faces)),
+  : m_connectivity(&c), m_patches_per_node(patches_per_node), m_leaf_faces(leaf_faces),
     m_random(seed)
 {
   internal::require_at_least("patches_per_node", patches_per_node, 2);
@@ -56,7 +56,7 @@ SHAPE_INTERPOLATION_INLINE void Patch_hierarchy::split(int n)
 {
   const std::vector<int> faces = m_nodes[n].faces; // copy: m_nodes grows below
   const int size = static_cast<int>(faces.size());
-  if(size < m_leaf_faces)
+  if(size < (std::max)(m_patches_per_node, m_leaf_faces))
     return;
 
   const int in_patch = new_stamp();
