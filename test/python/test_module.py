@@ -69,6 +69,24 @@ def test_parameters_are_passed_and_deterministic():
     assert not np.array_equal(default.interpolate(w), unrefined.interpolate(w))
 
 
+def test_hierarchy_defaults_follow_the_library():
+    poses, faces = pair(101, 101)  # 20,000 faces: refined, the wide hierarchy (24, 192)
+    assert len(faces) == 20000
+    w = [0.4, 0.6]
+    wedge = dict(refinement="wedge", refinement_iterations=1)
+    default = si.Interpolation(poses, faces, **wedge).unrefined_frame(w)
+    assert np.array_equal(default, si.Interpolation(poses, faces, patches_per_node=24, leaf_faces=192,
+                                                    **wedge).unrefined_frame(w))
+    assert np.array_equal(si.Interpolation(poses, faces, patches_per_node=8, **wedge).unrefined_frame(w),
+                          si.Interpolation(poses, faces, patches_per_node=8, leaf_faces=192,
+                                           **wedge).unrefined_frame(w))
+    # Without refinement the paper's hierarchy (6, 0).
+    unrefined = si.Interpolation(poses, faces, refinement="none").unrefined_frame(w)
+    assert np.array_equal(unrefined, si.Interpolation(poses, faces, patches_per_node=6, leaf_faces=0,
+                                                      refinement="none").unrefined_frame(w))
+    assert not np.array_equal(default, unrefined)
+
+
 def test_intrinsic_errors_and_energy(interpolation):
     w = [0.5, 0.5]
     frame = interpolation.interpolate(w)
