@@ -45,7 +45,6 @@
 #include <vector>
 
 namespace SI = Shape_interpolation;
-namespace SIP = Shape_interpolation::parameters;
 typedef benchmark::Mesh Mesh;
 typedef SI::Multiscale_interpolation<Mesh> Interpolation;
 typedef SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default,

@@ -38,13 +38,13 @@ def test_keeps_the_faces_below_the_quantile_in_every_pose(tmp_path):
     assert result.returncode == 0, result.stderr
     centroid = poses[0][faces][:, :, 0].mean(axis=1)
     expected = faces[centroid <= np.sort(centroid)[len(faces) // 2 - 1]]
-    cut_poses = [read_obj(out) for out in outputs]
-    for (points, cut_faces), x in zip(cut_poses, poses):
+    cuts = [read_obj(out) for out in outputs]
+    for (points, cut_faces), x in zip(cuts, poses):
         assert len(cut_faces) == len(expected)
         # The kept faces, in order, on the same input points (up to the 9 digits written).
         np.testing.assert_allclose(points[cut_faces], x[expected], rtol=0, atol=1e-8)
-    assert np.array_equal(cut_poses[0][1], cut_poses[1][1])
-    assert len(cut_poses[0][0]) == len(np.unique(expected))
+    assert np.array_equal(cuts[0][1], cuts[1][1])
+    assert len(cuts[0][0]) == len(np.unique(expected))
     assert result.stdout.strip() == "%d vertices, %d faces" % (len(np.unique(expected)), len(expected))
 
 
