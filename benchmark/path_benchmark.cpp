@@ -28,7 +28,8 @@
 // --no-independent skips the independent frames (their keys are then absent); --subdivide L
 // Loop-subdivides every pair L times first (default 0: as read); --patches and --leaf-faces
 // set the hierarchy as in fidelity_benchmark (default: the library's for the mesh); --write DIR
-// writes the path's frames as DIR/NAME_%d.obj (for an outside check of the ratios).
+// writes the path's frames as DIR/NAME_%d.obj (for an outside check of the ratios; DIR is
+// created if missing).
 
 #include "Benchmark_inputs.h"
 #include "Command_line.h"
@@ -42,6 +43,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -205,6 +207,8 @@ int main(int argc, char** argv)
       throw SI::Invalid_input("--subdivide needs a count of at least 0");
     if(pairs.empty())
       pairs.push_back(benchmark::tube_helix_pair());
+    if(!write_dir.empty())
+      std::filesystem::create_directories(write_dir);
     for(benchmark::Named_pair& pair : pairs)
     {
       for(int k = 0; k < subdivisions; ++k)

@@ -3,7 +3,7 @@
 # Regenerates the filmstrips in doc/figures/ with shape_interpolate and render_filmstrip:
 #   filmstrip_helix.png                  the demo, tube -> 3-turn helix, t = 0 .. 1
 #   filmstrip_lion.png                   lion-poses 01 -> 05, t = 0, 0.25, 0.5, 0.75, 1
-#   filmstrip_lion_coherence.png         lion-poses 01 -> 05, t = 0.225 .. 0.35 in steps of
+#   filmstrip_lion_coherence.png         lion-poses 01 -> 05, t = 0.475 .. 0.6 in steps of
 #                                        0.025: independent frames (top), the coherent path
 #                                        (bottom), both of --frames 41
 #   filmstrip_elephant_extrapolation.png elephant-gallop 05 -> 15, t = -0.25, 0, 0.5, 1, 1.25
@@ -42,14 +42,14 @@ echo "lion-poses 01 -> 05"
 "$build/render_filmstrip" --view 60,15 --width 320 --height 320 \
   --labels "t=0,t=0.25,t=0.5,t=0.75,t=1" -o "$out/filmstrip_lion.png" "$work"/lion_{0,1,2,3,4}.obj
 
-echo "lion-poses 01 -> 05 around t = 0.3: independent frames and the coherent path"
+echo "lion-poses 01 -> 05 around t = 0.525: independent frames and the coherent path"
 "$build/shape_interpolate" --frames 41 --independent-frames -o "$work/lion_independent_%d.obj" \
   "$data/lion-poses/01.obj" "$data/lion-poses/05.obj"
 "$build/shape_interpolate" --frames 41 -o "$work/lion_path_%d.obj" "$data/lion-poses/01.obj" "$data/lion-poses/05.obj"
-labels="t=0.225,t=0.25,t=0.275,t=0.3,t=0.325,t=0.35"
+labels="t=0.475,t=0.5,t=0.525,t=0.55,t=0.575,t=0.6"
 "$build/render_filmstrip" --columns 6 --view 60,15 --width 200 --height 200 --labels "$labels,$labels" \
-  -o "$out/filmstrip_lion_coherence.png" "$work"/lion_independent_{9,10,11,12,13,14}.obj \
-  "$work"/lion_path_{9,10,11,12,13,14}.obj
+  -o "$out/filmstrip_lion_coherence.png" "$work"/lion_independent_{19,20,21,22,23,24}.obj \
+  "$work"/lion_path_{19,20,21,22,23,24}.obj
 
 echo "elephant-gallop 05 -> 15, extrapolated"
 times=(-0.25 0 0.5 1 1.25)

@@ -301,7 +301,9 @@ if(TARGET table1)
 endif()
 
 if(TARGET path_benchmark)
-  add_test(NAME benchmark_path_smoke COMMAND path_benchmark --frames 5 --samples 9)
+  # --write creates the missing directory (a fresh build tree has none).
+  add_test(NAME benchmark_path_smoke
+           COMMAND path_benchmark --frames 5 --samples 9 --write ${CMAKE_CURRENT_BINARY_DIR}/path_benchmark_output/frames)
   set_tests_properties(benchmark_path_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"pair\": \"tube-helix\".*\"independent_frame_ms\"")
 endif()
 

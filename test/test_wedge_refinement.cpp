@@ -13,6 +13,7 @@
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
+#include <Shape_interpolation/Refinement/Selectable_refinement.h>
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
 #include <Shape_interpolation/Rigid_motion.h>
 
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <random>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 namespace SI = Shape_interpolation;
@@ -222,6 +224,20 @@ BOOST_AUTO_TEST_CASE(interface_and_bad_arguments)
   r.refine(state, c, t, counted, r.iterations());
   BOOST_TEST(max_distance(probed, one) == 0);
   BOOST_TEST(max_distance(all, counted) == 0);
+  // Selectable_refinement's probe: min(probe_iterations, K) wedge iterations for a
+  // combined method, one for the wedge.
+  for(const auto& [method, k, probe_iterations] :
+      {std::tuple{SI::Refinement_method::Wedge_then_gauss_newton, 2, 2},
+       std::tuple{SI::Refinement_method::Wedge_then_localized_gauss_newton, 10,
+                  SI::Selectable_refinement::probe_iterations},
+       std::tuple{SI::Refinement_method::Wedge, 10, 1}})
+  {
+    const SI::Selectable_refinement selectable(method, k);
+    Point_matrix probed_k = x, counted_k = x;
+    selectable.probe(selectable.prepare(c), c, t, probed_k);
+    SI::Wedge_local_global_refinement(k).refine(state, c, t, counted_k, probe_iterations);
+    BOOST_TEST(max_distance(probed_k, counted_k) == 0, SI::refinement_method_name(method) << ", K = " << k);
+  }
   Point_matrix short_x = x.topRows(x.rows() - 1);
   BOOST_CHECK_THROW(r.refine(state, c, t, short_x), SI::Invalid_input);
   SI::Intrinsic_targets short_t = t;

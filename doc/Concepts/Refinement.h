@@ -46,8 +46,9 @@ public:
   State prepare(const Shape_interpolation::Triangle_connectivity& c) const;
 
   /// Improves the candidate start `x` a little, so that the energies of the candidates
-  /// compare what they refine to (the library's models: one iteration). Postconditions as
-  /// `refine()`.
+  /// compare what they refine to (the library's models: one iteration; the combined
+  /// methods of `Shape_interpolation::Selectable_refinement`: up to three wedge
+  /// iterations). Postconditions as `refine()`.
   void probe(const State& state, const Shape_interpolation::Triangle_connectivity& c,
              const Shape_interpolation::Intrinsic_targets& targets, Shape_interpolation::Point_matrix& x) const;
 

@@ -51,8 +51,10 @@ Refinement_method refinement_method_from_name(const std::string& name);
 /// `refinement_iterations` (`from_named_parameters()`).
 ///
 /// `Refinement_method::Wedge` runs K wedge iterations, `Refinement_method::Gauss_newton` K
-/// Levenberg-Marquardt solves; every other method's probe of a start is one wedge iteration
-/// (one solve for Gauss-Newton).
+/// Levenberg-Marquardt solves. The probe of a start (the start safeguard of
+/// `Multiscale_interpolation` compares the probed hierarchy's result and linear blend) is
+/// one wedge iteration for `Refinement_method::Wedge` (the fast method), one solve for
+/// Gauss-Newton, and min(`probe_iterations`, K) wedge iterations for the combined methods.
 ///
 /// `Refinement_method::Wedge_then_gauss_newton` runs K wedge iterations (cheap, and robust
 /// from poor starts), then up to `second_stage_iterations()` = ceil(K / 2)
@@ -77,6 +79,11 @@ public:
   static constexpr Refinement_method default_method = Refinement_method::Wedge_then_gauss_newton;
   /// Default iterations K of the combined methods.
   static constexpr int combined_iterations = 20;
+  /// Wedge iterations of a combined method's probe (at most K): after one iteration the
+  /// hierarchy's result often looks the better start and then ends in a basin of higher
+  /// energy than the linear blend's (see \ref md_doc_benchmarks "Benchmarks", "The start
+  /// of the refinement").
+  static constexpr int probe_iterations = 3;
   /// Relative energy decrease below which the combined method's Gauss-Newton solves stop.
   static constexpr double combined_tolerance = 1e-3;
   /// Longest predicted whole-mesh solve (seconds on one core) with which
@@ -142,7 +149,8 @@ public:
   /// Prepares what the chosen method runs on `c`.
   State prepare(const Triangle_connectivity& c) const;
 
-  /// The probe of a start: one wedge iteration, or one solve for Gauss-Newton.
+  /// The probe of a start: min(`probe_iterations`, K) wedge iterations for the combined
+  /// methods, one wedge iteration for the wedge, one solve for Gauss-Newton.
   void probe(const State& s, const Triangle_connectivity& c, const Intrinsic_targets& targets,
              Point_matrix& x) const;
 

@@ -8,6 +8,8 @@
 
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
 
+#include <algorithm>
+
 namespace Shape_interpolation {
 
 SHAPE_INTERPOLATION_INLINE const char* refinement_method_name(Refinement_method method)
@@ -85,7 +87,9 @@ Selectable_refinement::prepare(const Triangle_connectivity& c) const
 SHAPE_INTERPOLATION_INLINE void Selectable_refinement::probe(const State& s, const Triangle_connectivity& c,
                                                              const Intrinsic_targets& targets, Point_matrix& x) const
 {
-  if(s.m_wedge)
+  if(s.m_wedge && combined(m_method))
+    m_wedge.refine(*s.m_wedge, c, targets, x, (std::min)(probe_iterations, m_iterations));
+  else if(s.m_wedge)
     m_wedge.probe(*s.m_wedge, c, targets, x);
   else if(m_method == Refinement_method::Gauss_newton)
     m_gauss_newton.probe(*s.m_gauss_newton, c, targets, x);
