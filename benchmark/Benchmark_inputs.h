@@ -49,11 +49,8 @@ struct Hierarchy_settings
   /// The settings for a mesh of `faces` faces, `refined` or not.
   Shape_interpolation::Patch_hierarchy_settings for_mesh(std::size_t faces, bool refined) const
   {
-    Shape_interpolation::Patch_hierarchy_settings s =
-      Shape_interpolation::Patch_hierarchy_settings::defaults_for(faces, refined);
-    s.patches_per_node = patches_per_node.value_or(s.patches_per_node);
-    s.leaf_faces = leaf_faces.value_or(s.leaf_faces);
-    return s;
+    return Shape_interpolation::Patch_hierarchy_settings::defaults_for(faces, refined).with(patches_per_node,
+                                                                                         leaf_faces);
   }
 
   /// The named parameters for the poses `poses`, with `refinement` as the refinement policy.

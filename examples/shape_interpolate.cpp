@@ -38,6 +38,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -103,7 +104,8 @@ struct Options
   bool has_t = false, has_weights = false, timings = false, has_key_interpolation = false;
   bool independent_frames = false, quiet = false, progress = false;
   double t = 0.5;
-  int frames = 0, patches = -1, leaf_faces = -1, sweeps = 4, refinement_iterations = -1; // -1: the default
+  int frames = 0, sweeps = 4, refinement_iterations = -1; // -1: the default
+  std::optional<int> patches, leaf_faces;                   // none: the default
   SI::Refinement_method refinement = SI::Selectable_refinement::default_method;
   SI::Key_interpolation key_interpolation = SI::Key_interpolation::Catmull_rom;
   unsigned int seed = 0;
@@ -644,10 +646,10 @@ auto named_parameters(const Options& o, std::size_t faces)
 {
   const SI::Selectable_refinement refinement(o.refinement, o.refinement_iterations);
   const SI::Patch_hierarchy_settings hierarchy =
-    SI::Patch_hierarchy_settings::defaults_for(faces, refinement.is_enabled());
+    SI::Patch_hierarchy_settings::defaults_for(faces, refinement.is_enabled()).with(o.patches, o.leaf_faces);
   return SI::parameters::random_seed(o.seed)
-    .patches_per_node(o.patches >= 0 ? o.patches : hierarchy.patches_per_node)
-    .leaf_faces(o.leaf_faces >= 0 ? o.leaf_faces : hierarchy.leaf_faces)
+    .patches_per_node(hierarchy.patches_per_node)
+    .leaf_faces(hierarchy.leaf_faces)
     .registration_sweeps(o.sweeps)
     .refinement_policy(refinement);
 }

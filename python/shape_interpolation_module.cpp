@@ -155,10 +155,10 @@ public:
       SI::internal::triangle_soup_to_pose(soups[p], "pose " + std::to_string(p + 1), meshes[p]);
     const SI::Selectable_refinement policy(method, refinement_iterations.value_or(-1));
     const SI::Patch_hierarchy_settings hierarchy =
-      SI::Patch_hierarchy_settings::defaults_for(m_faces.size(), policy.is_enabled());
+      SI::Patch_hierarchy_settings::defaults_for(m_faces.size(), policy.is_enabled()).with(patches_per_node, leaf_faces);
     m_interpolation = std::make_unique<Interpolation>(
-      meshes, SI::parameters::patches_per_node(patches_per_node.value_or(hierarchy.patches_per_node))
-                .leaf_faces(leaf_faces.value_or(hierarchy.leaf_faces))
+      meshes, SI::parameters::patches_per_node(hierarchy.patches_per_node)
+                .leaf_faces(hierarchy.leaf_faces)
                 .registration_sweeps(registration_sweeps)
                 .random_seed(random_seed)
                 .refinement_policy(policy));

@@ -236,6 +236,9 @@ BOOST_AUTO_TEST_CASE(hierarchy_defaults_follow_the_face_count_and_the_refinement
   BOOST_TEST(is(Settings::defaults_for(wide - 1, true), 6, 0));
   BOOST_TEST(is(Settings::defaults_for(wide, true), 24, 192));
   BOOST_TEST(is(Settings::defaults_for(wide, false), 6, 0));
+  BOOST_TEST(is(Settings::defaults_for(wide, true).with(8, std::nullopt), 8, 192));
+  BOOST_TEST(is(Settings::defaults_for(wide, true).with(std::nullopt, 0), 24, 0));
+  BOOST_TEST(is(Settings::defaults_for(wide, true).with(std::nullopt, std::nullopt), 24, 192));
 
   std::vector<Mesh> small(2);
   SI::make_torus(small[0], 24, 12, 1, 0.3, 0.1);

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace Shape_interpolation {
@@ -76,6 +77,13 @@ struct Patch_hierarchy_settings
   {
     return refined && number_of_faces >= wide_from_faces ? Patch_hierarchy_settings{24, 192}
                                                          : Patch_hierarchy_settings{6, 0};
+  }
+
+  /// These settings with `patches_per_node` and `leaf_faces` in place of their own where
+  /// those are given (a caller's options over `defaults_for()`).
+  Patch_hierarchy_settings with(std::optional<int> patches_per_node, std::optional<int> leaf_faces) const
+  {
+    return {patches_per_node.value_or(this->patches_per_node), leaf_faces.value_or(this->leaf_faces)};
   }
 };
 
