@@ -5,12 +5,14 @@
 // the linear blend, for the built-in tube -> 3-turn helix and for pose pairs given by path.
 //
 //   fidelity_benchmark [--t T] [--frames N] [--write DIR] [--patches M] [--leaf-faces F]
-//                      [--refinement METHOD[:K] ...] [NAME=A.obj,B.obj ...]
+//                      [--whole-mesh-seconds S] [--refinement METHOD[:K] ...] [NAME=A.obj,B.obj ...]
 //
 // METHOD is none, wedge, gauss-newton, wedge+gauss-newton or wedge+local-gauss-newton, with
 // K iterations (the named parameter refinement_iterations; default: the method's own); the
 // table names each configuration METHOD:K. Repeat --refinement for several configurations
-// (default: none, wedge, wedge+gauss-newton).
+// (default: none, wedge, wedge+gauss-newton). --whole-mesh-seconds S sets the longest
+// predicted whole-mesh solve with which wedge+gauss-newton solves on the whole mesh (default:
+// Selectable_refinement::default_whole_mesh_solve_seconds; inf: always).
 // Per pair: edge-length error p99 / p99.9 / max (%), dihedral error p99 / p99.9 / max (deg),
 // volume error (%), the energy E, preprocessing (splitting + factorizing) and the median
 // per-frame time of N frames (default 5), each at the same T, and the hierarchy's settings.
@@ -53,7 +55,7 @@ struct Configuration
 };
 
 void run(const std::string& name, const std::vector<Mesh>& poses, double t, int frames,
-         const benchmark::Hierarchy_settings& hierarchy,
+         const benchmark::Hierarchy_settings& hierarchy, double whole_mesh_solve_seconds,
          const std::vector<Configuration>& configurations, const std::string& write_dir)
 {
   const std::vector<double> w{1 - t, t};
@@ -64,7 +66,8 @@ void run(const std::string& name, const std::vector<Mesh>& poses, double t, int 
                              : SI::Selectable_refinement::default_iterations(configuration.method);
     SI::internal::Stopwatch clock;
     const SI::Multiscale_interpolation<Mesh> interpolation(
-      poses, hierarchy.parameters(SI::Selectable_refinement(configuration.method, iterations), poses));
+      poses, hierarchy.parameters(SI::Selectable_refinement(configuration.method, iterations, whole_mesh_solve_seconds),
+                                  poses));
     const double preprocessing = clock.lap();
     std::vector<double> totals;
     SI::Point_matrix x;
@@ -111,6 +114,7 @@ int main(int argc, char** argv)
 {
   double t = 0.5;
   int frames = 5;
+  double whole_mesh_solve_seconds = SI::Selectable_refinement::default_whole_mesh_solve_seconds;
   benchmark::Hierarchy_settings hierarchy;
   std::string write_dir;
   std::vector<std::string> pairs;
@@ -126,6 +130,8 @@ int main(int argc, char** argv)
       frames = std::max(1, std::stoi(argv[++i]));
     else if(a == "--write" && i + 1 < argc)
       write_dir = argv[++i];
+    else if(a == "--whole-mesh-seconds" && i + 1 < argc)
+      whole_mesh_solve_seconds = std::stod(argv[++i]);
     else if(a == "--refinement" && i + 1 < argc)
     {
       // METHOD or METHOD:ITERATIONS, repeatable
@@ -157,11 +163,11 @@ int main(int argc, char** argv)
     if(!write_dir.empty())
       std::filesystem::create_directories(write_dir);
     const benchmark::Named_pair tube = benchmark::tube_helix_pair();
-    run(tube.name, tube.poses, t, frames, hierarchy, configurations, write_dir);
+    run(tube.name, tube.poses, t, frames, hierarchy, whole_mesh_solve_seconds, configurations, write_dir);
     for(const std::string& spec : pairs)
     {
       const benchmark::Named_pair pair = benchmark::read_pair(spec);
-      run(pair.name, pair.poses, t, frames, hierarchy, configurations, write_dir);
+      run(pair.name, pair.poses, t, frames, hierarchy, whole_mesh_solve_seconds, configurations, write_dir);
     }
     return 0;
   });

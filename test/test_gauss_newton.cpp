@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <thread>
@@ -450,6 +451,41 @@ BOOST_AUTO_TEST_CASE(factorizations_agree)
   BOOST_TEST(std::abs(decrease[1] - decrease[0]) <= 1e-6 * decrease[0]);
 }
 
+// The same on a generated pair of 50,000 vertices (a tube of 16 x 3125 vertices, straight and
+// wound into a helix): two solves from the hierarchy's frame lower E by the same amount with
+// either factorization, to 1e-6 relative.
+BOOST_AUTO_TEST_CASE(factorizations_agree_at_50k_vertices)
+{
+  if(!SI::has_supernodal_cholesky())
+  {
+    BOOST_TEST_MESSAGE("built without SuiteSparse: only the simplicial factorization, nothing to compare");
+    return;
+  }
+  SI::Tube_parameters p;
+  p.segments = 16;
+  p.rings = 3125;
+  p.length = 0.04 * (p.rings - 1); // rings about as far apart as the vertices around
+  const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(p, 10);
+  BOOST_TEST(num_vertices(poses[0]) == 50000u);
+  const Interpolation interp = unrefined(poses);
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const std::vector<double> w{0.5, 0.5};
+  const SI::Intrinsic_targets t = interp.targets(w);
+  const Point_matrix start = interp.interpolate(w);
+  const double before = SI::intrinsic_energy(c, t, start);
+  double decrease[2];
+  int k = 0;
+  for(SI::Cholesky_factorization kind : {SI::Cholesky_factorization::Simplicial, SI::Cholesky_factorization::Supernodal})
+  {
+    const Refinement refinement(2, Refinement::default_tolerance, kind);
+    const Refinement::State state = refinement.prepare(c);
+    Point_matrix x = start;
+    decrease[k++] = before - refine_checked(refinement, state, c, t, x, kind == SI::Cholesky_factorization::Simplicial ? "simplicial" : "supernodal");
+  }
+  BOOST_TEST(decrease[0] > 0.1 * before);
+  BOOST_TEST(std::abs(decrease[1] - decrease[0]) <= 1e-6 * decrease[0]);
+}
+
 // The solver pool hands out distinct analysed solvers and takes them back.
 BOOST_AUTO_TEST_CASE(solver_pool)
 {
@@ -686,7 +722,8 @@ BOOST_AUTO_TEST_CASE(combined_method_improves_on_its_wedge)
 }
 
 // The default method's second stage follows the predicted cost of a whole-mesh solve, which
-// grows faster than the mesh; the localized method always runs rounds.
+// grows faster than the mesh, against the policy's limit; the localized method always runs
+// rounds.
 BOOST_AUTO_TEST_CASE(second_stage_follows_the_predicted_cost)
 {
   std::vector<Mesh> small(2), large(2);
@@ -705,12 +742,28 @@ BOOST_AUTO_TEST_CASE(second_stage_follows_the_predicted_cost)
   {
     const double predicted = Refinement().prepare(*c).predicted_solve_seconds();
     const SI::Selectable_refinement::State chosen = SI::Selectable_refinement().prepare(*c);
-    BOOST_TEST(chosen.uses_localized_rounds() == (predicted > SI::Selectable_refinement::whole_mesh_solve_seconds));
+    BOOST_TEST(chosen.uses_localized_rounds() ==
+               (predicted > SI::Selectable_refinement::default_whole_mesh_solve_seconds));
     BOOST_TEST(SI::Selectable_refinement(SI::Refinement_method::Wedge_then_localized_gauss_newton)
                  .prepare(*c)
                  .uses_localized_rounds());
+    // The limit at the prediction keeps the whole mesh, just below it and at 0 gives rounds.
+    const SI::Refinement_method method = SI::Refinement_method::Wedge_then_gauss_newton;
+    BOOST_TEST(!SI::Selectable_refinement(method, -1, predicted).prepare(*c).uses_localized_rounds());
+    BOOST_TEST(SI::Selectable_refinement(method, -1, 0.99 * predicted).prepare(*c).uses_localized_rounds());
+    BOOST_TEST(SI::Selectable_refinement(method, -1, 0).prepare(*c).uses_localized_rounds());
+    BOOST_TEST(!SI::Selectable_refinement(method, -1, std::numeric_limits<double>::infinity())
+                  .prepare(*c)
+                  .uses_localized_rounds());
   }
   BOOST_TEST(!SI::Selectable_refinement().prepare(c_small).uses_localized_rounds());
+  BOOST_TEST(SI::Selectable_refinement().whole_mesh_solve_seconds() ==
+             SI::Selectable_refinement::default_whole_mesh_solve_seconds);
+  BOOST_CHECK_THROW(SI::Selectable_refinement(SI::Refinement_method::Wedge_then_gauss_newton, -1, -1e-9),
+                    SI::Invalid_input);
+  BOOST_CHECK_THROW(SI::Selectable_refinement(SI::Refinement_method::Wedge_then_gauss_newton, -1,
+                                              std::numeric_limits<double>::quiet_NaN()),
+                    SI::Invalid_input);
 }
 
 BOOST_AUTO_TEST_CASE(method_names_round_trip)

@@ -30,7 +30,7 @@ enum class Refinement_method
   None,                   ///< the hierarchy's result is final (the paper's method)
   Wedge,                  ///< `Wedge_local_global_refinement`
   Gauss_newton,           ///< `Gauss_newton_refinement`
-  Wedge_then_gauss_newton, ///< the wedge, then Gauss-Newton: on the whole mesh while a solve is predicted to take at most `Selectable_refinement::whole_mesh_solve_seconds`, localized beyond (the default)
+  Wedge_then_gauss_newton, ///< the wedge, then Gauss-Newton: on the whole mesh while a solve is predicted to take at most `Selectable_refinement::whole_mesh_solve_seconds()`, localized beyond (the default)
   Wedge_then_localized_gauss_newton ///< the wedge, then `Localized_gauss_newton_refinement` on meshes of any size
 };
 
@@ -63,12 +63,13 @@ Refinement_method refinement_method_from_name(const std::string& name);
 /// those solves factors a sparse matrix whose fill grows faster than the mesh, so `prepare()`
 /// analyses it and predicts the time of a solve from its operation count
 /// (`Gauss_newton_refinement::State::predicted_solve_seconds()`): beyond
-/// `whole_mesh_solve_seconds` (`State::uses_localized_rounds()`), the second stage is
+/// `whole_mesh_solve_seconds()` (`State::uses_localized_rounds()`), the second stage is
 /// ceil(K / 2) rounds of `Localized_gauss_newton_refinement` (with its default settings)
-/// instead, which solve only near the largest residuals. With CHOLMOD's supernodal
-/// factorization this keeps the whole-mesh solves up to about 5e9 operations (the horse pair,
-/// 8k vertices, needs 6.5e8; the elephant pair, 42k vertices, 1.6e10), with Eigen's simplicial
-/// one up to about 1.2e9.
+/// instead, which solve only near the largest residuals. At the default,
+/// `default_whole_mesh_solve_seconds`, CHOLMOD's supernodal factorization keeps the
+/// whole-mesh solves up to about 1e9 operations (the lion pair, 5k vertices, needs 2.3e8, the
+/// horse pair, 8k vertices, 6.5e8; open meshes of 13k-26k vertices 1.7-5.8e9, the elephant
+/// pair, 42k vertices, 1.6e10), Eigen's simplicial one up to about 2.5e8.
 ///
 /// `Refinement_method::Wedge_then_localized_gauss_newton` runs K wedge iterations, then up to
 /// ceil(K / 2) localized rounds, on meshes of any size.
@@ -86,10 +87,12 @@ public:
   static constexpr int probe_iterations = 3;
   /// Relative energy decrease below which the combined method's Gauss-Newton solves stop.
   static constexpr double combined_tolerance = 1e-3;
-  /// Longest predicted whole-mesh solve (seconds on one core) with which
-  /// `Refinement_method::Wedge_then_gauss_newton` runs its second stage on the whole mesh;
-  /// beyond, it runs localized rounds (see \ref md_doc_benchmarks "Benchmarks").
-  static constexpr double whole_mesh_solve_seconds = 0.5;
+  /// Default of `whole_mesh_solve_seconds()`: ten solves, the most a second stage of the
+  /// default K runs, then take about a second. On open meshes of 13k-26k vertices (solves
+  /// predicted at 0.17-0.58 s) the localized rounds end at the E of whole-mesh solves or up
+  /// to 11 % above it, in 4-9 x less time (see \ref md_doc_benchmarks "Benchmarks",
+  /// "Whole-mesh solves on large meshes").
+  static constexpr double default_whole_mesh_solve_seconds = 0.1;
 
   /// The preprocessed data of the chosen method.
   class State
@@ -107,8 +110,13 @@ public:
 
   /// \param method the refinement to run.
   /// \param iterations its iteration count K; negative selects `default_iterations(method)`.
-  /// \throws Invalid_input if `method` is none of the `Refinement_method` values.
-  explicit Selectable_refinement(Refinement_method method = default_method, int iterations = -1);
+  /// \param whole_mesh_solve_seconds the longest predicted whole-mesh solve (seconds on one
+  ///        core) with which `Refinement_method::Wedge_then_gauss_newton` runs its second
+  ///        stage on the whole mesh (0: never, infinity: always); the other methods ignore it.
+  /// \throws Invalid_input if `method` is none of the `Refinement_method` values, or if
+  ///         `whole_mesh_solve_seconds` is negative or NaN.
+  explicit Selectable_refinement(Refinement_method method = default_method, int iterations = -1,
+                                 double whole_mesh_solve_seconds = default_whole_mesh_solve_seconds);
 
   /// The policy of the named parameters `refinement` (default `default_method`) and
   /// `refinement_iterations` (default: the method's `default_iterations()`).
@@ -143,6 +151,10 @@ public:
   /// method: ceil(K / 2) (0 for the other methods).
   int second_stage_iterations() const { return combined(m_method) ? (m_iterations + 1) / 2 : 0; }
 
+  /// The longest predicted whole-mesh solve with which `Refinement_method::Wedge_then_gauss_newton`
+  /// solves on the whole mesh rather than in localized rounds.
+  double whole_mesh_solve_seconds() const { return m_whole_mesh_solve_seconds; }
+
   /// Whether the policy refines at all: not for `Refinement_method::None` or K = 0.
   bool is_enabled() const { return m_method != Refinement_method::None && m_iterations > 0; }
 
@@ -167,6 +179,7 @@ private:
 
   Refinement_method m_method;
   int m_iterations;
+  double m_whole_mesh_solve_seconds;
   Wedge_local_global_refinement m_wedge;
   Gauss_newton_refinement m_gauss_newton;
   Localized_gauss_newton_refinement m_localized;

@@ -35,8 +35,10 @@ SHAPE_INTERPOLATION_INLINE Refinement_method refinement_method_from_name(const s
                       "': expected none, wedge, gauss-newton, wedge+gauss-newton or wedge+local-gauss-newton");
 }
 
-SHAPE_INTERPOLATION_INLINE Selectable_refinement::Selectable_refinement(Refinement_method method, int iterations)
+SHAPE_INTERPOLATION_INLINE Selectable_refinement::Selectable_refinement(Refinement_method method, int iterations,
+                                                                        double whole_mesh_solve_seconds)
   : m_method(method), m_iterations(iterations < 0 ? default_iterations(method) : iterations),
+    m_whole_mesh_solve_seconds(whole_mesh_solve_seconds),
     m_wedge(method == Refinement_method::Wedge || combined(method) ? m_iterations
                                                                     : Wedge_local_global_refinement().iterations()),
     m_gauss_newton(method == Refinement_method::Gauss_newton              ? m_iterations
@@ -49,6 +51,8 @@ SHAPE_INTERPOLATION_INLINE Selectable_refinement::Selectable_refinement(Refineme
   if(!(method == Refinement_method::None || method == Refinement_method::Wedge ||
        method == Refinement_method::Gauss_newton || combined(method)))
     throw Invalid_input("unknown refinement method " + std::to_string(static_cast<int>(method)));
+  if(!(whole_mesh_solve_seconds >= 0))
+    throw Invalid_input("whole_mesh_solve_seconds must be at least 0, got " + std::to_string(whole_mesh_solve_seconds));
 }
 
 SHAPE_INTERPOLATION_INLINE int Selectable_refinement::default_iterations(Refinement_method method)
@@ -73,7 +77,7 @@ Selectable_refinement::prepare(const Triangle_connectivity& c) const
   else if(m_method == Refinement_method::Wedge_then_gauss_newton && second_stage_iterations() > 0)
   {
     s.m_gauss_newton.emplace(m_gauss_newton.prepare(c));
-    if(s.m_gauss_newton->predicted_solve_seconds() > whole_mesh_solve_seconds)
+    if(s.m_gauss_newton->predicted_solve_seconds() > m_whole_mesh_solve_seconds)
     {
       s.m_gauss_newton.reset();
       s.m_localized.emplace(m_localized.prepare(c));
