@@ -453,9 +453,14 @@ BOOST_AUTO_TEST_CASE(factorizations_agree)
 
 // The same on a generated pair of 50,000 vertices (a tube of 16 x 3125 vertices, straight and
 // wound into a helix): two solves from the hierarchy's frame lower E by the same amount with
-// either factorization, to 1e-6 relative.
+// either factorization, to 1e-6 relative. It runs no threads, so the ThreadSanitizer build,
+// where it would take minutes, leaves it to the others.
 BOOST_AUTO_TEST_CASE(factorizations_agree_at_50k_vertices)
 {
+#if defined(__SANITIZE_THREAD__)
+  BOOST_TEST_MESSAGE("ThreadSanitizer build: no threads here, left to the other builds");
+  return;
+#endif
   if(!SI::has_supernodal_cholesky())
   {
     BOOST_TEST_MESSAGE("built without SuiteSparse: only the simplicial factorization, nothing to compare");
