@@ -409,6 +409,39 @@ BOOST_AUTO_TEST_CASE(concurrent_calls_match_sequential_ones)
   }
 }
 
+namespace {
+
+/// E of the hierarchy's frame of `poses` at t = 0.5, and how much `solves` Levenberg-Marquardt
+/// solves lower it with each factorization (`refine_checked()`); the built state must use
+/// the factorization asked for.
+struct Factorization_decreases
+{
+  double before, simplicial, supernodal;
+};
+
+Factorization_decreases decreases_by_factorization(const std::vector<Mesh>& poses, int solves)
+{
+  const Interpolation interp = unrefined(poses);
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const std::vector<double> w{0.5, 0.5};
+  const SI::Intrinsic_targets t = interp.targets(w);
+  const Point_matrix start = interp.interpolate(w);
+  Factorization_decreases d{SI::intrinsic_energy(c, t, start), 0, 0};
+  for(SI::Cholesky_factorization kind : {SI::Cholesky_factorization::Simplicial, SI::Cholesky_factorization::Supernodal})
+  {
+    const Refinement refinement(solves, Refinement::default_tolerance, kind);
+    const Refinement::State state = refinement.prepare(c);
+    BOOST_TEST((state.factorization() == kind));
+    Point_matrix x = start;
+    const bool simplicial = kind == SI::Cholesky_factorization::Simplicial;
+    (simplicial ? d.simplicial : d.supernodal) =
+      d.before - refine_checked(refinement, state, c, t, x, simplicial ? "simplicial" : "supernodal");
+  }
+  return d;
+}
+
+} // namespace
+
 // Automatic takes the supernodal factorization (when built with it) from
 // supernodal_unknowns unknowns on, and both factorizations lower the energy alike.
 BOOST_AUTO_TEST_CASE(factorizations_agree)
@@ -431,24 +464,9 @@ BOOST_AUTO_TEST_CASE(factorizations_agree)
   std::vector<Mesh> poses(2);
   SI::make_torus(poses[0], 96, 24, 1, 0.3, 0.2);
   SI::make_torus(poses[1], 96, 24, 1, 0.3, 1.4);
-  const Interpolation interp = unrefined(poses);
-  const SI::Triangle_connectivity& c = interp.connectivity();
-  const std::vector<double> w{0.5, 0.5};
-  const SI::Intrinsic_targets t = interp.targets(w);
-  const Point_matrix start = interp.interpolate(w);
-  const double before = SI::intrinsic_energy(c, t, start);
-  double decrease[2];
-  int k = 0;
-  for(SI::Cholesky_factorization kind : {SI::Cholesky_factorization::Simplicial, SI::Cholesky_factorization::Supernodal})
-  {
-    const Refinement refinement(4, Refinement::default_tolerance, kind);
-    const Refinement::State state = refinement.prepare(c);
-    BOOST_TEST((state.factorization() == kind));
-    Point_matrix x = start;
-    decrease[k++] = before - refine_checked(refinement, state, c, t, x, kind == SI::Cholesky_factorization::Simplicial ? "simplicial" : "supernodal");
-  }
-  BOOST_TEST(decrease[0] > 0.5 * before);
-  BOOST_TEST(std::abs(decrease[1] - decrease[0]) <= 1e-6 * decrease[0]);
+  const Factorization_decreases d = decreases_by_factorization(poses, 4);
+  BOOST_TEST(d.simplicial > 0.5 * d.before);
+  BOOST_TEST(std::abs(d.supernodal - d.simplicial) <= 1e-6 * d.simplicial);
 }
 
 // The same on a generated pair of 50,000 vertices (a tube of 16 x 3125 vertices, straight and
@@ -472,23 +490,9 @@ BOOST_AUTO_TEST_CASE(factorizations_agree_at_50k_vertices)
   p.length = 0.04 * (p.rings - 1); // rings about as far apart as the vertices around
   const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(p, 10);
   BOOST_TEST(num_vertices(poses[0]) == 50000u);
-  const Interpolation interp = unrefined(poses);
-  const SI::Triangle_connectivity& c = interp.connectivity();
-  const std::vector<double> w{0.5, 0.5};
-  const SI::Intrinsic_targets t = interp.targets(w);
-  const Point_matrix start = interp.interpolate(w);
-  const double before = SI::intrinsic_energy(c, t, start);
-  double decrease[2];
-  int k = 0;
-  for(SI::Cholesky_factorization kind : {SI::Cholesky_factorization::Simplicial, SI::Cholesky_factorization::Supernodal})
-  {
-    const Refinement refinement(2, Refinement::default_tolerance, kind);
-    const Refinement::State state = refinement.prepare(c);
-    Point_matrix x = start;
-    decrease[k++] = before - refine_checked(refinement, state, c, t, x, kind == SI::Cholesky_factorization::Simplicial ? "simplicial" : "supernodal");
-  }
-  BOOST_TEST(decrease[0] > 0.1 * before);
-  BOOST_TEST(std::abs(decrease[1] - decrease[0]) <= 1e-6 * decrease[0]);
+  const Factorization_decreases d = decreases_by_factorization(poses, 2);
+  BOOST_TEST(d.simplicial > 0.1 * d.before);
+  BOOST_TEST(std::abs(d.supernodal - d.simplicial) <= 1e-6 * d.simplicial);
 }
 
 // The solver pool hands out distinct analysed solvers and takes them back.
