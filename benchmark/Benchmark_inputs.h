@@ -93,13 +93,31 @@ inline Shape_interpolation::Point_matrix points_of(const Mesh& mesh)
   return x;
 }
 
+/// Reads NAME=A.obj,B.obj[,C.obj ...]: a set of at least two poses.
+/// \throws Shape_interpolation::Invalid_input if malformed or unreadable.
+inline Named_pair read_set(const std::string& spec)
+{
+  const std::size_t eq = spec.find('=');
+  if(eq == std::string::npos || spec.find(',', eq) == std::string::npos)
+    throw Shape_interpolation::Invalid_input(spec + ": expected NAME=A.obj,B.obj[,C.obj ...]");
+  Named_pair set{spec.substr(0, eq), {}};
+  for(std::size_t begin = eq + 1;;)
+  {
+    const std::size_t comma = spec.find(',', begin);
+    set.poses.push_back(read_mesh(spec.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin)));
+    if(comma == std::string::npos)
+      return set;
+    begin = comma + 1;
+  }
+}
+
 /// Reads NAME=A.obj,B.obj. \throws Shape_interpolation::Invalid_input if malformed or unreadable.
 inline Named_pair read_pair(const std::string& spec)
 {
-  const std::size_t eq = spec.find('='), comma = spec.find(',');
-  if(eq == std::string::npos || comma == std::string::npos || comma < eq)
+  Named_pair pair = read_set(spec);
+  if(pair.poses.size() != 2)
     throw Shape_interpolation::Invalid_input(spec + ": expected NAME=A.obj,B.obj");
-  return Named_pair{spec.substr(0, eq), {read_mesh(spec.substr(eq + 1, comma - eq - 1)), read_mesh(spec.substr(comma + 1))}};
+  return pair;
 }
 
 /// The poses Loop-subdivided once (CGAL's Subdivision_method_3): poses with identical

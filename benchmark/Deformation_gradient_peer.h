@@ -2,9 +2,9 @@
 // Copyright (c) 2026 Shape_interpolation contributors
 //
 // The deformation-gradient peer of the benchmarks (after Sumner and Popovic 2004, Xu et al.
-// 2005): per face the deformation gradient from pose 1 to pose 2, its polar decomposition
-// R S, the rotation blended in log space and the stretch linearly, and one Poisson system,
-// factored once, back-substituted per frame.
+// 2005): per face the deformation gradient from pose 1 to every other pose, its polar
+// decomposition R S, the rotations blended in log space and the stretches linearly, and
+// one Poisson system, factored once, back-substituted per frame.
 
 #ifndef SHAPE_INTERPOLATION_BENCHMARK_DEFORMATION_GRADIENT_PEER_H
 #define SHAPE_INTERPOLATION_BENCHMARK_DEFORMATION_GRADIENT_PEER_H
@@ -32,8 +32,17 @@ public:
   /// factorization of the cotangent-weighted Poisson matrix of pose 1.
   Deformation_gradient_peer(const Shape_interpolation::Triangle_connectivity& c,
                             const Shape_interpolation::Point_matrix& pose1, const Shape_interpolation::Point_matrix& pose2)
-    : m_faces(c.number_of_faces()), m_pose1(pose1), m_pose2(pose2)
+    : Deformation_gradient_peer(c, std::vector<Shape_interpolation::Point_matrix>{pose1, pose2})
   {
+  }
+
+  /// Preprocesses k >= 2 poses of connectivity `c`: per face the gradient from pose 1 to every
+  /// other pose and its polar decomposition, and the Poisson matrix of pose 1.
+  Deformation_gradient_peer(const Shape_interpolation::Triangle_connectivity& c,
+                            const std::vector<Shape_interpolation::Point_matrix>& poses)
+    : m_faces(c.number_of_faces()), m_poses(poses)
+  {
+    const Shape_interpolation::Point_matrix& pose1 = poses.at(0);
     const Eigen::Index n = pose1.rows();
     std::vector<Eigen::Triplet<double> > entries;
     double weight_sum = 0;
@@ -41,14 +50,18 @@ public:
     {
       Face& face = m_faces[f];
       face.vertices = c.face(static_cast<int>(f));
-      const Eigen::Matrix3d T = frame(pose2, face.vertices) * frame(pose1, face.vertices).inverse();
-      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(T, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      Eigen::Matrix3d U = svd.matrixU();
-      if((U * svd.matrixV().transpose()).determinant() < 0)
-        U.col(2) = -U.col(2);
-      const Eigen::Matrix3d R = U * svd.matrixV().transpose();
-      face.stretch = R.transpose() * T; // symmetric up to rounding
-      face.log_rotation = Eigen::AngleAxisd(R);
+      for(std::size_t p = 1; p < poses.size(); ++p)
+      {
+        const Eigen::Matrix3d T = frame(poses[p], face.vertices) * frame(pose1, face.vertices).inverse();
+        const Eigen::JacobiSVD<Eigen::Matrix3d> svd(T, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Eigen::Matrix3d U = svd.matrixU();
+        if((U * svd.matrixV().transpose()).determinant() < 0)
+          U.col(2) = -U.col(2);
+        const Eigen::Matrix3d R = U * svd.matrixV().transpose();
+        face.stretch.push_back(R.transpose() * T); // symmetric up to rounding
+        const Eigen::AngleAxisd log_rotation(R);
+        face.log_rotation.push_back(log_rotation.angle() * log_rotation.axis());
+      }
       for(int k = 0; k < 3; ++k)
       {
         // Edge (i, j) opposite corner k, weight cot(angle at k) / 2.
@@ -76,20 +89,34 @@ public:
       throw Shape_interpolation::Numerical_failure("deformation gradient peer: factorization failed");
   }
 
-  /// The frame of weight t of pose 2 (t = 0: pose 1).
-  Shape_interpolation::Point_matrix interpolate(double t) const
+  /// The frame of weight t of pose 2 of two poses (t = 0: pose 1).
+  Shape_interpolation::Point_matrix interpolate(double t) const { return interpolate(std::vector<double>{1 - t, t}); }
+
+  /// The frame of the pose weights `weights` (one per pose, summing to 1).
+  Shape_interpolation::Point_matrix interpolate(const std::vector<double>& weights) const
   {
-    const Shape_interpolation::Point_matrix linear = (1 - t) * m_pose1 + t * m_pose2;
+    Shape_interpolation::Point_matrix linear = weights[0] * m_poses[0];
+    for(std::size_t p = 1; p < m_poses.size(); ++p)
+      linear += weights[p] * m_poses[p];
+    const Shape_interpolation::Point_matrix& pose1 = m_poses[0];
     Shape_interpolation::Point_matrix x = m_pull * linear;
     for(const Face& face : m_faces)
     {
-      const Eigen::AngleAxisd rotation(t * face.log_rotation.angle(), face.log_rotation.axis());
-      const Eigen::Matrix3d A =
-        rotation.toRotationMatrix() * ((1 - t) * Eigen::Matrix3d::Identity() + t * face.stretch);
+      Eigen::Vector3d log_rotation = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d stretch = weights[0] * Eigen::Matrix3d::Identity();
+      for(std::size_t p = 1; p < m_poses.size(); ++p)
+      {
+        log_rotation += weights[p] * face.log_rotation[p - 1];
+        stretch += weights[p] * face.stretch[p - 1];
+      }
+      const double angle = log_rotation.norm();
+      const Eigen::Matrix3d rotation = angle > 0 ? Eigen::AngleAxisd(angle, log_rotation / angle).toRotationMatrix()
+                                                 : Eigen::Matrix3d::Identity();
+      const Eigen::Matrix3d A = rotation * stretch;
       for(int k = 0; k < 3; ++k)
       {
         const int i = face.vertices[(k + 1) % 3], j = face.vertices[(k + 2) % 3];
-        const Eigen::RowVector3d target = face.weights[k] * (A * (m_pose1.row(i) - m_pose1.row(j)).transpose()).transpose();
+        const Eigen::RowVector3d target = face.weights[k] * (A * (pose1.row(i) - pose1.row(j)).transpose()).transpose();
         x.row(i) += target;
         x.row(j) -= target;
       }
@@ -104,8 +131,8 @@ private:
   {
     std::array<int, 3> vertices;
     std::array<double, 3> weights;
-    Eigen::Matrix3d stretch;
-    Eigen::AngleAxisd log_rotation;
+    std::vector<Eigen::Matrix3d> stretch;       // per pose after the first
+    std::vector<Eigen::Vector3d> log_rotation; // per pose after the first: angle times axis
   };
 
   // Sumner and Popovic's frame: two edges and the normal scaled to sqrt of their cross length.
@@ -122,7 +149,7 @@ private:
   }
 
   std::vector<Face> m_faces;
-  Shape_interpolation::Point_matrix m_pose1, m_pose2;
+  std::vector<Shape_interpolation::Point_matrix> m_poses;
   double m_pull = 0;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > m_solver;
 };

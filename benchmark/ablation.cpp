@@ -1,20 +1,25 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 //
-// ablation: the hierarchy (no refinement) with its stages swapped, on the built-in
-// tube -> 3-turn helix and on pose pairs given by path.
+// ablation: the hierarchy (no refinement) with its stages swapped, and the refinements
+// along a coherent path, on the built-in tube -> 3-turn helix and on pose pairs given by path.
 //
-//   ablation [--t T] [--frames N] [--markdown FILE] [--csv FILE] [NAME=A.obj,B.obj ...]
+//   ablation [--t T] [--frames N] [--study NAME] [--markdown FILE] [--csv FILE] [NAME=A.obj,B.obj ...]
 //
 // Studies per pair, at weight T (default 0.5):
 //   policies   every registration x blending model (m = 6, 4 sweeps, spanning-tree start);
 //   m          patches per node in {4, 6, 8, 10} (default policies);
 //   sweeps     Williams-Bennamoun sweeps in {1, 2, 4, 8, 16}, from the spanning-tree start and
 //              from the identity (the paper's start);
-//   solver     Eigen's SimplicialLDLT against CHOLMOD's supernodal LL^T (when built with it).
+//   solver     Eigen's SimplicialLDLT against CHOLMOD's supernodal LL^T (when built with it);
+//   refinement every Refinement_method of the default policy (default policies otherwise),
+//              with the step ratios (RMS / largest vertex) and the mean E of the 41 frames of
+//              a coherent path from pose 1 to pose 2 (Interpolation_path, which corrects its
+//              samples with the refinement).
 // Per run: edge-length error p99 / p99.9 / max (%), dihedral error p99 / p99.9 / max (deg),
 // volume error (%), the energy E, preprocessing ms and the median per-frame ms of N frames
-// (default 5), one thread. Writes a Markdown table (stdout, or FILE) and a CSV.
+// (default 5), one thread. --study runs one study only. Writes a Markdown table (stdout, or
+// FILE) and a CSV.
 
 #include "Benchmark_inputs.h"
 #include "Command_line.h"
@@ -22,6 +27,7 @@
 #include <Shape_interpolation/Blending/Edge_least_squares.h>
 #include <Shape_interpolation/Blending/Length_preserving.h>
 #include <Shape_interpolation/Blending/Vertex_averaging.h>
+#include <Shape_interpolation/Interpolation_path.h>
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
@@ -49,17 +55,23 @@ namespace {
 
 struct Row
 {
-  std::string pair, study, registration, blending, solver, start;
+  std::string pair, study, registration, blending, solver, start, refinement = "none";
   int m = 6, sweeps = 4;
   SI::Intrinsic_errors errors;
   double preprocessing_ms = 0, frame_ms = 0;
+  bool has_path = false;
+  SI::Step_ratios path_ratios;
+  double path_energy = 0;
 };
 
 struct Settings
 {
   double t = 0.5;
   int frames = 5;
+  std::string study; // empty: all
 };
+
+bool runs(const Settings& s, const char* study) { return s.study.empty() || s.study == study; }
 
 // The parameters of a row: the paper's leaves on every mesh, and the registration gets those
 // of its own that it reads.
@@ -76,14 +88,13 @@ auto row_parameters(const Row& row)
     return common;
 }
 
-template <class Registration, class Blending>
-Row measure(const benchmark::Named_pair& pair, const Settings& settings, Row row)
+Row with(const std::string& study, const std::string& registration, const std::string& blending, int m, int sweeps,
+         const std::string& start = "spanning-tree", const std::string& solver = "SimplicialLDLT");
+
+template <class Interpolation>
+Row measure_frames(const Interpolation& interpolation, const Settings& settings, Row row)
 {
   const std::vector<double> w{1 - settings.t, settings.t};
-  SI::internal::Stopwatch clock;
-  const SI::Multiscale_interpolation<Mesh, Registration, Blending> interpolation(pair.poses,
-                                                                                row_parameters<Registration>(row));
-  row.preprocessing_ms = clock.lap();
   std::vector<double> totals;
   SI::Point_matrix x;
   for(int f = 0; f < settings.frames; ++f)
@@ -94,12 +105,44 @@ Row measure(const benchmark::Named_pair& pair, const Settings& settings, Row row
   }
   row.frame_ms = benchmark::median(totals);
   row.errors = SI::intrinsic_errors(interpolation, w, x);
+  return row;
+}
+
+template <class Registration, class Blending>
+Row measure(const benchmark::Named_pair& pair, const Settings& settings, Row row)
+{
+  SI::internal::Stopwatch clock;
+  const SI::Multiscale_interpolation<Mesh, Registration, Blending> interpolation(pair.poses,
+                                                                                row_parameters<Registration>(row));
+  row.preprocessing_ms = clock.lap();
   row.pair = pair.name;
+  return measure_frames(interpolation, settings, row);
+}
+
+// The default policies with refinement `method`, the paper's hierarchy, and its path.
+Row measure_refinement(const benchmark::Named_pair& pair, const Settings& settings, SI::Refinement_method method)
+{
+  Row row = with("refinement", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, 4);
+  row.pair = pair.name;
+  row.refinement = SI::refinement_method_name(method);
+  SI::internal::Stopwatch clock;
+  const SI::Multiscale_interpolation<Mesh> interpolation(
+    pair.poses, SIP::refinement(method).patches_per_node(6).leaf_faces(0));
+  row.preprocessing_ms = clock.lap();
+  row = measure_frames(interpolation, settings, row);
+  const SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> > path(interpolation, SI::Weight_path::two_poses());
+  const std::vector<SI::Point_matrix> frames = path.frames(41);
+  row.has_path = true;
+  row.path_ratios = SI::step_ratios(frames);
+  const std::vector<double> t = path.evenly_spaced_parameters(41);
+  for(std::size_t i = 0; i < frames.size(); ++i)
+    row.path_energy += SI::intrinsic_energy(interpolation.connectivity(), interpolation.targets({1 - t[i], t[i]}),
+                                            frames[i]) / static_cast<double>(frames.size());
   return row;
 }
 
 Row with(const std::string& study, const std::string& registration, const std::string& blending, int m, int sweeps,
-         const std::string& start = "spanning-tree", const std::string& solver = "SimplicialLDLT")
+         const std::string& start, const std::string& solver)
 {
   Row row;
   row.study = study;
@@ -129,40 +172,67 @@ void run_pair(const benchmark::Named_pair& pair, const Settings& s, std::vector<
   typedef SI::Williams_bennamoun_registration Wb;
   typedef SI::Length_preserving_blending<Ldlt> Eq3;
   measure<Wb, Eq3>(pair, s, with("warm-up", "", "", 6, 4)); // first runs pay page faults: discarded
-  all_blendings<Wb>(pair, s, "Williams-Bennamoun", 4, rows);
-  all_blendings<SI::Sequential_procrustes_registration>(pair, s, "sequential Procrustes", 0, rows);
-  all_blendings<SI::Alternating_procrustes_registration>(pair, s, "alternating Procrustes", 4, rows);
-  for(int m : {4, 6, 8, 10})
-    rows.push_back(measure<Wb, Eq3>(pair, s, with("m", "Williams-Bennamoun", "length-preserving (eq. 3)", m, 4)));
-  for(const char* start : {"spanning-tree", "identity"})
-    for(int sweeps : {1, 2, 4, 8, 16})
-      rows.push_back(
-        measure<Wb, Eq3>(pair, s, with("sweeps", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, sweeps, start)));
-  rows.push_back(measure<Wb, Eq3>(pair, s, with("solver", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, 4)));
+  if(runs(s, "policies"))
+  {
+    all_blendings<Wb>(pair, s, "Williams-Bennamoun", 4, rows);
+    all_blendings<SI::Sequential_procrustes_registration>(pair, s, "sequential Procrustes", 0, rows);
+    all_blendings<SI::Alternating_procrustes_registration>(pair, s, "alternating Procrustes", 4, rows);
+  }
+  if(runs(s, "m"))
+    for(int m : {4, 6, 8, 10})
+      rows.push_back(measure<Wb, Eq3>(pair, s, with("m", "Williams-Bennamoun", "length-preserving (eq. 3)", m, 4)));
+  if(runs(s, "sweeps"))
+    for(const char* start : {"spanning-tree", "identity"})
+      for(int sweeps : {1, 2, 4, 8, 16})
+        rows.push_back(measure<Wb, Eq3>(
+          pair, s, with("sweeps", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, sweeps, start)));
+  if(runs(s, "solver"))
+  {
+    rows.push_back(measure<Wb, Eq3>(pair, s, with("solver", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, 4)));
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
-  typedef SI::Cholmod_solver_traits Cholmod;
-  rows.push_back(measure<Wb, SI::Length_preserving_blending<Cholmod>>(
-    pair, s, with("solver", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, 4, "spanning-tree", "CHOLMOD supernodal")));
+    typedef SI::Cholmod_solver_traits Cholmod;
+    rows.push_back(measure<Wb, SI::Length_preserving_blending<Cholmod>>(
+      pair, s,
+      with("solver", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, 4, "spanning-tree", "CHOLMOD supernodal")));
 #endif
+  }
+  if(runs(s, "refinement"))
+    for(SI::Refinement_method method :
+        {SI::Refinement_method::None, SI::Refinement_method::Wedge, SI::Refinement_method::Gauss_newton,
+         SI::Refinement_method::Wedge_then_gauss_newton, SI::Refinement_method::Wedge_then_localized_gauss_newton})
+      rows.push_back(measure_refinement(pair, s, method));
+}
+
+// The path's columns of a row: step ratios and mean E, or dashes.
+std::string path_cells(const Row& r, const char* separator)
+{
+  if(!r.has_path)
+    return std::string("-") + separator + "-";
+  char buffer[128];
+  std::snprintf(buffer, sizeof buffer, "%.2f / %.2f%s%.3g", r.path_ratios.rms, r.path_ratios.largest, separator,
+                r.path_energy);
+  return buffer;
 }
 
 std::string markdown(const std::vector<Row>& rows)
 {
   std::ostringstream out;
-  out << "| pair | study | registration | blending | m | sweeps | start | solver | edge p99 % | p99.9 % | max % "
-         "| dihedral p99 deg | p99.9 deg | max deg | volume % | E | preprocessing ms | frame ms |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  out << "| pair | study | registration | blending | m | sweeps | start | solver | refinement | edge p99 % | p99.9 % "
+         "| max % | dihedral p99 deg | p99.9 deg | max deg | volume % | E | preprocessing ms | frame ms "
+         "| path step ratios | path mean E |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char buffer[512];
   for(const Row& r : rows)
   {
     const SI::Intrinsic_errors& e = r.errors;
     std::snprintf(buffer, sizeof buffer,
-                  "| %s | %s | %s | %s | %d | %d | %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.3f | %.3g "
-                  "| %.0f | %.1f |\n",
+                  "| %s | %s | %s | %s | %d | %d | %s | %s | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.3f "
+                  "| %.3g | %.0f | %.1f | %s |\n",
                   r.pair.c_str(), r.study.c_str(), r.registration.c_str(), r.blending.c_str(), r.m, r.sweeps,
-                  r.start.c_str(), r.solver.c_str(), 100 * e.edge_length.p99, 100 * e.edge_length.p999,
-                  100 * e.edge_length.max, e.dihedral_degrees.p99, e.dihedral_degrees.p999, e.dihedral_degrees.max,
-                  100 * e.volume_relative, e.energy, r.preprocessing_ms, r.frame_ms);
+                  r.start.c_str(), r.solver.c_str(), r.refinement.c_str(), 100 * e.edge_length.p99,
+                  100 * e.edge_length.p999, 100 * e.edge_length.max, e.dihedral_degrees.p99, e.dihedral_degrees.p999,
+                  e.dihedral_degrees.max, 100 * e.volume_relative, e.energy, r.preprocessing_ms, r.frame_ms,
+                  path_cells(r, " | ").c_str());
     out << buffer;
   }
   return out.str();
@@ -172,16 +242,18 @@ std::string csv(const std::vector<Row>& rows)
 {
   std::ostringstream out;
   out.precision(9);
-  out << "pair,study,registration,blending,m,sweeps,start,solver,edge_p99,edge_p999,edge_max,dihedral_p99_deg,"
-         "dihedral_p999_deg,dihedral_max_deg,volume_relative,energy,preprocessing_ms,frame_ms\n";
+  out << "pair,study,registration,blending,m,sweeps,start,solver,refinement,edge_p99,edge_p999,edge_max,"
+         "dihedral_p99_deg,dihedral_p999_deg,dihedral_max_deg,volume_relative,energy,preprocessing_ms,frame_ms,"
+         "path_step_ratios,path_mean_energy\n";
   for(const Row& r : rows)
   {
     const SI::Intrinsic_errors& e = r.errors;
     out << r.pair << ',' << r.study << ",\"" << r.registration << "\",\"" << r.blending << "\"," << r.m << ','
-        << r.sweeps << ',' << r.start << ',' << r.solver << ',' << e.edge_length.p99 << ',' << e.edge_length.p999
+        << r.sweeps << ',' << r.start << ',' << r.solver << ',' << r.refinement << ',' << e.edge_length.p99 << ','
+        << e.edge_length.p999
         << ',' << e.edge_length.max << ',' << e.dihedral_degrees.p99 << ',' << e.dihedral_degrees.p999 << ','
         << e.dihedral_degrees.max << ',' << e.volume_relative << ',' << e.energy << ',' << r.preprocessing_ms << ','
-        << r.frame_ms << '\n';
+        << r.frame_ms << ',' << path_cells(r, ",") << '\n';
   }
   return out.str();
 }
@@ -204,15 +276,22 @@ int main(int argc, char** argv)
       markdown_file = argv[++i];
     else if(a == "--csv" && i + 1 < argc)
       csv_file = argv[++i];
+    else if(a == "--study" && i + 1 < argc)
+      settings.study = argv[++i];
     else if(a.rfind("--", 0) == 0)
     {
-      std::cerr << "usage: ablation [--t T] [--frames N] [--markdown FILE] [--csv FILE] [NAME=A.obj,B.obj ...]\n";
+      std::cerr << "usage: ablation [--t T] [--frames N] [--study NAME] [--markdown FILE] [--csv FILE] "
+                   "[NAME=A.obj,B.obj ...]\n";
       return 2;
     }
     else
       pairs.push_back(a);
   }
   return command_line::guarded_main("ablation", [&]() -> int {
+    if(!settings.study.empty() && settings.study != "policies" && settings.study != "m" && settings.study != "sweeps" &&
+       settings.study != "solver" && settings.study != "refinement")
+      throw SI::Invalid_input("--study: unknown study '" + settings.study +
+                              "': expected policies, m, sweeps, solver or refinement");
     std::vector<Row> rows;
     run_pair(benchmark::tube_helix_pair(), settings, rows);
     std::cerr << "ablation: tube-helix done" << std::endl;

@@ -5,7 +5,8 @@
 // frames and the deformation-gradient peer, measured in the same run.
 //
 //   path_benchmark [--frames N] [--t0 T0] [--t1 T1] [--samples S] [--polish K] [--no-independent]
-//                  [--subdivide L] [--patches M] [--leaf-faces F] [--write DIR] [NAME=A.obj,B.obj ...]
+//                  [--refinement METHOD] [--subdivide L] [--patches M] [--leaf-faces F] [--write DIR]
+//                  [NAME=A.obj,B.obj ...]
 //
 // For every pair (default: the generated tube -> 3-turn helix), one JSON object per line:
 //   pair, vertices, frames           the pair and N (default 41) frames at t = T0 .. T1
@@ -19,8 +20,12 @@
 //   e_mean_independent               the same for independent default frames at the same t
 //   independent_rms_step_ratio, independent_max_step_ratio
 //                                    their coherence
+//   refinement                       the interpolation's refinement (METHOD as shape_interpolate
+//                                    names it, default the library's), which the path's
+//                                    corrections use and the independent frames too
 //   precompute_ms                    the path's construction (S samples, default 41; K
-//                                    polish solves per sample, default the library's)
+//                                    polish solves per sample, default the library's for the
+//                                    refinement: polish_solves)
 //   frame_ms                         median time of a frame at the midpoints between samples
 //   e_mean_between                   E averaged over those frames
 //   independent_frame_ms             median time of an independent default frame
@@ -45,6 +50,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,10 +83,32 @@ void write_frames(const std::string& dir, const std::string& name, const Mesh& p
   }
 }
 
-void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings& hierarchy, int frames, double t0,
-         double t1, std::size_t samples, int polish, bool independent, const std::string& write_dir)
+struct Path_options
 {
-  const Interpolation interpolation(pair.poses, hierarchy.parameters(SI::Selectable_refinement(), pair.poses));
+  int frames = 41;
+  double t0 = 0, t1 = 1;
+  std::size_t samples = SI::Interpolation_path<Interpolation>::default_samples;
+  std::optional<int> polish; // the library's default for the refinement when not given
+  bool independent = true;
+  SI::Refinement_method refinement = SI::Selectable_refinement::default_method;
+  std::string write_dir;
+};
+
+SI::Interpolation_path<Interpolation> make_path(const Interpolation& interpolation, const Path_options& o)
+{
+  const SI::Weight_path segment = SI::Weight_path::two_poses(o.t0, o.t1);
+  if(o.polish)
+    return SI::Interpolation_path<Interpolation>(
+      interpolation, segment, SI::parameters::path_samples(o.samples).path_polish_solves(*o.polish));
+  return SI::Interpolation_path<Interpolation>(interpolation, segment, SI::parameters::path_samples(o.samples));
+}
+
+void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings& hierarchy, const Path_options& o)
+{
+  const int frames = o.frames;
+  const double t0 = o.t0, t1 = o.t1;
+  const Interpolation interpolation(pair.poses,
+                                    hierarchy.parameters(SI::Selectable_refinement(o.refinement), pair.poses));
   std::vector<double> ts(static_cast<std::size_t>(frames));
   std::vector<std::vector<double> > weights;
   for(int f = 0; f < frames; ++f)
@@ -90,8 +118,7 @@ void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings&
   }
 
   SI::internal::Stopwatch clock;
-  const SI::Interpolation_path<Interpolation> path(interpolation, SI::Weight_path::two_poses(t0, t1),
-                                                   SI::parameters::path_samples(samples).path_polish_solves(polish));
+  const SI::Interpolation_path<Interpolation> path = make_path(interpolation, o);
   const double precompute_ms = clock.lap();
   const std::vector<SI::Point_matrix> path_frames = path.frames(ts);
   const SI::Step_ratios path_coherence = SI::step_ratios(path_frames);
@@ -125,9 +152,9 @@ void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings&
   const SI::Point_matrix& a = interpolation.pose_points()[0];
   const double diagonal = (a.colwise().maxCoeff() - a.colwise().minCoeff()).norm();
   std::printf("{\"pair\": \"%s\", \"vertices\": %zu, \"frames\": %d, \"t0\": %g, \"t1\": %g, \"samples\": %zu, "
-              "\"polish_solves\": %d, \"rms_step_ratio\": %.4f, \"max_step_ratio\": %.4f, ",
-              pair.name.c_str(), interpolation.number_of_vertices(), frames, t0, t1, sp.size(), polish,
-              path_coherence.rms, path_coherence.largest);
+              "\"refinement\": \"%s\", \"polish_solves\": %d, \"rms_step_ratio\": %.4f, \"max_step_ratio\": %.4f, ",
+              pair.name.c_str(), interpolation.number_of_vertices(), frames, t0, t1, sp.size(),
+              SI::refinement_method_name(o.refinement), path.polish_solves(), path_coherence.rms, path_coherence.largest);
   if(t0 == 0 && t1 == 1)
     std::printf("\"end_error\": %.3e, ",
                 (std::max)((path_frames.front() - interpolation.pose_points()[0]).cwiseAbs().maxCoeff(),
@@ -139,7 +166,7 @@ void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings&
               e_path, e_between, precompute_ms, path.timings().continuation_ms, path.timings().hierarchy_ms,
               path.timings().polish_ms,
               benchmark::median(between_ms), benchmark::median(dg_ms));
-  if(independent)
+  if(o.independent)
   {
     std::vector<SI::Point_matrix> independent_frames;
     std::vector<double> independent_ms;
@@ -157,8 +184,8 @@ void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings&
   }
   std::printf("}\n");
   std::fflush(stdout);
-  if(!write_dir.empty())
-    write_frames(write_dir, pair.name, pair.poses[0], path_frames);
+  if(!o.write_dir.empty())
+    write_frames(o.write_dir, pair.name, pair.poses[0], path_frames);
 }
 
 } // namespace
@@ -166,13 +193,8 @@ void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings&
 int main(int argc, char** argv)
 {
   return command_line::guarded_main("path_benchmark", [&]() -> int {
-    int frames = 41;
-    double t0 = 0, t1 = 1;
-    std::size_t samples = SI::Interpolation_path<Interpolation>::default_samples;
-    int polish = SI::Interpolation_path<Interpolation>::default_polish_solves;
-    bool independent = true;
+    Path_options o;
     int subdivisions = 0;
-    std::string write_dir;
     benchmark::Hierarchy_settings hierarchy;
     std::vector<benchmark::Named_pair> pairs;
     for(int i = 1; i < argc; ++i)
@@ -181,39 +203,41 @@ int main(int argc, char** argv)
       if(hierarchy.parse(argc, argv, i))
         continue;
       if(a == "--frames" && i + 1 < argc)
-        frames = std::stoi(argv[++i]);
+        o.frames = std::stoi(argv[++i]);
       else if(a == "--t0" && i + 1 < argc)
-        t0 = std::stod(argv[++i]);
+        o.t0 = std::stod(argv[++i]);
       else if(a == "--t1" && i + 1 < argc)
-        t1 = std::stod(argv[++i]);
+        o.t1 = std::stod(argv[++i]);
       else if(a == "--samples" && i + 1 < argc)
-        samples = static_cast<std::size_t>(std::stoul(argv[++i]));
+        o.samples = static_cast<std::size_t>(std::stoul(argv[++i]));
       else if(a == "--polish" && i + 1 < argc)
-        polish = std::stoi(argv[++i]);
+        o.polish = std::stoi(argv[++i]);
       else if(a == "--no-independent")
-        independent = false;
+        o.independent = false;
+      else if(a == "--refinement" && i + 1 < argc)
+        o.refinement = SI::refinement_method_from_name(argv[++i]);
       else if(a == "--subdivide" && i + 1 < argc)
         subdivisions = std::stoi(argv[++i]);
       else if(a == "--write" && i + 1 < argc)
-        write_dir = argv[++i];
+        o.write_dir = argv[++i];
       else if(!a.empty() && a[0] == '-')
         throw SI::Invalid_input("unknown option " + a);
       else
         pairs.push_back(benchmark::read_pair(a));
     }
-    if(frames < 3)
+    if(o.frames < 3)
       throw SI::Invalid_input("--frames needs at least 3 frames");
     if(subdivisions < 0)
       throw SI::Invalid_input("--subdivide needs a count of at least 0");
     if(pairs.empty())
       pairs.push_back(benchmark::tube_helix_pair());
-    if(!write_dir.empty())
-      std::filesystem::create_directories(write_dir);
+    if(!o.write_dir.empty())
+      std::filesystem::create_directories(o.write_dir);
     for(benchmark::Named_pair& pair : pairs)
     {
       for(int k = 0; k < subdivisions; ++k)
         pair.poses = benchmark::subdivided(pair.poses);
-      run(pair, hierarchy, frames, t0, t1, samples, polish, independent, write_dir);
+      run(pair, hierarchy, o);
     }
     return 0;
   });

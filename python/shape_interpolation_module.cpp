@@ -9,6 +9,7 @@
 // Numerical_failure RuntimeError, with the library's message.
 
 #include <Shape_interpolation/IO/Read_pose.h>
+#include <Shape_interpolation/Interpolation_cursor.h>
 #include <Shape_interpolation/Interpolation_path.h>
 #include <Shape_interpolation/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
@@ -28,6 +29,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -41,6 +43,7 @@ namespace {
 typedef CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3> Mesh;
 typedef SI::Multiscale_interpolation<Mesh> Interpolation;
 typedef SI::Interpolation_path<Interpolation> Path;
+typedef SI::Interpolation_cursor<Interpolation> Cursor;
 typedef std::vector<std::array<int, 3> > Faces;
 
 std::string shape_of(const py::array& a)
@@ -179,6 +182,27 @@ struct Python_path
   std::unique_ptr<Path> path;
 };
 
+// A live cursor, holding its interpolation alive; its calls take turns (a cursor is used by
+// one thread at a time, and Python threads may share the object).
+struct Python_cursor
+{
+  std::shared_ptr<const Python_interpolation> owner;
+  std::unique_ptr<Cursor> cursor;
+  std::unique_ptr<std::mutex> turn = std::make_unique<std::mutex>();
+
+  template <class Call>
+  py::array_t<double> frame_of(Call call)
+  {
+    SI::Point_matrix x;
+    {
+      py::gil_scoped_release release;
+      const std::lock_guard<std::mutex> lock(*turn);
+      x = call(*cursor);
+    }
+    return to_numpy(x);
+  }
+};
+
 SI::Weight_path make_weight_path(const Interpolation& interpolation,
                                  const std::optional<std::vector<std::vector<double> > >& weights)
 {
@@ -288,11 +312,12 @@ PYBIND11_MODULE(shape_interpolation, m)
     "The step ratios of a sequence of frames ((n, 3) arrays): about 1 along a smooth animation, large where\n"
     "a part of the mesh pops. Raises ValueError for fewer than 3 frames or frames of different sizes.");
 
-  py::class_<Python_interpolation, std::shared_ptr<Python_interpolation> >(
+  py::class_<Python_interpolation, std::shared_ptr<Python_interpolation> > interpolation_class(
     m, "Interpolation",
     "Multi-scale interpolation of k >= 2 poses of one triangle mesh. The constructor preprocesses the\n"
     "poses (edge lengths, dihedral angles, the patch hierarchy, the prefactored blending systems);\n"
-    "every frame then costs a fraction of that. All methods may be called from several threads at once.")
+    "every frame then costs a fraction of that. All methods may be called from several threads at once.");
+  interpolation_class
     .def(py::init<const py::sequence&, const py::handle&, std::optional<int>, std::optional<int>, int, unsigned int,
                   const std::string&, std::optional<int> >(),
          py::arg("poses"), py::arg("faces"), py::arg("patches_per_node") = py::none(), py::arg("leaf_faces") = py::none(),
@@ -395,20 +420,63 @@ PYBIND11_MODULE(shape_interpolation, m)
     .def(
       "path",
       [](const std::shared_ptr<Python_interpolation>& self,
-         const std::optional<std::vector<std::vector<double> > >& weights, std::size_t samples, int polish_solves) {
+         const std::optional<std::vector<std::vector<double> > >& weights, std::size_t samples,
+         std::optional<int> polish_solves) {
         Python_path out;
         out.owner = self;
         py::gil_scoped_release release;
-        out.path = std::make_unique<Path>(self->interpolation(), make_weight_path(self->interpolation(), weights),
-                                          SI::parameters::path_samples(samples).path_polish_solves(polish_solves));
+        const SI::Weight_path along = make_weight_path(self->interpolation(), weights);
+        if(polish_solves)
+          out.path = std::make_unique<Path>(self->interpolation(), along,
+                                            SI::parameters::path_samples(samples).path_polish_solves(*polish_solves));
+        else
+          out.path = std::make_unique<Path>(self->interpolation(), along, SI::parameters::path_samples(samples));
         return out;
       },
       py::arg("weights") = py::none(), py::arg("samples") = Path::default_samples,
-      py::arg("polish_solves") = Path::default_polish_solves,
+      py::arg("polish_solves") = py::none(),
       "A coherent animation path (no pops between neighbouring frames): the polyline through the weight\n"
       "vectors `weights` (a list of at least 2, parameter s = i at weights[i]), or, when None, from pose 1\n"
       "to pose 2 of two poses (s from 0 to 1). `samples` evenly spaced samples are precomputed; Path.frame(s)\n"
       "then returns the frame at any s.");
+
+  py::class_<Python_cursor>(m, "Cursor",
+                            "A live position in the shape space of an Interpolation (Interpolation.cursor()): frames\n"
+                            "continued from one weight vector to the next, as under a dragged slider.")
+    .def(
+      "move_to",
+      [](Python_cursor& self, const std::vector<double>& weights) {
+        return self.frame_of([&](Cursor& c) { return c.move_to(weights); });
+      },
+      py::arg("weights"),
+      "The frame at `weights` (one per pose, summing to 1), continued from the cursor's last frame: cheap\n"
+      "while the weights change a little; the first move, and one that changes a weight by more than\n"
+      "jump_distance, is the independent frame (Interpolation.interpolate()). An (n, 3) float64 array.")
+    .def(
+      "settle", [](Python_cursor& self) { return self.frame_of([](Cursor& c) { return c.settle(); }); },
+      "The current frame refined in full by the interpolation's refinement (what to call when a slider\n"
+      "rests): an (n, 3) float64 array.")
+    .def_property_readonly(
+      "weights",
+      [](Python_cursor& self) {
+        const std::lock_guard<std::mutex> lock(*self.turn);
+        return self.cursor->weights();
+      },
+      "the weights of the current frame (empty before the first move)")
+    .def_property_readonly(
+      "jump_distance", [](const Python_cursor& self) { return self.cursor->jump_distance(); },
+      "the largest change of any weight that move_to() continues");
+
+  interpolation_class.def(
+    "cursor",
+    [](const std::shared_ptr<Python_interpolation>& self, double jump_distance) {
+      Python_cursor out;
+      out.owner = self;
+      out.cursor = std::make_unique<Cursor>(self->interpolation(), jump_distance);
+      return out;
+    },
+    py::arg("jump_distance") = Cursor::default_jump_distance,
+    "A live cursor in the shape space of the poses (Cursor): move_to(weights) and settle().");
 
   py::class_<Python_path>(m, "Path", "A coherent animation path of an Interpolation (Interpolation.path()).")
     .def_property_readonly("begin", [](const Python_path& self) { return self.path->path().begin(); },

@@ -16,7 +16,7 @@ else()
     determinism bad_input rigid_motion degenerate_geometry gauss_newton_refinement localized_gauss_newton
     wedge_refinement policies concept_archetypes fuzz_regressions mesh_readers concurrency metrics genericity
     parallel_execution three_column_solve extrapolation edge_length_scale control_polygon key_frames
-    coherent_paths)
+    coherent_paths cursor)
   if(TARGET shape_interpolation_tinygltf)
     list(APPEND test_suites gltf_export)
   endif()
@@ -82,6 +82,9 @@ if(TARGET shape_interpolate)
   add_test(NAME cli_output_files
            COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:shape_interpolate> -DPOSE_A=${data}/strip_a.off
                    -DPOSE_B=${data}/strip_b.off -DOUT=${out}/output_files -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_outputs.cmake)
+  add_test(NAME cli_path_follows_the_refinement
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:shape_interpolate> -DOUT=${out}/path_refinement
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_path_refinement.cmake)
   cli_test(cli_two_poses ARGS --t 0.3 -o ${out}/t03.off ${data}/strip_a.off ${data}/strip_b.off
            OUTPUT ${out}/t03.off STDERR "^wrote [^\n]*/t03\\.off\n$")
   cli_test(cli_frames ARGS --frames 3 -o ${out}/frame_%02d.obj --timings ${data}/strip_a.off ${data}/strip_b.off
@@ -305,6 +308,9 @@ if(TARGET path_benchmark)
   add_test(NAME benchmark_path_smoke
            COMMAND path_benchmark --frames 5 --samples 9 --write ${CMAKE_CURRENT_BINARY_DIR}/path_benchmark_output/frames)
   set_tests_properties(benchmark_path_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"pair\": \"tube-helix\".*\"independent_frame_ms\"")
+  add_test(NAME benchmark_slider_smoke COMMAND slider_benchmark --moves 12 --stops 2 --outside 0.25)
+  set_tests_properties(benchmark_slider_smoke PROPERTIES PASS_REGULAR_EXPRESSION
+                       "\"set\": \"tube-helix-1-3\".*\"move_ms\".*\"max_step_ratio\"")
 endif()
 
 # The Python module (python/): its pytest suite (with the tests of benchmark/cut_poses.py),

@@ -2,14 +2,16 @@
 // Copyright (c) 2026 Shape_interpolation contributors
 //
 // Suites `key_frames` (Key_frame_path.h: linear and Catmull-Rom paths through shape space,
-// the key-file parser) and, when TinyGLTF is available, `gltf_export` (IO/Write_gltf.h:
-// animated .glb files read back with TinyGLTF).
+// the key-file parser), when TinyGLTF is available `gltf_export` (IO/Write_gltf.h: animated
+// .glb files read back with TinyGLTF), `coherent_paths` (Interpolation_path.h) and
+// `cursor` (Interpolation_cursor.h).
 
 #include <boost/test/unit_test.hpp>
 
 #include "Test_helpers.h"
 
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Interpolation_cursor.h>
 #include <Shape_interpolation/Interpolation_path.h>
 #include <Shape_interpolation/Key_frame_path.h>
 #include <Shape_interpolation/Metrics.h>
@@ -25,7 +27,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -782,6 +786,245 @@ BOOST_AUTO_TEST_CASE(key_frame_and_pose_free_paths)
   BOOST_TEST((pose_free.frame(0.) - interpolation.interpolate({0.8, 0.2})).cwiseAbs().maxCoeff() == 0.);
   for(const SI::Point_matrix& x : pose_free.frames(9))
     BOOST_TEST(x.allFinite());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// Live positions in shape space (Interpolation_cursor).
+namespace {
+
+typedef SI::Interpolation_cursor<Path_interpolation> Cursor;
+
+// Three poses: a tube straight, wound into half a turn and into one turn of a helix.
+std::vector<test_helpers::Mesh> three_tubes()
+{
+  std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 30, 0.5);
+  poses.push_back(test_helpers::tube_and_helix<test_helpers::Mesh>(8, 30, 1)[1]);
+  return poses;
+}
+
+// The weights after `move` of 40 moves around the circle of radius 1/3 about the centre.
+std::vector<double> around(int move)
+{
+  std::vector<double> w(3);
+  for(int p = 0; p < 3; ++p)
+    w[p] = 1. / 3 + 1. / 3 * std::cos(2 * M_PI * (move / 40. - p / 3.));
+  return w;
+}
+
+double energy_at(const Path_interpolation& interpolation, const std::vector<double>& w, const SI::Point_matrix& x)
+{
+  return SI::intrinsic_energy(interpolation.connectivity(), interpolation.targets(w), x);
+}
+
+// A policy of the concept's required members only, counting its calls: the cursor's
+// corrections are its refinements.
+struct Counting_refinement
+{
+  struct State
+  {
+  };
+  std::shared_ptr<int> refinements = std::make_shared<int>(0);
+  bool is_enabled() const { return true; }
+  State prepare(const SI::Triangle_connectivity&) const { return State(); }
+  void probe(const State&, const SI::Triangle_connectivity&, const SI::Intrinsic_targets&, SI::Point_matrix&) const {}
+  void refine(const State&, const SI::Triangle_connectivity&, const SI::Intrinsic_targets&, SI::Point_matrix&) const
+  {
+    ++*refinements;
+  }
+};
+
+// The same with the concept's continuation members: moves call correct(), with the
+// continuation the cursor made once, and settle() calls refine().
+struct Continuing_refinement : Counting_refinement
+{
+  struct Continuation
+  {
+    int corrections = 0;
+  };
+  std::shared_ptr<int> corrections = std::make_shared<int>(0), continuations = std::make_shared<int>(0);
+  Continuation continuation(const State&) const
+  {
+    ++*continuations;
+    return Continuation();
+  }
+  void correct(const State&, Continuation& continuation, const SI::Triangle_connectivity&,
+               const SI::Intrinsic_targets&, SI::Point_matrix&) const
+  {
+    *corrections = ++continuation.corrections;
+  }
+};
+
+template <class Refinement>
+using Interpolation_with = SI::Multiscale_interpolation<test_helpers::Mesh, CGAL::Default, CGAL::Default,
+                                                        CGAL::Default, CGAL::Default, Refinement>;
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(cursor)
+
+// The first move and every jump continue from the nearest pose; moves along a closed circle
+// through the simplex stay finite, without a pop, and below the linear blend's energy;
+// settle() lowers the energy; the same weights return the same frame.
+BOOST_AUTO_TEST_CASE(moves_jumps_and_settles)
+{
+  const Path_interpolation interpolation(three_tubes());
+  Cursor cursor(interpolation);
+  BOOST_TEST(!cursor.has_frame());
+  BOOST_CHECK_THROW(cursor.frame(), SI::Invalid_input);
+  BOOST_CHECK_THROW(cursor.settle(), SI::Invalid_input);
+  const double linear_start = energy_at(interpolation, around(0), interpolation.linear_blend(around(0)));
+  BOOST_TEST(energy_at(interpolation, around(0), cursor.move_to(around(0))) < linear_start);
+  BOOST_TEST(!cursor.is_settled());
+  std::vector<SI::Point_matrix> frames{cursor.frame()};
+  double e_moves = 0, e_linear = 0;
+  for(int m = 1; m <= 40; ++m)
+  {
+    frames.push_back(cursor.move_to(around(m)));
+    BOOST_TEST(!cursor.is_settled());
+    BOOST_TEST(frames.back().allFinite());
+    e_moves += energy_at(interpolation, around(m), frames.back());
+    e_linear += energy_at(interpolation, around(m), interpolation.linear_blend(around(m)));
+  }
+  const SI::Step_ratios ratios = SI::step_ratios(frames);
+  BOOST_TEST_MESSAGE("cursor: step ratios " << ratios.rms << " " << ratios.largest << ", mean energy moves / "
+                                            << "linear blend " << e_moves / e_linear);
+  BOOST_TEST(ratios.rms <= 3.0);
+  BOOST_TEST(ratios.largest <= 2.5);
+  BOOST_TEST(e_moves <= e_linear);
+  BOOST_TEST(cursor.weights() == around(40));
+
+  const double moved = energy_at(interpolation, around(40), cursor.frame());
+  const SI::Point_matrix same = cursor.move_to(around(40));
+  BOOST_TEST(test_helpers::max_distance(same, frames.back()) == 0);
+  BOOST_TEST(energy_at(interpolation, around(40), cursor.settle()) <= moved);
+  BOOST_TEST(cursor.is_settled());
+
+  // A jump, half the circle away, is the frame the continuation from the nearest pose
+  // reaches: that of a new cursor; a pose's weights give the pose.
+  Cursor fresh(interpolation);
+  BOOST_TEST(test_helpers::max_distance(cursor.move_to(around(20)), fresh.move_to(around(20))) == 0);
+  BOOST_TEST(test_helpers::max_distance(cursor.move_to({0, 1, 0}), interpolation.pose_points()[1]) == 0);
+  BOOST_TEST(cursor.is_settled());
+}
+
+BOOST_AUTO_TEST_CASE(bad_input)
+{
+  const Path_interpolation interpolation(three_tubes());
+  BOOST_CHECK_THROW(Cursor(interpolation, 0.), SI::Invalid_input);
+  BOOST_CHECK_THROW(Cursor(interpolation, std::nan("")), SI::Invalid_input);
+  Cursor cursor(interpolation);
+  BOOST_CHECK_THROW(cursor.move_to({0.5, 0.5}), SI::Invalid_input);
+  BOOST_CHECK_THROW(cursor.move_to({0.5, 0.5, 0.5}), SI::Invalid_input);
+  BOOST_CHECK_THROW(cursor.move_to({0.5, 0.5, std::nan("")}), SI::Invalid_input);
+  BOOST_TEST(!cursor.has_frame());
+  // Extrapolating weights, as for interpolate().
+  BOOST_TEST(cursor.move_to({-0.25, 0.5, 0.75}).allFinite());
+  BOOST_TEST(cursor.move_to({-0.3, 0.55, 0.75}).allFinite());
+}
+
+// Without refinement a move gives the hierarchy's frame, rigidly fitted onto the last one.
+BOOST_AUTO_TEST_CASE(unrefined_moves_are_the_hierarchys_frames)
+{
+  const Path_interpolation interpolation(three_tubes(), SI::parameters::refinement(SI::Refinement_method::None));
+  Cursor cursor(interpolation);
+  cursor.move_to(around(0));
+  for(int m = 1; m <= 3; ++m)
+  {
+    const SI::Point_matrix before = cursor.frame();
+    const SI::Point_matrix& x = cursor.move_to(around(m));
+    const SI::Point_matrix hierarchy = interpolation.unrefined_frame(around(m));
+    const SI::Point_matrix fitted = SI::best_rigid_motion(hierarchy, before).transformed(hierarchy);
+    BOOST_TEST(test_helpers::max_distance(x, fitted) <= 1e-12 * test_helpers::diagonal_of(x));
+    BOOST_TEST(test_helpers::max_distance(cursor.settle(), x) == 0);
+  }
+}
+
+// A user's policy with refine() only gets a refinement per move and per settle(); one with
+// the continuation members gets correct() on moves, with one continuation per cursor.
+BOOST_AUTO_TEST_CASE(users_policies_receive_the_calls)
+{
+  const Counting_refinement counting;
+  const Interpolation_with<Counting_refinement> plain(three_tubes(), SI::parameters::refinement_policy(counting));
+  const int after_preprocessing = *plain.refinement().refinements;
+  SI::Interpolation_cursor<Interpolation_with<Counting_refinement> > a(plain);
+  a.move_to(around(0)); // a jump: one independent frame
+  BOOST_TEST(*counting.refinements == after_preprocessing + 1);
+  a.move_to(around(1));
+  a.move_to(around(2));
+  BOOST_TEST(*counting.refinements == after_preprocessing + 3);
+  a.settle();
+  BOOST_TEST(*counting.refinements == after_preprocessing + 4);
+
+  const Continuing_refinement continuing;
+  const Interpolation_with<Continuing_refinement> own(three_tubes(), SI::parameters::refinement_policy(continuing));
+  const int refinements = *continuing.refinements;
+  SI::Interpolation_cursor<Interpolation_with<Continuing_refinement> > b(own);
+  BOOST_TEST(*continuing.continuations == 1);
+  b.move_to(around(0)); // a jump: corrections along the way from pose 1 (weight 2/3 there)
+  const int along_the_jump = *continuing.corrections;
+  BOOST_TEST(along_the_jump == 14); // ceil((1 - 2/3) / jump_step)
+  b.move_to(around(1));
+  b.move_to(around(2));
+  BOOST_TEST(*continuing.corrections == along_the_jump + 2);
+  BOOST_TEST(*continuing.refinements == refinements);
+  b.settle();
+  BOOST_TEST(*continuing.refinements == refinements + 1);
+  BOOST_TEST(*continuing.corrections == along_the_jump + 2);
+}
+
+// Cursors in several threads on one interpolation give the frames of one thread.
+BOOST_AUTO_TEST_CASE(cursors_in_several_threads)
+{
+  const Path_interpolation interpolation(three_tubes());
+  auto drag = [&interpolation](std::vector<SI::Point_matrix>& frames) {
+    Cursor cursor(interpolation);
+    for(int m = 0; m <= 8; ++m)
+      frames.push_back(cursor.move_to(around(m)));
+    frames.push_back(cursor.settle());
+  };
+  std::vector<SI::Point_matrix> alone, first, second;
+  drag(alone);
+  std::thread t1(drag, std::ref(first)), t2(drag, std::ref(second));
+  t1.join();
+  t2.join();
+  for(std::size_t i = 0; i < alone.size(); ++i)
+  {
+    BOOST_TEST(test_helpers::max_distance(first[i], alone[i]) == 0);
+    BOOST_TEST(test_helpers::max_distance(second[i], alone[i]) == 0);
+  }
+}
+
+// The corrections of the default policy's methods never raise E, and lower it from the
+// linear blend; without refinement they leave the frame as it is.
+BOOST_AUTO_TEST_CASE(corrections_of_the_default_policy)
+{
+  const Path_interpolation interpolation(three_tubes());
+  const SI::Triangle_connectivity& c = interpolation.connectivity();
+  const SI::Intrinsic_targets targets = interpolation.targets(around(0));
+  const SI::Point_matrix linear = interpolation.linear_blend(around(0));
+  const double start = energy_at(interpolation, around(0), linear);
+  for(SI::Refinement_method method :
+      {SI::Refinement_method::None, SI::Refinement_method::Wedge, SI::Refinement_method::Gauss_newton,
+       SI::Refinement_method::Wedge_then_gauss_newton, SI::Refinement_method::Wedge_then_localized_gauss_newton})
+  {
+    const SI::Selectable_refinement policy(method);
+    const SI::Selectable_refinement::State state = policy.prepare(c);
+    SI::Selectable_refinement::Continuation continuation = policy.continuation(state);
+    SI::Point_matrix x = linear;
+    double previous = start;
+    for(int i = 0; i < 3; ++i)
+    {
+      policy.correct(state, continuation, c, targets, x);
+      const double e = energy_at(interpolation, around(0), x);
+      BOOST_TEST(e <= previous);
+      previous = e;
+    }
+    if(method == SI::Refinement_method::None)
+      BOOST_TEST(test_helpers::max_distance(x, linear) == 0);
+    else
+      BOOST_TEST(previous < 0.9 * start);
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -15,9 +15,17 @@
 /// and the start of lower energy then gets `refine()`. A policy that is not enabled
 /// (`is_enabled()` false) leaves the hierarchy's result as it is, and nothing is probed.
 ///
+/// Sequences of frames (`Shape_interpolation::Interpolation_cursor`) continue each frame
+/// from the one before: the prediction of the next frame gets the policy's `correct()`, a
+/// bounded correction that may keep data from one frame to the next in a `Continuation`
+/// (one per sequence), and `refine()` when the sequence rests
+/// (`Interpolation_cursor::settle()`). The three continuation members are optional as a
+/// group: a policy without them gets `refine()` as its correction.
+///
 /// Requirements: copy-constructible; default-constructible unless an object is passed with
 /// the named parameter `refinement_policy` or the policy has `from_named_parameters()`;
-/// `probe()` and `refine()` are `const` and safe to call concurrently with one `State`.
+/// `probe()`, `refine()`, `continuation()` and `correct()` are `const` and safe to call
+/// concurrently with one `State` (each sequence with its own `Continuation`).
 ///
 /// \cgalHasModel `Shape_interpolation::Wedge_local_global_refinement`
 /// \cgalHasModel `Shape_interpolation::Gauss_newton_refinement`
@@ -51,6 +59,23 @@ public:
   /// iterations). Postconditions as `refine()`.
   void probe(const State& state, const Shape_interpolation::Triangle_connectivity& c,
              const Shape_interpolation::Intrinsic_targets& targets, Shape_interpolation::Point_matrix& x) const;
+
+  /// Optional, with `continuation()` and `correct()`: what `correct()` keeps from one frame
+  /// of a sequence to the next (for example a factorization made at an earlier frame).
+  /// Movable; used by one thread at a time.
+  class Continuation;
+
+  /// Optional: the continuation of a new sequence of frames refined with `state`.
+  Continuation continuation(const State& state) const;
+
+  /// Optional: corrects `x`, a prediction of the next frame of a sequence (close to a
+  /// minimum of E for `targets`), with a bounded amount of work: the cost of a move of a
+  /// slider. Postconditions as `refine()`; E need not reach the minimum. The library's
+  /// models: two wedge iterations, one Levenberg-Marquardt solve
+  /// (`Shape_interpolation::Gauss_newton_refinement`), one localized round, nothing when
+  /// not enabled.
+  void correct(const State& state, Continuation& continuation, const Shape_interpolation::Triangle_connectivity& c,
+               const Shape_interpolation::Intrinsic_targets& targets, Shape_interpolation::Point_matrix& x) const;
 
   /// Improves `x` (one row per vertex of `c`) in place. Postconditions:
   /// `intrinsic_energy(c, targets, x)` did not increase, `x` is finite, rows of vertices in

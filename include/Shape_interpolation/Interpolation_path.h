@@ -15,11 +15,11 @@
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Refinement/Gauss_newton.h>
 #include <Shape_interpolation/Refinement/Localized_gauss_newton.h>
-#include <Shape_interpolation/Refinement/Wedge_local_global.h>
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
 #include <Shape_interpolation/internal/Power_of_two_scaling.h>
+#include <Shape_interpolation/internal/Refinement_continuation.h>
 #include <Shape_interpolation/internal/Stopwatch.h>
 
 #include <CGAL/number_utils.h>
@@ -147,7 +147,14 @@ struct Path_timings
 ///
 /// Independent frames (`Multiscale_interpolation::interpolate()`) each pick their own local
 /// minimum of the non-convex energy; along an animation neighbouring frames can land in
-/// different ones, and a part of the mesh pops. This class instead follows one branch:
+/// different ones, and a part of the mesh pops. This class instead follows one branch,
+/// correcting its predictions with the interpolation's refinement policy
+/// (`Multiscale_interpolation::refinement()`, through `correct()` of the `Refinement`
+/// concept: for the default policy two wedge iterations with E checked after the last; a
+/// policy without `correct()` refines in full). With a policy that is not enabled
+/// (`Refinement_method::None`), the samples that are not anchors are the hierarchy's frames
+/// (`Multiscale_interpolation::unrefined_frame()`), placed as in step 6; steps 2-5 are left
+/// out.
 ///
 /// 1. **Samples.** `path_samples` parameters evenly spaced over the path (default
 ///    `default_samples`), with a sample moved onto every parameter at which the path passes
@@ -155,10 +162,8 @@ struct Path_timings
 ///    through no pose gets the independent frames at its two ends as anchors.
 /// 2. **Continuation.** From every anchor towards its neighbour anchor (and outwards beyond
 ///    the first and last anchors), each sample starts from the secant prediction of the two
-///    samples before it and is corrected by `continuation_iterations` iterations of the wedge
-///    refinement (`Wedge_local_global_refinement`, whose matrix is factored once, E checked
-///    after the last iteration only: `Energy_checks::last_iteration`): a local descent that
-///    stays in the basin of its start. The first step, which has no secant, starts from the
+///    samples before it and is corrected `continuation_corrections` times: a local descent
+///    that stays in the basin of its start. The first step, which has no secant, starts from the
 ///    anchor moved `first_step_hierarchy_share` of the way towards the hierarchy's frame
 ///    (`Multiscale_interpolation::unrefined_frame()`, rigidly fitted onto the anchor): from
 ///    the anchor alone, the continuation lags behind the motion for several steps, which
@@ -170,21 +175,16 @@ struct Path_timings
 ///    of lower energy at every sample, but never faster than keeps the added displacement
 ///    per step within `transition_rate` times the natural step: the switch between branches
 ///    is spread over as many samples as it needs instead of happening in one step. A blend
-///    of two branches lies off both, so every blended sample gets `correction_iterations`
-///    more wedge iterations, and these corrections are smoothed over neighbouring samples
-///    (weights 1/4, 1/2, 1/4) before they are added (E checked as in step 2). Beyond the
-///    first and last anchors, where there is no blend to correct, each continuation step
-///    gets `outward_iterations` iterations instead, with E checked after every iteration
-///    (`Energy_checks::every_iteration`): extrapolated targets often admit no embedding, E
-///    then rises again within the iterations, and keeping the last iterate alone raised the
-///    mean E over t in [-0.25, 1.25] 2 to 2.7 times (horse, elephant).
-/// 4. **The hierarchy's branch, where the continuation lags.** The wedge corrector is local:
+///    of two branches lies off both, so every blended sample gets `blend_corrections` more
+///    corrections, and these are smoothed over neighbouring samples (weights 1/4, 1/2, 1/4)
+///    before they are added. Beyond the first and last anchors, where there is no blend to
+///    correct, each continuation step gets `outward_corrections` corrections instead.
+/// 4. **The hierarchy's branch, where the continuation lags.** A local corrector (the wedge):
 ///    a motion that turns parts by tens of degrees per step (a tube wound into a helix of
 ///    three turns) it follows only slowly, and the continuation's energy stays far above the
 ///    minima, where the hierarchy, which registers whole patches, has no such lag. So the
 ///    hierarchy's frame (`Multiscale_interpolation::unrefined_frame()`) at the sample of
-///    largest energy, corrected by `hierarchy_iterations` wedge iterations (E checked after
-///    every iteration), is compared with that sample. When its energy is below
+///    largest energy, corrected `hierarchy_corrections` times, is compared with that sample. When its energy is below
 ///    `hierarchy_energy_ratio` times the sample's, every sample that is not an anchor gets
 ///    the hierarchy's frame, corrected alike, instead, but only if those frames have the
 ///    lower mean energy and step ratios (`step_ratios()` after rigid fits of each frame onto
@@ -193,7 +193,8 @@ struct Path_timings
 ///    mix.
 ///    On the poses of real animals (lion, horse, elephant) the hierarchy's frames pop and
 ///    the check keeps the continuation.
-/// 5. **Polish.** The wedge corrector leaves the energy above the minima where the blended
+/// 5. **Polish** (for policies that refine with Gauss-Newton solves, by default; see
+///    `default_polish_solves`). The wedge corrector leaves the energy above the minima where the blended
 ///    lengths and angles admit no embedding, and most of it sits at few residuals. One set
 ///    of movable vertices serves the whole path: those of the `polish_seed_fraction` of the
 ///    residuals that are largest at some sample (at most `polish_largest_seeds` of them),
@@ -228,18 +229,23 @@ class Interpolation_path
 public:
   /// Samples of a path when the named parameter `path_samples` is not given.
   static constexpr std::size_t default_samples = 41;
-  /// Wedge-refinement iterations correcting every continuation step between two anchors:
-  /// few, since the secant prediction is close and the blend is corrected again.
-  static constexpr int continuation_iterations = 2;
-  /// Wedge-refinement iterations of the second correction of every blended sample.
-  static constexpr int correction_iterations = 5;
-  /// Wedge-refinement iterations of every continuation step beyond the first and last
-  /// anchors, where no blend and no second correction follow.
-  static constexpr int outward_iterations = 8;
-  /// Wedge-refinement iterations correcting the hierarchy's frames (step 4).
-  static constexpr int hierarchy_iterations = 10;
+  /// The refinement policy of the interpolation, whose corrections the path makes.
+  typedef typename Interpolation::Refinement_policy Refinement_policy;
+
+  /// Corrections (`correct()` of the `Refinement` concept) of every continuation step
+  /// between two anchors: few, since the secant prediction is close and the blend is
+  /// corrected again.
+  static constexpr int continuation_corrections = 1;
+  /// Corrections of the second correction of every blended sample.
+  static constexpr int blend_corrections = 3;
+  /// Corrections of every continuation step beyond the first and last anchors, where no
+  /// blend and no second correction follow.
+  static constexpr int outward_corrections = 4;
+  /// Corrections of the hierarchy's frames (step 4).
+  static constexpr int hierarchy_corrections = 5;
   /// Levenberg-Marquardt solves of the polish per sample when the named parameter
-  /// `path_polish_solves` is not given.
+  /// `path_polish_solves` is not given and the policy refines with Gauss-Newton solves
+  /// (`Selectable_refinement::uses_gauss_newton()`); other policies get no polish.
   static constexpr int default_polish_solves = 5;
   /// Weight of the polish's proximal term towards the blended sample.
   static constexpr double polish_weight = 1e-4;
@@ -296,7 +302,8 @@ public:
                                          default_samples);
     internal::require_at_least("path_samples", static_cast<long long>(samples), 2);
     m_polish_solves = CGAL::parameters::choose_parameter(
-      CGAL::parameters::get_parameter(np, internal_np::path_polish_solves), default_polish_solves);
+      CGAL::parameters::get_parameter(np, internal_np::path_polish_solves),
+      internal::uses_gauss_newton(interpolation.refinement()) ? default_polish_solves : 0);
     internal::require_at_least("path_polish_solves", m_polish_solves, 0);
     internal::Stopwatch total;
     place_sample_parameters(samples);
@@ -314,6 +321,8 @@ public:
   const std::vector<std::vector<double> >& sample_weights() const { return m_weights; }
   /// Times of the precomputation.
   const Path_timings& timings() const { return m_timings; }
+  /// The Levenberg-Marquardt solves of the polish per sample (step 5; 0: no polish).
+  int polish_solves() const { return m_polish_solves; }
 
   /// The frame at path parameter `s`: the sample at a sample parameter, else the cubic
   /// Hermite blend of the samples around s (see the class's documentation).
@@ -369,23 +378,28 @@ public:
 
 private:
   typedef std::vector<Point_matrix> Branch;
-  typedef Wedge_local_global_refinement::Energy_checks Energy_checks;
 
   // What the precomputation works with and the path does not keep: the samples' blended
-  // targets and the wedge corrector with its factored matrix. Like the interpolation's
+  // targets and the continuation of the interpolation's refinement policy (mutable: its
+  // corrections may keep data from one sample to the next). Like the interpolation's
   // pipeline, it works on positions and lengths scaled by 2^-exponent (exactly), with
-  // `exponent` that of the poses' largest coordinate magnitude; the samples are scaled back.
+  // `exponent` = `Multiscale_interpolation::normalisation_exponent()`; the samples are
+  // scaled back.
   struct Work
   {
-    int exponent = 0;
+    explicit Work(const Interpolation& interpolation)
+      : exponent(interpolation.normalisation_exponent()),
+        continuation(interpolation.refinement(), interpolation.refinement_state())
+    {
+    }
+    int exponent;
     template <class Quantity>
     Quantity normalised(Quantity q) const
     {
       return internal::scaled_by_power_of_two(std::move(q), -exponent);
     }
     std::vector<Intrinsic_targets> targets;
-    Wedge_local_global_refinement wedge;
-    Wedge_local_global_refinement::State wedge_state;
+    mutable internal::Refinement_continuation<Refinement_policy> continuation;
   };
 
   // Evenly spaced parameters, the nearest inner one not yet moved moved onto every pose
@@ -434,11 +448,9 @@ private:
   void compute_samples()
   {
     const Interpolation& interp = *m_interpolation;
-    const Triangle_connectivity& c = interp.connectivity();
     const std::size_t n = m_parameters.size();
     m_weights.resize(n);
-    Work work;
-    work.exponent = internal::magnitude_exponent(interp.pose_points());
+    Work work(interp);
     work.targets.resize(n);
     for(std::size_t i = 0; i < n; ++i)
     {
@@ -447,7 +459,6 @@ private:
       work.targets[i] = interp.targets(m_weights[i]);
       work.targets[i].edge_lengths = work.normalised(std::move(work.targets[i].edge_lengths));
     }
-    work.wedge_state = work.wedge.prepare(c);
 
     // Anchors, kept as they are: the samples at poses, exact; a path through no pose gets
     // the independent frames of its ends.
@@ -475,20 +486,29 @@ private:
       m_timings.anchors_ms = clock.lap();
     }
 
-    // Continuations: outwards beyond the first and last anchors, both ways between anchors.
-    continue_branch(work, m_samples, anchors.front(), 0, outward_iterations, Energy_checks::every_iteration);
-    continue_branch(work, m_samples, anchors.back(), n - 1, outward_iterations, Energy_checks::every_iteration);
-    for(std::size_t a = 0; a + 1 < anchors.size(); ++a)
-      join(work, anchors[a], anchors[a + 1]);
-    m_timings.continuation_ms = clock.lap();
-    follow_the_hierarchy_where_it_is_better(work, pinned);
-    m_timings.hierarchy_ms = clock.lap();
-
-    work.wedge_state = Wedge_local_global_refinement::State(); // its factor is not needed any more
-    if(m_polish_solves > 0)
+    if(interp.refinement().is_enabled())
     {
-      polish(work, pinned);
-      m_timings.polish_ms = clock.lap();
+      // Continuations: outwards beyond the first and last anchors, both ways between anchors.
+      continue_branch(work, m_samples, anchors.front(), 0, outward_corrections);
+      continue_branch(work, m_samples, anchors.back(), n - 1, outward_corrections);
+      for(std::size_t a = 0; a + 1 < anchors.size(); ++a)
+        join(work, anchors[a], anchors[a + 1]);
+      m_timings.continuation_ms = clock.lap();
+      follow_the_hierarchy_where_it_is_better(work, pinned);
+      m_timings.hierarchy_ms = clock.lap();
+      if(m_polish_solves > 0)
+      {
+        polish(work, pinned);
+        m_timings.polish_ms = clock.lap();
+      }
+    }
+    else
+    {
+      // Without refinement, the hierarchy's frames, placed as the continued ones are.
+      for(std::size_t i = 0; i < n; ++i)
+        if(!pinned[i])
+          m_samples[i] = work.normalised(interp.unrefined_frame(m_weights[i]));
+      m_timings.hierarchy_ms = clock.lap();
     }
     place_coherently(anchors);
     for(std::size_t i = 0; i < n; ++i)
@@ -500,17 +520,18 @@ private:
     }
   }
 
-  // x corrected towards sample i's targets by `iterations` iterations of the wedge refinement.
-  void correct(const Work& work, std::size_t i, Point_matrix& x, int iterations, Energy_checks checks) const
+  // x corrected towards sample i's targets by `corrections` corrections of the policy.
+  void correct(const Work& work, std::size_t i, Point_matrix& x, int corrections) const
   {
-    work.wedge.refine(work.wedge_state, m_interpolation->connectivity(), work.targets[i], x, iterations, checks);
+    for(int k = 0; k < corrections; ++k)
+      work.continuation.correct(m_interpolation->connectivity(), work.targets[i], x);
   }
 
-  // The hierarchy's frame of sample i, corrected by `hierarchy_iterations` wedge iterations.
+  // The hierarchy's frame of sample i, corrected `hierarchy_corrections` times.
   Point_matrix corrected_hierarchy_frame(const Work& work, std::size_t i) const
   {
     Point_matrix x = work.normalised(m_interpolation->unrefined_frame(m_weights[i]));
-    correct(work, i, x, hierarchy_iterations, Energy_checks::every_iteration);
+    correct(work, i, x, hierarchy_corrections);
     return x;
   }
 
@@ -649,10 +670,9 @@ private:
   }
 
   // Sample i continued from the samples `previous` (next to i) and `before` (next to
-  // `previous`, or an invalid index) of `branch`, corrected by `iterations` wedge iterations
-  // checked as `checks` says.
+  // `previous`, or an invalid index) of `branch`, corrected `corrections` times.
   Point_matrix continued(const Work& work, const Branch& branch, std::size_t i, std::size_t previous,
-                         std::size_t before, int iterations, Energy_checks checks) const
+                         std::size_t before, int corrections) const
   {
     Point_matrix x = branch[previous];
     if(before < branch.size())
@@ -668,14 +688,13 @@ private:
       const Point_matrix h = work.normalised(m_interpolation->unrefined_frame(m_weights[i]));
       x += first_step_hierarchy_share * (best_rigid_motion(h, x).transformed(h) - x);
     }
-    correct(work, i, x, iterations, checks);
+    correct(work, i, x, corrections);
     return x;
   }
 
   // Continues `branch` from its sample `from` (given) to its sample `to`, one sample at a
   // time (see continued()).
-  void continue_branch(const Work& work, Branch& branch, std::size_t from, std::size_t to, int iterations,
-                       Energy_checks checks) const
+  void continue_branch(const Work& work, Branch& branch, std::size_t from, std::size_t to, int corrections) const
   {
     const bool up = to > from;
     for(std::size_t i = from; i != to;)
@@ -683,7 +702,7 @@ private:
       const std::size_t previous = i;
       i = up ? i + 1 : i - 1;
       const std::size_t before = previous == from ? branch.size() : up ? previous - 1 : previous + 1;
-      branch[i] = continued(work, branch, i, previous, before, iterations, checks);
+      branch[i] = continued(work, branch, i, previous, before, corrections);
     }
   }
 
@@ -696,8 +715,8 @@ private:
     Branch forward(n), backward(n);
     forward[a] = m_samples[a];
     backward[b] = m_samples[b];
-    continue_branch(work, forward, a, b, continuation_iterations, Energy_checks::last_iteration);
-    continue_branch(work, backward, b, a, continuation_iterations, Energy_checks::last_iteration);
+    continue_branch(work, forward, a, b, continuation_corrections);
+    continue_branch(work, backward, b, a, continuation_corrections);
     for(std::size_t i = a; i <= b; ++i)
     {
       const Point_matrix linear = work.normalised(m_interpolation->linear_blend(m_weights[i]));
@@ -714,7 +733,7 @@ private:
     {
       m_samples[i] = (1 - weight[i - a]) * forward[i] + weight[i - a] * backward[i];
       Point_matrix x = m_samples[i];
-      correct(work, i, x, correction_iterations, Energy_checks::last_iteration);
+      correct(work, i, x, blend_corrections);
       correction[i - a] = x - m_samples[i];
     }
     for(std::size_t i = a + 1; i < b; ++i)

@@ -262,6 +262,17 @@ public:
   const Patch_hierarchy& hierarchy() const { return m_pipeline.hierarchy(); }
   /// Times of the preprocessing stages.
   const Preprocessing_timings& preprocessing_timings() const { return m_pipeline.preprocessing_timings(); }
+  /// The refinement policy the frames are refined with.
+  const Refinement_policy& refinement() const { return m_pipeline.refinement(); }
+  /// The refinement policy's state, prepared for `connectivity()` by the preprocessing: with
+  /// `refinement()`, what paths and cursors continue frames with (`Refinement` concept),
+  /// and the start of one's own refinement of `unrefined_frame()`. Its positions and target
+  /// lengths are those of the poses scaled by `2^-normalisation_exponent()`.
+  const typename Refinement_policy::State& refinement_state() const { return m_pipeline.refinement_state(); }
+  /// The binary exponent e of the poses' largest coordinate magnitude: every stage works on
+  /// the poses multiplied by 2^-e (an exact scaling), so that results do not depend on the
+  /// poses' size.
+  int normalisation_exponent() const { return m_pipeline.exponent(); }
 
   /// The interpolated positions, one row per vertex in the order of `vertices(pose 1)`.
   /// \param weights one weight per pose, summing to 1; values outside [0, 1] extrapolate.

@@ -237,6 +237,20 @@ public:
 
   using internal::Counted_refinement<Gauss_newton_refinement>::refine;
 
+  /// Linear solves of `correct()`.
+  static constexpr int correction_solves = 1;
+
+  /// Corrects `x`, a prediction close to a minimum of E for `targets` (a frame of a
+  /// sequence moved towards the next one): `correction_solves` Levenberg-Marquardt solves
+  /// with the state's analysed solvers. E does not increase.
+  /// \throws Invalid_input as `refine()`.
+  void correct(const State& state, Continuation&, const Triangle_connectivity& c, const Intrinsic_targets& targets,
+               Point_matrix& x) const
+  {
+    refine(state, c, targets, x, correction_solves);
+  }
+
+
   /// Improves `x` in place towards the minimum of `intrinsic_energy(c, targets, x)` by at
   /// most `iterations` linear solves (`iterations()` when not given); the energy never
   /// increases (only improving steps are taken) and vertices in no face are not moved.

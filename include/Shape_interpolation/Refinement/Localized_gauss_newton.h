@@ -109,6 +109,15 @@ public:
   /// Records the sizes of `c`.
   State prepare(const Triangle_connectivity& c) const;
 
+  /// Corrects `x`, a prediction close to a minimum of E for `targets` (a frame of a
+  /// sequence moved towards the next one): one round. E does not increase.
+  /// \throws Invalid_input as `refine()`.
+  void correct(const State& state, Continuation&, const Triangle_connectivity& c, const Intrinsic_targets& targets,
+               Point_matrix& x) const
+  {
+    refine(state, c, targets, x, 1);
+  }
+
   using internal::Counted_refinement<Localized_gauss_newton_refinement>::refine;
 
   /// Improves `x` in place with at most `rounds` rounds (`iterations()` when not given); see

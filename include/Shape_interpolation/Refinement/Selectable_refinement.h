@@ -108,6 +108,11 @@ public:
     std::optional<Localized_gauss_newton_refinement::State> m_localized;
   };
 
+  /// What `correct()` keeps from one frame of a sequence to the next: nothing.
+  struct Continuation
+  {
+  };
+
   /// \param method the refinement to run.
   /// \param iterations its iteration count K; negative selects `default_iterations(method)`.
   /// \param whole_mesh_solve_seconds the longest predicted whole-mesh solve (seconds on one
@@ -155,6 +160,13 @@ public:
   /// solves on the whole mesh rather than in localized rounds.
   double whole_mesh_solve_seconds() const { return m_whole_mesh_solve_seconds; }
 
+  /// Whether the policy runs Gauss-Newton solves: `Refinement_method::Gauss_newton`, or a
+  /// combined method with a second stage (K > 0).
+  bool uses_gauss_newton() const
+  {
+    return is_enabled() && (m_method == Refinement_method::Gauss_newton || combined(m_method));
+  }
+
   /// Whether the policy refines at all: not for `Refinement_method::None` or K = 0.
   bool is_enabled() const { return m_method != Refinement_method::None && m_iterations > 0; }
 
@@ -169,6 +181,17 @@ public:
   /// Runs the chosen method on `x`: K iterations, then the second stage of a combined method.
   void refine(const State& s, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x) const;
+
+  /// The continuation of a sequence of frames refined with a state.
+  Continuation continuation(const State&) const { return Continuation(); }
+
+  /// Corrects `x`, a prediction close to a minimum of E for `targets` (a frame of a
+  /// sequence moved towards the next one, see the `Refinement` concept): nothing for
+  /// `Refinement_method::None` (or K = 0); `Gauss_newton_refinement::correct()` for
+  /// `Refinement_method::Gauss_newton`; `Wedge_local_global_refinement::correct()` for the
+  /// wedge and the combined methods. E does not increase.
+  void correct(const State& s, Continuation& continuation, const Triangle_connectivity& c,
+               const Intrinsic_targets& targets, Point_matrix& x) const;
 
 private:
   static bool combined(Refinement_method method)

@@ -129,6 +129,19 @@ public:
   void refine(const State& state, const Triangle_connectivity& c, const Intrinsic_targets& targets,
               Point_matrix& x, int iterations, Energy_checks checks = Energy_checks::every_iteration) const;
 
+  /// Iterations of `correct()`.
+  static constexpr int correction_iterations = 2;
+
+  /// Corrects `x`, a prediction close to a minimum of E for `targets` (a frame of a
+  /// sequence moved towards the next one): `correction_iterations` iterations, E checked
+  /// after the last one only (`Energy_checks::last_iteration`). E does not increase.
+  /// \throws Invalid_input as `refine()`.
+  void correct(const State& state, Continuation&, const Triangle_connectivity& c, const Intrinsic_targets& targets,
+               Point_matrix& x) const
+  {
+    refine(state, c, targets, x, correction_iterations, Energy_checks::last_iteration);
+  }
+
   /// The rest wedge of the interior edge from i to j with target lengths `lengths` =
   /// (|ij|, |ik1|, |jk1|, |ik2|, |jk2|) and target dihedral angle `angle` (radians, the
   /// convention of `signed_dihedral_angle()`): the rows are i, j, k1 and k2 in the local

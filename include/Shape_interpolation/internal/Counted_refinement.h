@@ -42,6 +42,18 @@ public:
     static_cast<const Derived&>(*this).refine(state, c, targets, x, m_iterations);
   }
 
+  /// What `correct()` keeps from one frame of a sequence to the next: nothing.
+  struct Continuation
+  {
+  };
+
+  /// The continuation of a sequence of frames refined with `state`.
+  template <class State>
+  Continuation continuation(const State&) const
+  {
+    return Continuation();
+  }
+
 protected:
   /// \throws Invalid_input if `iterations < 0` ("`what` must be at least 0").
   Counted_refinement(const char* what, int iterations) : m_iterations(iterations)

@@ -58,6 +58,9 @@ public:
   const std::vector<Point_matrix>& poses() const { return m_poses; }
   const Patch_hierarchy& hierarchy() const { return m_hierarchy; }
   const Preprocessing_timings& preprocessing_timings() const { return m_timings; }
+  const Refinement& refinement() const { return m_refinement.policy(); }
+  int exponent() const { return m_exponent; }
+  const typename Refinement::State& refinement_state() const { return m_refinement.state(); }
 
   /// The linear blend of the poses.
   Point_matrix linear_blend(const std::vector<double>& weights) const { return weighted_sum(m_poses, weights); }

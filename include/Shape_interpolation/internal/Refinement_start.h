@@ -68,6 +68,11 @@ public:
     m_refinement.refine(m_state, c, targets, x);
   }
 
+  /// The policy.
+  const Refinement& policy() const { return m_refinement; }
+  /// Its state, prepared by `prepare()`.
+  const typename Refinement::State& state() const { return m_state; }
+
 private:
   Refinement m_refinement;
   typename Refinement::State m_state;

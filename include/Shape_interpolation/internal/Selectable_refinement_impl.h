@@ -110,6 +110,24 @@ SHAPE_INTERPOLATION_INLINE void Selectable_refinement::refine(const State& s, co
     m_localized.refine(*s.m_localized, c, targets, x);
 }
 
+SHAPE_INTERPOLATION_INLINE void Selectable_refinement::correct(const State& s, Continuation&,
+                                                               const Triangle_connectivity& c,
+                                                               const Intrinsic_targets& targets, Point_matrix& x) const
+{
+  if(!is_enabled())
+    return;
+  if(m_method == Refinement_method::Gauss_newton)
+  {
+    Gauss_newton_refinement::Continuation none;
+    m_gauss_newton.correct(*s.m_gauss_newton, none, c, targets, x);
+  }
+  else if(s.m_wedge)
+  {
+    Wedge_local_global_refinement::Continuation none;
+    m_wedge.correct(*s.m_wedge, none, c, targets, x);
+  }
+}
+
 } // namespace Shape_interpolation
 
 #endif // SHAPE_INTERPOLATION_INTERNAL_SELECTABLE_REFINEMENT_IMPL_H
