@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <deque>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -107,25 +108,39 @@ public:
   }
 
   /// Moves the cursor to `weights` and returns the frame there (see the class description).
+  /// When it throws, the cursor is as it was before the call.
   /// \throws Invalid_input if the weights do not match the poses or do not sum to 1.
   /// \throws Numerical_failure if the frame cannot be made finite.
   const Point_matrix& move_to(const std::vector<double>& weights)
   {
     check_weights(weights, m_interpolation->number_of_poses());
     if(!has_frame() || distance(weights, m_weights) > m_jump_distance)
-      return jump(weights);
+    {
+      const Position before{m_weights, m_x, m_frame, m_steps, m_settled};
+      try
+      {
+        return jump(weights);
+      }
+      catch(...)
+      {
+        std::tie(m_weights, m_x, m_frame, m_steps, m_settled) =
+          std::tie(before.weights, before.x, before.frame, before.steps, before.settled);
+        throw;
+      }
+    }
     if(weights == m_weights)
       return m_frame;
-    m_settled = false;
     if(m_interpolation->refinement().is_enabled())
       return continue_to(weights);
     Point_matrix x = normalised(m_interpolation->unrefined_frame(weights));
     x = best_rigid_motion(x, m_x).transformed(x);
-    return commit(weights, std::move(x));
+    commit(weights, std::move(x));
+    m_settled = false;
+    return m_frame;
   }
 
   /// Refines the current frame in full with the interpolation's refinement policy (nothing
-  /// when it is settled already) and returns it.
+  /// when it is settled already) and returns it. When it throws, the cursor is as it was.
   /// \throws Invalid_input before the first `move_to()`.
   /// \throws Numerical_failure if the frame cannot be made finite.
   const Point_matrix& settle()
@@ -138,8 +153,9 @@ public:
     if(m_interpolation->refinement().is_enabled())
       m_interpolation->refinement().refine(m_interpolation->refinement_state(), m_interpolation->connectivity(),
                                            normalised_targets(m_weights), x);
+    commit(m_weights, std::move(x));
     m_settled = true;
-    return commit(m_weights, std::move(x));
+    return m_frame;
   }
 
 private:
@@ -148,6 +164,15 @@ private:
   {
     Eigen::VectorXd weights;
     Point_matrix frame;
+  };
+
+  // What a move changes, kept to undo a jump that throws.
+  struct Position
+  {
+    std::vector<double> weights;
+    Point_matrix x, frame;
+    std::deque<Step> steps;
+    bool settled;
   };
 
   static double distance(const std::vector<double>& a, const std::vector<double>& b)
@@ -204,21 +229,25 @@ private:
     Point_matrix x = normalised(m_interpolation->unrefined_frame(first));
     x = m_x + 0.5 * (best_rigid_motion(x, m_x).transformed(x) - m_x);
     m_continuation.correct(m_interpolation->connectivity(), normalised_targets(first), x);
-    remember_step(first, x);
+    Step step = step_to(first, x);
     commit(first, std::move(x));
+    remember(std::move(step));
     for(int m = 2; m <= moves; ++m)
       continue_to(along(m));
     m_settled = false;
     return m_frame;
   }
 
-  // A move by continuation (see move_to()).
+  // A move by continuation (see move_to()); the cursor is unchanged when it throws.
   const Point_matrix& continue_to(const std::vector<double>& weights)
   {
     Point_matrix x = m_x + predicted_change(weights);
     m_continuation.correct(m_interpolation->connectivity(), normalised_targets(weights), x);
-    remember_step(weights, x);
-    return commit(weights, std::move(x));
+    Step step = step_to(weights, x);
+    commit(weights, std::move(x));
+    remember(std::move(step));
+    m_settled = false;
+    return m_frame;
   }
 
   // The change of the frame predicted for the move to `weights`: the combination of the
@@ -257,13 +286,20 @@ private:
     return change;
   }
 
-  void remember_step(const std::vector<double>& weights, const Point_matrix& x)
+  // The step from the current frame to `x` at `weights`.
+  Step step_to(const std::vector<double>& weights, const Point_matrix& x) const
   {
     Step step{Eigen::VectorXd(static_cast<Eigen::Index>(weights.size())), x - m_x};
     for(std::size_t i = 0; i < weights.size(); ++i)
       step.weights[static_cast<Eigen::Index>(i)] = weights[i] - m_weights[i];
+    return step;
+  }
+
+  // Remembers the newest step, and at most k - 1 for k poses.
+  void remember(Step step)
+  {
     m_steps.push_front(std::move(step));
-    if(m_steps.size() + 1 > weights.size())
+    if(m_steps.size() + 1 > m_weights.size())
       m_steps.pop_back();
   }
 

@@ -163,8 +163,8 @@ struct Path_timings
 /// 2. **Continuation.** From every anchor towards its neighbour anchor (and outwards beyond
 ///    the first and last anchors), each sample starts from the secant prediction of the two
 ///    samples before it and is corrected `continuation_corrections` times: a local descent
-///    that stays in the basin of its start. The first step, which has no secant, starts from the
-///    anchor moved `first_step_hierarchy_share` of the way towards the hierarchy's frame
+///    that stays in the basin of its start. The first step, which has no secant, starts
+///    from the anchor moved `first_step_hierarchy_share` of the way towards the hierarchy's frame
 ///    (`Multiscale_interpolation::unrefined_frame()`, rigidly fitted onto the anchor): from
 ///    the anchor alone, the continuation lags behind the motion for several steps, which
 ///    shows as an ease-in of its speed.
@@ -184,18 +184,19 @@ struct Path_timings
 ///    three turns) it follows only slowly, and the continuation's energy stays far above the
 ///    minima, where the hierarchy, which registers whole patches, has no such lag. So the
 ///    hierarchy's frame (`Multiscale_interpolation::unrefined_frame()`) at the sample of
-///    largest energy, corrected `hierarchy_corrections` times, is compared with that sample. When its energy is below
-///    `hierarchy_energy_ratio` times the sample's, every sample that is not an anchor gets
-///    the hierarchy's frame, corrected alike, instead, but only if those frames have the
+///    largest energy, corrected `hierarchy_corrections` times, is compared with that
+///    sample. When its energy is below `hierarchy_energy_ratio` times the sample's, every
+///    sample that is not an anchor gets the hierarchy's frame, corrected alike, instead,
+///    but only if those frames have the
 ///    lower mean energy and step ratios (`step_ratios()` after rigid fits of each frame onto
 ///    the one before) no larger than the continuation's, or within `smooth_rms_step_ratio`
 ///    and `smooth_largest_step_ratio`: one branch or the other for the whole path, never a
 ///    mix.
 ///    On the poses of real animals (lion, horse, elephant) the hierarchy's frames pop and
 ///    the check keeps the continuation.
-/// 5. **Polish** (for policies that refine with Gauss-Newton solves, by default; see
-///    `default_polish_solves`). The wedge corrector leaves the energy above the minima where the blended
-///    lengths and angles admit no embedding, and most of it sits at few residuals. One set
+/// 5. **Polish** (by default for policies that refine with Gauss-Newton solves, see
+///    `default_polish_solves`). The wedge corrector leaves the energy above the minima where
+///    the blended lengths and angles admit no embedding, and most of it sits at few residuals. One set
 ///    of movable vertices serves the whole path: those of the `polish_seed_fraction` of the
 ///    residuals that are largest at some sample (at most `polish_largest_seeds` of them),
 ///    with `polish_rings` rings of neighbours.
@@ -237,15 +238,16 @@ public:
   /// corrected again.
   static constexpr int continuation_corrections = 1;
   /// Corrections of the second correction of every blended sample.
-  static constexpr int blend_corrections = 3;
+  static constexpr int blend_corrections = 2;
   /// Corrections of every continuation step beyond the first and last anchors, where no
   /// blend and no second correction follow.
   static constexpr int outward_corrections = 4;
   /// Corrections of the hierarchy's frames (step 4).
   static constexpr int hierarchy_corrections = 5;
   /// Levenberg-Marquardt solves of the polish per sample when the named parameter
-  /// `path_polish_solves` is not given and the policy refines with Gauss-Newton solves
-  /// (`Selectable_refinement::uses_gauss_newton()`); other policies get no polish.
+  /// `path_polish_solves` is not given and the policy refines with Gauss-Newton solves (an
+  /// enabled `Gauss_newton_refinement` or `Localized_gauss_newton_refinement`, or a
+  /// `Selectable_refinement` whose `uses_gauss_newton()`); other policies get no polish.
   static constexpr int default_polish_solves = 5;
   /// Weight of the polish's proximal term towards the blended sample.
   static constexpr double polish_weight = 1e-4;
