@@ -451,7 +451,7 @@ PYBIND11_MODULE(shape_interpolation, m)
       py::arg("weights"),
       "The frame at `weights` (one per pose, summing to 1), continued from the cursor's last frame: cheap\n"
       "while the weights change a little; the first move, and one that changes a weight by more than\n"
-      "jump_distance, is the independent frame (Interpolation.interpolate()). An (n, 3) float64 array.")
+      "jump_distance, is continued from the nearest pose instead. An (n, 3) float64 array.")
     .def(
       "settle", [](Python_cursor& self) { return self.frame_of([](Cursor& c) { return c.settle(); }); },
       "The current frame refined in full by the interpolation's refinement (what to call when a slider\n"

@@ -79,6 +79,8 @@ public:
   static constexpr double default_jump_distance = 0.25;
 
   /// A cursor on `interpolation`, with no frame yet: the first `move_to()` is a jump.
+  /// \param interpolation the interpolation the cursor moves in (not copied: it must outlive
+  ///        the cursor).
   /// \param jump_distance the largest change of any weight that `move_to()` continues.
   /// \throws Invalid_input if `jump_distance` is not positive or is NaN.
   explicit Interpolation_cursor(const Interpolation& interpolation, double jump_distance = default_jump_distance)

@@ -250,7 +250,6 @@ public:
     refine(state, c, targets, x, correction_solves);
   }
 
-
   /// Improves `x` in place towards the minimum of `intrinsic_energy(c, targets, x)` by at
   /// most `iterations` linear solves (`iterations()` when not given); the energy never
   /// increases (only improving steps are taken) and vertices in no face are not moved.
