@@ -87,7 +87,7 @@ struct Path_options
 {
   int frames = 41;
   double t0 = 0, t1 = 1;
-  std::size_t samples = SI::Interpolation_path<Interpolation>::default_samples;
+  std::size_t samples = SI::Path_settings::default_samples;
   std::optional<int> polish; // the library's default for the refinement when not given
   bool independent = true;
   SI::Refinement_method refinement = SI::Selectable_refinement::default_method;
@@ -96,11 +96,11 @@ struct Path_options
 
 SI::Interpolation_path<Interpolation> make_path(const Interpolation& interpolation, const Path_options& o)
 {
-  const SI::Weight_path segment = SI::Weight_path::two_poses(o.t0, o.t1);
-  if(o.polish)
-    return SI::Interpolation_path<Interpolation>(
-      interpolation, segment, SI::parameters::path_samples(o.samples).path_polish_solves(*o.polish));
-  return SI::Interpolation_path<Interpolation>(interpolation, segment, SI::parameters::path_samples(o.samples));
+  SI::Path_settings settings;
+  settings.samples = o.samples;
+  settings.polish_solves = o.polish;
+  return SI::Interpolation_path<Interpolation>(interpolation, SI::Weight_path::two_poses(o.t0, o.t1),
+                                               SI::parameters::path_settings(settings));
 }
 
 void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings& hierarchy, const Path_options& o)

@@ -27,8 +27,10 @@
 //                                          median time and mean E of independent default
 //                                          frames (interpolate()) at the stops' weights
 //   e_mean_moves_at_stops                  E of the first cursor's moved frames at the stops
-//   jump_ms                                median time of move_to() from a stop to the
-//                                          point half the trajectory away
+//   jump_ms, e_jump_over_independent       median time of move_to() from a stop to the
+//                                          point half the trajectory away (a third cursor),
+//                                          and the mean over the stops of the jumped frame's
+//                                          E over the independent frame's there
 //   dg_frame_ms                            median frame time of the deformation-gradient peer
 // --subdivide L Loop-subdivides every set L times first (default 0); --patches and
 // --leaf-faces set the hierarchy as in fidelity_benchmark (default: the library's).
@@ -91,7 +93,7 @@ double mean(const std::vector<double>& v)
 
 struct Stops
 {
-  std::vector<double> settle_ms, settled_energy, independent_ms, independent_energy, moved_energy, jump_ms;
+  std::vector<double> settle_ms, settled_energy, independent_ms, independent_energy, moved_energy, jump_ms, jump_energy;
 };
 
 // The second cursor: moved along the trajectory, resting at every stop; the independent
@@ -121,8 +123,11 @@ Stops measure_stops(const Interpolation& interpolation, int moves, double outsid
     Cursor jumping(interpolation);
     jumping.move_to(w);
     clock.lap();
-    jumping.move_to(trajectory_weights(k, m + moves / 2, moves, outside));
+    const std::vector<double> far = trajectory_weights(k, m + moves / 2, moves, outside);
+    const SI::Point_matrix jumped = jumping.move_to(far);
     out.jump_ms.push_back(clock.lap());
+    out.jump_energy.push_back(energy(interpolation, far, jumped) /
+                              energy(interpolation, far, interpolation.interpolate(far)));
   }
   return out;
 }
@@ -160,11 +165,12 @@ void run(const benchmark::Named_pair& set, const benchmark::Hierarchy_settings& 
               "\"move_ms\": %.3f, \"move_ms_p95\": %.3f, \"settle_ms\": %.1f, \"jump_ms\": %.1f, "
               "\"independent_frame_ms\": %.1f, \"dg_frame_ms\": %.3f, \"e_mean_moves\": %.4e, "
               "\"e_mean_moves_at_stops\": %.4e, \"e_mean_settled\": %.4e, \"e_mean_independent\": %.4e, "
+              "\"e_jump_over_independent\": %.3f, "
               "\"rms_step_ratio\": %.4f, \"max_step_ratio\": %.4f}\n",
               set.name.c_str(), k, interpolation.number_of_vertices(), moves, outside, benchmark::median(move_ms),
               percentile(move_ms, 0.95), benchmark::median(at.settle_ms), benchmark::median(at.jump_ms),
               benchmark::median(at.independent_ms), benchmark::median(dg_ms), mean(moved_energy),
-              mean(at.moved_energy), mean(at.settled_energy), mean(at.independent_energy), coherence.rms,
+              mean(at.moved_energy), mean(at.settled_energy), mean(at.independent_energy), mean(at.jump_energy), coherence.rms,
               coherence.largest);
   std::fflush(stdout);
 }

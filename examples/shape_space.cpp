@@ -12,12 +12,17 @@
 // points (I, J) inside the polygon and DIR/weights.csv (grid point, position, weights), and
 // the frames of a coherent path (Interpolation_path) along the straight segment from the
 // corner of pose 1 to the corner of pose k/2 + 1, as DIR/segment_0.obj .. segment_10.obj.
+// Then it drags a live cursor (Interpolation_cursor) once around the circle of radius 1/2
+// about the polygon's centre in 120 moves, as a slider would, writes every 20th moved frame
+// as DIR/cursor_0.obj .. cursor_5.obj, settles the last one (the slider rests) and writes it
+// as DIR/cursor_settled.obj.
 
 #include "Command_line.h"
 
 #include <Shape_interpolation/Control_polygon.h>
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/IO/Read_pose.h>
+#include <Shape_interpolation/Interpolation_cursor.h>
 #include <Shape_interpolation/Interpolation_path.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 
@@ -25,6 +30,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -63,6 +69,44 @@ std::vector<Kernel::Point_2> regular_polygon(std::size_t k)
     corners.emplace_back(std::cos(a), std::sin(a));
   }
   return corners;
+}
+
+void write_frame(const std::filesystem::path& file, Mesh& mesh, const SI::Point_matrix& x)
+{
+  for(Mesh::Vertex_index v : vertices(mesh))
+    mesh.point(v) = Kernel::Point_3(x(v.idx(), 0), x(v.idx(), 1), x(v.idx(), 2));
+  if(!CGAL::IO::write_polygon_mesh(file.string(), mesh, CGAL::parameters::stream_precision(10)))
+    throw std::runtime_error("cannot write " + file.string());
+}
+
+// The live cursor dragged once around the circle of radius 1/2 about the polygon's centre;
+// prints the median time of a move and the time of settle().
+void drag_cursor(const SI::Multiscale_interpolation<Mesh>& interpolation, const Control_polygon& polygon,
+                 const std::filesystem::path& dir, Mesh& mesh)
+{
+  const int moves = 120;
+  std::vector<double> move_seconds;
+  //! [cursor]
+  SI::Interpolation_cursor<SI::Multiscale_interpolation<Mesh> > cursor(interpolation);
+  for(int m = 0; m <= moves; ++m)
+  {
+    const double a = 2 * M_PI * m / moves;
+    const std::vector<double> w = polygon.weights(Kernel::Point_2(0.5 * std::cos(a), 0.5 * std::sin(a)));
+    const auto start = std::chrono::steady_clock::now();
+    const SI::Point_matrix& frame = cursor.move_to(w); // the first move jumps; then continued
+    move_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if(m % 20 == 0 && m < moves)
+      write_frame(dir / ("cursor_" + std::to_string(m / 20) + ".obj"), mesh, frame);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const SI::Point_matrix& settled = cursor.settle(); // the slider rests
+  //! [cursor]
+  const double settle_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_frame(dir / "cursor_settled.obj", mesh, settled);
+  std::nth_element(move_seconds.begin() + 1, move_seconds.begin() + 1 + moves / 2, move_seconds.end());
+  std::cout << "a cursor dragged around the polygon in " << moves << " moves: " << move_seconds[1 + moves / 2] * 1000
+            << " ms per move (median; the first move, a jump, " << move_seconds[0] << " s), settle() "
+            << settle_seconds << " s; frames in " << dir.string() << "/cursor_*.obj" << std::endl;
 }
 
 int run(int grid, const std::filesystem::path& dir, std::vector<Mesh> poses)
@@ -113,19 +157,14 @@ int run(int grid, const std::filesystem::path& dir, std::vector<Mesh> poses)
   const std::vector<SI::Point_matrix> path_frames = segment.frames(11);
   //! [segment]
   for(std::size_t f = 0; f < path_frames.size(); ++f)
-  {
-    for(Mesh::Vertex_index v : vertices(frame))
-      frame.point(v) = Kernel::Point_3(path_frames[f](v.idx(), 0), path_frames[f](v.idx(), 1), path_frames[f](v.idx(), 2));
-    const std::filesystem::path file = dir / ("segment_" + std::to_string(f) + ".obj");
-    if(!CGAL::IO::write_polygon_mesh(file.string(), frame, CGAL::parameters::stream_precision(10)))
-      throw std::runtime_error("cannot write " + file.string());
-  }
+    write_frame(dir / ("segment_" + std::to_string(f) + ".obj"), frame, path_frames[f]);
   std::cout << "shape space of " << poses.size() << " poses (" << num_vertices(poses.front()) << " vertices): "
             << written << " frames of a " << grid << " x " << grid << " grid inside the polygon written to "
             << dir.string() << "; preprocessing " << preprocessing << " s, " << frames / written
             << " s per frame; a coherent path from pose 1 to pose " << corners.size() / 2 + 1 << " in "
             << segment.timings().total_ms / 1000 << " s, its 11 frames in " << dir.string() << "/segment_*.obj"
             << std::endl;
+  drag_cursor(interpolation, polygon, dir, frame);
   return 0;
 }
 

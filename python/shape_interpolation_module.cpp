@@ -425,12 +425,11 @@ PYBIND11_MODULE(shape_interpolation, m)
         Python_path out;
         out.owner = self;
         py::gil_scoped_release release;
-        const SI::Weight_path along = make_weight_path(self->interpolation(), weights);
-        if(polish_solves)
-          out.path = std::make_unique<Path>(self->interpolation(), along,
-                                            SI::parameters::path_samples(samples).path_polish_solves(*polish_solves));
-        else
-          out.path = std::make_unique<Path>(self->interpolation(), along, SI::parameters::path_samples(samples));
+        SI::Path_settings settings;
+        settings.samples = samples;
+        settings.polish_solves = polish_solves;
+        out.path = std::make_unique<Path>(self->interpolation(), make_weight_path(self->interpolation(), weights),
+                                          SI::parameters::path_settings(settings));
         return out;
       },
       py::arg("weights") = py::none(), py::arg("samples") = Path::default_samples,
@@ -451,7 +450,8 @@ PYBIND11_MODULE(shape_interpolation, m)
       py::arg("weights"),
       "The frame at `weights` (one per pose, summing to 1), continued from the cursor's last frame: cheap\n"
       "while the weights change a little; the first move, and one that changes a weight by more than\n"
-      "jump_distance, is continued from the nearest pose instead. An (n, 3) float64 array.")
+      "jump_distance, is continued from the nearest pose instead and refined in full (as settle()).\n"
+      "An (n, 3) float64 array.")
     .def(
       "settle", [](Python_cursor& self) { return self.frame_of([](Cursor& c) { return c.settle(); }); },
       "The current frame refined in full by the interpolation's refinement (what to call when a slider\n"

@@ -71,6 +71,10 @@ for j in 3 2 1; do
   done
 done
 "$build/render_filmstrip" --columns 3 --view 60,15 --width 260 --height 260 -o "$out/shape_space_lion.png" "${grid[@]}"
+echo "lion-poses shape space: the live cursor around the pentagon"
+"$build/render_filmstrip" --columns 7 --view 60,15 --width 200 --height 200 \
+  --labels "0 deg (jump),60 deg,120 deg,180 deg,240 deg,300 deg,360 deg (settled)" \
+  -o "$out/cursor_lion.png" "$work"/space/cursor_{0,1,2,3,4,5}.obj "$work/space/cursor_settled.obj"
 
 echo "lion-poses 01 -> 05, head scaled by 1 + t"
 "$build/examples/constrained_scaling" --centre 0,0.8,0.55 --radius 0.2 -o "$work/scaled" \

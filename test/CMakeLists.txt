@@ -225,7 +225,8 @@ if(TARGET custom_registration)
 endif()
 if(TARGET shape_space)
   add_test(NAME example_shape_space COMMAND shape_space --grid 4 -o ${CMAKE_CURRENT_BINARY_DIR}/shape_space_output)
-  set_tests_properties(example_shape_space PROPERTIES PASS_REGULAR_EXPRESSION "shape space of 4 poses")
+  set_tests_properties(example_shape_space PROPERTIES PASS_REGULAR_EXPRESSION
+                      "shape space of 4 poses.*a cursor dragged around the polygon in 120 moves")
 endif()
 if(TARGET constrained_scaling)
   add_test(NAME example_constrained_scaling

@@ -665,6 +665,62 @@ BOOST_AUTO_TEST_CASE(random_access)
   BOOST_CHECK_THROW(SI::Weight_path::two_poses(1, 0), SI::Invalid_input);
 }
 
+// The settings object: its defaults are the path's, its fields change the path, the named
+// parameters path_samples and path_polish_solves replace its fields, and every field outside
+// its range is refused.
+BOOST_AUTO_TEST_CASE(settings)
+{
+  const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 30, 1);
+  const Path_interpolation interpolation(poses);
+  const SI::Weight_path two = SI::Weight_path::two_poses();
+  const Path plain(interpolation, two, SI::parameters::path_samples(9));
+  SI::Path_settings settings;
+  settings.samples = 9;
+  const Path same(interpolation, two, SI::parameters::path_settings(settings));
+  BOOST_TEST(same.polish_solves() == SI::Path_settings::default_polish_solves);
+  BOOST_TEST(*same.settings().polish_solves == SI::Path_settings::default_polish_solves);
+  for(std::size_t i = 0; i < plain.samples().size(); ++i)
+    BOOST_TEST(test_helpers::max_distance(same.samples()[i], plain.samples()[i]) == 0);
+
+  settings.samples = 41;
+  const Path replaced(interpolation, two, SI::parameters::path_settings(settings).path_samples(9).path_polish_solves(0));
+  BOOST_TEST(replaced.samples().size() == 9u);
+  BOOST_TEST(replaced.polish_solves() == 0);
+  settings.samples = 9;
+  settings.polish_solves = 0;
+  settings.blend_corrections = 0;
+  const Path changed(interpolation, two, SI::parameters::path_settings(settings));
+  double difference = 0;
+  for(std::size_t i = 0; i < changed.samples().size(); ++i)
+    difference = (std::max)(difference, test_helpers::max_distance(changed.samples()[i], plain.samples()[i]));
+  BOOST_TEST(difference > 0);
+
+  auto refused = [&](void (*spoil)(SI::Path_settings&)) {
+    SI::Path_settings bad;
+    spoil(bad);
+    BOOST_CHECK_THROW(bad.check(), SI::Invalid_input);
+    BOOST_CHECK_THROW(Path(interpolation, two, SI::parameters::path_settings(bad)), SI::Invalid_input);
+  };
+  refused([](SI::Path_settings& s) { s.samples = 1; });
+  refused([](SI::Path_settings& s) { s.polish_solves = -1; });
+  refused([](SI::Path_settings& s) { s.continuation_corrections = -1; });
+  refused([](SI::Path_settings& s) { s.blend_corrections = -1; });
+  refused([](SI::Path_settings& s) { s.outward_corrections = -1; });
+  refused([](SI::Path_settings& s) { s.hierarchy_corrections = -1; });
+  refused([](SI::Path_settings& s) { s.polish_weight = std::nan(""); });
+  refused([](SI::Path_settings& s) { s.polish_seed_fraction = 0; });
+  refused([](SI::Path_settings& s) { s.polish_seed_fraction = 1.5; });
+  refused([](SI::Path_settings& s) { s.polish_largest_seeds = 0; });
+  refused([](SI::Path_settings& s) { s.polish_rings = -1; });
+  refused([](SI::Path_settings& s) { s.transition_rate = 0; });
+  refused([](SI::Path_settings& s) { s.transition_rate = std::numeric_limits<double>::infinity(); });
+  refused([](SI::Path_settings& s) { s.hierarchy_energy_ratio = -1; });
+  refused([](SI::Path_settings& s) { s.smooth_rms_step_ratio = 0.5; });
+  refused([](SI::Path_settings& s) { s.smooth_largest_step_ratio = std::nan(""); });
+  refused([](SI::Path_settings& s) { s.first_step_hierarchy_share = 1.5; });
+  SI::Path_settings().check();
+}
+
 BOOST_AUTO_TEST_CASE(extrapolated_segment)
 {
   const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 40, 1);
@@ -875,7 +931,7 @@ BOOST_AUTO_TEST_CASE(moves_jumps_and_settles)
   BOOST_CHECK_THROW(cursor.settle(), SI::Invalid_input);
   const double linear_start = energy_at(interpolation, around(0), interpolation.linear_blend(around(0)));
   BOOST_TEST(energy_at(interpolation, around(0), cursor.move_to(around(0))) < linear_start);
-  BOOST_TEST(!cursor.is_settled());
+  BOOST_TEST(cursor.is_settled()); // a jump settles
   std::vector<SI::Point_matrix> frames{cursor.frame()};
   double e_moves = 0, e_linear = 0;
   for(int m = 1; m <= 40; ++m)
@@ -901,11 +957,42 @@ BOOST_AUTO_TEST_CASE(moves_jumps_and_settles)
   BOOST_TEST(cursor.is_settled());
 
   // A jump, half the circle away, is the frame the continuation from the nearest pose
-  // reaches: that of a new cursor; a pose's weights give the pose.
+  // reaches, settled: that of a new cursor, with the energy of an independent frame (within
+  // the spread of the minima); a pose's weights give the pose.
   Cursor fresh(interpolation);
-  BOOST_TEST(test_helpers::max_distance(cursor.move_to(around(20)), fresh.move_to(around(20))) == 0);
+  const SI::Point_matrix jumped = cursor.move_to(around(20));
+  BOOST_TEST(cursor.is_settled());
+  BOOST_TEST(test_helpers::max_distance(jumped, fresh.move_to(around(20))) == 0);
+  BOOST_TEST(energy_at(interpolation, around(20), jumped) <=
+             1.5 * energy_at(interpolation, around(20), interpolation.interpolate(around(20))));
   BOOST_TEST(test_helpers::max_distance(cursor.move_to({0, 1, 0}), interpolation.pose_points()[1]) == 0);
   BOOST_TEST(cursor.is_settled());
+}
+
+// After a rest the moves release the settled frame's correction gradually: every vertex
+// moves at most the largest vertex step of a cursor that never rested plus the larger of
+// release_rate times that step and 1 / release_moves of the correction (no jump back at the
+// next move), and after release_moves moves the frames are that cursor's.
+BOOST_AUTO_TEST_CASE(moves_after_a_rest_do_not_jump_back)
+{
+  const Path_interpolation interpolation(three_tubes());
+  Cursor resting(interpolation), dragged(interpolation);
+  const int rest = 2 * Cursor::release_moves; // after the release of the first move's (a jump's)
+  for(int m = 0; m <= rest; ++m)
+    BOOST_TEST(test_helpers::max_distance(resting.move_to(around(m)), dragged.move_to(around(m))) == 0);
+  SI::Point_matrix last_resting = resting.settle(), last_dragged = dragged.frame();
+  const double correction = test_helpers::max_distance(last_resting, last_dragged);
+  BOOST_TEST(correction > 0);
+  for(int m = rest + 1; m <= rest + Cursor::release_moves; ++m)
+  {
+    const SI::Point_matrix r = resting.move_to(around(m)), d = dragged.move_to(around(m));
+    const double step = test_helpers::max_distance(d, last_dragged);
+    BOOST_TEST(test_helpers::max_distance(r, last_resting) <=
+               (step + (std::max)(Cursor::release_rate * step, correction / Cursor::release_moves)) * (1 + 1e-9));
+    last_resting = r;
+    last_dragged = d;
+  }
+  BOOST_TEST(test_helpers::max_distance(resting.frame(), dragged.frame()) == 0);
 }
 
 BOOST_AUTO_TEST_CASE(bad_input)
@@ -961,15 +1048,16 @@ BOOST_AUTO_TEST_CASE(users_policies_receive_the_calls)
   const int refinements = *continuing.refinements;
   SI::Interpolation_cursor<Interpolation_with<Continuing_refinement> > b(own);
   BOOST_TEST(*continuing.continuations == 1);
-  b.move_to(around(0)); // a jump: corrections along the way from pose 1 (weight 2/3 there)
+  b.move_to(around(0)); // a jump: corrections along the way from pose 1 (weight 2/3 there), settled
   const int along_the_jump = *continuing.corrections;
   BOOST_TEST(along_the_jump == 14); // ceil((1 - 2/3) / jump_step)
+  BOOST_TEST(*continuing.refinements == refinements + 1);
   b.move_to(around(1));
   b.move_to(around(2));
   BOOST_TEST(*continuing.corrections == along_the_jump + 2);
-  BOOST_TEST(*continuing.refinements == refinements);
-  b.settle();
   BOOST_TEST(*continuing.refinements == refinements + 1);
+  b.settle();
+  BOOST_TEST(*continuing.refinements == refinements + 2);
   BOOST_TEST(*continuing.corrections == along_the_jump + 2);
 }
 

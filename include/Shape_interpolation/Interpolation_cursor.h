@@ -22,7 +22,6 @@
 #include <cstddef>
 #include <deque>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -38,22 +37,31 @@ namespace Shape_interpolation {
 ///   `jump_distance()` in every weight) predicts the frame from the last ones (the
 ///   least-squares combination of the last frames' differences that best reproduces the
 ///   change of the weights: a secant step) and corrects the prediction with the
-///   interpolation's refinement policy (`correct()` of the `Refinement` concept; the
-///   default policy makes one Newton step with a factorization kept from an earlier move).
+///   interpolation's refinement policy (`correct()` of the `Refinement` concept; for the
+///   default policy two wedge iterations).
 ///   A policy that is not enabled (`Refinement_method::None`) gets the hierarchy's frame
 ///   (`Multiscale_interpolation::unrefined_frame()`) instead, rigidly fitted onto the last
 ///   frame.
 /// - **A jump** (the first `move_to()`, and one farther than `jump_distance()`) follows no
-///   branch from the last frame: it is the frame a path from the nearest pose (the one of
-///   largest weight) reaches, continued along the straight segment from that pose to the
-///   weights in moves of at most `jump_step` in every weight (the first move predicted
-///   half-way towards the hierarchy's frame, `Multiscale_interpolation::unrefined_frame()`,
-///   as a path's first step from a pose is), so that the moves after it continue on that
-///   branch. A policy that is not enabled, or has no `correct()`, jumps to the independent
-///   frame `Multiscale_interpolation::interpolate()` instead.
+///   branch from the last frame: it continues from the nearest pose (the one of largest
+///   weight) along the straight segment from that pose to the weights, in moves of at most
+///   `jump_step` in every weight (the first move predicted half-way towards the hierarchy's
+///   frame, `Multiscale_interpolation::unrefined_frame()`, as a path's first step from a
+///   pose is), and refines the frame it reaches in full with the interpolation's refinement
+///   policy, as `settle()` does: the refined frame of the branch that a path from that pose
+///   reaches (`is_settled()`). A policy that is not
+///   enabled, or has no `correct()`, jumps to the independent frame
+///   `Multiscale_interpolation::interpolate()` instead.
 /// - **`settle()`** runs the refinement policy in full from the current frame (what an
 ///   application calls when the slider rests): the frame then has the quality of a refined
-///   frame, on the cursor's branch.
+///   frame, on the cursor's branch. The moves keep continuing from the frames of their own
+///   corrections (whose fixed points lie above the refined minima: a move from a refined
+///   frame would relax towards them at once, a pop), and release the settled frame's
+///   correction (the settled frame minus the moves' frame there) gradually: each move
+///   releases `release_rate` times its own step (root mean square and largest vertex
+///   displacement, the smaller share) of it, and at least 1 / `release_moves` of it, so
+///   that the frames after a rest do not jump back at once and the release ends within
+///   `release_moves` moves.
 ///
 /// Weights outside [0, 1] extrapolate, as for `Multiscale_interpolation::interpolate()`.
 /// Frames are in the poses' units and vertex order; their placement follows the frames
@@ -75,6 +83,12 @@ public:
   static constexpr double independent_step_share = 0.5;
   /// The largest change of any weight per move of a jump's continuation from a pose.
   static constexpr double jump_step = 0.025;
+  /// The largest displacement per move added by releasing a settled frame's correction, as a
+  /// fraction of the move's own step, unless `release_moves` needs more (see the class
+  /// description).
+  static constexpr double release_rate = 0.1;
+  /// The most moves over which a settled frame's correction is released.
+  static constexpr int release_moves = 20;
   /// `jump_distance()` when the constructor is not given one.
   static constexpr double default_jump_distance = 0.25;
 
@@ -94,19 +108,18 @@ public:
   /// The largest change of any weight that `move_to()` continues from the last frame.
   double jump_distance() const { return m_jump_distance; }
   /// Whether the cursor has a frame (after its first `move_to()`).
-  bool has_frame() const { return !m_weights.empty(); }
+  bool has_frame() const { return !m_at.weights.empty(); }
   /// The weights of the current frame (empty before the first `move_to()`).
-  const std::vector<double>& weights() const { return m_weights; }
-  /// Whether the current frame was made by `settle()`, or is an independent frame (a jump
-  /// without continuation), since the last move.
-  bool is_settled() const { return m_settled; }
+  const std::vector<double>& weights() const { return m_at.weights; }
+  /// Whether the current frame was made by `settle()` or a jump since the last move.
+  bool is_settled() const { return m_at.settled; }
 
   /// The current frame. \throws Invalid_input before the first `move_to()`.
   const Point_matrix& frame() const
   {
     if(!has_frame())
       throw Invalid_input("the cursor has no frame yet: call move_to() first");
-    return m_frame;
+    return m_at.frame;
   }
 
   /// Moves the cursor to `weights` and returns the frame there (see the class description).
@@ -116,29 +129,25 @@ public:
   const Point_matrix& move_to(const std::vector<double>& weights)
   {
     check_weights(weights, m_interpolation->number_of_poses());
-    if(!has_frame() || distance(weights, m_weights) > m_jump_distance)
+    if(!has_frame() || distance(weights, m_at.weights) > m_jump_distance)
     {
-      const Position before{m_weights, m_x, m_frame, m_steps, m_settled};
+      const Position before = m_at;
       try
       {
         return jump(weights);
       }
       catch(...)
       {
-        std::tie(m_weights, m_x, m_frame, m_steps, m_settled) =
-          std::tie(before.weights, before.x, before.frame, before.steps, before.settled);
+        m_at = before;
         throw;
       }
     }
-    if(weights == m_weights)
-      return m_frame;
+    if(weights == m_at.weights)
+      return m_at.frame;
     if(m_interpolation->refinement().is_enabled())
-      return continue_to(weights);
+      return continue_with(weights, m_at.x + predicted_change(weights));
     Point_matrix x = normalised(m_interpolation->unrefined_frame(weights));
-    x = best_rigid_motion(x, m_x).transformed(x);
-    commit(weights, std::move(x));
-    m_settled = false;
-    return m_frame;
+    return advance(weights, best_rigid_motion(x, m_at.x).transformed(x));
   }
 
   /// Refines the current frame in full with the interpolation's refinement policy (nothing
@@ -149,15 +158,18 @@ public:
   {
     if(!has_frame())
       throw Invalid_input("the cursor has no frame to settle: call move_to() first");
-    if(m_settled)
-      return m_frame;
-    Point_matrix x = m_x;
+    if(m_at.settled)
+      return m_at.frame;
+    Point_matrix x = m_at.release > 0 ? Point_matrix(m_at.x + m_at.release * m_at.correction) : m_at.x;
     if(m_interpolation->refinement().is_enabled())
       m_interpolation->refinement().refine(m_interpolation->refinement_state(), m_interpolation->connectivity(),
-                                           normalised_targets(m_weights), x);
-    commit(m_weights, std::move(x));
-    m_settled = true;
-    return m_frame;
+                                           normalised_targets(m_at.weights), x);
+    Point_matrix frame = scaled(x);
+    m_at.correction = x - m_at.x;
+    m_at.release = 1;
+    m_at.frame = std::move(frame);
+    m_at.settled = true;
+    return m_at.frame;
   }
 
 private:
@@ -168,13 +180,18 @@ private:
     Point_matrix frame;
   };
 
-  // What a move changes, kept to undo a jump that throws.
+  // What a move changes (kept to undo a jump that throws). The frame is x plus
+  // `release` times the settled correction (all scaled by 2^-normalisation_exponent()
+  // but `frame`, which is in the poses' units).
   struct Position
   {
     std::vector<double> weights;
-    Point_matrix x, frame;
-    std::deque<Step> steps;
-    bool settled;
+    Point_matrix x;           // the frame of the moves' corrections
+    Point_matrix correction;  // the last settled frame minus x there
+    double release = 0;       // the share of `correction` in the frame
+    Point_matrix frame;
+    std::deque<Step> steps;   // newest first
+    bool settled = false;
   };
 
   static double distance(const std::vector<double>& a, const std::vector<double>& b)
@@ -201,23 +218,26 @@ private:
   // A jump: the independent frame for a policy that is not enabled or has no correct();
   // else the continuation from the nearest pose (largest weight) along the straight
   // segment to `weights`, in moves of at most `jump_step` in every weight, the first one
-  // predicted half-way towards the hierarchy's frame (as a path's first step from a pose).
+  // predicted half-way towards the hierarchy's frame (as a path's first step from a pose),
+  // settled.
   const Point_matrix& jump(const std::vector<double>& weights)
   {
-    m_steps.clear();
+    m_at = Position();
     if(!m_interpolation->refinement().is_enabled() || !internal::has_continuation<Refinement_policy>::value)
     {
-      m_settled = true;
-      return commit(weights, normalised(m_interpolation->interpolate(weights)));
+      advance(weights, normalised(m_interpolation->interpolate(weights)));
+      m_at.settled = true;
+      return m_at.frame;
     }
     const std::size_t pose =
       static_cast<std::size_t>(std::max_element(weights.begin(), weights.end()) - weights.begin());
     std::vector<double> from(weights.size(), 0.);
     from[pose] = 1;
+    advance(from, normalised(m_interpolation->pose_points()[pose]));
     if(weights == from) // the pose itself
     {
-      m_settled = true;
-      return commit(weights, normalised(m_interpolation->pose_points()[pose]));
+      m_at.settled = true;
+      return m_at.frame;
     }
     const int moves = (std::max)(1, static_cast<int>(std::ceil(distance(weights, from) / jump_step)));
     auto along = [&](int m) {
@@ -226,30 +246,48 @@ private:
         w[i] = m == moves ? weights[i] : from[i] + (weights[i] - from[i]) * m / moves;
       return w;
     };
-    commit(from, normalised(m_interpolation->pose_points()[pose]));
     const std::vector<double> first = along(1);
     Point_matrix x = normalised(m_interpolation->unrefined_frame(first));
-    x = m_x + 0.5 * (best_rigid_motion(x, m_x).transformed(x) - m_x);
-    m_continuation.correct(m_interpolation->connectivity(), normalised_targets(first), x);
-    Step step = step_to(first, x);
-    commit(first, std::move(x));
-    remember(std::move(step));
+    continue_with(first, m_at.x + 0.5 * (best_rigid_motion(x, m_at.x).transformed(x) - m_at.x));
     for(int m = 2; m <= moves; ++m)
-      continue_to(along(m));
-    m_settled = false;
-    return m_frame;
+    {
+      const std::vector<double> w = along(m);
+      continue_with(w, m_at.x + predicted_change(w));
+    }
+    return settle();
   }
 
-  // A move by continuation (see move_to()); the cursor is unchanged when it throws.
-  const Point_matrix& continue_to(const std::vector<double>& weights)
+  // A move by continuation from the prediction `x` of the frame at `weights` (see move_to()).
+  const Point_matrix& continue_with(const std::vector<double>& weights, Point_matrix x)
   {
-    Point_matrix x = m_x + predicted_change(weights);
     m_continuation.correct(m_interpolation->connectivity(), normalised_targets(weights), x);
     Step step = step_to(weights, x);
-    commit(weights, std::move(x));
+    advance(weights, std::move(x));
     remember(std::move(step));
-    m_settled = false;
-    return m_frame;
+    return m_at.frame;
+  }
+
+  // Makes `x` the moves' frame at `weights`, releasing the settled correction by as much as
+  // `release_rate` allows; the cursor is unchanged when it throws.
+  const Point_matrix& advance(const std::vector<double>& weights, Point_matrix x)
+  {
+    double release = 0;
+    if(m_at.release > 0 && largest_norm(m_at.correction) > 0)
+    {
+      const Point_matrix step = x - m_at.x;
+      const double share = (std::min)(rms_norm(step) / rms_norm(m_at.correction),
+                                      largest_norm(step) / largest_norm(m_at.correction));
+      release = (std::max)(0., m_at.release - (std::max)(release_rate * share, 1. / release_moves));
+    }
+    Point_matrix frame = scaled(release > 0 ? Point_matrix(x + release * m_at.correction) : x);
+    m_at.weights = weights;
+    m_at.x = std::move(x);
+    m_at.release = release;
+    if(release == 0)
+      m_at.correction.resize(0, 3);
+    m_at.frame = std::move(frame);
+    m_at.settled = false;
+    return m_at.frame;
   }
 
   // The change of the frame predicted for the move to `weights`: the combination of the
@@ -260,16 +298,16 @@ private:
   // differences of their frame changes.
   Point_matrix predicted_change(const std::vector<double>& weights) const
   {
-    Point_matrix change = Point_matrix::Zero(m_x.rows(), 3);
+    Point_matrix change = Point_matrix::Zero(m_at.x.rows(), 3);
     const Eigen::Index k = static_cast<Eigen::Index>(weights.size());
     Eigen::VectorXd move(k);
     for(Eigen::Index i = 0; i < k; ++i)
-      move[i] = weights[static_cast<std::size_t>(i)] - m_weights[static_cast<std::size_t>(i)];
+      move[i] = weights[static_cast<std::size_t>(i)] - m_at.weights[static_cast<std::size_t>(i)];
     std::vector<std::size_t> kept;
     Eigen::MatrixXd orthonormal(k, 0);
-    for(std::size_t s = 0; s < m_steps.size(); ++s)
+    for(std::size_t s = 0; s < m_at.steps.size(); ++s)
     {
-      const Eigen::VectorXd& w = m_steps[s].weights;
+      const Eigen::VectorXd& w = m_at.steps[s].weights;
       const Eigen::VectorXd rest = w - orthonormal * (orthonormal.transpose() * w);
       if(!(rest.norm() >= independent_step_share * w.norm()))
         continue;
@@ -281,49 +319,46 @@ private:
       return change;
     Eigen::MatrixXd basis(k, static_cast<Eigen::Index>(kept.size()));
     for(std::size_t j = 0; j < kept.size(); ++j)
-      basis.col(static_cast<Eigen::Index>(j)) = m_steps[kept[j]].weights;
+      basis.col(static_cast<Eigen::Index>(j)) = m_at.steps[kept[j]].weights;
     const Eigen::VectorXd coefficients = basis.colPivHouseholderQr().solve(move);
     for(std::size_t j = 0; j < kept.size(); ++j)
-      change += coefficients[static_cast<Eigen::Index>(j)] * m_steps[kept[j]].frame;
+      change += coefficients[static_cast<Eigen::Index>(j)] * m_at.steps[kept[j]].frame;
     return change;
   }
 
-  // The step from the current frame to `x` at `weights`.
+  // The step from the moves' current frame to `x` at `weights`.
   Step step_to(const std::vector<double>& weights, const Point_matrix& x) const
   {
-    Step step{Eigen::VectorXd(static_cast<Eigen::Index>(weights.size())), x - m_x};
+    Step step{Eigen::VectorXd(static_cast<Eigen::Index>(weights.size())), x - m_at.x};
     for(std::size_t i = 0; i < weights.size(); ++i)
-      step.weights[static_cast<Eigen::Index>(i)] = weights[i] - m_weights[i];
+      step.weights[static_cast<Eigen::Index>(i)] = weights[i] - m_at.weights[i];
     return step;
   }
 
   // Remembers the newest step, and at most k - 1 for k poses.
   void remember(Step step)
   {
-    m_steps.push_front(std::move(step));
-    if(m_steps.size() + 1 > m_weights.size())
-      m_steps.pop_back();
+    m_at.steps.push_front(std::move(step));
+    if(m_at.steps.size() + 1 > m_at.weights.size())
+      m_at.steps.pop_back();
   }
 
-  const Point_matrix& commit(const std::vector<double>& weights, Point_matrix x)
+  // `x` in the poses' units. \throws Numerical_failure if a coordinate is not finite.
+  Point_matrix scaled(const Point_matrix& x) const
   {
     Point_matrix frame = internal::scaled_by_power_of_two(x, m_interpolation->normalisation_exponent());
     if(!frame.allFinite())
       throw Numerical_failure("cursor: the frame has a non-finite coordinate");
-    m_weights = weights;
-    m_x = std::move(x);
-    m_frame = std::move(frame);
-    return m_frame;
+    return frame;
   }
+
+  static double rms_norm(const Point_matrix& d) { return std::sqrt(d.rowwise().squaredNorm().mean()); }
+  static double largest_norm(const Point_matrix& d) { return d.rowwise().norm().maxCoeff(); }
 
   const Interpolation* m_interpolation;
   double m_jump_distance;
   internal::Refinement_continuation<Refinement_policy> m_continuation;
-  std::vector<double> m_weights;
-  Point_matrix m_x;     // the frame scaled by 2^-normalisation_exponent()
-  Point_matrix m_frame; // in the poses' units
-  std::deque<Step> m_steps; // newest first
-  bool m_settled = false;
+  Position m_at;
 };
 
 } // namespace Shape_interpolation

@@ -30,6 +30,8 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -140,6 +142,107 @@ struct Path_timings
 };
 
 /// \ingroup PkgShapeInterpolationRef
+/// The settings of the precomputation of an `Interpolation_path` (the steps they belong to
+/// are those of its description), given as the named parameter `path_settings`. The
+/// defaults are the library's; `check()` says whether a set of settings is valid.
+struct Path_settings
+{
+  /// `samples` by default.
+  static constexpr std::size_t default_samples = 41;
+  /// `polish_solves` by default for a policy that refines with Gauss-Newton solves.
+  static constexpr int default_polish_solves = 5;
+
+  /// Evenly spaced samples over the path (step 1); at least 2. The named parameter
+  /// `path_samples`, when given, replaces it.
+  std::size_t samples = default_samples;
+  /// Levenberg-Marquardt solves of the polish per sample (step 5; 0: no polish), at least 0.
+  /// Unset: `default_polish_solves` when the policy refines with Gauss-Newton solves (an
+  /// enabled `Gauss_newton_refinement` or `Localized_gauss_newton_refinement`, or a
+  /// `Selectable_refinement` whose `uses_gauss_newton()`), else 0. The named parameter
+  /// `path_polish_solves`, when given, replaces it.
+  std::optional<int> polish_solves;
+  /// Corrections (`correct()` of the `Refinement` concept) of every continuation step
+  /// between two anchors (step 2): few, since the secant prediction is close and the blend
+  /// is corrected again. At least 0.
+  int continuation_corrections = 1;
+  /// Corrections of the second correction of every blended sample (step 3). At least 0.
+  int blend_corrections = 2;
+  /// Corrections of every continuation step beyond the first and last anchors, where no
+  /// blend and no second correction follow (step 3). At least 0.
+  int outward_corrections = 4;
+  /// Corrections of the hierarchy's frames (step 4). At least 0.
+  int hierarchy_corrections = 5;
+  /// Weight of the polish's proximal term towards the blended sample (step 5); finite, at
+  /// least 0.
+  double polish_weight = 1e-4;
+  /// Share of the residuals, largest over the whole path first, whose vertices the polish
+  /// moves with `polish_rings` rings of neighbours (step 5); in (0, 1].
+  double polish_seed_fraction = 0.01;
+  /// The most residuals the polish seeds from (step 5; on large meshes the cost of its
+  /// factorizations grows faster than the number of movable vertices, while its gain stays
+  /// where few residuals are large); at least 1.
+  std::size_t polish_largest_seeds = 1000;
+  /// Rings of face neighbours added to the polish's seed vertices (step 5); at least 0.
+  int polish_rings = 3;
+  /// The largest displacement per step added by a switch between two continuations, as a
+  /// fraction of the continuations' own step (step 3); positive and finite.
+  double transition_rate = 0.2;
+  /// The hierarchy's corrected frame at the sample of largest energy must have less than
+  /// this share of that sample's energy for the hierarchy's frames to be tried (step 4);
+  /// finite, at least 0.
+  double hierarchy_energy_ratio = 0.5;
+  /// The hierarchy's frames replace a continuation of higher mean energy when their step
+  /// ratios (`step_ratios()`) are no larger than the continuation's, or when they are at
+  /// most `smooth_rms_step_ratio` and `smooth_largest_step_ratio` (step 4); finite, at
+  /// least 1.
+  double smooth_rms_step_ratio = 1.5;
+  /// See `smooth_rms_step_ratio`.
+  double smooth_largest_step_ratio = 2.0;
+  /// Share of the way from an anchor towards the hierarchy's frame that predicts the first
+  /// continuation step from that anchor (step 2); in [0, 1].
+  double first_step_hierarchy_share = 0.5;
+
+  /// \throws Invalid_input naming the first setting outside its range.
+  void check() const
+  {
+    internal::require_at_least("path samples", static_cast<long long>(samples), 2);
+    if(polish_solves)
+      internal::require_at_least("path polish solves", *polish_solves, 0);
+    internal::require_at_least("path continuation corrections", continuation_corrections, 0);
+    internal::require_at_least("path blend corrections", blend_corrections, 0);
+    internal::require_at_least("path outward corrections", outward_corrections, 0);
+    internal::require_at_least("path hierarchy corrections", hierarchy_corrections, 0);
+    internal::require_finite_non_negative("path polish weight", polish_weight);
+    require(polish_seed_fraction > 0 && polish_seed_fraction <= 1, "path polish seed fraction", "in (0, 1]",
+            polish_seed_fraction);
+    internal::require_at_least("path polish largest seeds", static_cast<long long>(polish_largest_seeds), 1);
+    internal::require_at_least("path polish rings", polish_rings, 0);
+    require(transition_rate > 0 && std::isfinite(transition_rate), "path transition rate", "positive and finite",
+            transition_rate);
+    internal::require_finite_non_negative("path hierarchy energy ratio", hierarchy_energy_ratio);
+    require(smooth_rms_step_ratio >= 1 && std::isfinite(smooth_rms_step_ratio), "path smooth rms step ratio",
+            "finite and at least 1", smooth_rms_step_ratio);
+    require(smooth_largest_step_ratio >= 1 && std::isfinite(smooth_largest_step_ratio),
+            "path smooth largest step ratio", "finite and at least 1", smooth_largest_step_ratio);
+    require(first_step_hierarchy_share >= 0 && first_step_hierarchy_share <= 1, "path first step hierarchy share",
+            "in [0, 1]", first_step_hierarchy_share);
+  }
+
+private:
+  // Throws "`what` must be `range`, got `value`" unless `valid`.
+  static void require(bool valid, const char* what, const char* range, double value)
+  {
+    if(!valid)
+    {
+      std::ostringstream message;
+      message.precision(17);
+      message << what << " must be " << range << ", got " << value;
+      throw Invalid_input(message.str());
+    }
+  }
+};
+
+/// \ingroup PkgShapeInterpolationRef
 /// A coherent animation path: the frames of a `Multiscale_interpolation` along a
 /// `Weight_path`, precomputed at samples that lie on one branch of the minima of the
 /// intrinsic energy, so that neighbouring frames never jump between local minima, and then
@@ -156,15 +259,15 @@ struct Path_timings
 /// (`Multiscale_interpolation::unrefined_frame()`), placed as in step 6; steps 2-5 are left
 /// out.
 ///
-/// 1. **Samples.** `path_samples` parameters evenly spaced over the path (default
-///    `default_samples`), with a sample moved onto every parameter at which the path passes
+/// 1. **Samples.** `Path_settings::samples` parameters evenly spaced over the path (default
+///    `Path_settings::default_samples`), with a sample moved onto every parameter at which the path passes
 ///    through a pose. Those samples are the poses themselves (anchors, exact). A path
 ///    through no pose gets the independent frames at its two ends as anchors.
 /// 2. **Continuation.** From every anchor towards its neighbour anchor (and outwards beyond
 ///    the first and last anchors), each sample starts from the secant prediction of the two
-///    samples before it and is corrected `continuation_corrections` times: a local descent
+///    samples before it and is corrected `Path_settings::continuation_corrections` times: a local descent
 ///    that stays in the basin of its start. The first step, which has no secant, starts
-///    from the anchor moved `first_step_hierarchy_share` of the way towards the hierarchy's frame
+///    from the anchor moved `Path_settings::first_step_hierarchy_share` of the way towards the hierarchy's frame
 ///    (`Multiscale_interpolation::unrefined_frame()`, rigidly fitted onto the anchor): from
 ///    the anchor alone, the continuation lags behind the motion for several steps, which
 ///    shows as an ease-in of its speed.
@@ -173,35 +276,35 @@ struct Path_timings
 ///    result is a blend (1 - b_i) F_i + b_i G_i of the two (rigidly placed) continuations
 ///    whose weight b goes from 0 at the first anchor to 1 at the second, towards the branch
 ///    of lower energy at every sample, but never faster than keeps the added displacement
-///    per step within `transition_rate` times the natural step: the switch between branches
+///    per step within `Path_settings::transition_rate` times the natural step: the switch between branches
 ///    is spread over as many samples as it needs instead of happening in one step. A blend
-///    of two branches lies off both, so every blended sample gets `blend_corrections` more
+///    of two branches lies off both, so every blended sample gets `Path_settings::blend_corrections` more
 ///    corrections, and these are smoothed over neighbouring samples (weights 1/4, 1/2, 1/4)
 ///    before they are added. Beyond the first and last anchors, where there is no blend to
-///    correct, each continuation step gets `outward_corrections` corrections instead.
+///    correct, each continuation step gets `Path_settings::outward_corrections` corrections instead.
 /// 4. **The hierarchy's branch, where the continuation lags.** A local corrector (the wedge):
 ///    a motion that turns parts by tens of degrees per step (a tube wound into a helix of
 ///    three turns) it follows only slowly, and the continuation's energy stays far above the
 ///    minima, where the hierarchy, which registers whole patches, has no such lag. So the
 ///    hierarchy's frame (`Multiscale_interpolation::unrefined_frame()`) at the sample of
-///    largest energy, corrected `hierarchy_corrections` times, is compared with that
-///    sample. When its energy is below `hierarchy_energy_ratio` times the sample's, every
+///    largest energy, corrected `Path_settings::hierarchy_corrections` times, is compared with that
+///    sample. When its energy is below `Path_settings::hierarchy_energy_ratio` times the sample's, every
 ///    sample that is not an anchor gets the hierarchy's frame, corrected alike, instead,
 ///    but only if those frames have the
 ///    lower mean energy and step ratios (`step_ratios()` after rigid fits of each frame onto
-///    the one before) no larger than the continuation's, or within `smooth_rms_step_ratio`
-///    and `smooth_largest_step_ratio`: one branch or the other for the whole path, never a
+///    the one before) no larger than the continuation's, or within `Path_settings::smooth_rms_step_ratio`
+///    and `Path_settings::smooth_largest_step_ratio`: one branch or the other for the whole path, never a
 ///    mix.
 ///    On the poses of real animals (lion, horse, elephant) the hierarchy's frames pop and
 ///    the check keeps the continuation.
 /// 5. **Polish** (by default for policies that refine with Gauss-Newton solves, see
-///    `default_polish_solves`). The wedge corrector leaves the energy above the minima where
+///    `Path_settings::polish_solves`). The wedge corrector leaves the energy above the minima where
 ///    the blended lengths and angles admit no embedding, and most of it sits at few residuals. One set
-///    of movable vertices serves the whole path: those of the `polish_seed_fraction` of the
-///    residuals that are largest at some sample (at most `polish_largest_seeds` of them),
-///    with `polish_rings` rings of neighbours.
-///    Every sample gets `path_polish_solves` Levenberg-Marquardt solves of
-///    `Gauss_newton_refinement` on them, with a `Proximal_term` of weight `polish_weight`
+///    of movable vertices serves the whole path: those of the `Path_settings::polish_seed_fraction` of the
+///    residuals that are largest at some sample (at most `Path_settings::polish_largest_seeds` of them),
+///    with `Path_settings::polish_rings` rings of neighbours.
+///    Every sample gets `Path_settings::polish_solves` Levenberg-Marquardt solves of
+///    `Gauss_newton_refinement` on them, with a `Proximal_term` of weight `Path_settings::polish_weight`
 ///    towards the blended sample. Since every sample accepts or rejects its steps on its own,
 ///    the corrections are then smoothed over neighbouring samples (weights 1/4, 1/2, 1/4),
 ///    so that a step taken by one sample only does not show as a jump.
@@ -228,87 +331,44 @@ template <class Interpolation>
 class Interpolation_path
 {
 public:
-  /// Samples of a path when the named parameter `path_samples` is not given.
-  static constexpr std::size_t default_samples = 41;
+  /// Samples of a path when neither `Path_settings::samples` nor the named parameter
+  /// `path_samples` say otherwise (`Path_settings::default_samples`).
+  static constexpr std::size_t default_samples = Path_settings::default_samples;
   /// The refinement policy of the interpolation, whose corrections the path makes.
   typedef typename Interpolation::Refinement_policy Refinement_policy;
-
-  /// Corrections (`correct()` of the `Refinement` concept) of every continuation step
-  /// between two anchors: few, since the secant prediction is close and the blend is
-  /// corrected again.
-  static constexpr int continuation_corrections = 1;
-  /// Corrections of the second correction of every blended sample.
-  static constexpr int blend_corrections = 2;
-  /// Corrections of every continuation step beyond the first and last anchors, where no
-  /// blend and no second correction follow.
-  static constexpr int outward_corrections = 4;
-  /// Corrections of the hierarchy's frames (step 4).
-  static constexpr int hierarchy_corrections = 5;
-  /// Levenberg-Marquardt solves of the polish per sample when the named parameter
-  /// `path_polish_solves` is not given and the policy refines with Gauss-Newton solves (an
-  /// enabled `Gauss_newton_refinement` or `Localized_gauss_newton_refinement`, or a
-  /// `Selectable_refinement` whose `uses_gauss_newton()`); other policies get no polish.
-  static constexpr int default_polish_solves = 5;
-  /// Weight of the polish's proximal term towards the blended sample.
-  static constexpr double polish_weight = 1e-4;
-  /// Share of the residuals, largest over the whole path first, whose vertices the polish
-  /// moves (with `polish_rings` rings of neighbours).
-  static constexpr double polish_seed_fraction = 0.01;
-  /// The most residuals the polish seeds from: on large meshes the cost of its factorizations
-  /// grows faster than the number of movable vertices, while its gain stays where few
-  /// residuals are large (the measured trade-off is on the benchmarks page).
-  static constexpr std::size_t polish_largest_seeds = 1000;
-  /// Rings of face neighbours added to the polish's seed vertices.
-  static constexpr int polish_rings = 3;
-  /// The largest displacement per step added by a switch between two continuations, as a
-  /// fraction of the continuations' own step.
-  static constexpr double transition_rate = 0.2;
-  /// The hierarchy's corrected frame at the sample of largest energy must have less than
-  /// this share of that sample's energy for the hierarchy's frames to be tried.
-  static constexpr double hierarchy_energy_ratio = 0.5;
-  /// The hierarchy's frames replace a continuation of higher mean energy when their step
-  /// ratios (`step_ratios()`) are no larger than the continuation's, or when they are at most
-  /// `smooth_rms_step_ratio` and `smooth_largest_step_ratio`: such a path does not pop.
-  static constexpr double smooth_rms_step_ratio = 1.5;
-  /// See `smooth_rms_step_ratio`.
-  static constexpr double smooth_largest_step_ratio = 2.0;
-  /// Share of the way from an anchor towards the hierarchy's frame that predicts the first
-  /// continuation step from that anchor.
-  static constexpr double first_step_hierarchy_share = 0.5;
 
   /// Precomputes the frames of `interpolation` along `path`.
   ///
   /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{path_settings}
+  ///     \cgalParamDescription{the settings of the precomputation}
+  ///     \cgalParamType{`Path_settings`}
+  ///     \cgalParamDefault{`Path_settings()`}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{path_samples}
-  ///     \cgalParamDescription{number of evenly spaced samples over the path}
+  ///     \cgalParamDescription{number of evenly spaced samples over the path (replaces
+  ///       `Path_settings::samples`)}
   ///     \cgalParamType{`std::size_t`, at least 2}
-  ///     \cgalParamDefault{`default_samples`}
+  ///     \cgalParamDefault{`Path_settings::samples`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{path_polish_solves}
-  ///     \cgalParamDescription{Levenberg-Marquardt solves polishing every sample (0: no polish)}
+  ///     \cgalParamDescription{Levenberg-Marquardt solves polishing every sample, 0: no polish
+  ///       (replaces `Path_settings::polish_solves`)}
   ///     \cgalParamType{`int`, at least 0}
-  ///     \cgalParamDefault{`default_polish_solves`}
+  ///     \cgalParamDefault{`Path_settings::polish_solves`}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///
   /// \throws Invalid_input if the path's weights do not match the poses (one per pose,
-  ///         summing to 1) at a sample, or `path_samples` is less than 2.
+  ///         summing to 1) at a sample, or a setting is outside its range (`Path_settings::check()`).
   /// \throws Numerical_failure if a sample cannot be made finite.
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   Interpolation_path(const Interpolation& interpolation, const Weight_path& path,
                      const NamedParameters& np = CGAL::parameters::default_values())
-    : m_interpolation(&interpolation), m_path(path)
+    : m_interpolation(&interpolation), m_path(path), m_settings(settings_of(interpolation, np))
   {
-    const std::size_t samples =
-      CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::path_samples),
-                                         default_samples);
-    internal::require_at_least("path_samples", static_cast<long long>(samples), 2);
-    m_polish_solves = CGAL::parameters::choose_parameter(
-      CGAL::parameters::get_parameter(np, internal_np::path_polish_solves),
-      internal::uses_gauss_newton(interpolation.refinement()) ? default_polish_solves : 0);
-    internal::require_at_least("path_polish_solves", m_polish_solves, 0);
     internal::Stopwatch total;
-    place_sample_parameters(samples);
+    place_sample_parameters(m_settings.samples);
     compute_samples();
     m_timings.total_ms = total.lap();
   }
@@ -323,8 +383,10 @@ public:
   const std::vector<std::vector<double> >& sample_weights() const { return m_weights; }
   /// Times of the precomputation.
   const Path_timings& timings() const { return m_timings; }
+  /// The settings of the precomputation, `Path_settings::polish_solves` set.
+  const Path_settings& settings() const { return m_settings; }
   /// The Levenberg-Marquardt solves of the polish per sample (step 5; 0: no polish).
-  int polish_solves() const { return m_polish_solves; }
+  int polish_solves() const { return *m_settings.polish_solves; }
 
   /// The frame at path parameter `s`: the sample at a sample parameter, else the cubic
   /// Hermite blend of the samples around s (see the class's documentation).
@@ -380,6 +442,24 @@ public:
 
 private:
   typedef std::vector<Point_matrix> Branch;
+
+  // The settings of `np` (path_settings, path_samples and path_polish_solves, in that
+  // order), the polish's solves set, checked.
+  template <class NamedParameters>
+  static Path_settings settings_of(const Interpolation& interpolation, const NamedParameters& np)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    Path_settings settings = choose_parameter(get_parameter(np, internal_np::path_settings), Path_settings());
+    settings.samples = choose_parameter(get_parameter(np, internal_np::path_samples), settings.samples);
+    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::path_polish_solves_t>::value)
+      settings.polish_solves = get_parameter(np, internal_np::path_polish_solves);
+    if(!settings.polish_solves)
+      settings.polish_solves =
+        internal::uses_gauss_newton(interpolation.refinement()) ? Path_settings::default_polish_solves : 0;
+    settings.check();
+    return settings;
+  }
 
   // What the precomputation works with and the path does not keep: the samples' blended
   // targets and the continuation of the interpolation's refinement policy (mutable: its
@@ -491,14 +571,14 @@ private:
     if(interp.refinement().is_enabled())
     {
       // Continuations: outwards beyond the first and last anchors, both ways between anchors.
-      continue_branch(work, m_samples, anchors.front(), 0, outward_corrections);
-      continue_branch(work, m_samples, anchors.back(), n - 1, outward_corrections);
+      continue_branch(work, m_samples, anchors.front(), 0, m_settings.outward_corrections);
+      continue_branch(work, m_samples, anchors.back(), n - 1, m_settings.outward_corrections);
       for(std::size_t a = 0; a + 1 < anchors.size(); ++a)
         join(work, anchors[a], anchors[a + 1]);
       m_timings.continuation_ms = clock.lap();
       follow_the_hierarchy_where_it_is_better(work, pinned);
       m_timings.hierarchy_ms = clock.lap();
-      if(m_polish_solves > 0)
+      if(polish_solves() > 0)
       {
         polish(work, pinned);
         m_timings.polish_ms = clock.lap();
@@ -533,7 +613,7 @@ private:
   Point_matrix corrected_hierarchy_frame(const Work& work, std::size_t i) const
   {
     Point_matrix x = work.normalised(m_interpolation->unrefined_frame(m_weights[i]));
-    correct(work, i, x, hierarchy_corrections);
+    correct(work, i, x, m_settings.hierarchy_corrections);
     return x;
   }
 
@@ -565,7 +645,7 @@ private:
     Branch hierarchy(m_samples);
     hierarchy[worst] = corrected_hierarchy_frame(work, worst);
     double e_hierarchy = intrinsic_energy(c, work.targets[worst], hierarchy[worst]);
-    if(!(e_hierarchy < hierarchy_energy_ratio * energy[worst]))
+    if(!(e_hierarchy < m_settings.hierarchy_energy_ratio * energy[worst]))
       return;
     double e_continuation = energy[worst];
     for(std::size_t i = 0; i < n; ++i)
@@ -577,7 +657,8 @@ private:
       }
     const Step_ratios ours = step_ratios(chained(m_samples)), theirs = step_ratios(chained(hierarchy));
     const bool smooth = (theirs.rms <= ours.rms && theirs.largest <= ours.largest) ||
-                        (theirs.rms <= smooth_rms_step_ratio && theirs.largest <= smooth_largest_step_ratio);
+                        (theirs.rms <= m_settings.smooth_rms_step_ratio &&
+                         theirs.largest <= m_settings.smooth_largest_step_ratio);
     if(e_hierarchy < e_continuation && smooth)
       m_samples.swap(hierarchy);
   }
@@ -599,9 +680,10 @@ private:
       }
     if(largest.size() == 0)
       return;
-    const Gauss_newton_refinement gauss_newton(m_polish_solves, Gauss_newton_refinement::default_tolerance);
+    const Gauss_newton_refinement gauss_newton(polish_solves(), Gauss_newton_refinement::default_tolerance);
     const std::vector<bool> movable =
-      internal::vertices_near_largest_residuals(c, largest, polish_seed_fraction, polish_rings, polish_largest_seeds);
+      internal::vertices_near_largest_residuals(c, largest, m_settings.polish_seed_fraction, m_settings.polish_rings,
+                                                m_settings.polish_largest_seeds);
     const Gauss_newton_refinement::State state = gauss_newton.prepare(c, movable);
     std::vector<Point_matrix> correction(n);
     for(std::size_t i = 0; i < n; ++i)
@@ -612,8 +694,8 @@ private:
       Point_matrix x = m_samples[i];
       Proximal_term proximal;
       proximal.center = &m_samples[i];
-      proximal.weight = polish_weight;
-      gauss_newton.refine(state, c, work.targets[i], x, m_polish_solves, proximal);
+      proximal.weight = m_settings.polish_weight;
+      gauss_newton.refine(state, c, work.targets[i], x, polish_solves(), proximal);
       correction[i] = x - m_samples[i];
     }
     for(std::size_t i = 0; i < n; ++i)
@@ -688,7 +770,7 @@ private:
       // The first step from an anchor has no secant: it goes `first_step_hierarchy_share` of
       // the way towards the hierarchy's frame, rigidly fitted onto the anchor.
       const Point_matrix h = work.normalised(m_interpolation->unrefined_frame(m_weights[i]));
-      x += first_step_hierarchy_share * (best_rigid_motion(h, x).transformed(h) - x);
+      x += m_settings.first_step_hierarchy_share * (best_rigid_motion(h, x).transformed(h) - x);
     }
     correct(work, i, x, corrections);
     return x;
@@ -717,8 +799,8 @@ private:
     Branch forward(n), backward(n);
     forward[a] = m_samples[a];
     backward[b] = m_samples[b];
-    continue_branch(work, forward, a, b, continuation_corrections);
-    continue_branch(work, backward, b, a, continuation_corrections);
+    continue_branch(work, forward, a, b, m_settings.continuation_corrections);
+    continue_branch(work, backward, b, a, m_settings.continuation_corrections);
     for(std::size_t i = a; i <= b; ++i)
     {
       const Point_matrix linear = work.normalised(m_interpolation->linear_blend(m_weights[i]));
@@ -735,7 +817,7 @@ private:
     {
       m_samples[i] = (1 - weight[i - a]) * forward[i] + weight[i - a] * backward[i];
       Point_matrix x = m_samples[i];
-      correct(work, i, x, blend_corrections);
+      correct(work, i, x, m_settings.blend_corrections);
       correction[i - a] = x - m_samples[i];
     }
     for(std::size_t i = a + 1; i < b; ++i)
@@ -772,9 +854,9 @@ private:
       const double step_max = (std::min)(largest_norm(df), largest_norm(db));
       double r = std::numeric_limits<double>::infinity();
       if(gap_rms > 0)
-        r = (std::min)(r, transition_rate * step_rms / gap_rms);
+        r = (std::min)(r, m_settings.transition_rate * step_rms / gap_rms);
       if(gap_max > 0)
-        r = (std::min)(r, transition_rate * step_max / gap_max);
+        r = (std::min)(r, m_settings.transition_rate * step_max / gap_max);
       rate[k] = r;
     }
     // Capacity: the weight can rise from 0 by at most the summed rates so far, and must still
@@ -806,7 +888,7 @@ private:
 
   const Interpolation* m_interpolation;
   Weight_path m_path;
-  int m_polish_solves = default_polish_solves;
+  Path_settings m_settings;
   std::vector<double> m_parameters;
   std::vector<std::vector<double> > m_weights;
   std::vector<Point_matrix> m_samples;

@@ -376,6 +376,9 @@ public:
   ///     \cgalParamType{`bool`}
   ///     \cgalParamDefault{`false`}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{path_settings}
+  ///     \cgalParamDescription{see `Interpolation_path` (its `Path_settings::samples` is replaced)}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{path_polish_solves}
   ///     \cgalParamDescription{see `Interpolation_path`}
   ///   \cgalParamNEnd
@@ -402,7 +405,7 @@ public:
     typedef Interpolation_path<Multiscale_interpolation> Path;
     const std::size_t steps = weights.size() - 1;
     const std::size_t per_step = (Path::default_samples - 2) / steps + 1; // at least default_samples in all
-    // The caller's parameters (path_polish_solves) with the number of samples in front.
+    // The caller's parameters (path_settings, path_polish_solves) with the number of samples in front.
     const Named_function_parameters<std::size_t, internal_np::path_samples_t, NamedParameters> path_np(
       per_step * steps + 1, np);
     const Path path(*this, Weight_path::through(weights), path_np);

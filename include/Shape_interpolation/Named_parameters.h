@@ -31,6 +31,7 @@
 /// | `refinement_iterations` | `int`, at least 0 (default: the method's) | `Selectable_refinement` |
 /// | `refinement_policy` | a refinement policy object | `Multiscale_interpolation` |
 /// | `edge_length_scale` | a property map from edges to positive factors | `Multiscale_interpolation::interpolate()` into a mesh |
+/// | `path_settings` | `Path_settings` (default `Path_settings()`) | `Interpolation_path` |
 /// | `path_samples` | `std::size_t`, at least 2 | `Interpolation_path` |
 /// | `path_polish_solves` | `int`, at least 0 | `Interpolation_path` |
 /// | `independent_frames` | `bool` (default false) | `Multiscale_interpolation::interpolate_frames()` |
