@@ -4,9 +4,9 @@
 // path_benchmark: coherence, fidelity and speed of Interpolation_path against independent
 // frames and the deformation-gradient peer, measured in the same run.
 //
-//   path_benchmark [--frames N] [--t0 T0] [--t1 T1] [--samples S] [--polish K] [--no-independent]
-//                  [--refinement METHOD] [--subdivide L] [--patches M] [--leaf-faces F] [--write DIR]
-//                  [NAME=A.obj,B.obj ...]
+//   path_benchmark [--frames N] [--t0 T0] [--t1 T1] [--samples S] [--polish K] [--setting NAME=VALUE]
+//                  [--no-independent] [--refinement METHOD] [--subdivide L] [--patches M]
+//                  [--leaf-faces F] [--write DIR] [NAME=A.obj,B.obj ...]
 //
 // For every pair (default: the generated tube -> 3-turn helix), one JSON object per line:
 //   pair, vertices, frames           the pair and N (default 41) frames at t = T0 .. T1
@@ -30,7 +30,9 @@
 //   e_mean_between                   E averaged over those frames
 //   independent_frame_ms             median time of an independent default frame
 //   dg_frame_ms                      median frame time of the deformation-gradient peer
-// --no-independent skips the independent frames (their keys are then absent); --subdivide L
+// --setting NAME=VALUE sets a number field of Path_settings (repeatable; e.g.
+// --setting blend_corrections=10); --no-independent skips the independent frames (their keys
+// are then absent); --subdivide L
 // Loop-subdivides every pair L times first (default 0: as read); --patches and --leaf-faces
 // set the hierarchy as in fidelity_benchmark (default: the library's for the mesh); --write DIR
 // writes the path's frames as DIR/NAME_%d.obj (for an outside check of the ratios; DIR is
@@ -49,8 +51,9 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <iostream>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,20 +90,41 @@ struct Path_options
 {
   int frames = 41;
   double t0 = 0, t1 = 1;
-  std::size_t samples = SI::Path_settings::default_samples;
-  std::optional<int> polish; // the library's default for the refinement when not given
+  SI::Path_settings settings; // --samples, --polish and --setting
   bool independent = true;
   SI::Refinement_method refinement = SI::Selectable_refinement::default_method;
   std::string write_dir;
 };
 
+// Sets the field of `settings` that "NAME=VALUE" names (a number field of Path_settings).
+void set_path_setting(SI::Path_settings& settings, const std::string& spec)
+{
+  const std::size_t eq = spec.find('=');
+  const std::string name = spec.substr(0, eq);
+  const std::map<std::string, std::function<void(double)> > fields{
+    {"continuation_corrections", [&](double v) { settings.continuation_corrections = static_cast<int>(v); }},
+    {"blend_corrections", [&](double v) { settings.blend_corrections = static_cast<int>(v); }},
+    {"outward_corrections", [&](double v) { settings.outward_corrections = static_cast<int>(v); }},
+    {"hierarchy_corrections", [&](double v) { settings.hierarchy_corrections = static_cast<int>(v); }},
+    {"polish_weight", [&](double v) { settings.polish_weight = v; }},
+    {"polish_seed_fraction", [&](double v) { settings.polish_seed_fraction = v; }},
+    {"polish_largest_seeds", [&](double v) { settings.polish_largest_seeds = static_cast<std::size_t>(v); }},
+    {"polish_rings", [&](double v) { settings.polish_rings = static_cast<int>(v); }},
+    {"transition_rate", [&](double v) { settings.transition_rate = v; }},
+    {"hierarchy_energy_ratio", [&](double v) { settings.hierarchy_energy_ratio = v; }},
+    {"smooth_rms_step_ratio", [&](double v) { settings.smooth_rms_step_ratio = v; }},
+    {"smooth_largest_step_ratio", [&](double v) { settings.smooth_largest_step_ratio = v; }},
+    {"first_step_hierarchy_share", [&](double v) { settings.first_step_hierarchy_share = v; }}};
+  const auto field = fields.find(name);
+  if(eq == std::string::npos || field == fields.end())
+    throw SI::Invalid_input("--setting expects NAME=VALUE with NAME a number field of Path_settings, got " + spec);
+  field->second(command_line::parse_number("--setting " + name, spec.substr(eq + 1)));
+}
+
 SI::Interpolation_path<Interpolation> make_path(const Interpolation& interpolation, const Path_options& o)
 {
-  SI::Path_settings settings;
-  settings.samples = o.samples;
-  settings.polish_solves = o.polish;
   return SI::Interpolation_path<Interpolation>(interpolation, SI::Weight_path::two_poses(o.t0, o.t1),
-                                               SI::parameters::path_settings(settings));
+                                               SI::parameters::path_settings(o.settings));
 }
 
 void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings& hierarchy, const Path_options& o)
@@ -209,9 +233,11 @@ int main(int argc, char** argv)
       else if(a == "--t1" && i + 1 < argc)
         o.t1 = std::stod(argv[++i]);
       else if(a == "--samples" && i + 1 < argc)
-        o.samples = static_cast<std::size_t>(std::stoul(argv[++i]));
+        o.settings.samples = static_cast<std::size_t>(std::stoul(argv[++i]));
       else if(a == "--polish" && i + 1 < argc)
-        o.polish = std::stoi(argv[++i]);
+        o.settings.polish_solves = std::stoi(argv[++i]);
+      else if(a == "--setting" && i + 1 < argc)
+        set_path_setting(o.settings, argv[++i]);
       else if(a == "--no-independent")
         o.independent = false;
       else if(a == "--refinement" && i + 1 < argc)
