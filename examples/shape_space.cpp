@@ -86,7 +86,6 @@ void drag_cursor(const SI::Multiscale_interpolation<Mesh>& interpolation, const 
 {
   const int moves = 120;
   std::vector<double> move_seconds;
-  //! [cursor]
   SI::Interpolation_cursor<SI::Multiscale_interpolation<Mesh> > cursor(interpolation);
   for(int m = 0; m <= moves; ++m)
   {
@@ -100,7 +99,6 @@ void drag_cursor(const SI::Multiscale_interpolation<Mesh>& interpolation, const 
   }
   const auto start = std::chrono::steady_clock::now();
   const SI::Point_matrix& settled = cursor.settle(); // the slider rests
-  //! [cursor]
   const double settle_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_frame(dir / "cursor_settled.obj", mesh, settled);
   std::nth_element(move_seconds.begin() + 1, move_seconds.begin() + 1 + moves / 2, move_seconds.end());

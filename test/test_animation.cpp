@@ -1061,28 +1061,6 @@ BOOST_AUTO_TEST_CASE(users_policies_receive_the_calls)
   BOOST_TEST(*continuing.corrections == along_the_jump + 2);
 }
 
-// Cursors in several threads on one interpolation give the frames of one thread.
-BOOST_AUTO_TEST_CASE(cursors_in_several_threads)
-{
-  const Path_interpolation interpolation(three_tubes());
-  auto drag = [&interpolation](std::vector<SI::Point_matrix>& frames) {
-    Cursor cursor(interpolation);
-    for(int m = 0; m <= 8; ++m)
-      frames.push_back(cursor.move_to(around(m)));
-    frames.push_back(cursor.settle());
-  };
-  std::vector<SI::Point_matrix> alone, first, second;
-  drag(alone);
-  std::thread t1(drag, std::ref(first)), t2(drag, std::ref(second));
-  t1.join();
-  t2.join();
-  for(std::size_t i = 0; i < alone.size(); ++i)
-  {
-    BOOST_TEST(test_helpers::max_distance(first[i], alone[i]) == 0);
-    BOOST_TEST(test_helpers::max_distance(second[i], alone[i]) == 0);
-  }
-}
-
 // The corrections of the default policy's methods never raise E, and lower it from the
 // linear blend; without refinement they leave the frame as it is.
 BOOST_AUTO_TEST_CASE(corrections_of_the_default_policy)

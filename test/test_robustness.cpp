@@ -14,6 +14,7 @@
 
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/IO/Read_pose.h>
+#include <Shape_interpolation/Interpolation_cursor.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Rigid_motion.h>
@@ -27,6 +28,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <thread>
@@ -461,6 +463,29 @@ BOOST_AUTO_TEST_CASE(localized_rounds)
 BOOST_AUTO_TEST_CASE(gauss_newton)
 {
   check_concurrent_frames(tube_and_helix(), SIP::refinement(SI::Refinement_method::Gauss_newton), "gauss-newton");
+}
+
+// Cursors in several threads on one interpolation give the frames of one thread: jumps,
+// moves and settle() share the interpolation's prepared refinement.
+BOOST_AUTO_TEST_CASE(cursors)
+{
+  const SI::Multiscale_interpolation<Mesh> interpolation(tube_and_helix());
+  auto drag = [&interpolation](std::vector<Point_matrix>& frames) {
+    SI::Interpolation_cursor<SI::Multiscale_interpolation<Mesh> > cursor(interpolation);
+    for(int m = 0; m <= 8; ++m)
+      frames.push_back(cursor.move_to({0.8 - 0.05 * m, 0.2 + 0.05 * m}));
+    frames.push_back(cursor.settle());
+  };
+  std::vector<Point_matrix> alone, first, second;
+  drag(alone);
+  std::thread t1(drag, std::ref(first)), t2(drag, std::ref(second));
+  t1.join();
+  t2.join();
+  for(std::size_t i = 0; i < alone.size(); ++i)
+  {
+    BOOST_TEST((first[i] == alone[i]));
+    BOOST_TEST((second[i] == alone[i]));
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
