@@ -32,11 +32,10 @@
 //   dg_frame_ms                      median frame time of the deformation-gradient peer
 // --setting NAME=VALUE sets a number field of Path_settings (repeatable; e.g.
 // --setting blend_corrections=10); --no-independent skips the independent frames (their keys
-// are then absent); --subdivide L
-// Loop-subdivides every pair L times first (default 0: as read); --patches and --leaf-faces
-// set the hierarchy as in fidelity_benchmark (default: the library's for the mesh); --write DIR
-// writes the path's frames as DIR/NAME_%d.obj (for an outside check of the ratios; DIR is
-// created if missing).
+// are then absent); --subdivide L Loop-subdivides every pair L times first (default 0: as
+// read); --patches and --leaf-faces set the hierarchy as in fidelity_benchmark (default: the
+// library's for the mesh); --write DIR writes the path's frames as DIR/NAME_%d.obj (for an
+// outside check of the ratios; DIR is created if missing).
 
 #include "Benchmark_inputs.h"
 #include "Command_line.h"
@@ -52,8 +51,8 @@
 #include <exception>
 #include <filesystem>
 #include <functional>
-#include <map>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 

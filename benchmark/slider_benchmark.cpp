@@ -93,7 +93,8 @@ double mean(const std::vector<double>& v)
 
 struct Stops
 {
-  std::vector<double> settle_ms, settled_energy, independent_ms, independent_energy, moved_energy, jump_ms, jump_energy;
+  std::vector<double> settle_ms, settled_energy, independent_ms, independent_energy, moved_energy;
+  std::vector<double> jump_ms, jump_energy;
 };
 
 // The second cursor: moved along the trajectory, resting at every stop; the independent
@@ -170,8 +171,8 @@ void run(const benchmark::Named_pair& set, const benchmark::Hierarchy_settings& 
               set.name.c_str(), k, interpolation.number_of_vertices(), moves, outside, benchmark::median(move_ms),
               percentile(move_ms, 0.95), benchmark::median(at.settle_ms), benchmark::median(at.jump_ms),
               benchmark::median(at.independent_ms), benchmark::median(dg_ms), mean(moved_energy),
-              mean(at.moved_energy), mean(at.settled_energy), mean(at.independent_energy), mean(at.jump_energy), coherence.rms,
-              coherence.largest);
+              mean(at.moved_energy), mean(at.settled_energy), mean(at.independent_energy), mean(at.jump_energy),
+              coherence.rms, coherence.largest);
   std::fflush(stdout);
 }
 

@@ -12,6 +12,7 @@
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Pipeline_types.h>
 #include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/internal/Displacement_norms.h>
 #include <Shape_interpolation/internal/Power_of_two_scaling.h>
 #include <Shape_interpolation/internal/Refinement_continuation.h>
 
@@ -272,11 +273,11 @@ private:
   const Point_matrix& advance(const std::vector<double>& weights, Point_matrix x)
   {
     double release = 0;
-    if(m_at.release > 0 && largest_norm(m_at.correction) > 0)
+    if(m_at.release > 0 && internal::largest_norm(m_at.correction) > 0)
     {
       const Point_matrix step = x - m_at.x;
-      const double share = (std::min)(rms_norm(step) / rms_norm(m_at.correction),
-                                      largest_norm(step) / largest_norm(m_at.correction));
+      const double share = (std::min)(internal::rms_norm(step) / internal::rms_norm(m_at.correction),
+                                      internal::largest_norm(step) / internal::largest_norm(m_at.correction));
       release = (std::max)(0., m_at.release - (std::max)(release_rate * share, 1. / release_moves));
     }
     Point_matrix frame = scaled(release > 0 ? Point_matrix(x + release * m_at.correction) : x);
@@ -352,8 +353,6 @@ private:
     return frame;
   }
 
-  static double rms_norm(const Point_matrix& d) { return std::sqrt(d.rowwise().squaredNorm().mean()); }
-  static double largest_norm(const Point_matrix& d) { return d.rowwise().norm().maxCoeff(); }
 
   const Interpolation* m_interpolation;
   double m_jump_distance;

@@ -18,6 +18,7 @@
 #include <Shape_interpolation/Rigid_motion.h>
 #include <Shape_interpolation/Triangle_connectivity.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
+#include <Shape_interpolation/internal/Displacement_norms.h>
 #include <Shape_interpolation/internal/Power_of_two_scaling.h>
 #include <Shape_interpolation/internal/Refinement_continuation.h>
 #include <Shape_interpolation/internal/Stopwatch.h>
@@ -824,8 +825,6 @@ private:
       m_samples[i] += smoothed(correction, i - a);
   }
 
-  static double rms_norm(const Point_matrix& d) { return std::sqrt(d.rowwise().squaredNorm().mean()); }
-  static double largest_norm(const Point_matrix& d) { return d.rowwise().norm().maxCoeff(); }
 
   // The blend weights b (0 at a, 1 at b) of the backward continuation: towards the branch of
   // lower energy at each sample, changing per step by at most the rate that keeps the added
@@ -848,10 +847,10 @@ private:
       const std::size_t i = a + k;
       const Point_matrix df = forward[i + 1] - forward[i], db = backward[i + 1] - backward[i];
       const Point_matrix g0 = backward[i] - forward[i], g1 = backward[i + 1] - forward[i + 1];
-      const double gap_rms = (std::max)(rms_norm(g0), rms_norm(g1));
-      const double gap_max = (std::max)(largest_norm(g0), largest_norm(g1));
-      const double step_rms = (std::min)(rms_norm(df), rms_norm(db));
-      const double step_max = (std::min)(largest_norm(df), largest_norm(db));
+      const double gap_rms = (std::max)(internal::rms_norm(g0), internal::rms_norm(g1));
+      const double gap_max = (std::max)(internal::largest_norm(g0), internal::largest_norm(g1));
+      const double step_rms = (std::min)(internal::rms_norm(df), internal::rms_norm(db));
+      const double step_max = (std::min)(internal::largest_norm(df), internal::largest_norm(db));
       double r = std::numeric_limits<double>::infinity();
       if(gap_rms > 0)
         r = (std::min)(r, m_settings.transition_rate * step_rms / gap_rms);

@@ -7,6 +7,7 @@
 // The definitions of Metrics.h (see internal/Compiled_definitions.h).
 
 #include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/internal/Displacement_norms.h>
 
 #include <algorithm>
 #include <cmath>
@@ -95,8 +96,8 @@ SHAPE_INTERPOLATION_INLINE Step_ratios step_ratios(const std::vector<Point_matri
       throw Invalid_input("step ratios: frame " + std::to_string(i + 1) + " differs in size from frame " +
                           std::to_string(i));
     const Point_matrix d = frames[i + 1] - frames[i];
-    rms.push_back(d.rows() == 0 ? 0. : std::sqrt(d.rowwise().squaredNorm().mean()));
-    largest.push_back(d.rows() == 0 ? 0. : d.rowwise().norm().maxCoeff());
+    rms.push_back(d.rows() == 0 ? 0. : internal::rms_norm(d));
+    largest.push_back(d.rows() == 0 ? 0. : internal::largest_norm(d));
   }
   auto ratio = [](const std::vector<double>& steps) {
     const double median = quantile(steps, 0.5), top = *std::max_element(steps.begin(), steps.end());
