@@ -13,9 +13,9 @@
 // per frame interpolation, registration, blending, refinement and total (median of N frames,
 // default 5, at t = 0.1, 0.3, 0.5, 0.7, 0.9, ...), peak resident memory of the
 // preprocessing and then of the frames (VmHWM, reset before each), and the per-frame times of the
-// linear-blend and deformation-gradient peers measured in the same run, and the same with
-// CGAL::Parallel_if_available_tag (TBB): preprocessing, one frame, and interpolate_frames()
-// over the N frames. The pipeline runs with refinement METHOD (default none: the paper's
+// linear-blend and deformation-gradient peers measured in the same run, interpolate_frames()
+// over the N frames (a batch), and the same with CGAL::Parallel_if_available_tag (TBB):
+// preprocessing, one frame, the batch, and the batch's speed-up over the sequential one. The pipeline runs with refinement METHOD (default none: the paper's
 // method; also wedge, gauss-newton, wedge+gauss-newton, wedge+local-gauss-newton) and the named parameters
 // patches_per_node M and leaf_faces F (default: the library's for the mesh, see
 // Patch_hierarchy_settings::defaults_for; --patches 6 --leaf-faces 0 is the paper's hierarchy on
@@ -80,8 +80,10 @@ struct Timing_row
   SI::Frame_timings frame; // medians
   double peak_preprocessing_mib = 0, peak_mib = 0; // after preprocessing; then while making frames
   double linear_ms = 0, dg_preprocessing_ms = 0, dg_ms = 0;
+  // The time per frame of interpolate_frames() over all frames at once, sequential.
+  double batch_ms = 0;
   // With CGAL::Parallel_if_available_tag: preprocessing, one frame (median), and the time per
-  // frame of interpolate_frames() over all frames at once.
+  // frame of the same batch.
   double parallel_preprocessing_ms = 0, parallel_frame_ms = 0, parallel_batch_ms = 0;
 };
 
@@ -148,6 +150,11 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
   row.frame.total_ms = benchmark::median(total);
 
   SI::internal::Stopwatch clock;
+  std::vector<std::vector<double> > weights;
+  for(int f = 0; f < frames; ++f)
+    weights.push_back(frame_weights(f));
+  interpolation.interpolate_frames(weights, SI::parameters::independent_frames(true));
+  row.batch_ms = clock.lap() / frames;
   const benchmark::Deformation_gradient_peer peer(interpolation.connectivity(), interpolation.pose_points()[0],
                                                   interpolation.pose_points()[1]);
   row.dg_preprocessing_ms = clock.lap();
@@ -177,19 +184,20 @@ std::string markdown(const std::vector<Timing_row>& rows, SI::Refinement_method 
   out << "Refinement: " << SI::refinement_method_name(method) << "\n\n"
       << "| mesh | vertices | faces | patches per node, leaf faces | splitting ms | factorizing ms | interpolation ms | registration ms | blending ms "
          "| refinement ms | frame ms | peak MiB (preprocessing, frames) | linear ms | deformation gradient ms (pre) | frame / DG "
-         "| parallel: preprocessing ms, frame ms, batch ms per frame |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "| batch ms per frame | parallel: preprocessing ms, frame ms, batch ms per frame | batch speed-up |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char buffer[512];
   for(const Timing_row& r : rows)
   {
     std::snprintf(buffer, sizeof buffer,
                   "| %s | %zu | %zu | %d, %d | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f, %.0f | %.2f | %.1f (%.0f) | %.1f "
-                  "| %.0f, %.1f, %.1f |\n",
+                  "| %.1f | %.0f, %.1f, %.1f | %.2f |\n",
                   r.mesh.c_str(), r.vertices, r.faces, r.hierarchy.patches_per_node, r.hierarchy.leaf_faces,
                   r.preprocessing.splitting_ms, r.preprocessing.factorizing_ms,
                   r.frame.targets_and_leaves_ms, r.frame.registration_ms, r.frame.blending_ms, r.frame.refinement_ms,
                   r.frame.total_ms, r.peak_preprocessing_mib, r.peak_mib, r.linear_ms, r.dg_ms, r.dg_preprocessing_ms, r.frame.total_ms / r.dg_ms,
-                  r.parallel_preprocessing_ms, r.parallel_frame_ms, r.parallel_batch_ms);
+                  r.batch_ms, r.parallel_preprocessing_ms, r.parallel_frame_ms, r.parallel_batch_ms,
+                  r.parallel_batch_ms > 0 ? r.batch_ms / r.parallel_batch_ms : 0.);
     out << buffer;
   }
   return out.str();
@@ -212,7 +220,7 @@ std::string json(const std::vector<Timing_row>& rows, SI::Refinement_method meth
         << ", \"peak_frames_mib\": " << r.peak_mib
         << ", \"linear_ms\": " << r.linear_ms << ", \"deformation_gradient_ms\": " << r.dg_ms
         << ", \"deformation_gradient_preprocessing_ms\": " << r.dg_preprocessing_ms
-        << ", \"parallel_preprocessing_ms\": " << r.parallel_preprocessing_ms
+        << ", \"batch_ms_per_frame\": " << r.batch_ms << ", \"parallel_preprocessing_ms\": " << r.parallel_preprocessing_ms
         << ", \"parallel_frame_ms\": " << r.parallel_frame_ms << ", \"parallel_batch_ms_per_frame\": " << r.parallel_batch_ms
         << "}";
   }

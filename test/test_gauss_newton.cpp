@@ -17,11 +17,15 @@
 #include <Shape_interpolation/Refinement/Localized_gauss_newton.h>
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
 #include <Shape_interpolation/internal/Intrinsic_energy_derivatives.h>
+#ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
+#include <Shape_interpolation/internal/Supernodal_cholesky.h>
+#endif
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <array>
@@ -571,6 +575,100 @@ BOOST_AUTO_TEST_CASE(invalid_input)
   BOOST_CHECK_THROW(refinement.refine(state, c, t, nan), SI::Invalid_input);
   BOOST_CHECK_THROW(refinement.refine(Refinement::State(), c, t, x), SI::Invalid_input);
 }
+
+#ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
+namespace {
+
+typedef Eigen::SparseMatrix<double> Sparse;
+
+// The upper triangle of a random symmetric positive definite matrix with `blocks` diagonal
+// blocks (separate components), each a sum of small dense symmetric positive semidefinite
+// elements on random index triples of its block, plus `shift` on the diagonal.
+Sparse random_upper(int n, int blocks, int elements, double shift, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::normal_distribution<double> normal;
+  std::vector<Eigen::Triplet<double> > entries;
+  const int size = n / blocks;
+  for(int b = 0; b < blocks; ++b)
+    for(int e = 0; e < elements; ++e)
+    {
+      std::uniform_int_distribution<int> index(b * size, b * size + size - 1);
+      const std::array<int, 3> at{index(random), index(random), index(random)};
+      Eigen::Matrix3d m;
+      for(int i = 0; i < 9; ++i)
+        m(i) = normal(random);
+      const Eigen::Matrix3d k = m.transpose() * m;
+      for(int i = 0; i < 3; ++i)
+        for(int j = 0; j < 3; ++j)
+          if(at[static_cast<std::size_t>(i)] <= at[static_cast<std::size_t>(j)])
+            entries.emplace_back(at[static_cast<std::size_t>(i)], at[static_cast<std::size_t>(j)], k(i, j));
+    }
+  for(int i = 0; i < n; ++i)
+    entries.emplace_back(i, i, shift);
+  Sparse upper(n, n);
+  upper.setFromTriplets(entries.begin(), entries.end());
+  upper.makeCompressed();
+  return upper;
+}
+
+} // namespace
+
+// The supernodal factorization solves like Eigen's simplicial one, for matrices of one
+// pattern with new values, refuses indefinite and non-finite matrices and other patterns,
+// and gives the same solutions in concurrent threads.
+BOOST_AUTO_TEST_CASE(supernodal_factorization_solves)
+{
+  for(const std::array<int, 3>& shape : {std::array<int, 3>{1, 1, 1}, std::array<int, 3>{40, 1, 400},
+                                         std::array<int, 3>{300, 3, 2000}, std::array<int, 3>{900, 1, 2500}})
+  {
+    const Sparse a = random_upper(shape[0], shape[1], shape[2], 1e-3, 3);
+    SI::internal::Supernodal_cholesky supernodal;
+    supernodal.analyzePattern(a);
+    BOOST_TEST(supernodal.factorization_flops() > 0);
+    for(double scale : {1., 1e-6})
+    {
+      Sparse scaled = a * scale;
+      supernodal.factorize(scaled);
+      BOOST_TEST_REQUIRE((supernodal.info() == Eigen::Success));
+      const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(shape[0], -1, 2);
+      const Eigen::VectorXd x = supernodal.solve(b);
+      Eigen::SimplicialLDLT<Sparse, Eigen::Upper> reference(scaled);
+      const Eigen::VectorXd y = reference.solve(b);
+      BOOST_TEST((x - y).norm() <= 1e-9 * y.norm(), "n = " << shape[0] << ", scale " << scale);
+    }
+    Sparse indefinite = a;
+    indefinite.coeffRef(0, 0) = -1e3;
+    supernodal.factorize(indefinite);
+    BOOST_TEST((supernodal.info() == Eigen::NumericalIssue));
+    Sparse not_finite = a;
+    not_finite.coeffRef(shape[0] - 1, shape[0] - 1) = std::numeric_limits<double>::quiet_NaN();
+    supernodal.factorize(not_finite);
+    BOOST_TEST((supernodal.info() == Eigen::NumericalIssue));
+    supernodal.factorize(random_upper(shape[0] + 1, 1, shape[2], 1e-3, 4));
+    BOOST_TEST((supernodal.info() == Eigen::InvalidInput));
+  }
+  const Sparse a = random_upper(1200, 2, 5000, 1e-2, 5);
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(1200);
+  std::array<SI::internal::Supernodal_cholesky, 2> factors;
+  std::array<Eigen::VectorXd, 2> sequential, concurrent;
+  for(std::size_t k = 0; k < 2; ++k)
+  {
+    factors[k].analyzePattern(a);
+    factors[k].factorize(a * (1. + static_cast<double>(k)));
+    sequential[k] = factors[k].solve(b);
+  }
+  std::thread other([&] {
+    factors[1].factorize(a * 2.);
+    concurrent[1] = factors[1].solve(b);
+  });
+  factors[0].factorize(a);
+  concurrent[0] = factors[0].solve(b);
+  other.join();
+  for(std::size_t k = 0; k < 2; ++k)
+    BOOST_TEST((concurrent[k] == sequential[k]));
+}
+#endif
 
 BOOST_AUTO_TEST_SUITE_END()
 

@@ -38,7 +38,8 @@ enum class Cholesky_factorization
   Automatic,
   /// Eigen's `SimplicialLDLT`, always available.
   Simplicial,
-  /// CHOLMOD's supernodal LL^T (SuiteSparse, with the BLAS it is linked with), available when
+  /// A supernodal LL^T on CHOLMOD's symbolic analysis (SuiteSparse), whose numeric phase and
+  /// solves run on Eigen's dense kernels (no BLAS, no OpenMP; reentrant), available when
   /// `has_supernodal_cholesky()`.
   Supernodal
 };
@@ -88,11 +89,11 @@ struct Proximal_term
 /// minimum degree on the vertex graph, precomputes where every Jacobian product lands in
 /// the compressed matrix, and analyses one `Solver` on it. `refine()` then only fills
 /// values and factorizes numerically. The factorization is Eigen's simplicial LDL^T or,
-/// in a build with CHOLMOD (`has_supernodal_cholesky()`), CHOLMOD's supernodal LL^T, whose
-/// dense blocks go through the BLAS: `Cholesky_factorization::Automatic` takes it from
-/// `supernodal_unknowns` unknowns on (a 42k-vertex system factorizes in 0.8 s instead of
-/// 6-10 s on one core). The supernodal factorizations and solves of concurrent calls take
-/// turns (the BLAS need not be thread-safe); the rest of the calls runs in parallel.
+/// in a build with CHOLMOD (`has_supernodal_cholesky()`), a supernodal LL^T on CHOLMOD's
+/// symbolic analysis whose dense blocks are factorized with Eigen's kernels, in buffers of
+/// the solver: `Cholesky_factorization::Automatic` takes it from `supernodal_unknowns`
+/// unknowns on. Both factorizations are reentrant: concurrent calls (each with its own
+/// solver from the state's pool) run in parallel, and give the same results as one call.
 ///
 /// A state prepared for a subset of movable vertices keeps the others fixed: its system has
 /// only their unknowns and only the residuals that involve them, so that a small region is

@@ -9,11 +9,10 @@
 namespace Shape_interpolation {
 namespace internal {
 
-/// The one mutex of the process behind which the sparse solvers not known to be reentrant
-/// take turns: CHOLMOD's factorizations and solves (in `Gauss_newton_refinement` and as the
-/// blending's `Cholmod_solver_traits`) call a BLAS that need not be thread-safe (OpenBLAS's
-/// serial build is not), and a user's solver traits may do anything. One mutex for all of
-/// them, so that two of them never reach the BLAS at once.
+/// The mutex behind which the back-substitutions of blending solver traits not known to be
+/// reentrant take turns (`Solver_is_reentrant`): `Cholmod_solver_traits` calls a BLAS that
+/// need not be thread-safe (OpenBLAS's serial build is not), and a user's solver traits may
+/// do anything. The library's own factorizations never take it.
 inline std::mutex& non_reentrant_solver_mutex()
 {
   static std::mutex mutex;

@@ -42,8 +42,9 @@ public:
 /// Whether the supernodal factorization is compiled in (SHAPE_INTERPOLATION_HAS_CHOLMOD).
 bool has_supernodal_factorization();
 
-/// A new, unanalysed factorization: CHOLMOD's supernodal LL^T if `supernodal` (which
-/// needs `has_supernodal_factorization()`), Eigen's simplicial LDL^T otherwise.
+/// A new, unanalysed factorization: the supernodal LL^T of internal/Supernodal_cholesky.h
+/// (CHOLMOD's analysis, a reentrant numeric phase) if `supernodal` (which needs
+/// `has_supernodal_factorization()`), Eigen's simplicial LDL^T otherwise.
 std::unique_ptr<Sparse_cholesky> make_sparse_cholesky(bool supernodal);
 
 } // namespace internal

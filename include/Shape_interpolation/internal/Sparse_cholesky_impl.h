@@ -11,9 +11,7 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
-#include <Shape_interpolation/internal/Solver_mutex.h>
-
-#include <Eigen/CholmodSupport>
+#include <Shape_interpolation/internal/Supernodal_cholesky.h>
 #endif
 
 namespace Shape_interpolation {
@@ -49,43 +47,6 @@ private:
   double m_flops = 0;
 };
 
-#ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
-// CHOLMOD's supernodal LL^T in the given order (CHOLMOD only postorders its elimination
-// tree). The BLAS under CHOLMOD need not be thread-safe, so its factorizations and solves
-// take turns with those of every other such solver (non_reentrant_solver_mutex()).
-class Supernodal_cholesky final : public Sparse_cholesky
-{
-public:
-  Supernodal_cholesky()
-  {
-    cholmod_common& common = m_solver.cholmod();
-    common.nmethods = 1;
-    common.method[0].ordering = CHOLMOD_NATURAL;
-    common.print = 0; // failures are reported by info()
-  }
-  void analyzePattern(const MatrixType& upper) override
-  {
-    m_solver.analyzePattern(upper);
-    m_flops = m_solver.cholmod().fl;
-  }
-  void factorize(const MatrixType& upper) override
-  {
-    const std::lock_guard<std::mutex> lock(non_reentrant_solver_mutex());
-    m_solver.factorize(upper);
-  }
-  Eigen::ComputationInfo info() const override { return m_solver.info(); }
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) override
-  {
-    const std::lock_guard<std::mutex> lock(non_reentrant_solver_mutex());
-    return m_solver.solve(b);
-  }
-  double factorization_flops() const override { return m_flops; }
-
-private:
-  Eigen::CholmodSupernodalLLT<MatrixType, Eigen::Upper> m_solver;
-  double m_flops = 0;
-};
-#endif
 
 SHAPE_INTERPOLATION_INLINE bool has_supernodal_factorization()
 {
