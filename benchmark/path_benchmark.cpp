@@ -5,7 +5,7 @@
 // frames and the deformation-gradient peer, measured in the same run.
 //
 //   path_benchmark [--frames N] [--t0 T0] [--t1 T1] [--samples S] [--polish K] [--setting NAME=VALUE]
-//                  [--no-independent] [--refinement METHOD] [--subdivide L] [--patches M]
+//                  [--no-independent] [--parallel] [--refinement METHOD] [--subdivide L] [--patches M]
 //                  [--leaf-faces F] [--write DIR] [NAME=A.obj,B.obj ...]
 //
 // For every pair (default: the generated tube -> 3-turn helix), one JSON object per line:
@@ -30,10 +30,14 @@
 //   e_mean_between                   E averaged over those frames
 //   independent_frame_ms             median time of an independent default frame
 //   dg_frame_ms                      median frame time of the deformation-gradient peer
-// --setting NAME=VALUE sets a number field of Path_settings (repeatable; e.g.
-// --setting blend_corrections=10); --no-independent skips the independent frames (their keys
-// are then absent); --subdivide L Loop-subdivides every pair L times first (default 0: as
-// read); --patches and --leaf-faces set the hierarchy as in fidelity_benchmark (default: the
+//   parallel_precompute_ms, parallel_speedup, parallel_same_samples
+//                                    with --parallel: the same path's construction with
+//                                    CGAL::Parallel_if_available_tag (TBB), precompute_ms over
+//                                    it, and whether its samples equal the sequential ones
+// --parallel adds the parallel keys; --setting NAME=VALUE sets a number field of
+// Path_settings (repeatable; e.g. --setting blend_corrections=10); --no-independent skips the
+// independent frames (their keys are then absent); --subdivide L Loop-subdivides every pair
+// L times first (default 0: as read); --patches and --leaf-faces set the hierarchy as in fidelity_benchmark (default: the
 // library's for the mesh); --write DIR writes the path's frames as DIR/NAME_%d.obj (for an
 // outside check of the ratios; DIR is created if missing).
 
@@ -59,6 +63,9 @@
 namespace SI = Shape_interpolation;
 typedef benchmark::Mesh Mesh;
 typedef SI::Multiscale_interpolation<Mesh> Interpolation;
+typedef SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default,
+                                     CGAL::Parallel_if_available_tag>
+  Parallel_interpolation;
 
 namespace {
 
@@ -91,6 +98,7 @@ struct Path_options
   double t0 = 0, t1 = 1;
   SI::Path_settings settings; // --samples, --polish and --setting
   bool independent = true;
+  bool parallel = false;
   SI::Refinement_method refinement = SI::Selectable_refinement::default_method;
   std::string write_dir;
 };
@@ -120,10 +128,25 @@ void set_path_setting(SI::Path_settings& settings, const std::string& spec)
   field->second(command_line::parse_number("--setting " + name, spec.substr(eq + 1)));
 }
 
-SI::Interpolation_path<Interpolation> make_path(const Interpolation& interpolation, const Path_options& o)
+template <class Interp>
+SI::Interpolation_path<Interp> make_path(const Interp& interpolation, const Path_options& o)
 {
-  return SI::Interpolation_path<Interpolation>(interpolation, SI::Weight_path::two_poses(o.t0, o.t1),
-                                               SI::parameters::path_settings(o.settings));
+  return SI::Interpolation_path<Interp>(interpolation, SI::Weight_path::two_poses(o.t0, o.t1),
+                                        SI::parameters::path_settings(o.settings));
+}
+
+// Prints the parallel keys: the same path with a parallel interpolation of the same poses.
+void print_parallel(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings& hierarchy,
+                    const Path_options& o, const SI::Interpolation_path<Interpolation>& sequential,
+                    double sequential_ms)
+{
+  const Parallel_interpolation interpolation(pair.poses,
+                                             hierarchy.parameters(SI::Selectable_refinement(o.refinement), pair.poses));
+  SI::internal::Stopwatch clock;
+  const SI::Interpolation_path<Parallel_interpolation> path = make_path(interpolation, o);
+  const double ms = clock.lap();
+  std::printf(", \"parallel_precompute_ms\": %.1f, \"parallel_speedup\": %.2f, \"parallel_same_samples\": %s", ms,
+              sequential_ms / ms, path.samples() == sequential.samples() ? "true" : "false");
 }
 
 void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings& hierarchy, const Path_options& o)
@@ -205,6 +228,8 @@ void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings&
                 mean_energy(interpolation, weights, independent_frames), c.rms, c.largest,
                 benchmark::median(independent_ms));
   }
+  if(o.parallel)
+    print_parallel(pair, hierarchy, o, path, precompute_ms);
   std::printf("}\n");
   std::fflush(stdout);
   if(!o.write_dir.empty())
@@ -239,6 +264,8 @@ int main(int argc, char** argv)
         set_path_setting(o.settings, argv[++i]);
       else if(a == "--no-independent")
         o.independent = false;
+      else if(a == "--parallel")
+        o.parallel = true;
       else if(a == "--refinement" && i + 1 < argc)
         o.refinement = SI::refinement_method_from_name(argv[++i]);
       else if(a == "--subdivide" && i + 1 < argc)

@@ -5,8 +5,8 @@
 // weight simplex of k >= 2 poses, against independent frames and the deformation-gradient
 // peer, measured in the same run.
 //
-//   slider_benchmark [--moves N] [--outside D] [--stops S] [--subdivide L] [--patches M]
-//                    [--leaf-faces F] [NAME=A.obj,B.obj[,C.obj ...] ...]
+//   slider_benchmark [--moves N] [--outside D] [--stops S] [--cursor-threads T] [--subdivide L]
+//                    [--patches M] [--leaf-faces F] [NAME=A.obj,B.obj[,C.obj ...] ...]
 //
 // The trajectory: N (default 200) moves at constant speed around the closed curve
 // w_p(a) = 1/k + r cos(a - 2 pi p / k) (k >= 3; for k = 2 the segment back and forth,
@@ -32,6 +32,12 @@
 //                                          and the mean over the stops of the jumped frame's
 //                                          E over the independent frame's there
 //   dg_frame_ms                            median frame time of the deformation-gradient peer
+//   threaded_move_ms, threaded_move_ratio, threaded_same_frames
+//                                          with --cursor-threads T (T >= 2): T cursors on the
+//                                          interpolation dragged along the trajectory at once,
+//                                          one per thread: the median of all their moves, over
+//                                          move_ms, and whether their frames equal the first
+//                                          cursor's
 // --subdivide L Loop-subdivides every set L times first (default 0); --patches and
 // --leaf-faces set the hierarchy as in fidelity_benchmark (default: the library's).
 
@@ -47,6 +53,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace SI = Shape_interpolation;
@@ -133,29 +140,69 @@ Stops measure_stops(const Interpolation& interpolation, int moves, double outsid
   return out;
 }
 
-void run(const benchmark::Named_pair& set, const benchmark::Hierarchy_settings& hierarchy, int moves, double outside,
-         int stops)
+// The frames of a cursor dragged along the trajectory (the first move, a jump, included) and
+// the times of its moves after the first.
+struct Drag
 {
-  const Interpolation interpolation(set.poses, hierarchy.parameters(SI::Selectable_refinement(), set.poses));
+  std::vector<SI::Point_matrix> frames;
+  std::vector<double> move_ms;
+};
+
+Drag dragged(const Interpolation& interpolation, int moves, double outside)
+{
   const std::size_t k = interpolation.number_of_poses();
   Cursor cursor(interpolation);
-  cursor.move_to(trajectory_weights(k, 0, moves, outside));
-  std::vector<SI::Point_matrix> frames{cursor.frame()};
-  std::vector<double> move_ms, moved_energy;
+  Drag drag;
+  drag.frames.push_back(cursor.move_to(trajectory_weights(k, 0, moves, outside)));
   SI::internal::Stopwatch clock;
   for(int m = 1; m <= moves; ++m)
   {
     const std::vector<double> w = trajectory_weights(k, m, moves, outside);
     clock.lap();
-    frames.push_back(cursor.move_to(w));
-    move_ms.push_back(clock.lap());
-    moved_energy.push_back(energy(interpolation, w, frames.back()));
+    drag.frames.push_back(cursor.move_to(w));
+    drag.move_ms.push_back(clock.lap());
   }
+  return drag;
+}
+
+// Prints the threaded keys: `threads` cursors dragged at once, one per thread.
+void print_threaded(const Interpolation& interpolation, int moves, double outside, int threads, const Drag& single)
+{
+  std::vector<Drag> drags(static_cast<std::size_t>(threads));
+  std::vector<std::thread> workers;
+  for(std::size_t t = 0; t < drags.size(); ++t)
+    workers.emplace_back([&, t] { drags[t] = dragged(interpolation, moves, outside); });
+  for(std::thread& w : workers)
+    w.join();
+  std::vector<double> move_ms;
+  bool same = true;
+  for(const Drag& d : drags)
+  {
+    move_ms.insert(move_ms.end(), d.move_ms.begin(), d.move_ms.end());
+    same = same && d.frames == single.frames;
+  }
+  std::printf(", \"threaded_move_ms\": %.3f, \"threaded_move_ratio\": %.3f, \"threaded_same_frames\": %s",
+              benchmark::median(move_ms), benchmark::median(move_ms) / benchmark::median(single.move_ms),
+              same ? "true" : "false");
+}
+
+void run(const benchmark::Named_pair& set, const benchmark::Hierarchy_settings& hierarchy, int moves, double outside,
+         int stops, int cursor_threads)
+{
+  const Interpolation interpolation(set.poses, hierarchy.parameters(SI::Selectable_refinement(), set.poses));
+  const std::size_t k = interpolation.number_of_poses();
+  const Drag drag = dragged(interpolation, moves, outside);
+  const std::vector<SI::Point_matrix>& frames = drag.frames;
+  const std::vector<double>& move_ms = drag.move_ms;
+  std::vector<double> moved_energy;
+  for(int m = 1; m <= moves; ++m)
+    moved_energy.push_back(energy(interpolation, trajectory_weights(k, m, moves, outside), frames[m]));
   const SI::Step_ratios coherence = SI::step_ratios(frames);
   const Stops at = measure_stops(interpolation, moves, outside, stops, moved_energy);
 
   const benchmark::Deformation_gradient_peer peer(interpolation.connectivity(), interpolation.pose_points());
   std::vector<double> dg_ms;
+  SI::internal::Stopwatch clock;
   for(int m = 0; m < moves; m += (std::max)(1, moves / 50))
   {
     clock.lap();
@@ -167,12 +214,15 @@ void run(const benchmark::Named_pair& set, const benchmark::Hierarchy_settings& 
               "\"independent_frame_ms\": %.1f, \"dg_frame_ms\": %.3f, \"e_mean_moves\": %.4e, "
               "\"e_mean_moves_at_stops\": %.4e, \"e_mean_settled\": %.4e, \"e_mean_independent\": %.4e, "
               "\"e_jump_over_independent\": %.3f, "
-              "\"rms_step_ratio\": %.4f, \"max_step_ratio\": %.4f}\n",
+              "\"rms_step_ratio\": %.4f, \"max_step_ratio\": %.4f",
               set.name.c_str(), k, interpolation.number_of_vertices(), moves, outside, benchmark::median(move_ms),
               percentile(move_ms, 0.95), benchmark::median(at.settle_ms), benchmark::median(at.jump_ms),
               benchmark::median(at.independent_ms), benchmark::median(dg_ms), mean(moved_energy),
               mean(at.moved_energy), mean(at.settled_energy), mean(at.independent_energy), mean(at.jump_energy),
               coherence.rms, coherence.largest);
+  if(cursor_threads >= 2)
+    print_threaded(interpolation, moves, outside, cursor_threads, drag);
+  std::printf("}\n");
   std::fflush(stdout);
 }
 
@@ -193,7 +243,7 @@ benchmark::Named_pair tube_set()
 int main(int argc, char** argv)
 {
   return command_line::guarded_main("slider_benchmark", [&]() -> int {
-    int moves = 200, stops = 10, subdivisions = 0;
+    int moves = 200, stops = 10, subdivisions = 0, cursor_threads = 0;
     double outside = 0;
     benchmark::Hierarchy_settings hierarchy;
     std::vector<benchmark::Named_pair> sets;
@@ -210,6 +260,8 @@ int main(int argc, char** argv)
         stops = std::stoi(argv[++i]);
       else if(a == "--subdivide" && i + 1 < argc)
         subdivisions = std::stoi(argv[++i]);
+      else if(a == "--cursor-threads" && i + 1 < argc)
+        cursor_threads = std::stoi(argv[++i]);
       else if(!a.empty() && a[0] == '-')
         throw SI::Invalid_input("unknown option " + a);
       else
@@ -219,6 +271,8 @@ int main(int argc, char** argv)
       throw SI::Invalid_input("--moves needs at least twice --stops, and --stops at least 1");
     if(!(outside >= 0 && outside <= 1))
       throw SI::Invalid_input("--outside needs a distance in [0, 1]");
+    if(cursor_threads < 0)
+      throw SI::Invalid_input("--cursor-threads needs a count of at least 0");
     if(subdivisions < 0)
       throw SI::Invalid_input("--subdivide needs a count of at least 0");
     if(sets.empty())
@@ -227,7 +281,7 @@ int main(int argc, char** argv)
     {
       for(int k = 0; k < subdivisions; ++k)
         set.poses = benchmark::subdivided(set.poses);
-      run(set, hierarchy, moves, outside, stops);
+      run(set, hierarchy, moves, outside, stops, cursor_threads);
     }
     return 0;
   });

@@ -438,7 +438,8 @@ BOOST_AUTO_TEST_SUITE(parallel_execution)
 
 // Parallel_multiscale_interpolation (CGAL::Parallel_tag: TBB when linked, else sequential)
 // gives the sequential frames bit for bit, for single frames and for interpolate_frames()
-// (independent frames and a path), with and without refinement.
+// (independent frames, and a path whose precomputation runs its continuations, corrections
+// and polish in parallel), with and without refinement.
 BOOST_AUTO_TEST_CASE(parallel_frames_equal_sequential_frames)
 {
   const std::vector<Mesh> poses = tube_and_helix();

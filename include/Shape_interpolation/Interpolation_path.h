@@ -19,6 +19,7 @@
 #include <Shape_interpolation/Triangle_connectivity.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
 #include <Shape_interpolation/internal/Displacement_norms.h>
+#include <Shape_interpolation/internal/Parallel_for.h>
 #include <Shape_interpolation/internal/Power_of_two_scaling.h>
 #include <Shape_interpolation/internal/Refinement_continuation.h>
 #include <Shape_interpolation/internal/Stopwatch.h>
@@ -327,7 +328,12 @@ private:
 /// \tparam Interpolation a `Multiscale_interpolation` (any template arguments).
 ///
 /// Thread safety: after construction every member function is `const` and may be called
-/// from several threads at once.
+/// from several threads at once. With a parallel concurrency tag of the interpolation
+/// (`CGAL::Parallel_tag`, TBB) the precomputation runs its independent parts in parallel:
+/// the two continuations between anchors and the two outwards, the blended samples'
+/// corrections, the hierarchy's frames and the polish of the samples; the samples are the
+/// same as sequentially, bit for bit. Every continuation (one sequence of corrected frames)
+/// has its own `Continuation` of the refinement policy.
 template <class Interpolation>
 class Interpolation_path
 {
@@ -468,11 +474,19 @@ private:
   // pipeline, it works on positions and lengths scaled by 2^-exponent (exactly), with
   // `exponent` = `Multiscale_interpolation::normalisation_exponent()`; the samples are
   // scaled back.
+  typedef internal::Refinement_continuation<Refinement_policy> Continuation;
+
+  // Calls f(i) for i < n, in parallel when the interpolation's concurrency tag says so.
+  template <class Function>
+  static void for_each_index(std::size_t n, const Function& f)
+  {
+    internal::for_each_index<typename Interpolation::Concurrency_tag>(n, f);
+  }
+
   struct Work
   {
     explicit Work(const Interpolation& interpolation)
-      : exponent(interpolation.normalisation_exponent()),
-        continuation(interpolation.refinement(), interpolation.refinement_state())
+      : exponent(interpolation.normalisation_exponent()), m_interpolation(&interpolation)
     {
     }
     int exponent;
@@ -481,8 +495,15 @@ private:
     {
       return internal::scaled_by_power_of_two(std::move(q), -exponent);
     }
+    // A new continuation of the policy, for one sequence of corrected frames (one thread).
+    Continuation continuation() const
+    {
+      return Continuation(m_interpolation->refinement(), m_interpolation->refinement_state());
+    }
     std::vector<Intrinsic_targets> targets;
-    mutable internal::Refinement_continuation<Refinement_policy> continuation;
+
+  private:
+    const Interpolation* m_interpolation;
   };
 
   // Evenly spaced parameters, the nearest inner one not yet moved moved onto every pose
@@ -572,8 +593,12 @@ private:
     if(interp.refinement().is_enabled())
     {
       // Continuations: outwards beyond the first and last anchors, both ways between anchors.
-      continue_branch(work, m_samples, anchors.front(), 0, m_settings.outward_corrections);
-      continue_branch(work, m_samples, anchors.back(), n - 1, m_settings.outward_corrections);
+      for_each_index(2, [&](std::size_t k) {
+        if(k == 0)
+          continue_branch(work, m_samples, anchors.front(), 0, m_settings.outward_corrections);
+        else
+          continue_branch(work, m_samples, anchors.back(), n - 1, m_settings.outward_corrections);
+      });
       for(std::size_t a = 0; a + 1 < anchors.size(); ++a)
         join(work, anchors[a], anchors[a + 1]);
       m_timings.continuation_ms = clock.lap();
@@ -603,18 +628,19 @@ private:
     }
   }
 
-  // x corrected towards sample i's targets by `corrections` corrections of the policy.
-  void correct(const Work& work, std::size_t i, Point_matrix& x, int corrections) const
+  // x corrected towards sample i's targets by `corrections` corrections of `continuation`.
+  void correct(Continuation& continuation, const Work& work, std::size_t i, Point_matrix& x, int corrections) const
   {
     for(int k = 0; k < corrections; ++k)
-      work.continuation.correct(m_interpolation->connectivity(), work.targets[i], x);
+      continuation.correct(m_interpolation->connectivity(), work.targets[i], x);
   }
 
   // The hierarchy's frame of sample i, corrected `hierarchy_corrections` times.
   Point_matrix corrected_hierarchy_frame(const Work& work, std::size_t i) const
   {
     Point_matrix x = work.normalised(m_interpolation->unrefined_frame(m_weights[i]));
-    correct(work, i, x, m_settings.hierarchy_corrections);
+    Continuation continuation = work.continuation();
+    correct(continuation, work, i, x, m_settings.hierarchy_corrections);
     return x;
   }
 
@@ -648,11 +674,14 @@ private:
     double e_hierarchy = intrinsic_energy(c, work.targets[worst], hierarchy[worst]);
     if(!(e_hierarchy < m_settings.hierarchy_energy_ratio * energy[worst]))
       return;
+    for_each_index(n, [&](std::size_t i) {
+      if(!pinned[i] && i != worst)
+        hierarchy[i] = corrected_hierarchy_frame(work, i);
+    });
     double e_continuation = energy[worst];
     for(std::size_t i = 0; i < n; ++i)
       if(!pinned[i] && i != worst)
       {
-        hierarchy[i] = corrected_hierarchy_frame(work, i);
         e_hierarchy += intrinsic_energy(c, work.targets[i], hierarchy[i]);
         e_continuation += energy[i];
       }
@@ -687,18 +716,17 @@ private:
                                                 m_settings.polish_largest_seeds);
     const Gauss_newton_refinement::State state = gauss_newton.prepare(c, movable);
     std::vector<Point_matrix> correction(n);
-    for(std::size_t i = 0; i < n; ++i)
-    {
+    for_each_index(n, [&](std::size_t i) {
       correction[i] = Point_matrix::Zero(m_samples[i].rows(), 3);
       if(pinned[i])
-        continue;
+        return;
       Point_matrix x = m_samples[i];
       Proximal_term proximal;
       proximal.center = &m_samples[i];
       proximal.weight = m_settings.polish_weight;
       gauss_newton.refine(state, c, work.targets[i], x, polish_solves(), proximal);
       correction[i] = x - m_samples[i];
-    }
+    });
     for(std::size_t i = 0; i < n; ++i)
       if(!pinned[i])
         m_samples[i] += smoothed(correction, i);
@@ -756,8 +784,8 @@ private:
 
   // Sample i continued from the samples `previous` (next to i) and `before` (next to
   // `previous`, or an invalid index) of `branch`, corrected `corrections` times.
-  Point_matrix continued(const Work& work, const Branch& branch, std::size_t i, std::size_t previous,
-                         std::size_t before, int corrections) const
+  Point_matrix continued(Continuation& continuation, const Work& work, const Branch& branch, std::size_t i,
+                         std::size_t previous, std::size_t before, int corrections) const
   {
     Point_matrix x = branch[previous];
     if(before < branch.size())
@@ -773,7 +801,7 @@ private:
       const Point_matrix h = work.normalised(m_interpolation->unrefined_frame(m_weights[i]));
       x += m_settings.first_step_hierarchy_share * (best_rigid_motion(h, x).transformed(h) - x);
     }
-    correct(work, i, x, corrections);
+    correct(continuation, work, i, x, corrections);
     return x;
   }
 
@@ -782,12 +810,13 @@ private:
   void continue_branch(const Work& work, Branch& branch, std::size_t from, std::size_t to, int corrections) const
   {
     const bool up = to > from;
+    Continuation continuation = work.continuation();
     for(std::size_t i = from; i != to;)
     {
       const std::size_t previous = i;
       i = up ? i + 1 : i - 1;
       const std::size_t before = previous == from ? branch.size() : up ? previous - 1 : previous + 1;
-      branch[i] = continued(work, branch, i, previous, before, corrections);
+      branch[i] = continued(continuation, work, branch, i, previous, before, corrections);
     }
   }
 
@@ -800,8 +829,12 @@ private:
     Branch forward(n), backward(n);
     forward[a] = m_samples[a];
     backward[b] = m_samples[b];
-    continue_branch(work, forward, a, b, m_settings.continuation_corrections);
-    continue_branch(work, backward, b, a, m_settings.continuation_corrections);
+    for_each_index(2, [&](std::size_t k) {
+      if(k == 0)
+        continue_branch(work, forward, a, b, m_settings.continuation_corrections);
+      else
+        continue_branch(work, backward, b, a, m_settings.continuation_corrections);
+    });
     for(std::size_t i = a; i <= b; ++i)
     {
       const Point_matrix linear = work.normalised(m_interpolation->linear_blend(m_weights[i]));
@@ -814,13 +847,14 @@ private:
     // that a sample whose correction slides further than its neighbours' does not jump.
     std::vector<Point_matrix> correction(b - a + 1);
     correction.front() = correction.back() = Point_matrix::Zero(m_samples[a].rows(), 3);
-    for(std::size_t i = a + 1; i < b; ++i)
-    {
+    for_each_index(b - a - 1, [&](std::size_t k) {
+      const std::size_t i = a + 1 + k;
       m_samples[i] = (1 - weight[i - a]) * forward[i] + weight[i - a] * backward[i];
       Point_matrix x = m_samples[i];
-      correct(work, i, x, m_settings.blend_corrections);
+      Continuation continuation = work.continuation();
+      correct(continuation, work, i, x, m_settings.blend_corrections);
       correction[i - a] = x - m_samples[i];
-    }
+    });
     for(std::size_t i = a + 1; i < b; ++i)
       m_samples[i] += smoothed(correction, i - a);
   }

@@ -140,6 +140,9 @@ public:
   typedef typename CGAL::Default::Get<Blending, Length_preserving_blending<Solver_traits> >::type Blending_policy;
   /// The refinement policy (`Refinement`, or `Selectable_refinement`).
   typedef typename CGAL::Default::Get<Refinement, Selectable_refinement>::type Refinement_policy;
+  /// The concurrency tag (`CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+  /// `CGAL::Parallel_if_available_tag`).
+  typedef ConcurrencyTag Concurrency_tag;
   /// The vertex point map of the poses (`VertexPointMap`, or the mesh's internal one).
   typedef typename CGAL::Default::Lazy_get<VertexPointMap, internal::Const_vertex_point_map<TriangleMesh> >::type
     Vertex_point_map;
