@@ -32,6 +32,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -659,14 +660,14 @@ private:
     const Triangle_connectivity& c = m_interpolation->connectivity();
     const std::size_t n = m_parameters.size();
     std::vector<double> energy(n, 0.);
+    for_each_index(n, [&](std::size_t i) {
+      if(!pinned[i])
+        energy[i] = intrinsic_energy(c, work.targets[i], m_samples[i]);
+    });
     std::size_t worst = n;
     for(std::size_t i = 0; i < n; ++i)
-      if(!pinned[i])
-      {
-        energy[i] = intrinsic_energy(c, work.targets[i], m_samples[i]);
-        if(worst == n || energy[i] > energy[worst])
-          worst = i;
-      }
+      if(!pinned[i] && (worst == n || energy[i] > energy[worst]))
+        worst = i;
     if(worst == n || n < 3)
       return;
     Branch hierarchy(m_samples);
@@ -674,15 +675,18 @@ private:
     double e_hierarchy = intrinsic_energy(c, work.targets[worst], hierarchy[worst]);
     if(!(e_hierarchy < m_settings.hierarchy_energy_ratio * energy[worst]))
       return;
+    std::vector<double> hierarchy_energy(n, 0.);
     for_each_index(n, [&](std::size_t i) {
-      if(!pinned[i] && i != worst)
-        hierarchy[i] = corrected_hierarchy_frame(work, i);
+      if(pinned[i] || i == worst)
+        return;
+      hierarchy[i] = corrected_hierarchy_frame(work, i);
+      hierarchy_energy[i] = intrinsic_energy(c, work.targets[i], hierarchy[i]);
     });
     double e_continuation = energy[worst];
     for(std::size_t i = 0; i < n; ++i)
       if(!pinned[i] && i != worst)
       {
-        e_hierarchy += intrinsic_energy(c, work.targets[i], hierarchy[i]);
+        e_hierarchy += hierarchy_energy[i];
         e_continuation += energy[i];
       }
     const Step_ratios ours = step_ratios(chained(m_samples)), theirs = step_ratios(chained(hierarchy));
@@ -701,13 +705,15 @@ private:
   {
     const Triangle_connectivity& c = m_interpolation->connectivity();
     const std::size_t n = m_parameters.size();
-    Eigen::VectorXd largest;
-    for(std::size_t i = 0; i < n; ++i)
-      if(!pinned[i])
-      {
-        const Eigen::VectorXd r = internal::intrinsic_residuals(c, work.targets[i], m_samples[i]).cwiseAbs();
-        largest = largest.size() == 0 ? r : Eigen::VectorXd(largest.cwiseMax(r));
-      }
+    Eigen::VectorXd largest; // the largest residuals (a maximum: the same in any order)
+    std::mutex merge;
+    for_each_index(n, [&](std::size_t i) {
+      if(pinned[i])
+        return;
+      const Eigen::VectorXd r = internal::intrinsic_residuals(c, work.targets[i], m_samples[i]).cwiseAbs();
+      const std::lock_guard<std::mutex> lock(merge);
+      largest = largest.size() == 0 ? r : Eigen::VectorXd(largest.cwiseMax(r));
+    });
     if(largest.size() == 0)
       return;
     const Gauss_newton_refinement gauss_newton(polish_solves(), Gauss_newton_refinement::default_tolerance);
@@ -835,12 +841,12 @@ private:
       else
         continue_branch(work, backward, b, a, m_settings.continuation_corrections);
     });
-    for(std::size_t i = a; i <= b; ++i)
-    {
+    for_each_index(b - a + 1, [&](std::size_t k) {
+      const std::size_t i = a + k;
       const Point_matrix linear = work.normalised(m_interpolation->linear_blend(m_weights[i]));
       forward[i] = best_rigid_motion(forward[i], linear).transformed(forward[i]);
       backward[i] = best_rigid_motion(backward[i], linear).transformed(backward[i]);
-    }
+    });
     const std::vector<double> weight = transition_weights(work, forward, backward, a, b);
     // The blend of two branches lies off both: each blended sample is corrected once more,
     // and the corrections are smoothed over neighbouring samples (none at the anchors), so
@@ -870,14 +876,12 @@ private:
     const std::size_t m = b - a; // steps
     std::vector<double> target(m + 1, 0.), rate(m);
     target[m] = 1;
-    for(std::size_t k = 1; k < m; ++k)
-    {
-      const std::size_t i = a + k;
+    for_each_index(m - 1, [&](std::size_t j) {
+      const std::size_t i = a + 1 + j;
       if(intrinsic_energy(c, work.targets[i], backward[i]) < intrinsic_energy(c, work.targets[i], forward[i]))
-        target[k] = 1;
-    }
-    for(std::size_t k = 0; k < m; ++k)
-    {
+        target[j + 1] = 1;
+    });
+    for_each_index(m, [&](std::size_t k) {
       const std::size_t i = a + k;
       const Point_matrix df = forward[i + 1] - forward[i], db = backward[i + 1] - backward[i];
       const Point_matrix g0 = backward[i] - forward[i], g1 = backward[i + 1] - forward[i + 1];
@@ -891,7 +895,7 @@ private:
       if(gap_max > 0)
         r = (std::min)(r, m_settings.transition_rate * step_max / gap_max);
       rate[k] = r;
-    }
+    });
     // Capacity: the weight can rise from 0 by at most the summed rates so far, and must still
     // reach 1 with the rates left.
     std::vector<double> up(m + 1, 0.), left(m + 1, 0.);
