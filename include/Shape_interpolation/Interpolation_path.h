@@ -469,12 +469,8 @@ private:
     return settings;
   }
 
-  // What the precomputation works with and the path does not keep: the samples' blended
-  // targets and the continuation of the interpolation's refinement policy (mutable: its
-  // corrections may keep data from one sample to the next). Like the interpolation's
-  // pipeline, it works on positions and lengths scaled by 2^-exponent (exactly), with
-  // `exponent` = `Multiscale_interpolation::normalisation_exponent()`; the samples are
-  // scaled back.
+  // The continuation of the refinement policy for one sequence of corrected frames (its
+  // corrections may keep data from one frame of the sequence to the next).
   typedef internal::Refinement_continuation<Refinement_policy> Continuation;
 
   // Calls f(i) for i < n, in parallel when the interpolation's concurrency tag says so.
@@ -484,6 +480,11 @@ private:
     internal::for_each_index<typename Interpolation::Concurrency_tag>(n, f);
   }
 
+  // What the precomputation works with and the path does not keep: the samples' blended
+  // targets, and new continuations of the interpolation's refinement policy. Like the
+  // interpolation's pipeline, it works on positions and lengths scaled by 2^-exponent
+  // (exactly), with `exponent` = `Multiscale_interpolation::normalisation_exponent()`; the
+  // samples are scaled back.
   struct Work
   {
     explicit Work(const Interpolation& interpolation)
@@ -496,7 +497,7 @@ private:
     {
       return internal::scaled_by_power_of_two(std::move(q), -exponent);
     }
-    // A new continuation of the policy, for one sequence of corrected frames (one thread).
+    // A new continuation, for one sequence of corrected frames in one thread.
     Continuation continuation() const
     {
       return Continuation(m_interpolation->refinement(), m_interpolation->refinement_state());

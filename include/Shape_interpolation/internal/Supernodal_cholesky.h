@@ -22,6 +22,7 @@
 #include <memory>
 #include <numeric>
 #include <cstddef>
+#include <limits>
 #include <new>
 #include <vector>
 
@@ -37,12 +38,16 @@ class Supernodal_cholesky final : public Sparse_cholesky
 public:
   void analyzePattern(const MatrixType& upper) override
   {
-    m_info = Eigen::InvalidInput;
+    m_values.reset();
     MatrixType pattern = upper;
     pattern.makeCompressed();
-    copy_symbolic_analysis(pattern);
+    if(!copy_symbolic_analysis(pattern))
+    {
+      m_n = -1; // no factorize() matches
+      m_info = Eigen::InvalidInput;
+      return;
+    }
     locate_entries(pattern);
-    m_values.reset();
     m_info = Eigen::Success;
   }
 
@@ -60,8 +65,11 @@ public:
 
   Eigen::ComputationInfo info() const override { return m_info; }
 
+  // Not a number in every entry unless the last factorization succeeded.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) override
   {
+    if(m_info != Eigen::Success || !m_values || b.size() != m_n)
+      return Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
     Eigen::VectorXd y(m_n);
     for(int k = 0; k < m_n; ++k)
       y[k] = b[m_permutation[static_cast<std::size_t>(k)]];
@@ -87,17 +95,29 @@ private:
   // The global (permuted) row index of the r-th row of supernode j.
   int row(int j, int r) const { return m_row_indices[static_cast<std::size_t>(m_first_row[j] + r)]; }
 
-  // CHOLMOD's supernodal symbolic analysis of `upper`, copied into the factor's arrays.
-  void copy_symbolic_analysis(const MatrixType& upper)
+  // CHOLMOD's supernodal symbolic analysis of `pattern` (compressed), copied into the
+  // factor's arrays; false if CHOLMOD refuses the matrix.
+  // \throws std::bad_alloc if CHOLMOD runs out of memory.
+  bool copy_symbolic_analysis(MatrixType& pattern)
   {
-    cholmod_common common;
-    cholmod_start(&common);
+    // CHOLMOD's workspace and factor, released however the copy ends.
+    struct Analysis
+    {
+      Analysis() { cholmod_start(&common); }
+      ~Analysis()
+      {
+        cholmod_free_factor(&factor, &common);
+        cholmod_finish(&common);
+      }
+      cholmod_common common;
+      cholmod_factor* factor = nullptr;
+    } analysis;
+    cholmod_common& common = analysis.common;
     common.nmethods = 1;
     common.method[0].ordering = CHOLMOD_NATURAL;
     common.supernodal = CHOLMOD_SUPERNODAL;
     common.print = 0;
-    MatrixType pattern = upper; // CHOLMOD's interface is not const
-    cholmod_sparse a{};
+    cholmod_sparse a{}; // a view of `pattern` (CHOLMOD's interface is not const)
     a.nrow = a.ncol = static_cast<std::size_t>(pattern.rows());
     a.nzmax = static_cast<std::size_t>(pattern.nonZeros());
     a.p = pattern.outerIndexPtr();
@@ -109,32 +129,26 @@ private:
     a.dtype = CHOLMOD_DOUBLE;
     a.sorted = 1;
     a.packed = 1;
-    cholmod_factor* factor = cholmod_analyze(&a, &common);
-    const bool ok = factor != nullptr && factor->is_super;
-    if(ok)
-    {
-      const int* super = static_cast<const int*>(factor->super);
-      const int* pi = static_cast<const int*>(factor->pi);
-      const int* px = static_cast<const int*>(factor->px);
-      const int* s = static_cast<const int*>(factor->s);
-      const int* perm = static_cast<const int*>(factor->Perm);
-      const std::size_t nsuper = factor->nsuper;
-      m_n = static_cast<int>(factor->n);
-      m_first_column.assign(super, super + nsuper + 1);
-      m_first_row.assign(pi, pi + nsuper + 1);
-      m_first_value.assign(px, px + nsuper + 1);
-      m_row_indices.assign(s, s + pi[nsuper]);
-      m_permutation.assign(perm, perm + m_n);
-      m_value_count = static_cast<std::size_t>(px[nsuper]);
-      m_flops = common.fl;
-    }
-    const bool out_of_memory = common.status == CHOLMOD_OUT_OF_MEMORY;
-    cholmod_free_factor(&factor, &common);
-    cholmod_finish(&common);
-    if(out_of_memory)
+    const cholmod_factor* factor = analysis.factor = cholmod_analyze(&a, &common);
+    if(common.status == CHOLMOD_OUT_OF_MEMORY)
       throw std::bad_alloc();
-    if(!ok)
-      m_n = 0, m_first_column.assign(1, 0), m_first_row.assign(1, 0), m_first_value.assign(1, 0);
+    if(factor == nullptr || !factor->is_super)
+      return false;
+    const int* super = static_cast<const int*>(factor->super);
+    const int* pi = static_cast<const int*>(factor->pi);
+    const int* px = static_cast<const int*>(factor->px);
+    const int* s = static_cast<const int*>(factor->s);
+    const int* perm = static_cast<const int*>(factor->Perm);
+    const std::size_t nsuper = factor->nsuper;
+    m_n = static_cast<int>(factor->n);
+    m_first_column.assign(super, super + nsuper + 1);
+    m_first_row.assign(pi, pi + nsuper + 1);
+    m_first_value.assign(px, px + nsuper + 1);
+    m_row_indices.assign(s, s + pi[nsuper]);
+    m_permutation.assign(perm, perm + m_n);
+    m_value_count = static_cast<std::size_t>(px[nsuper]);
+    m_flops = common.fl;
+    return true;
   }
 
   // Where each stored entry of the upper triangle goes in the supernodes' blocks (entries
