@@ -138,6 +138,11 @@ if(TARGET shape_interpolate)
   else()
     set(progress_glb OFF)
   endif()
+  if(NOT SHAPE_INTERPOLATION_SANITIZE AND NOT SHAPE_INTERPOLATION_SANITIZE_THREAD) # they reserve all memory
+    add_test(NAME cli_memory_limit
+             COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:shape_interpolate> -DOUT=${out}/memory_limit
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_memory_limit.cmake)
+  endif()
   add_test(NAME cli_progress
            COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:shape_interpolate> -DPOSE_A=${data}/strip_a.off
                    -DPOSE_B=${data}/strip_b.off -DOUT=${out}/progress -DGLB=${progress_glb}

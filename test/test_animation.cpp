@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -626,7 +627,8 @@ BOOST_AUTO_TEST_CASE(wide_motion)
   }
 }
 
-// The step ratios of a sequence: 1 for uniform steps, and a pop shows.
+// The step ratios of a sequence: 1 for uniform steps, and a pop shows; frames that are not
+// finite are refused.
 BOOST_AUTO_TEST_CASE(step_ratios_of_a_pop)
 {
   std::vector<SI::Point_matrix> frames;
@@ -635,6 +637,12 @@ BOOST_AUTO_TEST_CASE(step_ratios_of_a_pop)
   const SI::Step_ratios r = SI::step_ratios(frames);
   BOOST_TEST(r.rms == 6., boost::test_tools::tolerance(1e-9));
   BOOST_TEST(r.largest == 6., boost::test_tools::tolerance(1e-9));
+  // A frame that is not finite (here all NaN, between two finite ones) is refused, not skipped.
+  std::vector<SI::Point_matrix> broken = frames;
+  broken[5].setConstant(std::numeric_limits<double>::quiet_NaN());
+  BOOST_CHECK_THROW(SI::step_ratios(broken), SI::Invalid_input);
+  broken[5].setConstant(std::numeric_limits<double>::infinity());
+  BOOST_CHECK_THROW(SI::step_ratios(broken), SI::Invalid_input);
   frames.resize(2);
   BOOST_CHECK_THROW(SI::step_ratios(frames), SI::Invalid_input);
 }
@@ -789,6 +797,12 @@ BOOST_AUTO_TEST_CASE(path_through_weight_vectors)
   BOOST_CHECK_THROW(SI::Weight_path::through({{1., 0.}}), SI::Invalid_input);
   BOOST_CHECK_THROW(SI::Weight_path::through({{1., 0.}, {0.5, 0.25, 0.25}}), SI::Invalid_input);
   BOOST_CHECK_THROW(SI::Weight_path::through({{1., 0.}, {std::nan(""), 1.}}), SI::Invalid_input);
+  // Parameters outside the path's interval, and NaN, are refused on every kind of path.
+  const std::array<SI::Weight_path, 3> paths{w, SI::Weight_path::two_poses(-0.25, 1.25),
+                                              SI::Weight_path::segment({1., 0., 0.}, {0., 0.5, 0.5})};
+  for(const SI::Weight_path& p : paths)
+    for(double s : {p.begin() - 1.5, p.end() + 1e-9, std::nan(""), std::numeric_limits<double>::infinity()})
+      BOOST_CHECK_THROW(p.weights(s), SI::Invalid_input);
   const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 30, 1);
   const Path_interpolation interpolation(poses);
   const Path path(interpolation, w, SI::parameters::path_samples(13));

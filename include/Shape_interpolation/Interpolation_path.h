@@ -116,7 +116,8 @@ public:
   /// The last parameter of the path.
   double end() const { return m_end; }
   /// The weights at parameter `s` in [`begin()`, `end()`].
-  std::vector<double> weights(double s) const { return m_weights(s); }
+  /// \throws Invalid_input if `s` is outside [`begin()`, `end()`] or NaN.
+  std::vector<double> weights(double s) const;
   /// The parameters at which the path passes exactly through a pose, in increasing order.
   const std::vector<double>& pose_parameters() const { return m_pose_parameters; }
 

@@ -104,7 +104,8 @@ struct Step_ratios
 /// The step ratios of the sequence `frames` (steps from frame i to i + 1). A median of even
 /// count is the mean of the two middle values. A ratio whose median step is 0 is 1 if its
 /// largest step is 0 too, else infinite.
-/// \throws Invalid_input for fewer than 3 frames or frames of different sizes.
+/// \throws Invalid_input for fewer than 3 frames, frames of different sizes, or a frame with
+///         a coordinate that is not finite.
 Step_ratios step_ratios(const std::vector<Point_matrix>& frames);
 
 } // namespace Shape_interpolation

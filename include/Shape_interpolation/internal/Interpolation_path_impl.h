@@ -8,6 +8,8 @@
 
 #include <Shape_interpolation/Interpolation_path.h>
 
+#include <sstream>
+
 namespace Shape_interpolation {
 
 SHAPE_INTERPOLATION_INLINE Weight_path
@@ -81,6 +83,18 @@ SHAPE_INTERPOLATION_INLINE Weight_path Weight_path::through(const std::vector<st
     if(is_pose(weights[i]))
       p.m_pose_parameters.push_back(static_cast<double>(i));
   return p;
+}
+
+SHAPE_INTERPOLATION_INLINE std::vector<double> Weight_path::weights(double s) const
+{
+  if(!(s >= m_begin && s <= m_end))
+  {
+    std::ostringstream message;
+    message.precision(17);
+    message << "weight path: parameter " << s << " is outside [" << m_begin << ", " << m_end << "]";
+    throw Invalid_input(message.str());
+  }
+  return m_weights(s);
 }
 
 SHAPE_INTERPOLATION_INLINE bool Weight_path::is_pose(const std::vector<double>& w)

@@ -89,6 +89,9 @@ SHAPE_INTERPOLATION_INLINE Step_ratios step_ratios(const std::vector<Point_matri
 {
   if(frames.size() < 3)
     throw Invalid_input("step ratios need at least 3 frames, got " + std::to_string(frames.size()));
+  for(std::size_t i = 0; i < frames.size(); ++i)
+    if(!frames[i].allFinite())
+      throw Invalid_input("step ratios: frame " + std::to_string(i) + " has a coordinate that is not finite");
   std::vector<double> rms, largest;
   for(std::size_t i = 0; i + 1 < frames.size(); ++i)
   {
