@@ -623,7 +623,7 @@ BOOST_AUTO_TEST_CASE(supernodal_factorization_solves)
                                          std::array<int, 3>{300, 3, 2000}, std::array<int, 3>{900, 1, 2500}})
   {
     const Sparse a = random_upper(shape[0], shape[1], shape[2], 1e-3, 3);
-    SI::internal::Supernodal_cholesky supernodal;
+    SI::internal::Supernodal_factorization supernodal;
     supernodal.analyzePattern(a);
     BOOST_TEST(supernodal.factorization_flops() > 0);
     for(double scale : {1., 1e-6})
@@ -650,7 +650,7 @@ BOOST_AUTO_TEST_CASE(supernodal_factorization_solves)
   }
   const Sparse a = random_upper(1200, 2, 5000, 1e-2, 5);
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(1200);
-  std::array<SI::internal::Supernodal_cholesky, 2> factors;
+  std::array<SI::internal::Supernodal_factorization, 2> factors;
   std::array<Eigen::VectorXd, 2> sequential, concurrent;
   for(std::size_t k = 0; k < 2; ++k)
   {

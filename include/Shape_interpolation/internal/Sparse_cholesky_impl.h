@@ -48,6 +48,22 @@ private:
 };
 
 
+#ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
+// The reentrant supernodal LL^T of internal/Supernodal_cholesky.h.
+class Supernodal_cholesky final : public Sparse_cholesky
+{
+public:
+  void analyzePattern(const MatrixType& upper) override { m_factorization.analyzePattern(upper); }
+  void factorize(const MatrixType& upper) override { m_factorization.factorize(upper); }
+  Eigen::ComputationInfo info() const override { return m_factorization.info(); }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) override { return m_factorization.solve(b); }
+  double factorization_flops() const override { return m_factorization.factorization_flops(); }
+
+private:
+  Supernodal_factorization m_factorization;
+};
+#endif
+
 SHAPE_INTERPOLATION_INLINE bool has_supernodal_factorization()
 {
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD

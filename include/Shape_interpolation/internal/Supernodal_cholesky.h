@@ -10,8 +10,6 @@
 // kernels, in buffers the factor owns. No BLAS and no OpenMP are called, so factors in
 // several threads run at once, and the result does not depend on the thread or the BLAS.
 
-#include <Shape_interpolation/internal/Sparse_cholesky.h>
-
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -19,11 +17,11 @@
 #include <cholmod.h>
 
 #include <algorithm>
-#include <memory>
-#include <numeric>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <new>
+#include <numeric>
 #include <vector>
 
 namespace Shape_interpolation {
@@ -32,11 +30,16 @@ namespace internal {
 /// The supernodal LL^T factorization of the symmetric positive definite matrices of one
 /// pattern, given by their upper triangle, in the given order (CHOLMOD's analysis only
 /// postorders the elimination tree and amalgamates supernodes as CHOLMOD does by default).
-/// One user at a time; distinct factors are independent of each other.
-class Supernodal_cholesky final : public Sparse_cholesky
+/// One user at a time; distinct factors are independent of each other. The interface of
+/// `Sparse_cholesky` (which wraps it), without the virtual calls.
+class Supernodal_factorization
 {
 public:
-  void analyzePattern(const MatrixType& upper) override
+  /// The matrix type (the upper triangle is read).
+  typedef Eigen::SparseMatrix<double> MatrixType;
+
+  /// The symbolic analysis of the pattern of `upper`.
+  void analyzePattern(const MatrixType& upper)
   {
     m_values.reset();
     MatrixType pattern = upper;
@@ -51,7 +54,8 @@ public:
     m_info = Eigen::Success;
   }
 
-  void factorize(const MatrixType& upper) override
+  /// The numeric factorization of `upper` (the analysed pattern).
+  void factorize(const MatrixType& upper)
   {
     if(upper.nonZeros() != m_stored_entries || upper.rows() != m_n || !upper.isCompressed())
     {
@@ -63,10 +67,12 @@ public:
     m_info = factorize_supernodes(upper.valuePtr()) ? Eigen::Success : Eigen::NumericalIssue;
   }
 
-  Eigen::ComputationInfo info() const override { return m_info; }
+  /// `Eigen::Success` after a factorization of a positive definite matrix.
+  Eigen::ComputationInfo info() const { return m_info; }
 
-  // Not a number in every entry unless the last factorization succeeded.
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) override
+  /// The solution of A x = b with the last factorization; not a number in every entry
+  /// unless it succeeded.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b)
   {
     if(m_info != Eigen::Success || !m_values || b.size() != m_n)
       return Eigen::VectorXd::Constant(b.size(), std::numeric_limits<double>::quiet_NaN());
@@ -81,7 +87,8 @@ public:
     return x;
   }
 
-  double factorization_flops() const override { return m_flops; }
+  /// After `analyzePattern()`: CHOLMOD's count of the factorization's operations.
+  double factorization_flops() const { return m_flops; }
 
 private:
   typedef Eigen::Map<Eigen::MatrixXd> Block;
