@@ -21,6 +21,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <pybind11/eval.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -45,6 +46,19 @@ typedef SI::Multiscale_interpolation<Mesh> Interpolation;
 typedef SI::Interpolation_path<Interpolation> Path;
 typedef SI::Interpolation_cursor<Interpolation> Cursor;
 typedef std::vector<std::array<int, 3> > Faces;
+
+// Every Python object holds its C++ value in a shared_ptr, and methods take that holder: a
+// method of an object made by __new__ without __init__ then raises TypeError (no holder)
+// instead of reading memory that was never initialised.
+template <class T>
+using Held = std::shared_ptr<T>;
+
+// A read-only property of the field `field` of a held value.
+template <class T, class Field>
+auto member(Field T::*field)
+{
+  return [field](const Held<T>& self) { return (*self).*field; };
+}
 
 std::string shape_of(const py::array& a)
 {
@@ -203,6 +217,32 @@ struct Python_cursor
   }
 };
 
+// Replaces the constructor of `cls` by a Python function that raises TypeError when called
+// on a built object, then calls the constructor: pybind11 ignores a second __init__ (the
+// object would silently stay as it was), and does so in any C++ function named __init__.
+void refuse_second_init(py::class_<Python_interpolation, Held<Python_interpolation> >& cls)
+{
+  py::dict scope;
+  scope["constructor"] = cls.attr("__init__");
+  scope["refuse_built"] = py::cpp_function([](const py::handle& self) {
+    try
+    {
+      self.cast<Held<Python_interpolation> >();
+    }
+    catch(const py::cast_error&)
+    {
+      return; // not built yet
+    }
+    throw py::type_error("Interpolation.__init__: this Interpolation is built already; make a new one");
+  });
+  py::exec("def __init__(self, *args, **kwargs):\n"
+           "    refuse_built(self)\n"
+           "    constructor(self, *args, **kwargs)\n"
+           "__init__.__doc__ = constructor.__doc__\n",
+           scope);
+  cls.attr("__init__") = scope["__init__"];
+}
+
 SI::Weight_path make_weight_path(const Interpolation& interpolation,
                                  const std::optional<std::vector<std::vector<double> > >& weights)
 {
@@ -264,6 +304,14 @@ PYBIND11_MODULE(shape_interpolation, m)
     {
       PyErr_SetString(PyExc_RuntimeError, e.what());
     }
+    catch(const py::cast_error& e)
+    {
+      // The holder caster's refusal of an object without a holder (see Held).
+      if(std::string(e.what()).rfind("Unable to cast from non-held to held instance", 0) != 0)
+        throw;
+      PyErr_SetString(PyExc_TypeError, "the object was never initialised (made by __new__ without __init__): "
+                                       "make it with its constructor or factory method");
+    }
   });
 
   m.def("read_mesh", &read_mesh, py::arg("path"),
@@ -272,33 +320,33 @@ PYBIND11_MODULE(shape_interpolation, m)
         "Raises ValueError naming the file and the problem (missing, unreadable, not an oriented\n"
         "manifold triangle mesh, ...).");
 
-  py::class_<SI::Error_quantiles>(m, "ErrorQuantiles", "Quantiles of absolute errors.")
-    .def_readonly("p99", &SI::Error_quantiles::p99, "99 % of the errors are at most this")
-    .def_readonly("p999", &SI::Error_quantiles::p999, "99.9 % of the errors are at most this")
-    .def_readonly("max", &SI::Error_quantiles::max, "the largest error")
-    .def("__repr__", [](const SI::Error_quantiles& q) {
-      return "ErrorQuantiles(p99=" + py::repr(py::float_(q.p99)).cast<std::string>() +
-             ", p999=" + py::repr(py::float_(q.p999)).cast<std::string>() +
-             ", max=" + py::repr(py::float_(q.max)).cast<std::string>() + ")";
+  py::class_<SI::Error_quantiles, Held<SI::Error_quantiles> >(m, "ErrorQuantiles", "Quantiles of absolute errors.")
+    .def_property_readonly("p99", member(&SI::Error_quantiles::p99), "99 % of the errors are at most this")
+    .def_property_readonly("p999", member(&SI::Error_quantiles::p999), "99.9 % of the errors are at most this")
+    .def_property_readonly("max", member(&SI::Error_quantiles::max), "the largest error")
+    .def("__repr__", [](const Held<SI::Error_quantiles>& q) {
+      return "ErrorQuantiles(p99=" + py::repr(py::float_(q->p99)).cast<std::string>() +
+             ", p999=" + py::repr(py::float_(q->p999)).cast<std::string>() +
+             ", max=" + py::repr(py::float_(q->max)).cast<std::string>() + ")";
     });
 
-  py::class_<SI::Intrinsic_errors>(m, "IntrinsicErrors", "Intrinsic errors of one frame against its blended targets.")
-    .def_readonly("edge_length", &SI::Intrinsic_errors::edge_length, "|l - l*| / l* over all edges")
-    .def_readonly("dihedral_degrees", &SI::Intrinsic_errors::dihedral_degrees,
+  py::class_<SI::Intrinsic_errors, Held<SI::Intrinsic_errors> >(m, "IntrinsicErrors", "Intrinsic errors of one frame against its blended targets.")
+    .def_property_readonly("edge_length", member(&SI::Intrinsic_errors::edge_length), "|l - l*| / l* over all edges")
+    .def_property_readonly("dihedral_degrees", member(&SI::Intrinsic_errors::dihedral_degrees),
                   "|theta - theta*| in degrees over interior edges")
-    .def_readonly("volume_relative", &SI::Intrinsic_errors::volume_relative,
+    .def_property_readonly("volume_relative", member(&SI::Intrinsic_errors::volume_relative),
                   "(V - V*) / V*, V* the weighted blend of the poses' signed volumes")
-    .def_readonly("energy", &SI::Intrinsic_errors::energy,
+    .def_property_readonly("energy", member(&SI::Intrinsic_errors::energy),
                   "the intrinsic energy E = (sum_e ((l - l*)/l*)^2 + 0.25 sum_interior (theta - theta*)^2) / edges")
-    .def_readonly("nonfinite_coordinates", &SI::Intrinsic_errors::nonfinite_coordinates,
+    .def_property_readonly("nonfinite_coordinates", member(&SI::Intrinsic_errors::nonfinite_coordinates),
                   "number of non-finite coordinates in the frame")
-    .def("__repr__", [](const SI::Intrinsic_errors& e) {
-      return "IntrinsicErrors(energy=" + py::repr(py::float_(e.energy)).cast<std::string>() + ", ...)";
+    .def("__repr__", [](const Held<SI::Intrinsic_errors>& e) {
+      return "IntrinsicErrors(energy=" + py::repr(py::float_(e->energy)).cast<std::string>() + ", ...)";
     });
 
-  py::class_<SI::Step_ratios>(m, "StepRatios", "How much the largest step of an animation stands out.")
-    .def_readonly("rms", &SI::Step_ratios::rms, "the largest per-step RMS vertex displacement over its median")
-    .def_readonly("largest", &SI::Step_ratios::largest,
+  py::class_<SI::Step_ratios, Held<SI::Step_ratios> >(m, "StepRatios", "How much the largest step of an animation stands out.")
+    .def_property_readonly("rms", member(&SI::Step_ratios::rms), "the largest per-step RMS vertex displacement over its median")
+    .def_property_readonly("largest", member(&SI::Step_ratios::largest),
                   "the same for the largest single-vertex displacement of each step");
 
   m.def(
@@ -312,7 +360,7 @@ PYBIND11_MODULE(shape_interpolation, m)
     "The step ratios of a sequence of frames ((n, 3) arrays): about 1 along a smooth animation, large where\n"
     "a part of the mesh pops. Raises ValueError for fewer than 3 frames or frames of different sizes.");
 
-  py::class_<Python_interpolation, std::shared_ptr<Python_interpolation> > interpolation_class(
+  py::class_<Python_interpolation, Held<Python_interpolation> > interpolation_class(
     m, "Interpolation",
     "Multi-scale interpolation of k >= 2 poses of one triangle mesh. The constructor preprocesses the\n"
     "poses (edge lengths, dihedral angles, the patch hierarchy, the prefactored blending systems);\n"
@@ -336,31 +384,31 @@ PYBIND11_MODULE(shape_interpolation, m)
          "refinement_iterations: the refinement's iteration count K (None: the method's default).\n"
          "Raises ValueError for invalid poses, faces or parameters, RuntimeError if a system cannot be factored.")
     .def_property_readonly(
-      "number_of_poses", [](const Python_interpolation& self) { return self.interpolation().number_of_poses(); },
+      "number_of_poses", [](const Held<Python_interpolation>& self) { return self->interpolation().number_of_poses(); },
       "the number of poses k")
     .def_property_readonly(
       "number_of_vertices",
-      [](const Python_interpolation& self) { return self.interpolation().number_of_vertices(); },
+      [](const Held<Python_interpolation>& self) { return self->interpolation().number_of_vertices(); },
       "the number of vertices n of every pose")
     .def_property_readonly(
-      "faces", [](const Python_interpolation& self) { return faces_to_numpy(self.faces()); },
+      "faces", [](const Held<Python_interpolation>& self) { return faces_to_numpy(self->faces()); },
       "the (f, 3) int64 array of faces")
     .def_property_readonly(
       "poses",
-      [](const Python_interpolation& self) {
+      [](const Held<Python_interpolation>& self) {
         py::list out;
-        for(const SI::Point_matrix& x : self.interpolation().pose_points())
+        for(const SI::Point_matrix& x : self->interpolation().pose_points())
           out.append(to_numpy(x));
         return out;
       },
       "the poses, as (n, 3) float64 arrays")
     .def(
       "interpolate",
-      [](const Python_interpolation& self, const std::vector<double>& weights) {
+      [](const Held<Python_interpolation>& self, const std::vector<double>& weights) {
         SI::Point_matrix x;
         {
           py::gil_scoped_release release;
-          x = self.interpolation().interpolate(weights);
+          x = self->interpolation().interpolate(weights);
         }
         return to_numpy(x);
       },
@@ -369,12 +417,12 @@ PYBIND11_MODULE(shape_interpolation, m)
       "float64 array. Weights (1, 0, ...) return pose 1.")
     .def(
       "interpolate_frames",
-      [](const Python_interpolation& self, const std::vector<std::vector<double> >& weights,
+      [](const Held<Python_interpolation>& self, const std::vector<std::vector<double> >& weights,
          bool independent_frames) {
         std::vector<SI::Point_matrix> frames;
         {
           py::gil_scoped_release release;
-          frames = self.interpolation().interpolate_frames(
+          frames = self->interpolation().interpolate_frames(
             weights, SI::parameters::independent_frames(independent_frames));
         }
         py::list out;
@@ -388,38 +436,38 @@ PYBIND11_MODULE(shape_interpolation, m)
       "with independent_frames=True, every frame is interpolate(weights[i]).")
     .def(
       "unrefined_frame",
-      [](const Python_interpolation& self, const std::vector<double>& weights) {
+      [](const Held<Python_interpolation>& self, const std::vector<double>& weights) {
         SI::Point_matrix x;
         {
           py::gil_scoped_release release;
-          x = self.interpolation().unrefined_frame(weights);
+          x = self->interpolation().unrefined_frame(weights);
         }
         return to_numpy(x);
       },
       py::arg("weights"), "The hierarchy's frame of `weights` before the refinement (refinement='none').")
     .def(
       "linear_blend",
-      [](const Python_interpolation& self, const std::vector<double>& weights) {
-        return to_numpy(self.interpolation().linear_blend(weights));
+      [](const Held<Python_interpolation>& self, const std::vector<double>& weights) {
+        return to_numpy(self->interpolation().linear_blend(weights));
       },
       py::arg("weights"), "The weighted average of the poses' positions (for comparison).")
     .def(
       "intrinsic_errors",
-      [](const Python_interpolation& self, const std::vector<double>& weights, const py::handle& positions) {
+      [](const Held<Python_interpolation>& self, const std::vector<double>& weights, const py::handle& positions) {
         const SI::Point_matrix x = to_point_matrix(positions, "positions");
         py::gil_scoped_release release;
-        SI::check_weights(weights, self.interpolation().number_of_poses());
-        if(x.rows() != static_cast<Eigen::Index>(self.interpolation().number_of_vertices()))
+        SI::check_weights(weights, self->interpolation().number_of_poses());
+        if(x.rows() != static_cast<Eigen::Index>(self->interpolation().number_of_vertices()))
           throw SI::Invalid_input("positions: " + std::to_string(x.rows()) + " rows for a mesh of " +
-                                  std::to_string(self.interpolation().number_of_vertices()) + " vertices");
-        return SI::intrinsic_errors(self.interpolation(), weights, x);
+                                  std::to_string(self->interpolation().number_of_vertices()) + " vertices");
+        return SI::intrinsic_errors(self->interpolation(), weights, x);
       },
       py::arg("weights"), py::arg("positions"),
       "The errors of `positions` (an (n, 3) array, e.g. a frame) against the blended edge lengths, dihedral\n"
       "angles and volume of `weights`, and the intrinsic energy E (IntrinsicErrors.energy).")
     .def(
       "path",
-      [](const std::shared_ptr<Python_interpolation>& self,
+      [](const Held<Python_interpolation>& self,
          const std::optional<std::vector<std::vector<double> > >& weights, std::size_t samples,
          std::optional<int> polish_solves) {
         Python_path out;
@@ -439,13 +487,13 @@ PYBIND11_MODULE(shape_interpolation, m)
       "to pose 2 of two poses (s from 0 to 1). `samples` evenly spaced samples are precomputed; Path.frame(s)\n"
       "then returns the frame at any s.");
 
-  py::class_<Python_cursor>(m, "Cursor",
+  py::class_<Python_cursor, Held<Python_cursor> >(m, "Cursor",
                             "A live position in the shape space of an Interpolation (Interpolation.cursor()): frames\n"
                             "continued from one weight vector to the next, as under a dragged slider.")
     .def(
       "move_to",
-      [](Python_cursor& self, const std::vector<double>& weights) {
-        return self.frame_of([&](Cursor& c) { return c.move_to(weights); });
+      [](const Held<Python_cursor>& self, const std::vector<double>& weights) {
+        return self->frame_of([&](Cursor& c) { return c.move_to(weights); });
       },
       py::arg("weights"),
       "The frame at `weights` (one per pose, summing to 1), continued from the cursor's last frame: cheap\n"
@@ -453,23 +501,24 @@ PYBIND11_MODULE(shape_interpolation, m)
       "jump_distance, is continued from the nearest pose instead and refined in full (as settle()).\n"
       "An (n, 3) float64 array.")
     .def(
-      "settle", [](Python_cursor& self) { return self.frame_of([](Cursor& c) { return c.settle(); }); },
+      "settle", [](const Held<Python_cursor>& self) { return self->frame_of([](Cursor& c) { return c.settle(); }); },
       "The current frame refined in full by the interpolation's refinement (what to call when a slider\n"
       "rests): an (n, 3) float64 array.")
     .def_property_readonly(
       "weights",
-      [](Python_cursor& self) {
-        const std::lock_guard<std::mutex> lock(*self.turn);
-        return self.cursor->weights();
+      [](const Held<Python_cursor>& self) {
+        const std::lock_guard<std::mutex> lock(*self->turn);
+        return self->cursor->weights();
       },
       "the weights of the current frame (empty before the first move)")
     .def_property_readonly(
-      "jump_distance", [](const Python_cursor& self) { return self.cursor->jump_distance(); },
+      "jump_distance", [](const Held<Python_cursor>& self) { return self->cursor->jump_distance(); },
       "the largest change of any weight that move_to() continues");
 
+  refuse_second_init(interpolation_class);
   interpolation_class.def(
     "cursor",
-    [](const std::shared_ptr<Python_interpolation>& self, double jump_distance) {
+    [](const Held<Python_interpolation>& self, double jump_distance) {
       Python_cursor out;
       out.owner = self;
       out.cursor = std::make_unique<Cursor>(self->interpolation(), jump_distance);
@@ -478,43 +527,43 @@ PYBIND11_MODULE(shape_interpolation, m)
     py::arg("jump_distance") = Cursor::default_jump_distance,
     "A live cursor in the shape space of the poses (Cursor): move_to(weights) and settle().");
 
-  py::class_<Python_path>(m, "Path", "A coherent animation path of an Interpolation (Interpolation.path()).")
-    .def_property_readonly("begin", [](const Python_path& self) { return self.path->path().begin(); },
+  py::class_<Python_path, Held<Python_path> >(m, "Path", "A coherent animation path of an Interpolation (Interpolation.path()).")
+    .def_property_readonly("begin", [](const Held<Python_path>& self) { return self->path->path().begin(); },
                            "the first parameter")
-    .def_property_readonly("end", [](const Python_path& self) { return self.path->path().end(); },
+    .def_property_readonly("end", [](const Held<Python_path>& self) { return self->path->path().end(); },
                            "the last parameter")
-    .def_property_readonly("sample_parameters", [](const Python_path& self) { return self.path->sample_parameters(); },
+    .def_property_readonly("sample_parameters", [](const Held<Python_path>& self) { return self->path->sample_parameters(); },
                            "the parameters of the precomputed samples, increasing")
-    .def_property_readonly("sample_weights", [](const Python_path& self) { return self.path->sample_weights(); },
+    .def_property_readonly("sample_weights", [](const Held<Python_path>& self) { return self->path->sample_weights(); },
                            "the pose weights of every sample")
     .def_property_readonly("pose_parameters",
-                           [](const Python_path& self) { return self.path->path().pose_parameters(); },
+                           [](const Held<Python_path>& self) { return self->path->path().pose_parameters(); },
                            "the parameters at which the path passes exactly through a pose")
     .def(
-      "weights", [](const Python_path& self, double s) { return self.path->path().weights(s); }, py::arg("s"),
+      "weights", [](const Held<Python_path>& self, double s) { return self->path->path().weights(s); }, py::arg("s"),
       "The pose weights at parameter s.")
     .def(
       "frame",
-      [](const Python_path& self, double s) {
+      [](const Held<Python_path>& self, double s) {
         SI::Point_matrix x;
         {
           py::gil_scoped_release release;
-          x = self.path->frame(s);
+          x = self->path->frame(s);
         }
         return to_numpy(x);
       },
       py::arg("s"), "The frame at parameter s in [begin, end]: an (n, 3) float64 array.")
     .def(
       "frames",
-      [](const Python_path& self, std::size_t count) {
+      [](const Held<Python_path>& self, std::size_t count) {
         if(count < 2)
           throw SI::Invalid_input("frames: the count must be at least 2, got " + std::to_string(count));
         std::vector<SI::Point_matrix> frames(count);
         {
           py::gil_scoped_release release;
-          const double b = self.path->path().begin(), e = self.path->path().end();
+          const double b = self->path->path().begin(), e = self->path->path().end();
           for(std::size_t i = 0; i < count; ++i)
-            frames[i] = self.path->frame(i + 1 == count ? e : b + (e - b) * double(i) / double(count - 1));
+            frames[i] = self->path->frame(i + 1 == count ? e : b + (e - b) * double(i) / double(count - 1));
         }
         py::list out;
         for(const SI::Point_matrix& x : frames)

@@ -309,3 +309,44 @@ def test_documented_python_programs_run(document, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     exec(compile(block, document, "exec"), {})
     assert (tmp_path / "animation.glb").stat().st_size > 1000
+
+
+def test_objects_made_without_init_raise_instead_of_crashing():
+    # Every attribute of every class, read or called on an object made by __new__ alone, in a
+    # child interpreter (a crash would end it with a signal).
+    script = r"""
+import inspect
+import shape_interpolation as si
+classes = [getattr(si, n) for n in dir(si) if inspect.isclass(getattr(si, n))]
+classes = [c for c in classes if c.__module__ == "shape_interpolation"]
+checked = 0
+for cls in classes:
+    obj = cls.__new__(cls)
+    for name in [n for n in dir(cls) if not n.startswith("_")] + ["__repr__"]:
+        try:
+            value = getattr(obj, name)
+            if callable(value):
+                value(*([0.5] if name in ("frame", "weights") else []))
+        except TypeError as e:
+            assert "never initialised" in str(e) or "incompatible function arguments" in str(e), (cls, name, e)
+            checked += 1
+            continue
+        if name == "__repr__" and cls.__repr__ is object.__repr__:
+            continue
+        raise AssertionError("%s.%s gave a value on an object made without __init__" % (cls.__name__, name))
+print(len(classes), checked)
+"""
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    classes, checked = map(int, out.stdout.split())
+    assert classes >= 6 and checked >= 20
+
+
+def test_a_second_init_raises(interpolation):
+    poses, faces = pair()
+    with pytest.raises(TypeError, match="built already"):
+        interpolation.__init__(poses, faces)
+    assert np.abs(interpolation.interpolate([1.0, 0.0]) - poses[0]).max() < 1e-9
+    fresh = si.Interpolation.__new__(si.Interpolation)
+    fresh.__init__(poses, faces, refinement="none")
+    assert fresh.number_of_vertices == interpolation.number_of_vertices
