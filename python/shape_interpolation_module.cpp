@@ -25,8 +25,11 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <array>
+#include <cerrno>
+#include <filesystem>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -255,12 +258,20 @@ SI::Weight_path make_weight_path(const Interpolation& interpolation,
   return SI::Weight_path::two_poses();
 }
 
-py::tuple read_mesh(const std::string& path)
+py::tuple read_mesh(const std::filesystem::path& path)
 {
+  std::error_code error;
+  if(!std::filesystem::exists(path, error))
+  {
+    const py::object e = py::module_::import("builtins")
+                           .attr("FileNotFoundError")(ENOENT, "No such file or directory", path.string());
+    PyErr_SetObject(PyExc_FileNotFoundError, e.ptr());
+    throw py::error_already_set();
+  }
   Mesh mesh;
   {
     py::gil_scoped_release release;
-    SI::read_pose(path, mesh);
+    SI::read_pose(path.string(), mesh);
   }
   SI::Point_matrix points(static_cast<Eigen::Index>(num_vertices(mesh)), 3);
   for(Mesh::Vertex_index v : mesh.vertices())
@@ -315,10 +326,10 @@ PYBIND11_MODULE(shape_interpolation, m)
   });
 
   m.def("read_mesh", &read_mesh, py::arg("path"),
-        "Reads the triangle mesh in `path` (.obj, .off or .ply) in the file's vertex and face order.\n"
-        "Returns (vertices, faces): an (n, 3) float64 array and an (f, 3) int64 array.\n"
-        "Raises ValueError naming the file and the problem (missing, unreadable, not an oriented\n"
-        "manifold triangle mesh, ...).");
+        "Reads the triangle mesh in `path` (a str or os.PathLike; .obj, .off or .ply) in the file's vertex\n"
+        "and face order. Returns (vertices, faces): an (n, 3) float64 array and an (f, 3) int64 array.\n"
+        "Raises FileNotFoundError if there is no such file, ValueError naming the file and the problem\n"
+        "(unreadable, not an oriented manifold triangle mesh, ...).");
 
   py::class_<SI::Error_quantiles, Held<SI::Error_quantiles> >(m, "ErrorQuantiles", "Quantiles of absolute errors.")
     .def_property_readonly("p99", member(&SI::Error_quantiles::p99), "99 % of the errors are at most this")
@@ -347,7 +358,11 @@ PYBIND11_MODULE(shape_interpolation, m)
   py::class_<SI::Step_ratios, Held<SI::Step_ratios> >(m, "StepRatios", "How much the largest step of an animation stands out.")
     .def_property_readonly("rms", member(&SI::Step_ratios::rms), "the largest per-step RMS vertex displacement over its median")
     .def_property_readonly("largest", member(&SI::Step_ratios::largest),
-                  "the same for the largest single-vertex displacement of each step");
+                  "the same for the largest single-vertex displacement of each step")
+    .def("__repr__", [](const Held<SI::Step_ratios>& r) {
+      return "StepRatios(rms=" + py::repr(py::float_(r->rms)).cast<std::string>() +
+             ", largest=" + py::repr(py::float_(r->largest)).cast<std::string>() + ")";
+    });
 
   m.def(
     "step_ratios",
@@ -575,7 +590,8 @@ PYBIND11_MODULE(shape_interpolation, m)
 #if defined(SHAPE_INTERPOLATION_HAS_TINYGLTF)
   m.def(
     "write_glb",
-    [](const std::string& path, const py::sequence& frames, const py::handle& faces_object, double frames_per_second,
+    [](const std::filesystem::path& path, const py::sequence& frames, const py::handle& faces_object,
+       double frames_per_second,
        bool normals, const std::string& name) {
       const std::vector<SI::Point_matrix> x = to_point_matrices(frames, "frame");
       const Faces faces = face_rows(faces_object);
@@ -583,12 +599,14 @@ PYBIND11_MODULE(shape_interpolation, m)
       options.normals = normals;
       options.name = name;
       py::gil_scoped_release release;
-      SI::write_glb(path, faces, x, SI::evenly_spaced_frame_times(x.size(), frames_per_second), options);
+      SI::write_glb(path.string(), faces, x, SI::evenly_spaced_frame_times(x.size(), frames_per_second), options);
     },
     py::arg("path"), py::arg("frames"), py::arg("faces"), py::arg("frames_per_second") = 24.0,
     py::arg("normals") = true, py::arg("name") = SI::Gltf_animation_options().name,
-    "Writes `frames` ((n, 3) arrays) with `faces` as one animated glTF 2.0 binary (.glb): the first frame\n"
-    "is the mesh, the others morph targets switched on in turn, `frames_per_second` apart.");
+    "Writes `frames` ((n, 3) arrays) with `faces` as one animated glTF 2.0 binary (.glb) at `path` (a str\n"
+    "or os.PathLike): the first frame is the mesh, the others morph targets switched on in turn,\n"
+    "`frames_per_second` apart. The file is written to path + '.partial', which then replaces `path`: if\n"
+    "writing fails, ValueError is raised and a file that was at `path` is left as it was.");
   m.attr("has_glb_export") = true;
 #else
   m.attr("has_glb_export") = false;

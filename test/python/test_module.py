@@ -164,11 +164,37 @@ def test_write_glb(tmp_path, interpolation):
     assert len(model["meshes"][0]["primitives"][0]["targets"]) == 4
     with pytest.raises(ValueError, match="cannot be written"):
         si.write_glb(str(tmp_path / "missing" / "x.glb"), frames, interpolation.faces)
+    # A pathlib.Path; a write that fails (the file size limit of a child process) leaves the
+    # file that was there as it was, and no partial file.
+    si.write_glb(tmp_path / "path.glb", frames, interpolation.faces, frames_per_second=12)
+    assert (tmp_path / "path.glb").read_bytes() == data
+    script = r"""
+import resource, signal, sys
+import numpy as np
+import shape_interpolation as si
+signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+resource.setrlimit(resource.RLIMIT_FSIZE, (1000, 1000))
+frames = [np.load(sys.argv[2])[i] for i in range(5)]
+try:
+    si.write_glb(sys.argv[1], frames, np.load(sys.argv[3]), frames_per_second=12)
+except ValueError as e:
+    print(e)
+"""
+    np.save(tmp_path / "frames.npy", np.array(frames))
+    np.save(tmp_path / "faces.npy", interpolation.faces)
+    out = subprocess.run([sys.executable, "-c", script, str(tmp_path / "frames.glb"), str(tmp_path / "frames.npy"),
+                          str(tmp_path / "faces.npy")], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0 and "write error" in out.stdout, (out.stdout, out.stderr)
+    assert (tmp_path / "frames.glb").read_bytes() == data
+    assert not (tmp_path / "frames.glb.partial").exists()
 
 
 def test_read_mesh_errors(tmp_path):
-    with pytest.raises(ValueError, match="missing.obj"):
+    with pytest.raises(FileNotFoundError, match="missing.obj"):
         si.read_mesh(str(tmp_path / "missing.obj"))
+    with pytest.raises(FileNotFoundError) as missing:
+        si.read_mesh(tmp_path / "missing.obj")
+    assert missing.value.filename == str(tmp_path / "missing.obj")
     bad = tmp_path / "bad.obj"
     bad.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n")
     with pytest.raises(ValueError, match="bad.obj"):

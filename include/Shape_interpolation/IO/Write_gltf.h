@@ -407,8 +407,9 @@ inline void write_glb(std::ostream& out, const std::vector<std::array<int, 3> >&
 
 /// \ingroup PkgShapeInterpolationRef
 /// Writes `morph_animation_model(faces, frames, times, options)` to the file `path` as a
-/// glTF 2.0 binary (.glb). The whole file is assembled in memory first; if writing fails
-/// the partial file is removed.
+/// glTF 2.0 binary (.glb). The whole file is assembled in memory first and written to
+/// `path` + ".partial", which then replaces `path`: if anything fails, a file that was at
+/// `path` before is left as it was, and the partial file is removed.
 /// \throws Invalid_input as `morph_animation_model()`, or naming `path` if the file cannot
 ///         be written (Errors.h has no I/O exception).
 inline void write_glb(const std::string& path, const std::vector<std::array<int, 3> >& faces,
@@ -418,15 +419,16 @@ inline void write_glb(const std::string& path, const std::vector<std::array<int,
   std::ostringstream bytes(std::ios::out | std::ios::binary);
   write_glb(bytes, faces, frames, times, options);
   const std::string data = bytes.str();
-  std::ofstream file(path, std::ios::out | std::ios::binary | std::ios::trunc);
+  const std::string partial = path + ".partial";
+  std::ofstream file(partial, std::ios::out | std::ios::binary | std::ios::trunc);
   if(!file)
-    throw Invalid_input(path + ": cannot be written (cannot open the file)");
+    throw Invalid_input(path + ": cannot be written (cannot open " + partial + ")");
   file.write(data.data(), static_cast<std::streamsize>(data.size()));
   file.close();
-  if(!file)
+  if(!file || std::rename(partial.c_str(), path.c_str()) != 0)
   {
-    std::remove(path.c_str());
-    throw Invalid_input(path + ": cannot be written (write error)");
+    std::remove(partial.c_str());
+    throw Invalid_input(path + ": cannot be written (" + (file ? "cannot replace the file" : "write error") + ")");
   }
 }
 
