@@ -341,24 +341,28 @@ PYBIND11_MODULE(shape_interpolation, m)
              ", max=" + py::repr(py::float_(q->max)).cast<std::string>() + ")";
     });
 
-  py::class_<SI::Intrinsic_errors, Held<SI::Intrinsic_errors> >(m, "IntrinsicErrors", "Intrinsic errors of one frame against its blended targets.")
+  py::class_<SI::Intrinsic_errors, Held<SI::Intrinsic_errors> >(
+    m, "IntrinsicErrors", "Intrinsic errors of one frame against its blended targets.")
     .def_property_readonly("edge_length", member(&SI::Intrinsic_errors::edge_length), "|l - l*| / l* over all edges")
     .def_property_readonly("dihedral_degrees", member(&SI::Intrinsic_errors::dihedral_degrees),
-                  "|theta - theta*| in degrees over interior edges")
+                           "|theta - theta*| in degrees over interior edges")
     .def_property_readonly("volume_relative", member(&SI::Intrinsic_errors::volume_relative),
-                  "(V - V*) / V*, V* the weighted blend of the poses' signed volumes")
+                           "(V - V*) / V*, V* the weighted blend of the poses' signed volumes")
     .def_property_readonly("energy", member(&SI::Intrinsic_errors::energy),
-                  "the intrinsic energy E = (sum_e ((l - l*)/l*)^2 + 0.25 sum_interior (theta - theta*)^2) / edges")
+                           "the intrinsic energy E = (sum_e ((l - l*)/l*)^2 + 0.25 sum_interior "
+                           "(theta - theta*)^2) / edges")
     .def_property_readonly("nonfinite_coordinates", member(&SI::Intrinsic_errors::nonfinite_coordinates),
-                  "number of non-finite coordinates in the frame")
+                           "number of non-finite coordinates in the frame")
     .def("__repr__", [](const Held<SI::Intrinsic_errors>& e) {
       return "IntrinsicErrors(energy=" + py::repr(py::float_(e->energy)).cast<std::string>() + ", ...)";
     });
 
-  py::class_<SI::Step_ratios, Held<SI::Step_ratios> >(m, "StepRatios", "How much the largest step of an animation stands out.")
-    .def_property_readonly("rms", member(&SI::Step_ratios::rms), "the largest per-step RMS vertex displacement over its median")
+  py::class_<SI::Step_ratios, Held<SI::Step_ratios> >(m, "StepRatios",
+                                                      "How much the largest step of an animation stands out.")
+    .def_property_readonly("rms", member(&SI::Step_ratios::rms),
+                           "the largest per-step RMS vertex displacement over its median")
     .def_property_readonly("largest", member(&SI::Step_ratios::largest),
-                  "the same for the largest single-vertex displacement of each step")
+                           "the same for the largest single-vertex displacement of each step")
     .def("__repr__", [](const Held<SI::Step_ratios>& r) {
       return "StepRatios(rms=" + py::repr(py::float_(r->rms)).cast<std::string>() +
              ", largest=" + py::repr(py::float_(r->largest)).cast<std::string>() + ")";
@@ -542,14 +546,17 @@ PYBIND11_MODULE(shape_interpolation, m)
     py::arg("jump_distance") = Cursor::default_jump_distance,
     "A live cursor in the shape space of the poses (Cursor): move_to(weights) and settle().");
 
-  py::class_<Python_path, Held<Python_path> >(m, "Path", "A coherent animation path of an Interpolation (Interpolation.path()).")
+  py::class_<Python_path, Held<Python_path> >(m, "Path",
+                                              "A coherent animation path of an Interpolation (Interpolation.path()).")
     .def_property_readonly("begin", [](const Held<Python_path>& self) { return self->path->path().begin(); },
                            "the first parameter")
     .def_property_readonly("end", [](const Held<Python_path>& self) { return self->path->path().end(); },
                            "the last parameter")
-    .def_property_readonly("sample_parameters", [](const Held<Python_path>& self) { return self->path->sample_parameters(); },
+    .def_property_readonly("sample_parameters",
+                           [](const Held<Python_path>& self) { return self->path->sample_parameters(); },
                            "the parameters of the precomputed samples, increasing")
-    .def_property_readonly("sample_weights", [](const Held<Python_path>& self) { return self->path->sample_weights(); },
+    .def_property_readonly("sample_weights",
+                           [](const Held<Python_path>& self) { return self->path->sample_weights(); },
                            "the pose weights of every sample")
     .def_property_readonly("pose_parameters",
                            [](const Held<Python_path>& self) { return self->path->path().pose_parameters(); },
