@@ -37,8 +37,8 @@
 // --parallel adds the parallel keys; --setting NAME=VALUE sets a number field of
 // Path_settings (repeatable; e.g. --setting blend_corrections=10); --no-independent skips the
 // independent frames (their keys are then absent); --subdivide L Loop-subdivides every pair
-// L times first (default 0: as read); --patches and --leaf-faces set the hierarchy as in fidelity_benchmark (default: the
-// library's for the mesh); --write DIR writes the path's frames as DIR/NAME_%d.obj (for an
+// L times first (default 0: as read); --patches and --leaf-faces set the hierarchy as in
+// fidelity_benchmark (default: the library's for the mesh); --write DIR writes the path's frames as DIR/NAME_%d.obj (for an
 // outside check of the ratios; DIR is created if missing).
 
 #include "Benchmark_inputs.h"

@@ -96,6 +96,15 @@ std::vector<double> frame_weights(int f)
   return {1 - t, t};
 }
 
+// The weights of frames 0 .. frames - 1, for interpolate_frames().
+std::vector<std::vector<double> > all_frame_weights(int frames)
+{
+  std::vector<std::vector<double> > weights;
+  for(int f = 0; f < frames; ++f)
+    weights.push_back(frame_weights(f));
+  return weights;
+}
+
 void measure_parallel(const std::vector<Mesh>& poses, int frames, SI::Refinement_method method,
                       const benchmark::Hierarchy_settings& hierarchy, Timing_row& row)
 {
@@ -103,17 +112,15 @@ void measure_parallel(const std::vector<Mesh>& poses, int frames, SI::Refinement
   const Parallel_interpolation interpolation(poses, hierarchy.parameters(SI::Selectable_refinement(method), poses));
   row.parallel_preprocessing_ms = clock.lap();
   std::vector<double> totals;
-  std::vector<std::vector<double> > weights;
   for(int f = 0; f < frames; ++f)
   {
-    weights.push_back(frame_weights(f));
     SI::Frame_timings timings;
-    interpolation.interpolate(weights.back(), &timings);
+    interpolation.interpolate(frame_weights(f), &timings);
     totals.push_back(timings.total_ms);
   }
   row.parallel_frame_ms = benchmark::median(totals);
   clock.lap();
-  interpolation.interpolate_frames(weights, SI::parameters::independent_frames(true));
+  interpolation.interpolate_frames(all_frame_weights(frames), SI::parameters::independent_frames(true));
   row.parallel_batch_ms = clock.lap() / frames;
 }
 
@@ -150,10 +157,7 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
   row.frame.total_ms = benchmark::median(total);
 
   SI::internal::Stopwatch clock;
-  std::vector<std::vector<double> > weights;
-  for(int f = 0; f < frames; ++f)
-    weights.push_back(frame_weights(f));
-  interpolation.interpolate_frames(weights, SI::parameters::independent_frames(true));
+  interpolation.interpolate_frames(all_frame_weights(frames), SI::parameters::independent_frames(true));
   row.batch_ms = clock.lap() / frames;
   const benchmark::Deformation_gradient_peer peer(interpolation.connectivity(), interpolation.pose_points()[0],
                                                   interpolation.pose_points()[1]);

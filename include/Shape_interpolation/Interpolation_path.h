@@ -481,6 +481,18 @@ private:
     internal::for_each_index<typename Interpolation::Concurrency_tag>(n, f);
   }
 
+  // Calls first() and second(), at once when the interpolation's concurrency tag says so.
+  template <class First, class Second>
+  static void run_both(const First& first, const Second& second)
+  {
+    for_each_index(2, [&](std::size_t k) {
+      if(k == 0)
+        first();
+      else
+        second();
+    });
+  }
+
   // What the precomputation works with and the path does not keep: the samples' blended
   // targets, and new continuations of the interpolation's refinement policy. Like the
   // interpolation's pipeline, it works on positions and lengths scaled by 2^-exponent
@@ -596,12 +608,8 @@ private:
     if(interp.refinement().is_enabled())
     {
       // Continuations: outwards beyond the first and last anchors, both ways between anchors.
-      for_each_index(2, [&](std::size_t k) {
-        if(k == 0)
-          continue_branch(work, m_samples, anchors.front(), 0, m_settings.outward_corrections);
-        else
-          continue_branch(work, m_samples, anchors.back(), n - 1, m_settings.outward_corrections);
-      });
+      run_both([&] { continue_branch(work, m_samples, anchors.front(), 0, m_settings.outward_corrections); },
+               [&] { continue_branch(work, m_samples, anchors.back(), n - 1, m_settings.outward_corrections); });
       for(std::size_t a = 0; a + 1 < anchors.size(); ++a)
         join(work, anchors[a], anchors[a + 1]);
       m_timings.continuation_ms = clock.lap();
@@ -837,12 +845,8 @@ private:
     Branch forward(n), backward(n);
     forward[a] = m_samples[a];
     backward[b] = m_samples[b];
-    for_each_index(2, [&](std::size_t k) {
-      if(k == 0)
-        continue_branch(work, forward, a, b, m_settings.continuation_corrections);
-      else
-        continue_branch(work, backward, b, a, m_settings.continuation_corrections);
-    });
+    run_both([&] { continue_branch(work, forward, a, b, m_settings.continuation_corrections); },
+             [&] { continue_branch(work, backward, b, a, m_settings.continuation_corrections); });
     for_each_index(b - a + 1, [&](std::size_t k) {
       const std::size_t i = a + k;
       const Point_matrix linear = work.normalised(m_interpolation->linear_blend(m_weights[i]));

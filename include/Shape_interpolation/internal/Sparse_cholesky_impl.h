@@ -47,7 +47,6 @@ private:
   double m_flops = 0;
 };
 
-
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
 // The reentrant supernodal LL^T of internal/Supernodal_cholesky.h.
 class Supernodal_cholesky final : public Sparse_cholesky

@@ -153,6 +153,9 @@ private:
     m_first_value.assign(px, px + nsuper + 1);
     m_row_indices.assign(s, s + pi[nsuper]);
     m_permutation.assign(perm, perm + m_n);
+    m_supernode_of.resize(static_cast<std::size_t>(m_n));
+    for(std::size_t j = 0; j < nsuper; ++j)
+      std::fill(m_supernode_of.begin() + super[j], m_supernode_of.begin() + super[j + 1], static_cast<int>(j));
     m_value_count = static_cast<std::size_t>(px[nsuper]);
     m_flops = common.fl;
     return true;
@@ -214,9 +217,7 @@ private:
   bool factorize_supernodes(const double* a)
   {
     const int nsuper = static_cast<int>(m_first_column.size()) - 1;
-    std::vector<int> supernode_of(static_cast<std::size_t>(m_n)), local(static_cast<std::size_t>(m_n));
-    for(int j = 0; j < nsuper; ++j)
-      std::fill(supernode_of.begin() + m_first_column[j], supernode_of.begin() + m_first_column[j + 1], j);
+    std::vector<int> local(static_cast<std::size_t>(m_n));
     // Linked lists of the supernodes that update supernode j next, and where they are.
     std::vector<int> head(static_cast<std::size_t>(nsuper), -1), next(static_cast<std::size_t>(nsuper), -1),
       position(static_cast<std::size_t>(nsuper), 0);
@@ -245,7 +246,7 @@ private:
           for(int r = c; r < rows(d) - p1; ++r)
             lj(local[static_cast<std::size_t>(row(d, p1 + r))], target_column) -= update(r, c);
         }
-        link(d, p2, supernode_of, head, next, position);
+        link(d, p2, head, next, position);
         d = following;
       }
       auto diagonal = lj.topRows(k2 - k1);
@@ -257,19 +258,18 @@ private:
         auto below = lj.bottomRows(rows(j) - (k2 - k1));
         diagonal.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(below);
       }
-      link(j, k2 - k1, supernode_of, head, next, position);
+      link(j, k2 - k1, head, next, position);
     }
     return true;
   }
 
   // Puts supernode d, whose rows from its p-th on still update later supernodes, into the
   // list of the supernode that its p-th row belongs to.
-  void link(int d, int p, const std::vector<int>& supernode_of, std::vector<int>& head, std::vector<int>& next,
-            std::vector<int>& position) const
+  void link(int d, int p, std::vector<int>& head, std::vector<int>& next, std::vector<int>& position) const
   {
     if(p >= rows(d))
       return;
-    const int target = supernode_of[static_cast<std::size_t>(row(d, p))];
+    const int target = m_supernode_of[static_cast<std::size_t>(row(d, p))];
     position[static_cast<std::size_t>(d)] = p;
     next[static_cast<std::size_t>(d)] = head[static_cast<std::size_t>(target)];
     head[static_cast<std::size_t>(target)] = d;
@@ -309,6 +309,7 @@ private:
 
   int m_n = 0;
   std::vector<int> m_first_column{0}, m_first_row{0}, m_first_value{0}, m_row_indices, m_permutation;
+  std::vector<int> m_supernode_of; // the supernode of every (permuted) column
   // Where a stored entry of the upper triangle (its index among the stored entries) goes in
   // its supernode's block; m_first_entry[j] is the first of supernode j's entries.
   struct Entry
