@@ -123,18 +123,57 @@ def refusal(error, keys):
     return "%s (poses: %s)" % (error, ", ".join("%d = '%s'" % (i + 1, k) for i, k in enumerate(keys)))
 
 
-def compute_inbetweens(poses, faces, inbetweens, quality, progress):
+def compute_inbetweens(poses, faces, inbetweens, quality, progress, cancel=None):
     """The in-between frames of the path through `poses` ((n, 3) arrays), with `progress(stage,
-    fraction)` called between the stages. May run in another thread: it touches no Blender data."""
+    fraction)` called between the stages. May run in another thread: it touches no Blender data.
+    `cancel` (None, or a callable) is asked about every 20 ms whether to stop; when it returns
+    True, the module's Cancelled is raised within about a second."""
     si = shape_interpolation_module()
     segments = len(poses) - 1
     progress("Preprocessing", 0.05)
-    interpolation = si.Interpolation(poses, faces, refinement=QUALITY_REFINEMENT[quality])
+    interpolation = si.Interpolation(poses, faces, refinement=QUALITY_REFINEMENT[quality], cancel=cancel)
     progress("Coherent path", 0.35)
     weights = np.eye(len(poses)).tolist()
-    path = interpolation.path(weights=weights, samples=path_samples(segments, inbetweens))
+    path = interpolation.path(weights=weights, samples=path_samples(segments, inbetweens), cancel=cancel)
     progress("In-betweens", 0.9)
     return [path.frame(s) for s in inbetween_parameters(segments, inbetweens)]
+
+
+class InbetweenJob:
+    """compute_inbetweens() in a worker thread (the module releases the GIL), for the modal
+    operator: it reads `progress` and, once `is_running()` is false, `frames`, `error` (a
+    refusal) or `cancelled`. `cancel()` stops the computation within about a second."""
+
+    def __init__(self, poses, faces, inbetweens, quality, key_names):
+        self.progress = ("Starting", 0.0)
+        self.frames = None
+        self.error = None
+        self.cancelled = False
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._work, args=(poses, faces, inbetweens, quality, key_names),
+                                        daemon=True)
+        self._thread.start()
+
+    def _work(self, poses, faces, inbetweens, quality, key_names):
+        si = shape_interpolation_module()
+
+        def progress(stage, fraction):
+            self.progress = (stage, 100.0 * fraction)
+
+        try:
+            self.frames = compute_inbetweens(poses, faces, inbetweens, quality, progress, cancel=self._stop.is_set)
+        except si.Cancelled:
+            self.cancelled = True
+        except (ValueError, RuntimeError) as error:
+            self.error = refusal(error, key_names)
+
+    def is_running(self):
+        return self._thread.is_alive()
+
+    def cancel(self, timeout=None):
+        """Asks the computation to stop and waits for it (at most `timeout` seconds if given)."""
+        self._stop.set()
+        self._thread.join(timeout)
 
 
 def add_inbetween_keys(obj, keys, frames, inbetweens):
@@ -208,7 +247,7 @@ class OBJECT_OT_shape_interpolation_inbetweens(bpy.types.Operator):
     bl_options = {'REGISTER', 'UNDO'}
 
     _timer = None
-    _thread = None
+    _job = None
 
     @classmethod
     def poll(cls, context):
@@ -239,8 +278,8 @@ class OBJECT_OT_shape_interpolation_inbetweens(bpy.types.Operator):
         return {'FINISHED'}
 
     def invoke(self, context, event):
-        """Computes in a worker thread (the module releases the GIL) while the interface stays
-        live and the status bar shows the progress."""
+        """Computes in a worker thread (InbetweenJob) while the interface stays live and the
+        status bar shows the progress; Esc cancels, and nothing is added."""
         if context.window is None:
             return self.execute(context)
         obj = context.object
@@ -252,54 +291,43 @@ class OBJECT_OT_shape_interpolation_inbetweens(bpy.types.Operator):
             return {'CANCELLED'}
         self._object_name = obj.name
         self._key_names = [k.name for k in keys]
-        self._result = {}
         state = context.window_manager.shape_interpolation_progress
         state.stage, state.percent, state.running = "Starting", 0.0, True
         # The settings as they were when the operator started (the panel stays editable).
-        inbetweens, quality = settings.inbetweens, settings.quality
-        self._inbetweens, self._animate = inbetweens, settings.animate
-
-        def progress(stage, fraction):
-            self._result["progress"] = (stage, 100.0 * fraction)
-
-        def work():
-            try:
-                self._result["frames"] = compute_inbetweens(poses, faces, inbetweens, quality, progress)
-            except (ValueError, RuntimeError) as error:
-                self._result["error"] = refusal(error, self._key_names)
-
+        self._inbetweens, self._animate = settings.inbetweens, settings.animate
         self._start = time.monotonic()
-        self._thread = threading.Thread(target=work, daemon=True)
-        self._thread.start()
+        self._job = InbetweenJob(poses, faces, settings.inbetweens, settings.quality, self._key_names)
         wm = context.window_manager
         self._timer = wm.event_timer_add(0.1, window=context.window)
         wm.modal_handler_add(self)
         return {'RUNNING_MODAL'}
 
     def modal(self, context, event):
+        if event.type == 'ESC':
+            self.cancel(context)
+            self.report({'WARNING'}, "in-betweens cancelled: nothing added")
+            return {'CANCELLED'}
         if event.type != 'TIMER':
             return {'PASS_THROUGH'}
         state = context.window_manager.shape_interpolation_progress
-        if "progress" in self._result:
-            state.stage, state.percent = self._result["progress"]
+        state.stage, state.percent = self._job.progress
         # Setting the status text redraws the status bar (a global area, not in screen.areas).
-        context.workspace.status_text_set("Shape Interpolation: %s, %.0f s" % (state.stage, time.monotonic() - self._start))
+        context.workspace.status_text_set("Shape Interpolation: %s, %.0f s (Esc cancels)" %
+                                          (state.stage, time.monotonic() - self._start))
         for area in context.screen.areas:
             if area.type == 'PROPERTIES':
                 area.tag_redraw()
-        if self._thread.is_alive():
+        if self._job.is_running():
             return {'RUNNING_MODAL'}
-        context.window_manager.event_timer_remove(self._timer)
-        context.workspace.status_text_set(None)
-        state.running = False
-        if "error" in self._result:
-            self.report({'ERROR'}, self._result["error"])
+        self._finish(context)
+        if self._job.error is not None:
+            self.report({'ERROR'}, self._job.error)
             return {'CANCELLED'}
         # The scene may have changed while the worker ran: look the object and its keys up again.
         obj = bpy.data.objects.get(self._object_name)
         shape_keys = obj.data.shape_keys if obj is not None and obj.type == 'MESH' else None
         keys = [shape_keys.key_blocks.get(name) for name in self._key_names] if shape_keys is not None else [None]
-        frames = self._result["frames"]
+        frames = self._job.frames
         if None in keys:
             self.report({'ERROR'}, "the object or its shape keys were removed while the in-betweens were computed")
             return {'CANCELLED'}
@@ -309,6 +337,16 @@ class OBJECT_OT_shape_interpolation_inbetweens(bpy.types.Operator):
         new_keys = apply_inbetweens(context, obj, keys, frames, self._inbetweens, self._animate)
         self.report({'INFO'}, "%d in-between shape keys added" % len(new_keys))
         return {'FINISHED'}
+
+    def cancel(self, context):
+        """Stops the worker (Esc, or Blender ending the operator) and leaves the mesh as it was."""
+        self._job.cancel()
+        self._finish(context)
+
+    def _finish(self, context):
+        context.window_manager.event_timer_remove(self._timer)
+        context.workspace.status_text_set(None)
+        context.window_manager.shape_interpolation_progress.running = False
 
 
 class ShapeInterpolationProgress(bpy.types.PropertyGroup):

@@ -8,6 +8,7 @@
 // Python threads run frames in parallel. Invalid_input raises ValueError and
 // Numerical_failure RuntimeError, with the library's message.
 
+#include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/IO/Read_pose.h>
 #include <Shape_interpolation/Interpolation_cursor.h>
 #include <Shape_interpolation/Interpolation_path.h>
@@ -29,6 +30,7 @@
 
 #include <array>
 #include <cerrno>
+#include <chrono>
 #include <filesystem>
 #include <cstdint>
 #include <limits>
@@ -148,13 +150,81 @@ py::array_t<std::int64_t> faces_to_numpy(const Faces& faces)
   return a;
 }
 
+// shape_interpolation.Cancelled, the exception of SI::Cancelled.
+py::handle cancelled_exception;
+
+// Runs `call()` with the GIL released, cancelled (SI::Cancellation_scope) at the library's
+// checkpoints when a signal handler raises (Ctrl-C: KeyboardInterrupt, noticed on the main
+// thread only), when `cancel` (a callable, or None) returns true (shape_interpolation.Cancelled)
+// or when it raises (that exception). Python is asked at most every `poll_interval`.
+class Cancellable_call
+{
+public:
+  static constexpr std::chrono::milliseconds poll_interval{20};
+
+  explicit Cancellable_call(py::object cancel) : m_cancel(std::move(cancel)) {}
+
+  template <class Call>
+  auto operator()(Call call)
+  {
+    try
+    {
+      py::gil_scoped_release release;
+      const SI::Cancellation_scope scope([this] { return requested(); });
+      return call();
+    }
+    catch(const SI::Cancelled&)
+    {
+      if(m_error)
+        m_error->restore(); // the signal handler's or the callable's exception
+      else
+        PyErr_SetString(cancelled_exception.ptr(), "the computation was cancelled: cancel() returned true");
+      throw py::error_already_set();
+    }
+  }
+
+private:
+  bool requested()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    if(now < m_next_poll)
+      return false;
+    m_next_poll = now + poll_interval;
+    py::gil_scoped_acquire gil;
+    if(PyErr_CheckSignals() != 0)
+      return stash_error();
+    if(m_cancel.is_none())
+      return false;
+    const py::object answer = py::reinterpret_steal<py::object>(PyObject_CallNoArgs(m_cancel.ptr()));
+    if(!answer)
+      return stash_error();
+    const int truth = PyObject_IsTrue(answer.ptr());
+    return truth < 0 ? stash_error() : truth == 1;
+  }
+
+  bool stash_error()
+  {
+    m_error.emplace(); // takes the pending Python error
+    return true;
+  }
+
+  py::object m_cancel;
+  std::optional<py::error_already_set> m_error;
+  std::chrono::steady_clock::time_point m_next_poll = std::chrono::steady_clock::now();
+};
+
+// The docstring lines of the `cancel` argument.
+#define CANCEL_DOC                                                                                     \
+  "cancel: None, or a callable asked about every 20 ms whether to stop (True: raises Cancelled); Ctrl-C\n" \
+  "raises KeyboardInterrupt. Either stops the call within about a second and changes nothing."
+
 // The preprocessed poses, with the faces they were given (for write_glb and the add-on).
 class Python_interpolation
 {
 public:
   Python_interpolation(const py::sequence& poses, const py::handle& faces_object, std::optional<int> patches_per_node,
                        std::optional<int> leaf_faces, int registration_sweeps, unsigned int random_seed,
-                       const std::string& refinement, std::optional<int> refinement_iterations)
+                       const std::string& refinement, std::optional<int> refinement_iterations, py::object cancel)
     : m_faces(face_rows(faces_object))
   {
     if(refinement_iterations && *refinement_iterations < 0)
@@ -169,19 +239,19 @@ public:
         soups[p].triangles.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
     }
     const SI::Refinement_method method = SI::refinement_method_from_name(refinement);
-    py::gil_scoped_release release;
-    std::vector<Mesh> meshes(soups.size());
-    for(std::size_t p = 0; p < soups.size(); ++p)
-      SI::internal::triangle_soup_to_pose(soups[p], "pose " + std::to_string(p + 1), meshes[p]);
-    const SI::Selectable_refinement policy(method, refinement_iterations.value_or(-1));
-    const SI::Patch_hierarchy_settings hierarchy =
-      SI::Patch_hierarchy_settings::defaults_for(m_faces.size(), policy.is_enabled()).with(patches_per_node, leaf_faces);
-    m_interpolation = std::make_unique<Interpolation>(
-      meshes, SI::parameters::patches_per_node(hierarchy.patches_per_node)
-                .leaf_faces(hierarchy.leaf_faces)
-                .registration_sweeps(registration_sweeps)
-                .random_seed(random_seed)
-                .refinement_policy(policy));
+    m_interpolation = Cancellable_call(std::move(cancel))([&] {
+      std::vector<Mesh> meshes(soups.size());
+      for(std::size_t p = 0; p < soups.size(); ++p)
+        SI::internal::triangle_soup_to_pose(soups[p], "pose " + std::to_string(p + 1), meshes[p]);
+      const SI::Selectable_refinement policy(method, refinement_iterations.value_or(-1));
+      const SI::Patch_hierarchy_settings hierarchy =
+        SI::Patch_hierarchy_settings::defaults_for(m_faces.size(), policy.is_enabled()).with(patches_per_node, leaf_faces);
+      return std::make_unique<Interpolation>(meshes, SI::parameters::patches_per_node(hierarchy.patches_per_node)
+                                                       .leaf_faces(hierarchy.leaf_faces)
+                                                       .registration_sweeps(registration_sweeps)
+                                                       .random_seed(random_seed)
+                                                       .refinement_policy(policy));
+    });
   }
 
   const Interpolation& interpolation() const { return *m_interpolation; }
@@ -208,15 +278,12 @@ struct Python_cursor
   std::unique_ptr<std::mutex> turn = std::make_unique<std::mutex>();
 
   template <class Call>
-  py::array_t<double> frame_of(Call call)
+  py::array_t<double> frame_of(py::object cancel, Call call)
   {
-    SI::Point_matrix x;
-    {
-      py::gil_scoped_release release;
+    return to_numpy(Cancellable_call(std::move(cancel))([&] {
       const std::lock_guard<std::mutex> lock(*turn);
-      x = call(*cursor);
-    }
-    return to_numpy(x);
+      return SI::Point_matrix(call(*cursor));
+    }));
   }
 };
 
@@ -301,6 +368,7 @@ PYBIND11_MODULE(shape_interpolation, m)
             "message. The GIL is released while the library works.";
   m.attr("__version__") = SHAPE_INTERPOLATION_VERSION_STRING;
 
+  cancelled_exception = py::register_exception<SI::Cancelled>(m, "Cancelled");
   py::register_exception_translator([](std::exception_ptr p) {
     try
     {
@@ -386,11 +454,11 @@ PYBIND11_MODULE(shape_interpolation, m)
     "every frame then costs a fraction of that. All methods may be called from several threads at once.");
   interpolation_class
     .def(py::init<const py::sequence&, const py::handle&, std::optional<int>, std::optional<int>, int, unsigned int,
-                  const std::string&, std::optional<int> >(),
+                  const std::string&, std::optional<int>, py::object>(),
          py::arg("poses"), py::arg("faces"), py::arg("patches_per_node") = py::none(), py::arg("leaf_faces") = py::none(),
          py::arg("registration_sweeps") = 4, py::arg("random_seed") = 0u,
          py::arg("refinement") = std::string(SI::refinement_method_name(SI::Selectable_refinement::default_method)),
-         py::arg("refinement_iterations") = py::none(),
+         py::arg("refinement_iterations") = py::none(), py::kw_only(), py::arg("cancel") = py::none(),
          "poses: a list of k >= 2 (n, 3) float arrays; faces: one (f, 3) integer array, the triangles of\n"
          "every pose (an oriented manifold surface, open or closed, every vertex in a face).\n"
          "patches_per_node: seed patches per split (m of the paper), at least 2 (None: 6, the paper's;\n"
@@ -401,7 +469,7 @@ PYBIND11_MODULE(shape_interpolation, m)
          "random_seed: seed of the random seed faces; equal seeds give bit-identical frames.\n"
          "refinement: 'none', 'wedge', 'gauss-newton', 'wedge+gauss-newton' or 'wedge+local-gauss-newton'.\n"
          "refinement_iterations: the refinement's iteration count K (None: the method's default).\n"
-         "Raises ValueError for invalid poses, faces or parameters, RuntimeError if a system cannot be factored.")
+         "Raises ValueError for invalid poses, faces or parameters, RuntimeError if a system cannot be factored.\n" CANCEL_DOC)
     .def_property_readonly(
       "number_of_poses", [](const Held<Python_interpolation>& self) { return self->interpolation().number_of_poses(); },
       "the number of poses k")
@@ -423,45 +491,35 @@ PYBIND11_MODULE(shape_interpolation, m)
       "the poses, as (n, 3) float64 arrays")
     .def(
       "interpolate",
-      [](const Held<Python_interpolation>& self, const std::vector<double>& weights) {
-        SI::Point_matrix x;
-        {
-          py::gil_scoped_release release;
-          x = self->interpolation().interpolate(weights);
-        }
-        return to_numpy(x);
+      [](const Held<Python_interpolation>& self, const std::vector<double>& weights, py::object cancel) {
+        return to_numpy(
+          Cancellable_call(std::move(cancel))([&] { return self->interpolation().interpolate(weights); }));
       },
-      py::arg("weights"),
+      py::arg("weights"), py::kw_only(), py::arg("cancel") = py::none(),
       "The frame of `weights` (one per pose, summing to 1; values outside [0, 1] extrapolate): an (n, 3)\n"
-      "float64 array. Weights (1, 0, ...) return pose 1.")
+      "float64 array. Weights (1, 0, ...) return pose 1.\n" CANCEL_DOC)
     .def(
       "interpolate_frames",
       [](const Held<Python_interpolation>& self, const std::vector<std::vector<double> >& weights,
-         bool independent_frames) {
-        std::vector<SI::Point_matrix> frames;
-        {
-          py::gil_scoped_release release;
-          frames = self->interpolation().interpolate_frames(
-            weights, SI::parameters::independent_frames(independent_frames));
-        }
+         bool independent_frames, py::object cancel) {
+        const std::vector<SI::Point_matrix> frames = Cancellable_call(std::move(cancel))([&] {
+          return self->interpolation().interpolate_frames(weights,
+                                                          SI::parameters::independent_frames(independent_frames));
+        });
         py::list out;
         for(const SI::Point_matrix& x : frames)
           out.append(to_numpy(x));
         return out;
       },
-      py::arg("weights"), py::arg("independent_frames") = false,
+      py::arg("weights"), py::arg("independent_frames") = false, py::kw_only(), py::arg("cancel") = py::none(),
       "The frames of a list of weight vectors (an animation), as a list of (n, 3) arrays: frames of one\n"
       "coherent path through the weights (Interpolation.path()), so that neighbouring frames never pop;\n"
-      "with independent_frames=True, every frame is interpolate(weights[i]).")
+      "with independent_frames=True, every frame is interpolate(weights[i]).\n" CANCEL_DOC)
     .def(
       "unrefined_frame",
       [](const Held<Python_interpolation>& self, const std::vector<double>& weights) {
-        SI::Point_matrix x;
-        {
-          py::gil_scoped_release release;
-          x = self->interpolation().unrefined_frame(weights);
-        }
-        return to_numpy(x);
+        return to_numpy(
+          Cancellable_call(py::none())([&] { return self->interpolation().unrefined_frame(weights); }));
       },
       py::arg("weights"), "The hierarchy's frame of `weights` before the refinement (refinement='none').")
     .def(
@@ -488,41 +546,46 @@ PYBIND11_MODULE(shape_interpolation, m)
       "path",
       [](const Held<Python_interpolation>& self,
          const std::optional<std::vector<std::vector<double> > >& weights, std::size_t samples,
-         std::optional<int> polish_solves) {
+         std::optional<int> polish_solves, py::object cancel) {
         Python_path out;
         out.owner = self;
-        py::gil_scoped_release release;
-        SI::Path_settings settings;
-        settings.samples = samples;
-        settings.polish_solves = polish_solves;
-        out.path = std::make_unique<Path>(self->interpolation(), make_weight_path(self->interpolation(), weights),
-                                          SI::parameters::path_settings(settings));
+        out.path = Cancellable_call(std::move(cancel))([&] {
+          SI::Path_settings settings;
+          settings.samples = samples;
+          settings.polish_solves = polish_solves;
+          return std::make_unique<Path>(self->interpolation(), make_weight_path(self->interpolation(), weights),
+                                        SI::parameters::path_settings(settings));
+        });
         return out;
       },
       py::arg("weights") = py::none(), py::arg("samples") = Path::default_samples,
-      py::arg("polish_solves") = py::none(),
+      py::arg("polish_solves") = py::none(), py::kw_only(), py::arg("cancel") = py::none(),
       "A coherent animation path (no pops between neighbouring frames): the polyline through the weight\n"
       "vectors `weights` (a list of at least 2, parameter s = i at weights[i]), or, when None, from pose 1\n"
       "to pose 2 of two poses (s from 0 to 1). `samples` evenly spaced samples are precomputed; Path.frame(s)\n"
-      "then returns the frame at any s.");
+      "then returns the frame at any s.\n" CANCEL_DOC);
 
   py::class_<Python_cursor, Held<Python_cursor> >(m, "Cursor",
                             "A live position in the shape space of an Interpolation (Interpolation.cursor()): frames\n"
                             "continued from one weight vector to the next, as under a dragged slider.")
     .def(
       "move_to",
-      [](const Held<Python_cursor>& self, const std::vector<double>& weights) {
-        return self->frame_of([&](Cursor& c) { return c.move_to(weights); });
+      [](const Held<Python_cursor>& self, const std::vector<double>& weights, py::object cancel) {
+        return self->frame_of(std::move(cancel), [&](Cursor& c) { return c.move_to(weights); });
       },
-      py::arg("weights"),
+      py::arg("weights"), py::kw_only(), py::arg("cancel") = py::none(),
       "The frame at `weights` (one per pose, summing to 1), continued from the cursor's last frame: cheap\n"
       "while the weights change a little; the first move, and one that changes a weight by more than\n"
       "jump_distance, is continued from the nearest pose instead and refined in full (as settle()).\n"
-      "An (n, 3) float64 array.")
+      "An (n, 3) float64 array. When cancelled, the cursor stays where it was.\n" CANCEL_DOC)
     .def(
-      "settle", [](const Held<Python_cursor>& self) { return self->frame_of([](Cursor& c) { return c.settle(); }); },
+      "settle",
+      [](const Held<Python_cursor>& self, py::object cancel) {
+        return self->frame_of(std::move(cancel), [](Cursor& c) { return c.settle(); });
+      },
+      py::kw_only(), py::arg("cancel") = py::none(),
       "The current frame refined in full by the interpolation's refinement (what to call when a slider\n"
-      "rests): an (n, 3) float64 array.")
+      "rests): an (n, 3) float64 array. When cancelled, the cursor stays as it was.\n" CANCEL_DOC)
     .def_property_readonly(
       "weights",
       [](const Held<Python_cursor>& self) {
@@ -567,32 +630,30 @@ PYBIND11_MODULE(shape_interpolation, m)
     .def(
       "frame",
       [](const Held<Python_path>& self, double s) {
-        SI::Point_matrix x;
-        {
-          py::gil_scoped_release release;
-          x = self->path->frame(s);
-        }
-        return to_numpy(x);
+        return to_numpy(Cancellable_call(py::none())([&] { return self->path->frame(s); }));
       },
       py::arg("s"), "The frame at parameter s in [begin, end]: an (n, 3) float64 array.")
     .def(
       "frames",
-      [](const Held<Python_path>& self, std::size_t count) {
+      [](const Held<Python_path>& self, std::size_t count, py::object cancel) {
         if(count < 2)
           throw SI::Invalid_input("frames: the count must be at least 2, got " + std::to_string(count));
         std::vector<SI::Point_matrix> frames(count);
-        {
-          py::gil_scoped_release release;
+        Cancellable_call(std::move(cancel))([&] {
           const double b = self->path->path().begin(), e = self->path->path().end();
           for(std::size_t i = 0; i < count; ++i)
+          {
+            SI::internal::throw_if_cancelled();
             frames[i] = self->path->frame(i + 1 == count ? e : b + (e - b) * double(i) / double(count - 1));
-        }
+          }
+        });
         py::list out;
         for(const SI::Point_matrix& x : frames)
           out.append(to_numpy(x));
         return out;
       },
-      py::arg("count"), "`count` frames at evenly spaced parameters from begin to end, both included.");
+      py::arg("count"), py::kw_only(), py::arg("cancel") = py::none(),
+      "`count` frames at evenly spaced parameters from begin to end, both included.\n" CANCEL_DOC);
 
 #if defined(SHAPE_INTERPOLATION_HAS_TINYGLTF)
   m.def(

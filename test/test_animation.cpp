@@ -10,6 +10,7 @@
 
 #include "Test_helpers.h"
 
+#include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Interpolation_cursor.h>
 #include <Shape_interpolation/Interpolation_path.h>
@@ -1105,6 +1106,114 @@ BOOST_AUTO_TEST_CASE(corrections_of_the_default_policy)
     else
       BOOST_TEST(previous < 0.9 * start);
   }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+// Cancellation_scope: long computations stop at their checkpoints and change nothing.
+namespace {
+
+// A predicate that asks to stop at its `stop_at`-th call (never when 0), counting its
+// calls and the threads that made them.
+struct Stop_at_call
+{
+  int stop_at;
+  std::shared_ptr<int> calls = std::make_shared<int>(0);
+  std::shared_ptr<std::vector<std::thread::id> > threads = std::make_shared<std::vector<std::thread::id> >();
+  bool operator()() const
+  {
+    threads->push_back(std::this_thread::get_id());
+    return ++*calls == stop_at;
+  }
+};
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(cancellation)
+
+// A computation cancelled at any of its first checkpoints throws Cancelled; the
+// interpolation it ran on gives the same frames afterwards; without a request the scope
+// changes no result; the predicate is asked often (at least 20 times in one frame).
+BOOST_AUTO_TEST_CASE(cancelled_frames_change_nothing)
+{
+  const Path_interpolation interpolation(three_tubes());
+  const std::vector<double> w = around(3);
+  const SI::Point_matrix expected = interpolation.interpolate(w);
+  Stop_at_call counter{0};
+  {
+    const SI::Cancellation_scope scope(counter);
+    BOOST_TEST((interpolation.interpolate(w) - expected).cwiseAbs().maxCoeff() == 0.);
+  }
+  BOOST_TEST(*counter.calls >= 20);
+  for(int stop : {1, 2, *counter.calls / 2, *counter.calls})
+  {
+    const SI::Cancellation_scope scope(Stop_at_call{stop});
+    BOOST_CHECK_THROW(interpolation.interpolate(w), SI::Cancelled);
+  }
+  BOOST_TEST((interpolation.interpolate(w) - expected).cwiseAbs().maxCoeff() == 0.);
+  SI::Cancellation_token token;
+  token.request();
+  const SI::Cancellation_scope scope(std::ref(token));
+  BOOST_CHECK_THROW(Path_interpolation{three_tubes()}, SI::Cancelled);
+  BOOST_CHECK_THROW(Path(interpolation, SI::Weight_path::through({{1, 0, 0}, {0, 1, 0}})), SI::Cancelled);
+}
+
+// A cancelled move, jump or settle() leaves the cursor where it was, and the next calls
+// give the frames of a cursor that was never cancelled.
+BOOST_AUTO_TEST_CASE(cancelled_cursor_stays)
+{
+  const Path_interpolation interpolation(three_tubes());
+  Cursor cursor(interpolation), reference(interpolation);
+  reference.move_to(around(0));
+  reference.move_to(around(1));
+  {
+    const SI::Cancellation_scope scope(Stop_at_call{3});
+    BOOST_CHECK_THROW(cursor.move_to(around(0)), SI::Cancelled);
+  }
+  BOOST_TEST(!cursor.has_frame());
+  cursor.move_to(around(0));
+  auto cancelled = [&](const std::function<void()>& call) {
+    const SI::Point_matrix before = cursor.frame();
+    const std::vector<double> weights = cursor.weights();
+    const SI::Cancellation_scope scope(Stop_at_call{1});
+    BOOST_CHECK_THROW(call(), SI::Cancelled);
+    BOOST_TEST((cursor.frame() - before).cwiseAbs().maxCoeff() == 0.);
+    BOOST_TEST(cursor.weights() == weights);
+  };
+  cancelled([&] { cursor.move_to(around(1)); });
+  BOOST_TEST((cursor.move_to(around(1)) - reference.frame()).cwiseAbs().maxCoeff() == 0.);
+  cancelled([&] { cursor.settle(); });
+  cancelled([&] { cursor.move_to({0.1, 0.1, 0.8}); }); // a jump
+  BOOST_TEST((cursor.settle() - reference.settle()).cwiseAbs().maxCoeff() == 0.);
+}
+
+// In parallel loops the predicate is asked on the scope's thread only, and a request made
+// there stops the worker threads' tasks too; an enclosing scope's request stops the
+// computations of an inner one.
+BOOST_AUTO_TEST_CASE(scopes_in_threads_and_nested)
+{
+  const SI::Parallel_multiscale_interpolation<test_helpers::Mesh> parallel(three_tubes());
+  typedef SI::Interpolation_path<SI::Parallel_multiscale_interpolation<test_helpers::Mesh> > Parallel_path;
+  const Stop_at_call late{0};
+  {
+    const SI::Cancellation_scope scope(late);
+    Parallel_path(parallel, SI::Weight_path::through({{1, 0, 0}, {0, 1, 0}}));
+  }
+  BOOST_TEST(*late.calls > 0);
+  for(std::thread::id id : *late.threads)
+    BOOST_TEST((id == std::this_thread::get_id()));
+  const Stop_at_call early{*late.calls / 2};
+  {
+    const SI::Cancellation_scope scope(early);
+    BOOST_CHECK_THROW(Parallel_path(parallel, SI::Weight_path::through({{1, 0, 0}, {0, 1, 0}})), SI::Cancelled);
+  }
+  SI::Cancellation_token token;
+  const SI::Cancellation_scope outer(std::ref(token));
+  const SI::Cancellation_scope inner([] { return false; });
+  BOOST_TEST(parallel.interpolate(around(2)).allFinite());
+  token.request();
+  BOOST_CHECK_THROW(parallel.interpolate(around(2)), SI::Cancelled);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

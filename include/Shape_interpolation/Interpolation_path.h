@@ -8,6 +8,7 @@
 /// Coherent animation paths: frames along a path in weight space, precomputed on one branch
 /// of the energy's minima by continuation, then returned at any path parameter.
 
+#include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Key_frame_path.h>
@@ -643,7 +644,10 @@ private:
   void correct(Continuation& continuation, const Work& work, std::size_t i, Point_matrix& x, int corrections) const
   {
     for(int k = 0; k < corrections; ++k)
+    {
+      internal::throw_if_cancelled();
       continuation.correct(m_interpolation->connectivity(), work.targets[i], x);
+    }
   }
 
   // The hierarchy's frame of sample i, corrected `hierarchy_corrections` times.

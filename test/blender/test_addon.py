@@ -6,6 +6,7 @@
 import math
 import os
 import sys
+import time
 
 for variable in ("SHAPE_INTERPOLATION_PYTHONPATH", "SHAPE_INTERPOLATION_ADDON"):
     sys.path.insert(0, os.environ[variable])
@@ -149,11 +150,31 @@ def test_quads_are_triangulated():
     assert np.isfinite(middle).all() and not np.array_equal(middle, positions(obj.data.shape_keys.key_blocks[0]))
 
 
+def test_cancelled_job_adds_nothing():
+    # What Esc does in the modal operator: the worker stops with Cancelled, and no key is added.
+    poses, faces = pair(24, 12)
+    obj = mesh_object("cancelled", poses, faces, ["Bent"])
+    try:
+        addon.compute_inbetweens(poses, faces, 3, "BEST", lambda stage, fraction: None, cancel=lambda: True)
+    except si.Cancelled:
+        pass
+    else:
+        raise AssertionError("compute_inbetweens() was not cancelled")
+    job = addon.InbetweenJob(poses, faces, 3, "BEST", ["Basis", "Bent"])
+    job.cancel()
+    assert not job.is_running() and job.cancelled and job.frames is None and job.error is None
+    finished = addon.InbetweenJob(poses, faces, 1, "DRAFT", ["Basis", "Bent"])
+    while finished.is_running():
+        time.sleep(0.02)
+    assert not finished.cancelled and len(finished.frames) == 1
+    assert len(obj.data.shape_keys.key_blocks) == 2
+
+
 bpy.ops.wm.read_factory_settings(use_empty=True)
 addon.register()
 try:
     for test in (test_two_keys, test_all_keys_keyframed_along_the_path, test_keys_between, test_refusals,
-                 test_quads_are_triangulated):
+                 test_quads_are_triangulated, test_cancelled_job_adds_nothing):
         test()
         print("blender add-on:", test.__name__, "passed")
 finally:

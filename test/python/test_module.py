@@ -344,7 +344,7 @@ def test_objects_made_without_init_raise_instead_of_crashing():
 import inspect
 import shape_interpolation as si
 classes = [getattr(si, n) for n in dir(si) if inspect.isclass(getattr(si, n))]
-classes = [c for c in classes if c.__module__ == "shape_interpolation"]
+classes = [c for c in classes if c.__module__ == "shape_interpolation" and not issubclass(c, BaseException)]
 checked = 0
 for cls in classes:
     obj = cls.__new__(cls)
@@ -366,6 +366,70 @@ print(len(classes), checked)
     assert out.returncode == 0, out.stderr
     classes, checked = map(int, out.stdout.split())
     assert classes >= 6 and checked >= 20
+
+
+def test_cancel_stops_long_calls_and_changes_nothing(interpolation):
+    poses, faces = pair()
+    asked = []
+
+    def cancel_at_once():
+        asked.append(threading.get_ident())
+        return True
+
+    for call in (lambda: si.Interpolation(poses, faces, cancel=cancel_at_once),
+                 lambda: interpolation.interpolate([0.5, 0.5], cancel=cancel_at_once),
+                 lambda: interpolation.interpolate_frames([[1, 0], [0.5, 0.5]], cancel=cancel_at_once),
+                 lambda: interpolation.path(samples=9, cancel=cancel_at_once)):
+        with pytest.raises(si.Cancelled, match="cancelled"):
+            call()
+    assert set(asked) == {threading.get_ident()}  # asked on the calling thread only
+    path = interpolation.path(samples=9, cancel=lambda: False)
+    with pytest.raises(si.Cancelled):
+        path.frames(5, cancel=cancel_at_once)
+    cursor = interpolation.cursor()
+    with pytest.raises(si.Cancelled):
+        cursor.move_to([0.8, 0.2], cancel=cancel_at_once)
+    assert cursor.weights == []
+    first = cursor.move_to([0.8, 0.2])
+    moved = cursor.move_to([0.7, 0.3])
+    for call in (lambda: cursor.move_to([0.6, 0.4], cancel=cancel_at_once), lambda: cursor.settle(cancel=cancel_at_once)):
+        with pytest.raises(si.Cancelled):
+            call()
+        assert cursor.weights == pytest.approx([0.7, 0.3])
+    assert np.array_equal(cursor.move_to([0.7, 0.3]), moved) and np.isfinite(first).all()
+
+    def failing():
+        raise ZeroDivisionError("the cancel callable failed")
+
+    with pytest.raises(ZeroDivisionError, match="the cancel callable failed"):
+        interpolation.interpolate([0.5, 0.5], cancel=failing)
+    assert np.array_equal(interpolation.interpolate([0.5, 0.5], cancel=lambda: 0), interpolation.interpolate([0.5, 0.5]))
+
+
+def test_ctrl_c_interrupts_a_long_call():
+    # SIGINT 0.3 s into a path that takes far longer: KeyboardInterrupt, then the interpreter
+    # goes on (a child process, so that the signal reaches no other test).
+    script = r"""
+import os, signal, threading, time
+import shape_interpolation as si
+from meshes import pair
+poses, faces = pair(60, 30)
+interpolation = si.Interpolation(poses, faces)
+threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+start = time.monotonic()
+try:
+    interpolation.path(samples=2000)
+    print("finished")
+except KeyboardInterrupt:
+    print("interrupted", time.monotonic() - start)
+print(interpolation.interpolate([1.0, 0.0]).shape)
+"""
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([os.path.dirname(__file__), os.environ.get("PYTHONPATH", "")]))
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300, env=env)
+    assert out.returncode == 0, out.stderr
+    lines = out.stdout.split("\n")
+    assert lines[0].startswith("interrupted"), out.stdout
+    assert lines[1] == "(%d, 3)" % (60 * 30)
 
 
 def test_a_second_init_raises(interpolation):

@@ -9,6 +9,7 @@
 /// edge-length and dihedral-angle residuals, with a sparse Cholesky factorization whose
 /// symbolic analysis is done once per connectivity.
 
+#include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 #include <Shape_interpolation/internal/Analysed_solver_pool.h>
@@ -359,7 +360,9 @@ private:
       }
       for(Eigen::Index u = 0; u < size; ++u)
         matrix.valuePtr()[state.m_diagonal[u]] = system.diagonal[u] + schedule.lambda * system.damping[u];
+      internal::throw_if_cancelled();
       solver.factorize(matrix);
+      internal::throw_if_cancelled();
       ++solves;
       const bool factorized = solver.info() == Eigen::Success;
       bool full_step = false;

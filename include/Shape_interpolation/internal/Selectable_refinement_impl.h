@@ -52,7 +52,8 @@ SHAPE_INTERPOLATION_INLINE Selectable_refinement::Selectable_refinement(Refineme
        method == Refinement_method::Gauss_newton || combined(method)))
     throw Invalid_input("unknown refinement method " + std::to_string(static_cast<int>(method)));
   if(!(whole_mesh_solve_seconds >= 0))
-    throw Invalid_input("whole_mesh_solve_seconds must be at least 0, got " + std::to_string(whole_mesh_solve_seconds));
+    throw Invalid_input("whole_mesh_solve_seconds must be at least 0, got " +
+                        internal::exact_number(whole_mesh_solve_seconds));
 }
 
 SHAPE_INTERPOLATION_INLINE int Selectable_refinement::default_iterations(Refinement_method method)
@@ -72,6 +73,7 @@ Selectable_refinement::prepare(const Triangle_connectivity& c) const
   State s;
   if(m_method == Refinement_method::Wedge || combined(m_method))
     s.m_wedge.emplace(m_wedge.prepare(c));
+  internal::throw_if_cancelled();
   if(m_method == Refinement_method::Gauss_newton)
     s.m_gauss_newton.emplace(m_gauss_newton.prepare(c));
   else if(m_method == Refinement_method::Wedge_then_gauss_newton && second_stage_iterations() > 0)

@@ -6,6 +6,7 @@
 
 // The definitions of Refinement/Wedge_local_global.h (see internal/Compiled_definitions.h).
 
+#include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
 
 #include <algorithm>
@@ -135,6 +136,7 @@ Wedge_local_global_refinement::refine(const State& state, const Triangle_connect
   Eigen::Matrix<double, Eigen::Dynamic, 3> solution(state.m_unknowns, 3);
   for(int it = 0; it < iterations; ++it)
   {
+    internal::throw_if_cancelled();
     assemble_right_hand_side(state, rest, rows, rhs);
     solution = rhs.topRows(state.m_unknowns);
     internal::solve_three_columns(*state.m_solver, solution);
