@@ -432,6 +432,40 @@ print(interpolation.interpolate([1.0, 0.0]).shape)
     assert lines[1] == "(%d, 3)" % (60 * 30)
 
 
+def test_out_of_memory_raises_memory_error():
+    # Under address-space limits from too little to enough, each child process either finishes
+    # or catches MemoryError, within 60 s: never a hang, a crash or an exit of the interpreter.
+    # A limit too small for the imports themselves is skipped.
+    script = r"""
+import shape_interpolation as si
+from meshes import pair
+print("imported", flush=True)
+poses, faces = pair(80, 40)
+try:
+    interpolation = si.Interpolation(poses, faces)
+    interpolation.interpolate([0.5, 0.5])
+    interpolation.path(samples=9).frames(3)
+    print("finished")
+except MemoryError as error:
+    print("MemoryError", error)
+"""
+    import resource
+
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([os.path.dirname(__file__), os.environ.get("PYTHONPATH", "")]))
+    outcomes = set()
+    for limit_mib in range(100, 261, 20):
+        def limit(b=limit_mib << 20):
+            resource.setrlimit(resource.RLIMIT_AS, (b, b))
+
+        out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60, env=env,
+                             preexec_fn=limit)
+        if not out.stdout.startswith("imported"):
+            continue
+        assert out.returncode == 0, (limit_mib, out.returncode, out.stderr[-2000:])
+        outcomes.add(out.stdout.split()[1])
+    assert outcomes == {"finished", "MemoryError"}, outcomes
+
+
 def test_a_second_init_raises(interpolation):
     poses, faces = pair()
     with pytest.raises(TypeError, match="built already"):
