@@ -4,8 +4,9 @@
 In the Object Data properties of a mesh, panel Shape Keys, sub-panel Shape Interpolation: pick
 two keys (and whether the path passes through the keys listed between them), or all keys in
 their order, a number of in-betweens and a quality, and press
-"Make In-betweens". The add-on interpolates the keys' vertex positions along one coherent
-path (no pops between neighbouring in-betweens) with the Python module shape_interpolation,
+"Make In-betweens". The add-on interpolates the keys' shapes as Blender shows them (each
+key's offset from its relative key, times its vertex group's weights, added to the reference
+key) along one coherent path (no pops between neighbouring in-betweens) with the Python module shape_interpolation,
 adds the in-betweens as shape keys, and optionally keyframes the key values so that the
 timeline plays the path from the first key to the last. What the library refuses (a vertex in
 no face, a non-manifold edge, ...) is reported with its message and changes nothing.
@@ -93,9 +94,38 @@ def chosen_keys(mesh, settings):
 
 
 def key_positions(block):
+    """The positions stored in a key block."""
     co = np.empty(len(block.data) * 3, dtype=np.float32)
     block.data.foreach_get("co", co)
     return co.reshape(-1, 3).astype(np.float64)
+
+
+def group_weights(obj, name):
+    """The weight of every vertex in the vertex group `name` (0 outside it; 1 everywhere when
+    the object has no such group, as Blender evaluates a key whose group is missing)."""
+    group = obj.vertex_groups.get(name)
+    count = len(obj.data.vertices)
+    if group is None:
+        return np.ones(count)
+    weights = np.zeros(count)
+    for vertex in obj.data.vertices:
+        for element in vertex.groups:
+            if element.group == group.index:
+                weights[vertex.index] = element.weight
+    return weights
+
+
+def visible_positions(obj, block):
+    """The positions Blender shows for `block` at value 1 with every other key at 0: the
+    reference key's positions plus the key's offset from its relative key, scaled by the weights
+    of its vertex group (the reference key itself: its own positions)."""
+    reference = obj.data.shape_keys.reference_key
+    if block == reference:
+        return key_positions(block)
+    offset = key_positions(block) - key_positions(block.relative_key)
+    if block.vertex_group:
+        offset *= group_weights(obj, block.vertex_group)[:, np.newaxis]
+    return key_positions(reference) + offset
 
 
 def mesh_triangles(mesh):
@@ -176,12 +206,27 @@ class InbetweenJob:
         self._thread.join(timeout)
 
 
+# The longest name Blender keeps, in UTF-8 bytes (longer names are cut).
+MAX_NAME_BYTES = 63
+
+
+def inbetween_name(first, last, number, count):
+    """'first > last number/count', the keys' names shortened (with '...') so that the whole
+    name fits in MAX_NAME_BYTES and keeps its number."""
+    suffix = " %d/%d" % (number, count)
+    stem = "%s > %s" % (first, last)
+    budget = MAX_NAME_BYTES - len(suffix.encode())
+    if len(stem.encode()) > budget:
+        stem = stem.encode()[:budget - 3].decode("utf-8", "ignore") + "..."
+    return stem + suffix
+
+
 def add_inbetween_keys(obj, keys, frames, inbetweens):
     """Adds the in-betweens as shape keys after the last key, named after their neighbours."""
     new_keys = []
     for index, frame in enumerate(frames):
         j, i = divmod(index, inbetweens)
-        name = "%s > %s %d/%d" % (keys[j].name, keys[j + 1].name, i + 1, inbetweens + 1)
+        name = inbetween_name(keys[j].name, keys[j + 1].name, i + 1, inbetweens + 1)
         block = obj.shape_key_add(name=name, from_mix=False)
         block.data.foreach_set("co", frame.astype(np.float32).ravel())
         block.value = 0.0
@@ -236,8 +281,14 @@ def gather_input(obj, settings):
     mesh = obj.data
     if mesh.shape_keys is None:
         raise ValueError("the mesh has no shape keys")
+    if not mesh.shape_keys.use_relative:
+        raise ValueError("the shape keys are absolute (Relative is off): Blender blends them by Evaluation Time, "
+                         "not by their values; turn Relative on in the Shape Keys panel to make in-betweens")
+    if len(mesh.polygons) == 0:
+        raise ValueError("the mesh has %d vertices but no faces: in-betweens interpolate the edge lengths and "
+                         "the angles between faces of a surface" % len(mesh.vertices))
     keys = chosen_keys(mesh, settings)
-    return keys, [key_positions(k) for k in keys], mesh_triangles(mesh)
+    return keys, [visible_positions(obj, k) for k in keys], mesh_triangles(mesh)
 
 
 class OBJECT_OT_shape_interpolation_inbetweens(bpy.types.Operator):

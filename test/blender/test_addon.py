@@ -150,6 +150,60 @@ def test_quads_are_triangulated():
     assert np.isfinite(middle).all() and not np.array_equal(middle, positions(obj.data.shape_keys.key_blocks[0]))
 
 
+def test_keys_are_read_as_blender_shows_them():
+    # A key relative to another key, and a key limited to a vertex group: the in-betweens
+    # interpolate the shapes Blender shows at value 1 (the reference plus the key's offset from
+    # its relative key, times the group's weights), not the stored positions.
+    poses, faces = pair(10, 5)
+    obj = mesh_object("relative", [poses[0], poses[1], poses[1] + [0.0, 0.0, 0.3]], faces, ["Bent", "Raised"])
+    blocks = obj.data.shape_keys.key_blocks
+    blocks["Raised"].relative_key = blocks["Bent"]
+    group = obj.vertex_groups.new(name="Half")
+    half = [i for i, p in enumerate(poses[0]) if p[0] < poses[0][:, 0].mean()]
+    group.add(half, 0.5, 'REPLACE')
+    blocks["Bent"].vertex_group = "Half"
+    weights = np.zeros(len(poses[0]))
+    weights[half] = 0.5
+    basis = positions(blocks["Basis"]).astype(np.float64)
+    shown_bent = basis + (positions(blocks["Bent"]) - basis) * weights[:, None]
+    shown_raised = basis + (positions(blocks["Raised"]).astype(np.float64) - positions(blocks["Bent"]))
+    assert np.allclose(addon.visible_positions(obj, blocks["Bent"]), shown_bent)
+    assert np.allclose(addon.visible_positions(obj, blocks["Raised"]), shown_raised)
+    settings = obj.data.shape_interpolation
+    settings.key_from, settings.key_to, settings.inbetweens = "Basis", "Raised", 1
+    run_operator()
+    path = si.Interpolation([basis, addon.visible_positions(obj, blocks["Raised"])], faces).path(
+        weights=[[1, 0], [0, 1]], samples=41)
+    assert np.array_equal(positions(blocks["Basis > Raised 1/2"]), path.frame(0.5).astype(np.float32))
+
+
+def test_absolute_keys_and_meshes_without_faces_are_refused():
+    poses, faces = pair(6, 3)
+    obj = mesh_object("absolute", poses, faces, ["Bent"])
+    obj.data.shape_keys.use_relative = False
+    expect_refusal("the shape keys are absolute (Relative is off)")
+    assert len(obj.data.shape_keys.key_blocks) == 2
+    mesh = bpy.data.meshes.new("points")
+    mesh.from_pydata(poses[0].tolist(), [], [])
+    points = bpy.data.objects.new("points", mesh)
+    bpy.context.scene.collection.objects.link(points)
+    points.shape_key_add(name="Basis")
+    points.shape_key_add(name="Moved", from_mix=False)
+    bpy.context.view_layer.objects.active = points
+    expect_refusal("the mesh has %d vertices but no faces" % len(poses[0]))
+
+
+def test_long_key_names_keep_their_number():
+    poses, faces = pair(6, 3)
+    long_name = "Ä" * 30 + "b"  # 61 bytes in UTF-8
+    obj = mesh_object("long names", poses, faces, [long_name])
+    obj.data.shape_interpolation.inbetweens = 2
+    run_operator()
+    names = [b.name for b in obj.data.shape_keys.key_blocks][2:]
+    assert [n[-4:] for n in names] == [" 1/3", " 2/3"], names
+    assert all(len(n.encode()) <= 63 and n.startswith("Basis > Ä") for n in names), names
+
+
 def test_cancelled_job_adds_nothing():
     # What Esc does in the modal operator: the worker stops with Cancelled, and no key is added.
     poses, faces = pair(24, 12)
@@ -174,7 +228,9 @@ bpy.ops.wm.read_factory_settings(use_empty=True)
 addon.register()
 try:
     for test in (test_two_keys, test_all_keys_keyframed_along_the_path, test_keys_between, test_refusals,
-                 test_quads_are_triangulated, test_cancelled_job_adds_nothing):
+                 test_quads_are_triangulated, test_keys_are_read_as_blender_shows_them,
+                 test_absolute_keys_and_meshes_without_faces_are_refused, test_long_key_names_keep_their_number,
+                 test_cancelled_job_adds_nothing):
         test()
         print("blender add-on:", test.__name__, "passed")
 finally:
