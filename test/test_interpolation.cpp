@@ -1026,7 +1026,8 @@ BOOST_AUTO_TEST_CASE(results_do_not_depend_on_the_scale)
 
 // Degenerate second poses: a pose collapsed to a point, a pose flattened onto a line, two
 // vertices at one position (zero-length edges, zero-area faces), a third of the vertices
-// flattened into a plane (needles and folds). Every frame is finite.
+// flattened into a plane (needles and folds), a sphere flattened into a disc. Every frame is
+// finite, and the weights of either pose give it exactly.
 BOOST_AUTO_TEST_CASE(degenerate_poses_give_finite_frames)
 {
   const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(tube(8, 30, 0), 1);
@@ -1038,10 +1039,27 @@ BOOST_AUTO_TEST_CASE(degenerate_poses_give_finite_frames)
   for(Mesh::Vertex_index v : flattened.vertices())
     if(v.idx() % 3 == 0)
       flattened.point(v) = Point(flattened.point(v).x(), flattened.point(v).y(), 0);
-  finite_frames({poses[0], point}, "pose collapsed to a point");
-  finite_frames({poses[0], line}, "pose on a line");
-  finite_frames({poses[0], duplicate}, "duplicate vertex positions");
-  finite_frames({poses[0], flattened}, "flattened vertices");
+  std::vector<Mesh> spheres(2);
+  SI::make_sphere(spheres[0], 8, 12);
+  SI::make_sphere(spheres[1], 8, 12, 1, 1, 1, 0);
+  const std::vector<std::pair<std::vector<Mesh>, const char*> > pairs{
+    {{poses[0], point}, "pose collapsed to a point"}, {{poses[0], line}, "pose on a line"},
+    {{poses[0], duplicate}, "duplicate vertex positions"}, {{poses[0], flattened}, "flattened vertices"},
+    {spheres, "flattened sphere"}};
+  for(const auto& [pair, label] : pairs)
+  {
+    finite_frames(pair, label);
+    // The weights of a pose give the pose exactly, with and without refinement.
+    for(SI::Refinement_method method : {SI::Refinement_method::None, SI::Selectable_refinement::default_method})
+    {
+      const Interpolation interpolation(pair, SI::parameters::refinement(method));
+      for(std::size_t p = 0; p < 2; ++p)
+        BOOST_TEST((interpolation.interpolate({p == 0 ? 1. : 0., p == 1 ? 1. : 0.}) - points_of(pair[p]))
+                       .cwiseAbs()
+                       .maxCoeff() == 0.,
+                   label << ", pose " << p + 1 << ", " << SI::refinement_method_name(method));
+    }
+  }
   const std::vector<Point_matrix> same = finite_frames({poses[0], poses[0]}, "coincident poses");
   for(const Point_matrix& x : same)
     BOOST_TEST(max_distance(x, same[0]) <= 1e-9 * diagonal_of(same[0]));

@@ -34,6 +34,7 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
+#include <cstddef>
 #include <array>
 #include <cmath>
 #include <string>
@@ -278,12 +279,22 @@ public:
   int normalisation_exponent() const { return m_pipeline.exponent(); }
 
   /// The interpolated positions, one row per vertex in the order of `vertices(pose 1)`.
+  /// The weights of a pose (1 for pose p, 0 for the others) give pose p's positions exactly,
+  /// whatever its geometry (degenerate faces and edges too): the minimum of the energy there.
   /// \param weights one weight per pose, summing to 1; values outside [0, 1] extrapolate.
-  /// \param timings if not null, receives the times of the frame's stages.
+  /// \param timings if not null, receives the times of the frame's stages (all zero for the
+  ///        weights of a pose).
   /// \throws Invalid_input if the weights do not match the poses or do not sum to 1.
   Point_matrix interpolate(const std::vector<double>& weights, Frame_timings* timings = nullptr) const
   {
     check_weights(weights, number_of_poses());
+    const auto pose = std::find(weights.begin(), weights.end(), 1.);
+    if(pose != weights.end() && std::count(weights.begin(), weights.end(), 0.) + 1 == std::ptrdiff_t(weights.size()))
+    {
+      if(timings != nullptr)
+        *timings = Frame_timings();
+      return m_pipeline.poses()[static_cast<std::size_t>(pose - weights.begin())];
+    }
     Point_matrix out;
     m_pipeline.interpolate(weights, {}, out, timings);
     return out;
