@@ -2,14 +2,15 @@
 // Copyright (c) 2026 Shape_interpolation contributors
 //
 // Option parsing shared by the command-line programs of examples/: a usage error type, a
-// cursor over the arguments, strict number parsing (the whole text must be a finite number)
-// and comma-separated lists.
+// cursor over the arguments, strict number parsing (the whole text must be a finite decimal
+// number: no hex, inf or nan, no white space around it) and comma-separated lists.
 
 #ifndef SHAPE_INTERPOLATION_EXAMPLES_COMMAND_LINE_H
 #define SHAPE_INTERPOLATION_EXAMPLES_COMMAND_LINE_H
 
 #include <Shape_interpolation/Version.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -99,34 +100,39 @@ inline std::vector<std::string> split_list(const std::string& text)
   return items;
 }
 
-/// The value of `text`, which must be a finite number and nothing else.
+/// Reads all of `text` as a decimal `Number` (an optional '+' or '-' first): true if
+/// std::from_chars, which reads no hex unless asked to and no white space, reads all of it
+/// in range.
+template <class Number>
+bool parse_decimal(const std::string& text, Number& value)
+{
+  const bool plus = text.size() > 1 && text[0] == '+' && text[1] != '+' && text[1] != '-';
+  const char* last = text.data() + text.size();
+  const std::from_chars_result r = std::from_chars(text.data() + (plus ? 1 : 0), last, value);
+  return !text.empty() && r.ec == std::errc() && r.ptr == last;
+}
+
+/// The value of `text`, which must be a finite decimal number (such as -0.5, 1e-3 or +2)
+/// and nothing else: no hex, no inf or nan, no white space before or after.
 /// \throws Usage_error naming `option` otherwise.
 inline double parse_number(const std::string& option, const std::string& text)
 {
-  std::size_t used = 0;
   double v = 0;
-  try
-  {
-    v = std::stod(text, &used);
-  }
-  catch(const std::exception&)
-  {
-    used = 0;
-  }
-  if(used != text.size() || text.empty() || !std::isfinite(v))
-    throw Usage_error(option + " expects a finite number, got '" + text + "'");
+  if(!parse_decimal(text, v) || !std::isfinite(v))
+    throw Usage_error(option + " expects a finite number (decimal, without spaces), got '" + text + "'");
   return v;
 }
 
-/// The value of `text`, which must be an integer in [lo, hi].
+/// The value of `text`, which must be a decimal integer (digits, an optional '+' or '-'
+/// first) in [lo, hi].
 /// \throws Usage_error naming `option` otherwise.
 inline long parse_integer(const std::string& option, const std::string& text, long lo, long hi)
 {
-  const double v = parse_number(option, text);
-  if(v != std::floor(v) || v < lo || v > hi)
+  long v = 0;
+  if(!parse_decimal(text, v) || v < lo || v > hi)
     throw Usage_error(option + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                      "], got '" + text + "'");
-  return static_cast<long>(v);
+                      "] (decimal digits, without spaces), got '" + text + "'");
+  return v;
 }
 
 /// `message` cut to at most 1000 characters (a message can quote a whole input line).

@@ -71,7 +71,8 @@ const char* const usage =
   "                        default takes the frames from one coherent path,\n"
   "                        Interpolation_path, which never pops between frames)\n"
   "  -o OUT                output file (.off/.obj/.ply); with --frames or --keys a\n"
-  "                        pattern with one %d, or %04d for 4 digits with zeros\n"
+  "                        pattern with one %d, or %04d for 4 digits with zeros (a\n"
+  "                        width needs the 0: %4d, which pads with spaces, is refused)\n"
   "  --glb FILE.glb        also write the frames as one animated glTF 2.0 binary (morph\n"
   "                        targets, a step animation; frame times from the keys, else\n"
   "                        1/24 s apart); -o is then optional\n"
@@ -247,7 +248,8 @@ void check_output_extension(const std::string& path)
     throw Usage_error(path + ": output must end in .off, .obj or .ply");
 }
 
-// Output path of frame `index` from a pattern holding exactly one %d (optionally %0Nd).
+// Output path of frame `index` from a pattern holding exactly one %d (optionally %0Nd, never
+// padded with spaces).
 std::string frame_path(const std::string& pattern, int index)
 {
   char buffer[4096];
@@ -272,6 +274,9 @@ void check_frame_pattern(const std::string& pattern)
       ++j;
     if(j >= pattern.size() || pattern[j] != 'd' || j - i > 4)
       throw Usage_error(pattern + ": the -o pattern may hold only %d or %0Nd");
+    if(j > i + 1 && pattern[i + 1] != '0')
+      throw Usage_error(pattern + ": a width in the -o pattern pads with spaces; write %0" +
+                        pattern.substr(i + 1, j - i) + " to pad with zeros");
     ++conversions;
     i = j;
   }
@@ -748,6 +753,8 @@ std::unique_ptr<SI::Key_frame_path> read_keys(const Options& o)
                             std::to_string(o.poses.size()) + " poses");
   if(!o.glb.empty() && path->first_time() < 0)
     throw SI::Invalid_input(o.keys + ": the first key time is negative; --glb needs times >= 0 (seconds)");
+  if(!o.glb.empty() && path->number_of_keys() == 1)
+    throw SI::Invalid_input(o.keys + ": a single key gives every frame the same time; --glb needs at least two keys");
   return path;
 }
 
@@ -786,6 +793,27 @@ std::vector<std::vector<double> > frame_weights(const Options& o, const SI::Key_
     }
   return frames;
 }
+
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+// The times (seconds) of the `frames` frames of the --glb animation: those of the keys
+// (`key_times`), else 1/24 s apart; with --glb checked, with the animation's other
+// preconditions on `pose`'s counts, before any frame is made.
+std::vector<double> glb_frame_times(const Options& o, const SI::Key_frame_path* path,
+                                    const std::vector<double>& key_times, std::size_t frames, const Mesh& pose)
+{
+  const std::vector<double> times = path ? key_times : SI::evenly_spaced_frame_times(frames, glb_frames_per_second);
+  if(!o.glb.empty())
+    try
+    {
+      SI::check_glb_animation(num_vertices(pose), num_faces(pose), times);
+    }
+    catch(const SI::Invalid_input& e)
+    {
+      throw SI::Invalid_input(o.glb + (path ? " (frame times from " + o.keys + ")" : std::string()) + ": " + e.what());
+    }
+  return times;
+}
+#endif
 
 // The interpolation of the poses; an error about pose k names the k-th file (the others
 // are about all poses together, or the options).
@@ -834,19 +862,30 @@ struct Frames
   }
 };
 
-// No frame yet, but the coherent path of the frames precomputed unless they are independent.
+// No frame yet, but the coherent path of the frames precomputed unless they are independent
+// (or all the same, along a path of a single key). An error about the path of --keys names
+// the key file.
 Frames start_frames(const Options& o, const Interpolation& interpolation, const SI::Key_frame_path* path,
                     const std::vector<std::vector<double> >& weights, const std::vector<double>& times,
                     Progress& progress)
 {
   Frames frames;
-  const bool along_a_path = !o.independent_frames && (o.frames > 0 || (path && path->number_of_keys() > 1));
+  const bool along_a_path = !o.independent_frames && (path ? path->number_of_keys() > 1 : o.frames > 0);
   if(!along_a_path)
     return frames;
-  const SI::Weight_path weight_path = path ? SI::Weight_path::key_frames(*path) : SI::Weight_path::two_poses();
   const std::size_t samples = (std::max)(Path::default_samples, weights.size());
   progress.begin("coherent path of " + std::to_string(samples) + " samples");
-  frames.coherent.reset(new Path(interpolation, weight_path, SI::parameters::path_samples(samples)));
+  try
+  {
+    const SI::Weight_path weight_path = path ? SI::Weight_path::key_frames(*path) : SI::Weight_path::two_poses();
+    frames.coherent.reset(new Path(interpolation, weight_path, SI::parameters::path_samples(samples)));
+  }
+  catch(const SI::Invalid_input& e)
+  {
+    if(!path)
+      throw;
+    throw SI::Invalid_input(o.keys + ": " + e.what());
+  }
   progress.end();
   frames.path_parameters = path ? times : frames.coherent->evenly_spaced_parameters(weights.size());
   return frames;
@@ -905,8 +944,11 @@ int run(const Options& o)
     poses.emplace_back();
     SI::read_pose(p, poses.back());
   }
-  std::vector<double> times; // seconds of the frames in the .glb
+  std::vector<double> times; // seconds of the frames along the keys
   const std::vector<std::vector<double> > weights = frame_weights(o, path.get(), poses.size(), times);
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+  const std::vector<double> glb_times = glb_frame_times(o, path.get(), times, weights.size(), poses[0]);
+#endif
   Progress progress(Progress::mode_of(o));
   progress.begin("preprocessing");
   const std::unique_ptr<Interpolation> interpolation = make_interpolation(o, poses);
@@ -933,8 +975,7 @@ int run(const Options& o)
   }
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
   if(!o.glb.empty())
-    writer.add_glb(interpolation->connectivity().faces(), frames.points,
-                   path ? times : SI::evenly_spaced_frame_times(frames.points.size(), glb_frames_per_second), o.glb);
+    writer.add_glb(interpolation->connectivity().faces(), frames.points, glb_times, o.glb);
 #endif
   writer.commit();
   if(o.timings)

@@ -16,7 +16,7 @@ else()
     determinism bad_input rigid_motion degenerate_geometry gauss_newton_refinement localized_gauss_newton
     wedge_refinement policies concept_archetypes fuzz_regressions mesh_readers concurrency metrics genericity
     parallel_execution three_column_solve extrapolation edge_length_scale control_polygon key_frames
-    coherent_paths cursor)
+    messages_and_parsing coherent_paths cursor)
   if(TARGET shape_interpolation_tinygltf)
     list(APPEND test_suites gltf_export)
   endif()
@@ -61,9 +61,13 @@ if(TARGET shape_interpolate)
   set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_output)
   function(cli_test name)
-    cmake_parse_arguments(T "FAIL;ABSENT" "ERROR;OUTPUT;STDOUT;STDERR" "ARGS" ${ARGN})
+    cmake_parse_arguments(T "FAIL;ABSENT" "ERROR;OUTPUT;STDOUT;STDERR;INPUT" "ARGS;INPUT_LINES" ${ARGN})
     string(REPLACE ";" "|" args "${T_ARGS}") # a CMake list cannot cross the command line
     set(defs -DCLI=$<TARGET_FILE:shape_interpolate> "-DARGS=${args}" -DEXPECT_FAIL=${T_FAIL})
+    if(T_INPUT)
+      string(REPLACE ";" "|" lines "${T_INPUT_LINES}")
+      list(APPEND defs -DINPUT=${T_INPUT} "-DINPUT_LINES=${lines}")
+    endif()
     if(T_ERROR)
       list(APPEND defs "-DEXPECT_ERROR=${T_ERROR}")
     endif()
@@ -132,6 +136,33 @@ if(TARGET shape_interpolate)
            ARGS -o ${out}/x.stl ${data}/strip_a.off ${data}/strip_b.off)
   cli_test(cli_one_pose FAIL ERROR "at least two pose files" ARGS -o ${out}/one.off ${data}/strip_a.off)
   cli_test(cli_version STDOUT "^shape_interpolate ${PROJECT_VERSION}" ARGS --version)
+  # Hostile values: numbers in messages exact, strict decimal options, no spaces in frame
+  # names, key-file separators.
+  cli_test(cli_exact_weight FAIL ERROR "--t: weight 1 is 10000001, outside the supported range \\[-1e7, 1e7\\]"
+           ARGS --t -1e7 -o ${out}/exact.off ${data}/strip_a.off ${data}/strip_b.off OUTPUT ${out}/exact.off ABSENT)
+  foreach(bad "--frames|0x10" "--t|0x1p-1" "--seed|0x10" "--t|inf" "--t| 0.5" "--t|0.5 " "--frames|1e1")
+    string(REPLACE "|" ";" bad_args "${bad}")
+    list(GET bad_args 0 option)
+    list(GET bad_args 1 value)
+    string(MAKE_C_IDENTIFIER "${option}_${value}" name)
+    cli_test(cli_strict_number${name} FAIL ERROR "${option} expects an? [a-z ]+.*, got '${value}'"
+             ARGS ${option} "${value}" -o ${out}/strict_%d.off ${data}/strip_a.off ${data}/strip_b.off)
+  endforeach()
+  cli_test(cli_pattern_pads_with_spaces FAIL ERROR "sp_%5d.obj: a width in the -o pattern pads with spaces; write %05d"
+           ARGS --frames 3 -o ${out}/sp_%5d.obj ${data}/strip_a.off ${data}/strip_b.off)
+  cli_test(cli_pattern_zeros ARGS --frames 3 --independent-frames -o ${out}/zeros_%05d.obj ${data}/strip_a.off
+           ${data}/strip_b.off OUTPUT ${out}/zeros_00002.obj)
+  cli_test(cli_keys_empty_item FAIL ERROR "empty_item.keys: line 2: an empty item between two commas"
+           INPUT ${out}/empty_item.keys INPUT_LINES "0 1 0" "1,,0 1"
+           ARGS --keys ${out}/empty_item.keys -o ${out}/ei_%d.off ${data}/strip_a.off ${data}/strip_b.off
+           OUTPUT ${out}/ei_0.off ABSENT)
+  cli_test(cli_keys_trailing_comma FAIL ERROR "trailing_comma.keys: line 2: a comma after the last number"
+           INPUT ${out}/trailing_comma.keys INPUT_LINES "0 1 0" "1 0 1,"
+           ARGS --keys ${out}/trailing_comma.keys -o ${out}/tck_%d.off ${data}/strip_a.off ${data}/strip_b.off
+           OUTPUT ${out}/tck_0.off ABSENT)
+  cli_test(cli_keys_one_key INPUT ${out}/one.keys INPUT_LINES "0.5 0.25 0.75"
+           ARGS --keys ${out}/one.keys --frames 3 -o ${out}/one_%d.off ${data}/strip_a.off ${data}/strip_b.off
+           OUTPUT ${out}/one_2.off)
   # The standard error on success: progress (--progress, --quiet) and the summary of the outputs.
   if(TARGET shape_interpolation_tinygltf)
     set(progress_glb ON)
@@ -180,6 +211,17 @@ if(TARGET shape_interpolate)
              ARGS --keys ${data}/bad_line.keys --glb ${out}/bad_keys.glb ${data}/strip_a.off ${data}/strip_b.off
              OUTPUT ${out}/bad_keys.glb ABSENT)
     cli_test(cli_demo_glb ARGS --demo ${out}/demo_glb OUTPUT ${out}/demo_glb/helix.glb)
+    # The glTF preconditions are checked before the preprocessing (whose progress line would
+    # come first), in the user's terms.
+    cli_test(cli_glb_one_key FAIL ERROR "one_glb.keys: a single key gives every frame the same time"
+             INPUT ${out}/one_glb.keys INPUT_LINES "0 1 0"
+             ARGS --progress --keys ${out}/one_glb.keys --glb ${out}/one.glb ${data}/strip_a.off ${data}/strip_b.off
+             OUTPUT ${out}/one.glb ABSENT)
+    set(late "late.glb \\(frame times from [^)]*late.keys\\): glTF export: the time of frame 1, 100000000.25 s,")
+    cli_test(cli_glb_float_times FAIL ERROR "${late} is not after that of frame 0, 1e.08 s, once both are rounded to float"
+             INPUT ${out}/late.keys INPUT_LINES "100000000 1 0" "100000001 0 1"
+             ARGS --progress --keys ${out}/late.keys --frames 5 --glb ${out}/late.glb ${data}/strip_a.off
+             ${data}/strip_b.off OUTPUT ${out}/late.glb ABSENT)
   else()
     cli_test(cli_glb_unavailable FAIL ERROR "without TinyGLTF"
              ARGS --frames 4 --glb ${out}/strip.glb ${data}/strip_a.off ${data}/strip_b.off)

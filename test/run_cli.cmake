@@ -2,6 +2,16 @@
 # Runs shape_interpolate and checks its exit status, its error message and its outputs.
 #   -DCLI=path -DARGS="a|b|..." -DEXPECT_FAIL=ON|OFF [-DEXPECT_ERROR=regex] [-DOUTPUT=path]
 #   [-DOUTPUT_ABSENT=ON] [-DEXPECT_STDOUT=regex] [-DEXPECT_STDERR=regex (on success)]
+#   [-DINPUT=path -DINPUT_LINES="line|line|..." (written to INPUT first)]
+if(DEFINED INPUT)
+  string(REPLACE "|" ";" lines "${INPUT_LINES}")
+  get_filename_component(dir ${INPUT} DIRECTORY)
+  file(MAKE_DIRECTORY ${dir})
+  file(WRITE ${INPUT} "")
+  foreach(line IN LISTS lines)
+    file(APPEND ${INPUT} "${line}\n")
+  endforeach()
+endif()
 if(DEFINED OUTPUT)
   file(REMOVE ${OUTPUT})
   get_filename_component(dir ${OUTPUT} DIRECTORY)

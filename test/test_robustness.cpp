@@ -3,18 +3,26 @@
 //
 // Robustness suites: the fuzz corpora replayed through the harnesses' code paths
 // (fuzz/Fuzz_input.h), regressions of what the fuzzers found, the mesh file readers on
-// malformed and oversized files, and concurrent use of one preprocessed interpolation (run
-// under ThreadSanitizer in CI).
+// malformed and oversized files, concurrent use of one preprocessed interpolation (run
+// under ThreadSanitizer in CI), and the messages and parsers of hostile input (numbers
+// printed exactly, indices as written, byte-order marks, key-file separators, glTF frame
+// times, the command line's numbers, control polygons of any size).
 
 #include <boost/test/unit_test.hpp>
 
+#include "../examples/Command_line.h"
 #include "Mesh_file_checks.h"
 #include "Test_helpers.h"
 #include "fuzz/Fuzz_input.h"
 
+#include <Shape_interpolation/Control_polygon.h>
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/IO/Read_pose.h>
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+#include <Shape_interpolation/IO/Write_gltf.h>
+#endif
 #include <Shape_interpolation/Interpolation_cursor.h>
+#include <Shape_interpolation/Key_frame_path.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Rigid_motion.h>
@@ -23,6 +31,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -30,6 +39,8 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <limits>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -351,8 +362,8 @@ BOOST_AUTO_TEST_CASE(strict_obj_and_off)
   test_helpers::check_refused(files.write("face_slashes.obj", triangle + "f 1/ 2 3\n"), {"line 4", "'1/'"});
   test_helpers::check_refused(files.write("quad.obj", triangle + "v 1 1 0\nf 1 2 4 3\n"), {"face 0 is not a triangle", "line 5"});
   test_helpers::check_refused(files.write("line.obj", triangle + "l 1 2\n"), {"line 4", "unknown statement 'l'"});
-  test_helpers::check_refused(files.write("index_zero.obj", triangle + "f 0 1 2\n"), {"line 4", "vertex index 0"});
-  test_helpers::check_refused(files.write("before_first.obj", triangle + "f -4 1 2\n"), {"line 4", "vertex index -4"});
+  test_helpers::check_refused(files.write("index_zero.obj", triangle + "f 0 1 2\n"), {"line 4", "vertex index '0'"});
+  test_helpers::check_refused(files.write("before_first.obj", triangle + "f -4 1 2\n"), {"line 4", "vertex index '-4'"});
   test_helpers::check_refused(files.write("nan.obj", triangle + "v nan 0 0\nf 1 2 3\nf 2 4 3\n"),
                 {"vertex 3 has a non-finite coordinate"});
   test_helpers::check_refused(files.write("overflow.obj", "v 0 0 1e400\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
@@ -486,6 +497,274 @@ BOOST_AUTO_TEST_CASE(cursors)
     BOOST_TEST((first[i] == alone[i]));
     BOOST_TEST((second[i] == alone[i]));
   }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(messages_and_parsing)
+
+namespace {
+
+// The message of the exception of type `Error` that `f()` throws (empty if it throws none).
+template <class Error = SI::Invalid_input, class F>
+std::string message_of(F&& f)
+{
+  try
+  {
+    f();
+  }
+  catch(const Error& e)
+  {
+    return e.what();
+  }
+  return std::string();
+}
+
+// Whether `message` holds `part`, reported with both.
+void check_holds(const std::string& message, const std::string& part)
+{
+  BOOST_TEST(message.find(part) != std::string::npos, "'" << message << "' (expected '" << part << "')");
+}
+
+// The value std::from_chars reads from all of `text` (NaN if it reads less).
+double read_back(const std::string& text)
+{
+  double value = 0;
+  const std::from_chars_result r = std::from_chars(text.data(), text.data() + text.size(), value);
+  return r.ptr == text.data() + text.size() ? value : std::numeric_limits<double>::quiet_NaN();
+}
+
+} // namespace
+
+// Every number of a message reads back as the value it prints, and none is rounded into a
+// value that looks valid: 1e7 + 1 is not "1e+07", 1e-300 not "0.000000".
+BOOST_AUTO_TEST_CASE(numbers_in_messages_are_exact)
+{
+  for(double x : {10000001.0, -10000001.0, 0.1, 1.0 / 3, 1e-7, 1e-300, 5e-324, 1.7976931348623157e308, 0.0, 1e22})
+  {
+    const std::string text = SI::internal::exact_number(x);
+    BOOST_TEST(read_back(text) == x, text);
+    BOOST_TEST(text.find(' ') == std::string::npos, text);
+  }
+  BOOST_TEST(SI::internal::exact_number(10000001) == "10000001");
+  BOOST_TEST(SI::internal::exact_number(0.1) == "0.1"); // the shortest form
+  BOOST_TEST(SI::internal::exact_number(-0.0) == "-0");
+  BOOST_TEST(SI::internal::exact_number(std::numeric_limits<double>::infinity()) == "inf");
+  // The weights, the refinement settings and the key times print with it.
+  const std::string weights = message_of([] { SI::check_weights({-10000000, 10000001}, 2); });
+  check_holds(weights, "weight 2 is 10000001, outside the supported range [-1e7, 1e7]");
+  const std::string sum = message_of([] { SI::check_weights({0.25, 0.75 + std::ldexp(1.0, -20)}, 2); });
+  const std::size_t at = sum.find("sum to ") + 7;
+  BOOST_TEST(read_back(sum.substr(at, sum.find(',', at) - at)) == 1 + std::ldexp(1.0, -20), sum);
+  check_holds(message_of([] { SI::Selectable_refinement(SI::Refinement_method::Wedge, -1, -1e-300); }),
+              "got -1e-300");
+  check_holds(message_of([] { SI::Gauss_newton_refinement(5, 1e-9, SI::Cholesky_factorization::Simplicial, -1e-300); }),
+              "got -1e-300");
+  std::istringstream keys("0.1 1 0\n0.1 0 1\n");
+  check_holds(message_of([&] { SI::parse_key_frames(keys, "k.keys"); }),
+              "k.keys: line 2: time 0.1 is not after the previous key's time 0.1");
+}
+
+// A vertex index beyond every integer type is reported as the file writes it, never
+// wrapped to a negative value; a PLY index beyond its type names the type's range.
+BOOST_AUTO_TEST_CASE(huge_indices_are_reported_as_written)
+{
+  const test_helpers::Mesh_files files("messages_and_parsing");
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  const std::string max64 = "18446744073709551615"; // 2^64 - 1
+  test_helpers::check_refused(files.write("u64.obj", triangle + "f 1 2 " + max64 + "\n"),
+                              {"line 4", "vertex index '" + max64 + "' refers to no vertex (3 so far)"});
+  test_helpers::check_refused(files.write("minus_u64.obj", triangle + "f 1 2 -" + max64 + "\n"),
+                              {"line 4", "vertex index '-" + max64 + "' refers to no vertex"});
+  test_helpers::check_refused(files.write("u64.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 " + max64 + "\n"),
+                              {"face 0 refers to vertex " + max64 + " of 3"});
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                          "property float z\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n"
+                          "0 0 0\n1 0 0\n0 1 0\n3 0 1 ";
+  test_helpers::check_refused(files.write("u64.ply", ply + max64 + "\n"),
+                              {"line 13", "'" + max64 + "' is not a value of the property's type (an integer in [0, "
+                                                        "4294967295])"});
+  test_helpers::check_refused(files.write("u32.ply", ply + "4294967295\n"), {"face 0 refers to vertex 4294967295 of 3"});
+  std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                       "property float z\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n";
+  for(float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
+    binary += mesh_readers::bytes_of(c, false);
+  binary += mesh_readers::bytes_of(std::uint8_t(3), false) + mesh_readers::bytes_of(std::uint32_t(0), false) +
+            mesh_readers::bytes_of(std::uint32_t(1), false) + mesh_readers::bytes_of(std::uint32_t(4294967295u), false);
+  test_helpers::check_refused(files.write("u32_binary.ply", binary), {"face 0 refers to vertex 4294967295 of 3"});
+}
+
+// A UTF-8 byte-order mark at the start of an OBJ, OFF or PLY file is skipped, and the file
+// reads as without it; elsewhere, bytes that are not printable ASCII show as hex codes, and
+// offsets stay those of the file.
+BOOST_AUTO_TEST_CASE(byte_order_marks_and_invisible_bytes)
+{
+  const test_helpers::Mesh_files files("messages_and_parsing");
+  const std::string bom = "\xef\xbb\xbf";
+  mesh_readers::check_strip(
+    mesh_readers::read_soup(files.write("bom.obj", bom + "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0.5\nf 1 2 3\nf 2 4 3\n")),
+    "bom.obj");
+  mesh_readers::check_strip(
+    mesh_readers::read_soup(files.write("bom.off", bom + "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0.5\n3 0 1 2\n3 1 3 2\n")),
+    "bom.off");
+  std::string ascii = mesh_readers::strip_ply_header("ascii");
+  for(const std::array<double, 3>& p : mesh_readers::strip_points)
+    ascii += std::to_string(p[0]) + " 7 " + std::to_string(p[1]) + " -2 " + std::to_string(p[2]) + "\n";
+  ascii += "3 0 1 2 1\n3 1 3 2 1\n2 0 1\n";
+  mesh_readers::check_strip(mesh_readers::read_soup(files.write("bom_ascii.ply", bom + ascii)), "bom_ascii.ply");
+  mesh_readers::check_strip(mesh_readers::read_soup(files.write("bom_binary.ply", bom + mesh_readers::strip_binary_ply(true))),
+                            "bom_binary.ply");
+  // Not at the start, a mark is part of the statement, and shows.
+  test_helpers::check_refused(files.write("inner_bom.obj", "v 0 0 0\n" + bom + "v 1 0 0\n"),
+                              {"line 2", "unknown statement '\\xef\\xbb\\xbfv'"});
+  test_helpers::check_refused(files.write("no_break_space.obj", "\xc2\xa0v 0 0 0\n"),
+                              {"line 1", "unknown statement '\\xc2\\xa0v'"});
+  test_helpers::check_refused(files.write("half_bom.ply", "\xef\xbbply\n"), {"not a PLY file"});
+  test_helpers::check_refused(files.write("bom_binary.obj", bom + "v 0 0 0\n\x01"), {"byte 0x01 at offset 11"});
+  BOOST_TEST(SI::internal::quote_token("a\tb") == "'a\\x09b'");
+}
+
+// Key files: every comma lies between two numbers, and a number is decimal, finite and
+// all of its token; a bad line is named with its file and number.
+BOOST_AUTO_TEST_CASE(key_file_separators_and_numbers)
+{
+  auto parse = [](const std::string& text) {
+    return message_of([&] {
+      std::istringstream in(text);
+      SI::parse_key_frames(in, "k.keys");
+    });
+  };
+  check_holds(parse("0 1 0\n1,,0 1\n"), "k.keys: line 2: an empty item between two commas");
+  check_holds(parse("0 1 0\n1, ,0 1\n"), "k.keys: line 2: an empty item between two commas");
+  check_holds(parse("0 1 0\n1 0 1,\n"), "k.keys: line 2: a comma after the last number");
+  check_holds(parse("0 1 0\n1 0 1, # a comment\n"), "k.keys: line 2: a comma after the last number");
+  check_holds(parse(",0 1 0\n"), "k.keys: line 1: a comma before the first number");
+  check_holds(parse("0 1 0\n1 +-0.5 1.5\n"), "k.keys: line 2: '+-0.5' is not a number");
+  check_holds(parse("0 1 0\n1 0x0 1\n"), "k.keys: line 2: '0x0' is not a number");
+  std::istringstream good("0, 1 ,0\n1\t+0.5 ,0.5\n");
+  const std::vector<SI::Key_frame> keys = SI::parse_key_frames(good, "k.keys");
+  BOOST_REQUIRE(keys.size() == 2u);
+  BOOST_TEST((keys[1].weights == std::vector<double>{0.5, 0.5}));
+  // A single key is a constant path, and an error of a key file names it.
+  const test_helpers::Mesh_files files("messages_and_parsing");
+  const std::string one = files.write("one.keys", "2 0.25 0.75\n");
+  const SI::Key_frame_path path = SI::read_key_frame_path(one);
+  BOOST_TEST(path.number_of_keys() == 1u);
+  BOOST_TEST((path.weights_at(-5) == path.weights_at(7)));
+  BOOST_TEST((path.sample_times(3) == std::vector<double>{2, 2, 2}));
+  const std::string close = files.write("close.keys", "0 10000000 -9999999\n1e-301 -9999999 10000000\n");
+  BOOST_TEST(message_of([&] { SI::read_key_frame_path(close); }).rfind(close + ": key ", 0) == 0);
+}
+
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+// The glTF preconditions are checked before any frame exists, by check_glb_animation(),
+// whose messages name a frame by its index and give its time in seconds; write_glb() says
+// the same for the same times.
+BOOST_AUTO_TEST_CASE(gltf_checks_before_the_frames)
+{
+  auto check = [](const std::vector<double>& times) {
+    return message_of([&] { SI::check_glb_animation(3, 1, times); });
+  };
+  BOOST_TEST(check({0, 0.5, 1}).empty());
+  check_holds(check({0, 0.5, 0.5}),
+              "glTF export: the time of frame 2, 0.5 s, is not after that of frame 1, 0.5 s (frame times must increase "
+              "strictly)");
+  check_holds(check({0, 1e8, 1e8 + 1}),
+              "the time of frame 2, 100000001 s, is not after that of frame 1, 1e+08 s, once both are rounded to float");
+  check_holds(check({-0.25, 1}), "the time of frame 0, -0.25 s, is negative");
+  check_holds(check({0, std::numeric_limits<double>::quiet_NaN()}), "the time of frame 1, nan s, is not finite");
+  check_holds(check({0, 1e39}), "the time of frame 1, 1e+39 s, does not fit a float");
+  check_holds(check({}), "no frames");
+  check_holds(message_of([] { SI::check_glb_animation(0, 1, {0.0}); }), "no vertices");
+  check_holds(message_of([] { SI::check_glb_animation(3, 0, {0.0}); }), "no faces");
+  check_holds(message_of([] { SI::check_glb_animation(100000000, 1, {0.0, 1.0}); }), "exceed the 4 GB");
+  const std::vector<std::array<int, 3> > faces{{0, 1, 2}};
+  const std::vector<Point_matrix> frames(3, Point_matrix::Identity(3, 3));
+  std::ostringstream out;
+  BOOST_TEST(message_of([&] { SI::write_glb(out, faces, frames, {0, 0.5, 0.5}); }) == check({0, 0.5, 0.5}));
+}
+#endif
+
+// The command line's numbers: decimal and all of the argument, without hex, inf, nan or
+// white space; integers are digits.
+BOOST_AUTO_TEST_CASE(command_line_numbers)
+{
+  using command_line::parse_integer;
+  using command_line::parse_number;
+  using command_line::Usage_error;
+  for(const char* text : {"0.5", "-1e-3", "+2", ".5", "5.", "1E3", "-0"})
+    BOOST_TEST(parse_number("--t", text) == read_back(text[0] == '+' ? text + 1 : text), text);
+  for(const char* text : {"0x10", "0x1p-1", "inf", "-inf", "nan", "infinity", " 0.5", "0.5 ", "0.5\n", "", "+", "-",
+                          "+-1", "++1", "1e400", "1,5", "1e", "e1"})
+    check_holds(message_of<Usage_error>([&] { parse_number("--t", text); }),
+                std::string("--t expects a finite number (decimal, without spaces), got '") + text + "'");
+  BOOST_TEST(parse_integer("--seed", "4294967295", 0, 4294967295L) == 4294967295L);
+  BOOST_TEST(parse_integer("--frames", "+16", 2, 100) == 16);
+  for(const char* text : {"0x10", "1e1", "2.0", " 2", "2 ", "99999999999999999999", "1", "101", "-3", ""})
+    check_holds(message_of<Usage_error>([&] { parse_integer("--frames", text, 2, 100); }),
+                std::string("--frames expects an integer in [2, 100] (decimal digits, without spaces), got '") + text +
+                  "'");
+}
+
+// Control polygons: the weights do not depend on the polygon's size (1e-300, 1, 1e300 or
+// subnormal), they reproduce the query (sum of w_i corner_i) up to the bound of the query's
+// distance, a query beyond it is refused instead of given NaN weights, many corners do not
+// overflow, and the reason a polygon is refused is the real one.
+BOOST_AUTO_TEST_CASE(control_polygons_of_any_size)
+{
+  typedef SI::Control_polygon<> Polygon;
+  typedef Polygon::Point_2 Point_2;
+  auto triangle = [](double s) { return Polygon({Point_2(0, 0), Point_2(3 * s, 0), Point_2(0, 3 * s)}); };
+  const Polygon unit = triangle(1);
+  const std::vector<Point_2> queries{Point_2(1, 1), Point_2(0.5, 2), Point_2(-2, 5), Point_2(4e5, -3e5)};
+  for(double s : {1e-300, 1e300, std::ldexp(1.0, -1070), 0.75})
+  {
+    const Polygon scaled = triangle(s);
+    for(const Point_2& q : queries)
+    {
+      const Point_2 sq(q.x() * s, q.y() * s);
+      const std::vector<double> w = scaled.weights(sq), expected = unit.weights(q);
+      BOOST_REQUIRE(w.size() == 3u);
+      // Rounding differs with the size; its effect grows with the distance from the polygon.
+      const double tolerance = 1e-14 * (1 + std::abs(q.x()) + std::abs(q.y()));
+      for(std::size_t i = 0; i < 3; ++i)
+        BOOST_TEST(std::abs(w[i] - expected[i]) <= tolerance * (1 + std::abs(expected[i])), "size " << s << ", " << q);
+      BOOST_TEST(scaled.contains(sq) == unit.contains(q));
+    }
+  }
+  BOOST_TEST(unit.weights(Point_2(1, 1))[0] == 1. / 3, boost::test_tools::tolerance(1e-14));
+  // Far outside, the weights reproduce the query up to the bound, and beyond it the query
+  // is refused: its weights would be of magnitude 1e6 and more.
+  const double reach = Polygon::max_query_distance * 3;
+  for(const Point_2& q : {Point_2(3 + reach, 0), Point_2(0, -reach), Point_2(-reach, 3 + reach)})
+  {
+    const std::vector<double> w = unit.weights(q);
+    double sum = 0, x = 0, y = 0;
+    for(std::size_t i = 0; i < 3; ++i)
+    {
+      BOOST_TEST(std::isfinite(w[i]));
+      sum += w[i];
+      x += w[i] * unit.corners()[i].x();
+      y += w[i] * unit.corners()[i].y();
+    }
+    BOOST_TEST(std::abs(sum - 1) <= 1e-6);
+    BOOST_TEST(std::abs(x - q.x()) <= 1e-6 * reach);
+    BOOST_TEST(std::abs(y - q.y()) <= 1e-6 * reach);
+  }
+  for(const Point_2& q : {Point_2(1e200, 0), Point_2(0, -1e200), Point_2(3 + 1.01 * reach, 1), Point_2(1.7e308, 1e308)})
+    check_holds(message_of([&] { unit.weights(q); }), "lies farther than 1e+06 times the control polygon's extent (3)");
+  BOOST_TEST(!unit.contains(Point_2(1e300, 1e300)));
+  std::vector<Point_2> circle;
+  for(int i = 0; i < 2000; ++i)
+    circle.emplace_back(std::cos(i * CGAL_PI / 1000), std::sin(i * CGAL_PI / 1000));
+  const std::vector<double> round = Polygon(circle).weights(Point_2(0, 0));
+  for(double w : round)
+    BOOST_TEST(w == 1. / 2000, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(Polygon({Point_2(-1e308, -1e308), Point_2(1e308, -1e308), Point_2(0, 1e308)}).contains(Point_2(0, 0)));
+  check_holds(message_of([] { Polygon({Point_2(1, 1), Point_2(1, 1), Point_2(1, 1)}); }), "they all lie at one point");
+  check_holds(message_of([] { Polygon({Point_2(0, 0), Point_2(1, 1), Point_2(1, 0), Point_2(0, 1)}); }),
+              "crossing sides");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

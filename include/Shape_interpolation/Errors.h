@@ -7,6 +7,7 @@
 /// \file Errors.h
 /// The exceptions thrown by Shape_interpolation.
 
+#include <charconv>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -58,10 +59,38 @@ inline void require_finite_non_negative(const char* what, double value)
     throw Invalid_input(std::string(what) + " must be finite and non-negative");
 }
 
-/// A token as messages quote it, in single quotes: at most 40 bytes, longer ones cut.
+/// `x` as messages print every number: the shortest text that reads back as exactly `x`
+/// ("10000001", "1e-07", "0.1", "inf", "nan"), never rounded to fewer digits.
+inline std::string exact_number(double x)
+{
+  char buffer[64];
+  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, r.ptr);
+}
+
+/// The two lower-case hex digits of `byte` ("ef").
+inline std::string hex_digits(unsigned char byte)
+{
+  static const char digits[] = "0123456789abcdef";
+  return {digits[byte >> 4], digits[byte & 15]};
+}
+
+/// A token as messages quote it, in single quotes: at most 40 bytes, longer ones cut, and
+/// every byte that is not printable ASCII (a control character, a byte of a UTF-8
+/// byte-order mark or any other byte from 0x80 on) written as its hex code, "\\xef".
 inline std::string quote_token(std::string_view token)
 {
-  return "'" + (token.size() <= 40 ? std::string(token) : std::string(token.substr(0, 37)) + "...") + "'";
+  const std::string_view shown = token.size() <= 40 ? token : token.substr(0, 37);
+  std::string quoted = "'";
+  for(const char c : shown)
+  {
+    const unsigned char byte = static_cast<unsigned char>(c);
+    if(byte >= 0x20 && byte < 0x7f)
+      quoted.push_back(c);
+    else
+      quoted += "\\x" + hex_digits(byte);
+  }
+  return quoted + (shown.size() < token.size() ? "...'" : "'");
 }
 
 } // namespace internal

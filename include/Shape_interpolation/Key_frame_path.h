@@ -48,8 +48,18 @@ struct Key_frame
 
 namespace internal {
 
-// `x` with all the digits needed to read it back.
+// `x` with all the digits needed to read it back: exact_number(x).
 std::string key_number(double x);
+
+// The value of `token`, a number of a key file: all of it a decimal number (an optional '+'
+// or '-', no hex, no white space), finite. \throws Invalid_input starting with `where`.
+double key_file_number(const std::string& token, const std::string& where);
+
+// The numbers of a line of a key file (its comment removed): tokens of `key_file_number()`
+// separated by white space and/or commas, every comma between two numbers.
+// \throws Invalid_input starting with `where` on a bad token, an empty item ("1,,0", a
+//         comma first or last) or more than `max_weights` + 1 numbers.
+std::vector<double> key_line_numbers(const std::string& line, const std::string& where, std::size_t max_weights);
 
 // What is wrong with `key` (empty if nothing): `k` the expected number of weights,
 // `previous_time` the time of the key before (null for the first key).
@@ -134,7 +144,8 @@ private:
 
 /// \ingroup PkgShapeInterpolationRef
 /// Reads keys from a text stream: one key per line, `time w1 w2 ... wk`, the numbers
-/// separated by whitespace and/or commas. Everything from `#` to the end of a line is a
+/// (decimal, finite) separated by whitespace and/or commas, every comma between two numbers
+/// (no empty item as in `1,,0`, no comma first or last on a line). Everything from `#` to the end of a line is a
 /// comment; blank lines are ignored. Every key needs k >= 2 weights, the same k on every
 /// line, weights summing to 1 within 1e-9, and times increasing strictly.
 /// Example:

@@ -196,10 +196,8 @@ inline std::vector<float> float_difference(const std::vector<float>& b, const st
 }
 
 // The number of vertices of `frames`, after the checks of `morph_animation_model()` on the
-// frames, the faces' count and the size of the .glb.
-inline Eigen::Index checked_vertex_count(const std::vector<std::array<int, 3> >& faces,
-                                         const std::vector<Point_matrix>& frames, const std::vector<double>& times,
-                                         const Gltf_animation_options& options)
+// frames: at least one, one time each, all of one vertex count.
+inline Eigen::Index checked_vertex_count(const std::vector<Point_matrix>& frames, const std::vector<double>& times)
 {
   if(frames.empty())
     throw Invalid_input("glTF export: no frames");
@@ -207,22 +205,10 @@ inline Eigen::Index checked_vertex_count(const std::vector<std::array<int, 3> >&
     throw Invalid_input("glTF export: " + std::to_string(times.size()) + " times for " +
                         std::to_string(frames.size()) + " frames");
   const Eigen::Index n = frames[0].rows();
-  if(n == 0)
-    throw Invalid_input("glTF export: the frames have no vertices");
   for(std::size_t f = 1; f < frames.size(); ++f)
     if(frames[f].rows() != n)
       throw Invalid_input("glTF export: frame " + std::to_string(f) + " has " + std::to_string(frames[f].rows()) +
                           " vertices, frame 0 has " + std::to_string(n));
-  if(faces.empty())
-    throw Invalid_input("glTF export: no faces");
-  // One vertex attribute per frame (two with normals) of 12 bytes per vertex, the indices,
-  // and the animation; a .glb holds at most 2^32 - 1 bytes in all.
-  const double bytes = 12.0 * static_cast<double>(n) * static_cast<double>(frames.size()) * (options.normals ? 2 : 1) +
-                       12.0 * static_cast<double>(faces.size()) +
-                       4.0 * static_cast<double>(frames.size()) * static_cast<double>(frames.size()) + 1e6;
-  if(bytes > 4294967295.0)
-    throw Invalid_input("glTF export: " + std::to_string(frames.size()) + " frames of " + std::to_string(n) +
-                        " vertices exceed the 4 GB of a .glb");
   return n;
 }
 
@@ -242,21 +228,42 @@ inline std::vector<std::uint32_t> triangle_indices(const std::vector<std::array<
   return indices;
 }
 
-// `times` as floats, checked: finite, non-negative, strictly increasing as floats.
-inline std::vector<float> float_times(const std::vector<double>& times)
+// `times` as floats, after the checks of `check_glb_animation()`.
+inline std::vector<float> checked_float_times(std::size_t vertices, std::size_t faces, const std::vector<double>& times,
+                                              const Gltf_animation_options& options)
 {
+  if(times.empty())
+    throw Invalid_input("glTF export: no frames");
+  if(vertices == 0)
+    throw Invalid_input("glTF export: the frames have no vertices");
+  if(faces == 0)
+    throw Invalid_input("glTF export: no faces");
+  // One vertex attribute per frame (two with normals) of 12 bytes per vertex, the indices,
+  // and the animation; a .glb holds at most 2^32 - 1 bytes in all.
+  const double frames = static_cast<double>(times.size());
+  const double bytes = 12.0 * static_cast<double>(vertices) * frames * (options.normals ? 2 : 1) +
+                       12.0 * static_cast<double>(faces) + 4.0 * frames * frames + 1e6;
+  if(bytes > 4294967295.0)
+    throw Invalid_input("glTF export: " + std::to_string(times.size()) + " frames of " + std::to_string(vertices) +
+                        " vertices exceed the 4 GB of a .glb");
+  // "glTF export: the time of frame i, t s," (frames by index, times in seconds).
+  auto time = [&](std::size_t i) {
+    return "glTF export: the time of frame " + std::to_string(i) + ", " + exact_number(times[i]) + " s,";
+  };
   std::vector<float> result(times.size());
   for(std::size_t i = 0; i < times.size(); ++i)
   {
     if(!std::isfinite(times[i]) || times[i] < 0)
-      throw Invalid_input("glTF export: frame time " + std::to_string(i) + " is " +
-                          (std::isfinite(times[i]) ? "negative (animations start at 0)" : "not finite"));
+      throw Invalid_input(time(i) +
+                          (std::isfinite(times[i]) ? " is negative (animations start at 0)" : " is not finite"));
     if(times[i] > static_cast<double>(std::numeric_limits<float>::max()))
-      throw Invalid_input("glTF export: frame time " + std::to_string(i) + " does not fit a float");
+      throw Invalid_input(time(i) + " does not fit a float");
     result[i] = static_cast<float>(times[i]);
     if(i > 0 && !(result[i] > result[i - 1]))
-      throw Invalid_input("glTF export: frame times must increase strictly (as floats); time " + std::to_string(i) +
-                          " is not after time " + std::to_string(i - 1));
+      throw Invalid_input(time(i) + " is not after that of frame " + std::to_string(i - 1) + ", " +
+                          exact_number(times[i - 1]) + " s" +
+                          (times[i] > times[i - 1] ? ", once both are rounded to float" : "") +
+                          " (frame times must increase strictly)");
   }
   return result;
 }
@@ -346,6 +353,22 @@ inline void add_step_animation(tinygltf::Model& model, Gltf_buffer_builder& buff
 } // namespace internal
 
 /// \ingroup PkgShapeInterpolationRef
+/// Checks what `morph_animation_model()` and `write_glb()` require of an animation of
+/// `times.size()` frames of `vertices` vertices and `faces` faces at `times` (seconds)
+/// before any frame exists, so that a program can refuse a bad animation before it
+/// computes the frames: at least one frame, a vertex and a face; times finite,
+/// non-negative, fitting a float and increasing strictly once rounded to float; at most
+/// the 4 GB of a .glb. The frames' coordinates are checked by `write_glb()` only.
+/// \throws Invalid_input naming the frame by its index and its time in seconds, e.g.
+///         "glTF export: the time of frame 2, 0.5 s, is not after that of frame 1, 0.5 s
+///         (frame times must increase strictly)".
+inline void check_glb_animation(std::size_t vertices, std::size_t faces, const std::vector<double>& times,
+                                const Gltf_animation_options& options = Gltf_animation_options())
+{
+  internal::checked_float_times(vertices, faces, times, options);
+}
+
+/// \ingroup PkgShapeInterpolationRef
 /// The glTF 2.0 model of an animation of `frames` (one `Point_matrix` per frame, the
 /// vertices of `faces`) shown at `times` (seconds):
 /// - one scene, one node, one mesh with one triangle primitive: `POSITION` (float, with
@@ -364,15 +387,17 @@ inline void add_step_animation(tinygltf::Model& model, Gltf_buffer_builder& buff
 ///         counts, `faces` is empty or refers to a vertex outside the frames,
 ///         `times.size() != frames.size()`, a time is negative or not finite, the times
 ///         (rounded to float) do not increase strictly, a coordinate is not finite or does
-///         not fit a float, or the data exceed what a .glb can hold (4 GB).
+///         not fit a float, or the data exceed what a .glb can hold (4 GB); every check
+///         that needs no coordinate is that of `check_glb_animation()`.
 inline tinygltf::Model morph_animation_model(const std::vector<std::array<int, 3> >& faces,
                                              const std::vector<Point_matrix>& frames,
                                              const std::vector<double>& times,
                                              const Gltf_animation_options& options = Gltf_animation_options())
 {
-  const Eigen::Index n = internal::checked_vertex_count(faces, frames, times, options);
+  const Eigen::Index n = internal::checked_vertex_count(frames, times);
+  const std::vector<float> float_times =
+    internal::checked_float_times(static_cast<std::size_t>(n), faces.size(), times, options);
   const std::vector<std::uint32_t> indices = internal::triangle_indices(faces, n);
-  const std::vector<float> float_times = internal::float_times(times);
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = "Shape_interpolation";

@@ -12,7 +12,6 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <system_error>
 #include <utility>
 
@@ -22,10 +21,7 @@ namespace internal {
 
 SHAPE_INTERPOLATION_INLINE std::string key_number(double x)
 {
-  std::ostringstream s;
-  s.precision(17);
-  s << x;
-  return s.str();
+  return exact_number(x);
 }
 
 SHAPE_INTERPOLATION_INLINE std::string key_problem(const Key_frame& key, std::size_t k, const double* previous_time)
@@ -40,6 +36,54 @@ SHAPE_INTERPOLATION_INLINE std::string key_problem(const Key_frame& key, std::si
   if(key.weights.size() != k)
     return std::to_string(key.weights.size()) + " weights, but the first key has " + std::to_string(k);
   return weights_problem(key.weights);
+}
+
+SHAPE_INTERPOLATION_INLINE double key_file_number(const std::string& token, const std::string& where)
+{
+  // std::from_chars is locale-independent and reads no hex without being asked to; it
+  // does not take a leading '+'.
+  const bool plus = token.size() > 1 && token[0] == '+' && token[1] != '+' && token[1] != '-';
+  const char* last = token.data() + token.size();
+  double value = 0;
+  const std::from_chars_result r = std::from_chars(token.data() + (plus ? 1 : 0), last, value);
+  if(r.ec == std::errc::result_out_of_range)
+    throw Invalid_input(where + quote_token(token) + " is out of range");
+  if(r.ec != std::errc() || r.ptr != last)
+    throw Invalid_input(where + quote_token(token) + " is not a number");
+  if(!std::isfinite(value))
+    throw Invalid_input(where + quote_token(token) + " is not a finite number");
+  return value;
+}
+
+SHAPE_INTERPOLATION_INLINE std::vector<double> key_line_numbers(const std::string& line, const std::string& where,
+                                                                std::size_t max_weights)
+{
+  const char* const blanks = " \t\r\f\v";
+  std::vector<double> numbers;
+  bool comma = false; // a comma after the last number
+  for(std::size_t pos = line.find_first_not_of(blanks); pos != std::string::npos;
+      pos = line.find_first_not_of(blanks, pos))
+  {
+    if(line[pos] == ',')
+    {
+      if(numbers.empty())
+        throw Invalid_input(where + "a comma before the first number");
+      if(comma)
+        throw Invalid_input(where + "an empty item between two commas");
+      comma = true;
+      ++pos;
+      continue;
+    }
+    const std::size_t end = (std::min)(line.find_first_of(" \t\r\f\v,", pos), line.size());
+    if(numbers.size() > max_weights)
+      throw Invalid_input(where + "more than " + std::to_string(max_weights) + " weights");
+    numbers.push_back(key_file_number(line.substr(pos, end - pos), where));
+    comma = false;
+    pos = end;
+  }
+  if(comma)
+    throw Invalid_input(where + "a comma after the last number");
+  return numbers;
 }
 
 } // namespace internal
@@ -149,33 +193,7 @@ SHAPE_INTERPOLATION_INLINE std::vector<Key_frame> parse_key_frames(std::istream&
     const std::size_t hash = line.find('#');
     if(hash != std::string::npos)
       line.erase(hash);
-    std::vector<double> numbers;
-    std::size_t pos = 0;
-    while(true)
-    {
-      pos = line.find_first_not_of(" \t\r\f\v,", pos);
-      if(pos == std::string::npos)
-        break;
-      std::size_t end = line.find_first_of(" \t\r\f\v,", pos);
-      if(end == std::string::npos)
-        end = line.size();
-      const std::string token = line.substr(pos, end - pos);
-      pos = end;
-      // std::from_chars is locale-independent; it does not take a leading '+'.
-      const char* first = token.data() + (token[0] == '+' && token.size() > 1 ? 1 : 0);
-      const char* last = token.data() + token.size();
-      double value = 0;
-      const std::from_chars_result r = std::from_chars(first, last, value);
-      if(r.ec == std::errc::result_out_of_range)
-        throw Invalid_input(where + internal::quote_token(token) + " is out of range");
-      if(r.ec != std::errc() || r.ptr != last)
-        throw Invalid_input(where + internal::quote_token(token) + " is not a number");
-      if(!std::isfinite(value))
-        throw Invalid_input(where + internal::quote_token(token) + " is not a finite number");
-      if(numbers.size() > max_weights)
-        throw Invalid_input(where + "more than " + std::to_string(max_weights) + " weights");
-      numbers.push_back(value);
-    }
+    const std::vector<double> numbers = internal::key_line_numbers(line, where, max_weights);
     if(numbers.empty())
       continue;
     if(numbers.size() < 3)

@@ -6,10 +6,11 @@
 
 // The definitions of Pipeline_types.h (see internal/Compiled_definitions.h).
 
+#include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Pipeline_types.h>
 
 #include <cmath>
-#include <sstream>
+#include <string>
 
 namespace Shape_interpolation {
 namespace internal {
@@ -23,20 +24,11 @@ SHAPE_INTERPOLATION_INLINE std::string weights_problem(const std::vector<double>
     if(!std::isfinite(w))
       return "a weight is not finite";
     if(!(std::abs(w) <= max_weight_magnitude))
-    {
-      std::ostringstream s;
-      s << "weight " << i + 1 << " is " << w << ", outside the supported range [-1e7, 1e7]";
-      return s.str();
-    }
+      return "weight " + std::to_string(i + 1) + " is " + exact_number(w) + ", outside the supported range [-1e7, 1e7]";
     sum += w;
   }
   if(!(std::abs(sum - 1) <= 1e-9))
-  {
-    std::ostringstream s;
-    s.precision(17);
-    s << "the weights sum to " << sum << ", not 1";
-    return s.str();
-  }
+    return "the weights sum to " + exact_number(sum) + ", not 1";
   return std::string();
 }
 

@@ -88,8 +88,13 @@ inline bool is_text_byte(unsigned char c)
   return (c >= 0x20 && c != 0x7f) || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
 }
 
+/// The UTF-8 byte-order mark, which some editors write at the start of a text file.
+constexpr std::string_view utf8_byte_order_mark = "\xef\xbb\xbf";
+
 /// The lines of a text of `size` bytes read from a stream, their ends (\n or \r\n) removed.
-/// Every chunk read is checked for non-text bytes before any of its lines is returned.
+/// Every chunk read is checked for non-text bytes before any of its lines is returned. A
+/// text that starts a file (`first_line` 0) may start with a UTF-8 byte-order mark, which
+/// is skipped.
 class Text_lines
 {
 public:
@@ -158,12 +163,14 @@ private:
       m_size = m_buffer_offset + old + got; // the stream ended before its announced size
     if(got == 0 || m_buffer_offset + m_buffer.size() == m_size)
       m_at_end = true;
+    if(m_line_number == 0 && m_buffer_offset == 0 && old == 0 &&
+       std::string_view(m_buffer).substr(0, utf8_byte_order_mark.size()) == utf8_byte_order_mark)
+      m_begin = utf8_byte_order_mark.size();
     for(std::size_t i = old; i < m_buffer.size(); ++i)
       if(!is_text_byte(static_cast<unsigned char>(m_buffer[i])))
       {
-        static const char digits[] = "0123456789abcdef";
         const unsigned char c = static_cast<unsigned char>(m_buffer[i]);
-        throw Invalid_input(m_name + ": not a text file (byte 0x" + digits[c >> 4] + digits[c & 15] + " at offset " +
+        throw Invalid_input(m_name + ": not a text file (byte 0x" + hex_digits(c) + " at offset " +
                             std::to_string(m_buffer_offset + i) + ")");
       }
   }
@@ -286,12 +293,24 @@ bool parse_integer(std::string_view token, Integer& value)
   return r.ec == std::errc() && r.ptr == last && !token.empty();
 }
 
+/// Whether all of `token` is a decimal integer ([-]digits) beyond the range of `long long`.
+inline bool is_integer_out_of_range(std::string_view token)
+{
+  long long value = 0;
+  const char* last = token.data() + token.size();
+  const std::from_chars_result r = std::from_chars(token.data(), last, value);
+  return r.ec == std::errc::result_out_of_range && r.ptr == last;
+}
+
 /// Reads an OBJ file: `v x y z [w]` and `f` of three vertex references (`i`, `i/t`,
 /// `i/t/n`, `i//n`; negative ones relative to the last vertex), skipping `vt`, `vn`, `vp`,
 /// `g`, `o`, `s`, `usemtl`, `mtllib`, comments and blank lines.
-/// \throws Invalid_input naming `name` (and the line) on any other statement, a number token
-///         that is not all a number, a face of other than 3 vertices, an index 0 or before
-///         the first vertex, or non-text bytes.
+/// A UTF-8 byte-order mark at the start of the file is skipped.
+/// \throws Invalid_input naming `name` (and the line) on any other statement (its name
+///         quoted with every byte that is not printable ASCII as its hex code, "\\xc2"), a
+///         number token that is not all a number, a face of other than 3 vertices, an index 0,
+///         beyond the vertices so far or before the first vertex (quoted as written), or
+///         non-text bytes.
 inline void read_obj(std::istream& in, std::uintmax_t size, const std::string& name, Triangle_soup& soup)
 {
   soup = Triangle_soup();
@@ -340,13 +359,15 @@ inline void read_obj(std::istream& in, std::uintmax_t size, const std::string& n
             well_formed = !parts[1].empty();
         }
         long long index = 0, unused = 0;
-        if(!well_formed || !parse_integer(parts[0], index) ||
+        const bool beyond_range = is_integer_out_of_range(parts[0]); // refers to no vertex either
+        if(!well_formed || (!beyond_range && !parse_integer(parts[0], index)) ||
            (!parts[1].empty() && !parse_integer(parts[1], unused)) ||
            (!parts[2].empty() && !parse_integer(parts[2], unused)))
           throw Invalid_input(lines.where() + quote_token(token) +
                               " is not a vertex reference (i, i/t, i/t/n or i//n)");
-        if(index == 0 || (index < 0 && static_cast<unsigned long long>(-(index + 1)) >= soup.points.size()))
-          throw Invalid_input(lines.where() + "vertex index " + std::to_string(index) + " refers to no vertex (" +
+        if(beyond_range || index == 0 ||
+           (index < 0 && static_cast<unsigned long long>(-(index + 1)) >= soup.points.size()))
+          throw Invalid_input(lines.where() + "vertex index " + quote_token(parts[0]) + " refers to no vertex (" +
                               std::to_string(soup.points.size()) + " so far)");
         if(n < 3)
           face[n] = index > 0 ? static_cast<std::size_t>(index - 1)
@@ -363,11 +384,43 @@ inline void read_obj(std::istream& in, std::uintmax_t size, const std::string& n
   }
 }
 
+/// The prefixes of an OFF header keyword.
+struct Off_keyword
+{
+  bool texture = false, colour = false, normal = false;
+};
+
+/// The prefixes of the OFF header keyword `keyword` (`[ST][C][N]OFF`).
+/// \throws Invalid_input starting with `where` if it is another.
+inline Off_keyword off_keyword(std::string_view keyword, const std::string& where)
+{
+  const std::size_t off = keyword.size() >= 3 ? keyword.size() - 3 : 0;
+  if(keyword.size() < 3 || keyword.substr(off) != "OFF")
+    throw Invalid_input(where + "not an OFF file (the header is " + quote_token(keyword) + ")");
+  std::string_view prefix = keyword.substr(0, off);
+  auto take = [&](std::string_view p) {
+    const bool present = prefix.substr(0, p.size()) == p;
+    if(present)
+      prefix.remove_prefix(p.size());
+    return present;
+  };
+  Off_keyword result;
+  result.texture = take("ST");
+  result.colour = take("C");
+  result.normal = take("N");
+  if(take("4") || take("n"))
+    throw Invalid_input(where + quote_token(keyword) + ": only 3-dimensional OFF is supported");
+  if(!prefix.empty())
+    throw Invalid_input(where + "not an OFF file (the header is " + quote_token(keyword) + ")");
+  return result;
+}
+
 /// Reads an ASCII OFF file: the header keyword `OFF` with the prefixes `ST` (texture
 /// coordinates), `C` (a colour of 3 or 4 numbers) and `N` (a normal), in this order; the
 /// counts (vertices, faces, edges) on the keyword's line or the next; then one vertex or face
 /// per line, a face `3 i j k` optionally followed by a colour of up to 4 numbers; `#`
-/// comments and blank lines anywhere.
+/// comments and blank lines anywhere; a UTF-8 byte-order mark at the start of the file is
+/// skipped.
 /// \throws Invalid_input naming `name` (and the line) if the counts announce more than the
 ///         rest of the file can hold, on a face of other than 3 vertices, a line with other
 ///         than the expected numbers, content after the last face, binary OFF, 4OFF and nOFF,
@@ -392,21 +445,8 @@ inline void read_off(std::istream& in, std::uintmax_t size, const std::string& n
     throw Invalid_input(name + ": the file is empty");
   std::string_view keyword;
   tokens.next(keyword);
-  const std::size_t off = keyword.size() >= 3 ? keyword.size() - 3 : 0;
-  if(keyword.size() < 3 || keyword.substr(off) != "OFF")
-    throw Invalid_input(lines.where() + "not an OFF file (the header is " + quote_token(keyword) + ")");
-  std::string_view prefix = keyword.substr(0, off);
-  auto take = [&](std::string_view p) {
-    const bool present = prefix.substr(0, p.size()) == p;
-    if(present)
-      prefix.remove_prefix(p.size());
-    return present;
-  };
-  const bool texture = take("ST"), colour = take("C"), normal = take("N");
-  if(take("4") || take("n"))
-    throw Invalid_input(lines.where() + quote_token(keyword) + ": only 3-dimensional OFF is supported");
-  if(!prefix.empty())
-    throw Invalid_input(lines.where() + "not an OFF file (the header is " + quote_token(keyword) + ")");
+  const Off_keyword header = off_keyword(keyword, lines.where());
+  const bool texture = header.texture, colour = header.colour, normal = header.normal;
   Tokens counts = tokens;
   if(counts.next(token) && token == "BINARY")
     throw Invalid_input(lines.where() + "binary OFF is not supported");
@@ -546,126 +586,102 @@ struct Ply_value
   long long integer = 0;
 };
 
-/// Reads a PLY file (`ascii`, `binary_little_endian` or `binary_big_endian`, version 1.0):
-/// element `vertex` with scalar properties `x`, `y`, `z`, element `face` with an integer
-/// list `vertex_indices` or `vertex_index` of 3 vertices; other properties and elements are
-/// skipped. ASCII records are one per line.
-/// \throws Invalid_input naming `name` if the header is malformed, longer than
-///         `max_ply_header_lines` lines or has a line longer than `max_ply_header_line`, if an
-///         element or a list announces more than the bytes left can hold, on a face of other
-///         than 3 vertices, a negative vertex index, a value that is not of its property's
-///         type, a truncated body or data after the last element.
-inline void read_ply(std::istream& in, std::uintmax_t size, const std::string& name, Triangle_soup& soup)
+/// The encodings of PLY bodies.
+enum class Ply_encoding
 {
-  soup = Triangle_soup();
-  std::uintmax_t consumed = 0;
-  std::size_t header_lines = 0;
-  std::string line;
-  auto header_where = [&] { return name + ": line " + std::to_string(header_lines) + ": "; };
-  // The next header line, without its end.
-  auto next_header_line = [&] {
-    line.clear();
-    if(++header_lines > max_ply_header_lines)
-      throw Invalid_input(name + ": the PLY header has more than " + std::to_string(max_ply_header_lines) + " lines");
-    while(true)
-    {
-      const int c = consumed < size ? in.get() : std::char_traits<char>::eof();
-      if(c == std::char_traits<char>::eof())
-        throw Invalid_input(name + (header_lines == 1 && line.empty() ? ": the file is empty"
-                                                                     : ": the PLY header has no end_header line"));
-      ++consumed;
-      if(c == '\n')
-        break;
-      if(!is_text_byte(static_cast<unsigned char>(c)))
-        throw Invalid_input(header_lines == 1 ? name + ": not a PLY file" : header_where() + "not a text header line");
-      if(line.size() == max_ply_header_line)
-        throw Invalid_input(header_where() + "longer than " + std::to_string(max_ply_header_line) + " bytes");
-      line.push_back(static_cast<char>(c));
-    }
-    if(!line.empty() && line.back() == '\r')
-      line.pop_back();
-  };
-  next_header_line();
-  if(line != "ply")
-    throw Invalid_input(name + ": not a PLY file (the first line is not 'ply')");
-  enum class Encoding
-  {
-    ascii,
-    little_endian,
-    big_endian
-  };
-  std::optional<Encoding> encoding;
+  ascii,
+  little_endian,
+  big_endian
+};
+
+/// A PLY header as read: the encoding and the elements, the roles of their properties, and
+/// the lines and bytes the header took.
+struct Ply_header
+{
+  Ply_encoding encoding = Ply_encoding::ascii;
   std::vector<Ply_element> elements;
-  std::string_view token;
+  /// Per element and property: 0, 1, 2 the coordinates, 3 the vertex indices, -1 skipped.
+  std::vector<std::vector<int> > roles;
+  /// The indices in `elements` of the vertex and face elements, -1 if there is none.
+  int vertex = -1, face = -1;
+  std::size_t lines = 0;
+  std::uintmax_t bytes = 0;
+
+  /// "name: line N: ", the start of a message about the header line last read.
+  std::string where(const std::string& name) const { return name + ": line " + std::to_string(lines) + ": "; }
+};
+
+/// Reads the next line of the PLY header `header` from `in` (of `size` bytes in all) into
+/// `line`, without its end, and counts it and its bytes.
+inline void next_ply_header_line(std::istream& in, std::uintmax_t size, const std::string& name, Ply_header& header,
+                                 std::string& line)
+{
+  line.clear();
+  if(++header.lines > max_ply_header_lines)
+    throw Invalid_input(name + ": the PLY header has more than " + std::to_string(max_ply_header_lines) + " lines");
   while(true)
   {
-    next_header_line();
-    Tokens tokens(line);
-    std::string_view keyword;
-    if(!tokens.next(keyword))
-      throw Invalid_input(header_where() + "blank header line");
-    std::vector<std::string_view> words;
-    for(std::string_view word; tokens.next(word);)
-      words.push_back(word);
-    if(keyword == "comment" || keyword == "obj_info")
-      continue;
-    if(keyword == "end_header" && words.empty())
+    const int c = header.bytes < size ? in.get() : std::char_traits<char>::eof();
+    if(c == std::char_traits<char>::eof())
+      throw Invalid_input(name + (header.lines == 1 && line.empty() ? ": the file is empty"
+                                                                   : ": the PLY header has no end_header line"));
+    ++header.bytes;
+    if(c == '\n')
       break;
-    if(keyword == "format" && !encoding && words.size() == 2 && words[1] == "1.0")
-    {
-      if(words[0] == "ascii")
-        encoding = Encoding::ascii;
-      else if(words[0] == "binary_little_endian")
-        encoding = Encoding::little_endian;
-      else if(words[0] == "binary_big_endian")
-        encoding = Encoding::big_endian;
-      else
-        throw Invalid_input(header_where() + "unknown PLY format " + quote_token(words[0]));
-    }
-    else if(keyword == "element" && encoding && words.size() == 2)
-    {
-      Ply_element element;
-      element.name = words[0];
-      if(!parse_integer(words[1], element.count))
-        throw Invalid_input(header_where() + quote_token(words[1]) + " is not an element count");
-      for(const Ply_element& e : elements)
-        if(e.name == element.name)
-          throw Invalid_input(header_where() + "a second element " + quote_token(element.name));
-      elements.push_back(std::move(element));
-    }
-    else if(keyword == "property" && !elements.empty() &&
-            (words.size() == 2 || (words.size() == 4 && words[0] == "list")))
-    {
-      Ply_property property;
-      property.list = words.size() == 4;
-      const std::optional<Ply_type> type = ply_type(words[words.size() - 2]);
-      const std::optional<Ply_type> count_type = property.list ? ply_type(words[1]) : type;
-      if(!type || !count_type)
-        throw Invalid_input(header_where() + "unknown PLY type " +
-                            quote_token(type ? words[1] : words[words.size() - 2]));
-      if(property.list && !ply_is_integer(*count_type))
-        throw Invalid_input(header_where() + "a list count of type " + quote_token(words[1]) + ", not an integer type");
-      property.type = *type;
-      property.count_type = *count_type;
-      property.name = words.back();
-      for(const Ply_property& p : elements.back().properties)
-        if(p.name == property.name)
-          throw Invalid_input(header_where() + "a second property " + quote_token(property.name));
-      elements.back().properties.push_back(std::move(property));
-    }
-    else
-      throw Invalid_input(header_where() + "not a PLY header line (" + quote_token(line) + ")");
+    if(!is_text_byte(static_cast<unsigned char>(c)))
+      throw Invalid_input(header.lines == 1 ? name + ": not a PLY file"
+                                            : header.where(name) + "not a text header line");
+    if(line.size() == max_ply_header_line)
+      throw Invalid_input(header.where(name) + "longer than " + std::to_string(max_ply_header_line) + " bytes");
+    line.push_back(static_cast<char>(c));
   }
-  if(!encoding)
-    throw Invalid_input(name + ": the PLY header has no format line");
+  if(!line.empty() && line.back() == '\r')
+    line.pop_back();
+}
 
-  // The roles of the properties: 0, 1, 2 the coordinates, 3 the vertex indices, -1 skipped.
-  std::vector<std::vector<int> > roles(elements.size());
-  const Ply_element* vertex = nullptr;
-  const Ply_element* face = nullptr;
-  for(std::size_t e = 0; e < elements.size(); ++e)
+/// Adds the element of the header line `element NAME COUNT` (`words` after the keyword).
+inline void add_ply_element(const std::vector<std::string_view>& words, const std::string& where,
+                            std::vector<Ply_element>& elements)
+{
+  Ply_element element;
+  element.name = words[0];
+  if(!parse_integer(words[1], element.count))
+    throw Invalid_input(where + quote_token(words[1]) + " is not an element count");
+  for(const Ply_element& e : elements)
+    if(e.name == element.name)
+      throw Invalid_input(where + "a second element " + quote_token(element.name));
+  elements.push_back(std::move(element));
+}
+
+/// Adds to `element` the property of the header line `property TYPE NAME` or
+/// `property list COUNT_TYPE TYPE NAME` (`words` after the keyword).
+inline void add_ply_property(const std::vector<std::string_view>& words, const std::string& where,
+                             Ply_element& element)
+{
+  Ply_property property;
+  property.list = words.size() == 4;
+  const std::optional<Ply_type> type = ply_type(words[words.size() - 2]);
+  const std::optional<Ply_type> count_type = property.list ? ply_type(words[1]) : type;
+  if(!type || !count_type)
+    throw Invalid_input(where + "unknown PLY type " + quote_token(type ? words[1] : words[words.size() - 2]));
+  if(property.list && !ply_is_integer(*count_type))
+    throw Invalid_input(where + "a list count of type " + quote_token(words[1]) + ", not an integer type");
+  property.type = *type;
+  property.count_type = *count_type;
+  property.name = words.back();
+  for(const Ply_property& p : element.properties)
+    if(p.name == property.name)
+      throw Invalid_input(where + "a second property " + quote_token(property.name));
+  element.properties.push_back(std::move(property));
+}
+
+/// Sets the roles of the properties of `header` and its vertex and face elements.
+inline void assign_ply_roles(Ply_header& header, const std::string& name)
+{
+  header.roles.assign(header.elements.size(), std::vector<int>());
+  for(std::size_t e = 0; e < header.elements.size(); ++e)
   {
-    const Ply_element& element = elements[e];
+    const Ply_element& element = header.elements[e];
     int found[4] = {0, 0, 0, 0};
     for(const Ply_property& p : element.properties)
     {
@@ -680,27 +696,89 @@ inline void read_ply(std::istream& in, std::uintmax_t size, const std::string& n
       }
       if(role >= 0 && found[role]++)
         throw Invalid_input(name + ": the faces have both vertex_indices and vertex_index");
-      roles[e].push_back(role);
+      header.roles[e].push_back(role);
     }
     if(element.name == "vertex")
     {
       if(!found[0] || !found[1] || !found[2])
         throw Invalid_input(name + ": the PLY vertices have no x, y and z scalar properties");
-      vertex = &element;
+      header.vertex = static_cast<int>(e);
     }
     if(element.name == "face")
     {
       if(!found[3])
         throw Invalid_input(name + ": the PLY faces have no vertex_indices list");
-      face = &element;
+      header.face = static_cast<int>(e);
     }
   }
-  // Every record takes its scalars and list counts at the least, in text a byte and a
-  // separator each (the last separator may be missing).
-  const bool ascii = *encoding == Encoding::ascii;
-  const std::uintmax_t body = size - consumed;
+}
+
+/// Reads the header of a PLY file of `size` bytes from `in` (a UTF-8 byte-order mark before
+/// `ply` skipped).
+inline Ply_header read_ply_header(std::istream& in, std::uintmax_t size, const std::string& name)
+{
+  Ply_header header;
+  if(size >= utf8_byte_order_mark.size() && in.peek() == static_cast<unsigned char>(utf8_byte_order_mark[0]))
+  {
+    char mark[3];
+    in.read(mark, 3);
+    if(std::string_view(mark, static_cast<std::size_t>(in.gcount())) != utf8_byte_order_mark)
+      throw Invalid_input(name + ": not a PLY file (the first line is not 'ply')");
+    header.bytes = utf8_byte_order_mark.size();
+  }
+  std::string line;
+  next_ply_header_line(in, size, name, header, line);
+  if(line != "ply")
+    throw Invalid_input(name + ": not a PLY file (the first line is not 'ply')");
+  std::optional<Ply_encoding> encoding;
+  while(true)
+  {
+    next_ply_header_line(in, size, name, header, line);
+    Tokens tokens(line);
+    std::string_view keyword;
+    if(!tokens.next(keyword))
+      throw Invalid_input(header.where(name) + "blank header line");
+    std::vector<std::string_view> words;
+    for(std::string_view word; tokens.next(word);)
+      words.push_back(word);
+    if(keyword == "comment" || keyword == "obj_info")
+      continue;
+    if(keyword == "end_header" && words.empty())
+      break;
+    if(keyword == "format" && !encoding && words.size() == 2 && words[1] == "1.0")
+    {
+      if(words[0] == "ascii")
+        encoding = Ply_encoding::ascii;
+      else if(words[0] == "binary_little_endian")
+        encoding = Ply_encoding::little_endian;
+      else if(words[0] == "binary_big_endian")
+        encoding = Ply_encoding::big_endian;
+      else
+        throw Invalid_input(header.where(name) + "unknown PLY format " + quote_token(words[0]));
+    }
+    else if(keyword == "element" && encoding && words.size() == 2)
+      add_ply_element(words, header.where(name), header.elements);
+    else if(keyword == "property" && !header.elements.empty() &&
+            (words.size() == 2 || (words.size() == 4 && words[0] == "list")))
+      add_ply_property(words, header.where(name), header.elements.back());
+    else
+      throw Invalid_input(header.where(name) + "not a PLY header line (" + quote_token(line) + ")");
+  }
+  if(!encoding)
+    throw Invalid_input(name + ": the PLY header has no format line");
+  header.encoding = *encoding;
+  assign_ply_roles(header, name);
+  return header;
+}
+
+/// Checks that the elements of `header` fit the `body` bytes after it: every record takes
+/// its scalars and list counts at the least, in text a byte and a separator each (the last
+/// separator may be missing).
+inline void check_ply_counts(const Ply_header& header, std::uintmax_t body, const std::string& name)
+{
+  const bool ascii = header.encoding == Ply_encoding::ascii;
   std::uintmax_t left = ascii ? body + 1 : body;
-  for(const Ply_element& element : elements)
+  for(const Ply_element& element : header.elements)
   {
     std::uintmax_t record = 0;
     for(const Ply_property& p : element.properties)
@@ -710,108 +788,130 @@ inline void read_ply(std::istream& in, std::uintmax_t size, const std::string& n
                           " announced, more than the " + std::to_string(body) + " bytes after the header hold");
     left -= element.count * record;
   }
-  soup.points.reserve(vertex ? static_cast<std::size_t>(vertex->count) : 0);
-  soup.triangles.reserve(face ? static_cast<std::size_t>(face->count) : 0);
+}
 
-  auto face_problem = [&](std::uintmax_t r) { return name + ": face " + std::to_string(r); };
-  if(ascii)
+/// "name: face R", the start of a message about face R of a PLY file.
+inline std::string ply_face_problem(const std::string& name, std::uintmax_t r)
+{
+  return name + ": face " + std::to_string(r);
+}
+
+/// The next value of `tokens`, an ASCII PLY scalar of `type` on the line last read from `lines`.
+inline Ply_value ply_ascii_value(Tokens& tokens, Ply_type type, const Text_lines& lines)
+{
+  std::string_view token;
+  if(!tokens.next(token))
+    throw Invalid_input(lines.where() + "fewer values than the element's properties");
+  const char* const problem = " is not a value of the property's type";
+  Ply_value v;
+  if(!ply_is_integer(type))
   {
-    Text_lines lines(in, body, name, header_lines);
-    std::string_view text_line;
-    auto value = [&](Tokens& tokens, Ply_type type) {
-      Ply_value v;
-      bool ok = tokens.next(token);
-      if(!ok)
-        throw Invalid_input(lines.where() + "fewer values than the element's properties");
-      switch(type)
+    float f = 0;
+    const bool ok = type == Ply_type::float32 ? parse_real(token, f) : parse_real(token, v.real);
+    if(!ok)
+      throw Invalid_input(lines.where() + quote_token(token) + problem + " (a real number)");
+    if(type == Ply_type::float32)
+      v.real = f;
+    return v;
+  }
+  const long long low = type == Ply_type::int8    ? -128
+                        : type == Ply_type::int16 ? -32768
+                        : type == Ply_type::int32 ? -2147483648LL
+                                                  : 0;
+  const long long high = type == Ply_type::int8     ? 127
+                         : type == Ply_type::uint8  ? 255
+                         : type == Ply_type::int16  ? 32767
+                         : type == Ply_type::uint16 ? 65535
+                         : type == Ply_type::int32  ? 2147483647LL
+                                                    : 4294967295LL;
+  if(!parse_integer(token, v.integer) || v.integer < low || v.integer > high)
+    throw Invalid_input(lines.where() + quote_token(token) + problem + " (an integer in [" + std::to_string(low) +
+                        ", " + std::to_string(high) + "])");
+  v.real = static_cast<double>(v.integer);
+  return v;
+}
+
+/// Reads the ASCII body of the PLY file `name` of `header`, `body` bytes, into `soup`.
+inline void read_ply_ascii_body(std::istream& in, std::uintmax_t body, const std::string& name,
+                                const Ply_header& header, Triangle_soup& soup)
+{
+  Text_lines lines(in, body, name, header.lines);
+  std::string_view text_line, token;
+  for(std::size_t e = 0; e < header.elements.size(); ++e)
+  {
+    const Ply_element& element = header.elements[e];
+    for(std::uintmax_t r = 0; r < element.count && !element.properties.empty(); ++r)
+    {
+      do
+        if(!lines.next(text_line))
+          throw Invalid_input(name + ": the file ends in element " + quote_token(element.name) + " " +
+                              std::to_string(r) + " of " + std::to_string(element.count));
+      while(Tokens(text_line).count() == 0);
+      Tokens tokens(text_line);
+      std::array<double, 3> p{0, 0, 0};
+      std::array<std::size_t, 3> triangle{0, 0, 0};
+      for(std::size_t k = 0; k < element.properties.size(); ++k)
       {
-      case Ply_type::float32:
-      {
-        float f = 0;
-        ok = parse_real(token, f);
-        v.real = f;
-        break;
-      }
-      case Ply_type::float64: ok = parse_real(token, v.real); break;
-      default:
-      {
-        const long long low = type == Ply_type::int8 ? -128 : type == Ply_type::int16 ? -32768
-                              : type == Ply_type::int32                               ? -2147483648LL
-                                                                                      : 0;
-        const long long high = type == Ply_type::int8 ? 127 : type == Ply_type::uint8 ? 255
-                               : type == Ply_type::int16                              ? 32767
-                               : type == Ply_type::uint16                             ? 65535
-                               : type == Ply_type::int32                              ? 2147483647LL
-                                                                                      : 4294967295LL;
-        ok = parse_integer(token, v.integer) && v.integer >= low && v.integer <= high;
-        v.real = static_cast<double>(v.integer);
-      }
-      }
-      if(!ok)
-        throw Invalid_input(lines.where() + quote_token(token) + " is not a value of the property's type");
-      return v;
-    };
-    for(std::size_t e = 0; e < elements.size(); ++e)
-      for(std::uintmax_t r = 0; r < elements[e].count && !elements[e].properties.empty(); ++r)
-      {
-        do
-          if(!lines.next(text_line))
-            throw Invalid_input(name + ": the file ends in element " + quote_token(elements[e].name) + " " +
-                                std::to_string(r) + " of " + std::to_string(elements[e].count));
-        while(Tokens(text_line).count() == 0);
-        Tokens tokens(text_line);
-        std::array<double, 3> p{0, 0, 0};
-        std::array<std::size_t, 3> triangle{0, 0, 0};
-        for(std::size_t k = 0; k < elements[e].properties.size(); ++k)
+        const Ply_property& property = element.properties[k];
+        const int role = header.roles[e][k];
+        if(!property.list)
         {
-          const Ply_property& property = elements[e].properties[k];
-          const int role = roles[e][k];
-          if(!property.list)
-          {
-            const Ply_value v = value(tokens, property.type);
-            if(role >= 0)
-              p[role] = v.real;
-            continue;
-          }
-          const long long n = value(tokens, property.count_type).integer;
-          if(n < 0)
-            throw Invalid_input(lines.where() + "a negative list count");
-          if(role == 3 && n != 3)
-            throw Invalid_input(face_problem(r) + " is not a triangle (line " + std::to_string(lines.line_number()) +
-                                ")");
-          for(long long i = 0; i < n; ++i)
-          {
-            const Ply_value v = value(tokens, property.type);
-            if(role == 3 && v.integer < 0)
-              throw Invalid_input(face_problem(r) + " refers to vertex " + std::to_string(v.integer));
-            if(role == 3)
-              triangle[i] = static_cast<std::size_t>(v.integer);
-          }
+          const Ply_value v = ply_ascii_value(tokens, property.type, lines);
+          if(role >= 0)
+            p[role] = v.real;
+          continue;
         }
-        if(tokens.next(token))
-          throw Invalid_input(lines.where() + quote_token(token) + " after the element's properties");
-        if(&elements[e] == vertex)
-          soup.points.push_back(p);
-        if(&elements[e] == face)
-          soup.triangles.push_back(triangle);
+        const long long n = ply_ascii_value(tokens, property.count_type, lines).integer;
+        if(n < 0)
+          throw Invalid_input(lines.where() + "a negative list count");
+        if(role == 3 && n != 3)
+          throw Invalid_input(ply_face_problem(name, r) + " is not a triangle (line " +
+                              std::to_string(lines.line_number()) + ")");
+        for(long long i = 0; i < n; ++i)
+        {
+          const Ply_value v = ply_ascii_value(tokens, property.type, lines);
+          if(role == 3 && v.integer < 0)
+            throw Invalid_input(ply_face_problem(name, r) + " refers to vertex " + std::to_string(v.integer));
+          if(role == 3)
+            triangle[i] = static_cast<std::size_t>(v.integer);
+        }
       }
-    while(lines.next(text_line))
-      if(Tokens(text_line).count() > 0)
-        throw Invalid_input(lines.where() + "content after the last element");
-    return;
+      if(tokens.next(token))
+        throw Invalid_input(lines.where() + quote_token(token) + " after the element's properties");
+      if(static_cast<int>(e) == header.vertex)
+        soup.points.push_back(p);
+      if(static_cast<int>(e) == header.face)
+        soup.triangles.push_back(triangle);
+    }
+  }
+  while(lines.next(text_line))
+    if(Tokens(text_line).count() > 0)
+      throw Invalid_input(lines.where() + "content after the last element");
+}
+
+/// The values of a binary PLY body, read one at a time.
+class Ply_binary_values
+{
+public:
+  /// The body of `size` bytes in all, `consumed` of them read.
+  Ply_binary_values(std::istream& in, std::uintmax_t size, std::uintmax_t consumed, bool big_endian,
+                    const std::string& name)
+    : m_in(in), m_size(size), m_consumed(consumed), m_big_endian(big_endian), m_name(name)
+  {
   }
 
-  const bool big_endian = *encoding == Encoding::big_endian;
-  auto read = [&](Ply_type type, const Ply_element& element, std::uintmax_t r) {
+  /// The next value, of `type`, in record `r` of `element`.
+  Ply_value read(Ply_type type, const Ply_element& element, std::uintmax_t r)
+  {
     unsigned char bytes[8];
     const std::size_t n = ply_size(type);
-    if(size - consumed < n || !in.read(reinterpret_cast<char*>(bytes), static_cast<std::streamsize>(n)))
-      throw Invalid_input(name + ": the file ends in element " + quote_token(element.name) + " " + std::to_string(r) +
+    if(m_size - m_consumed < n || !m_in.read(reinterpret_cast<char*>(bytes), static_cast<std::streamsize>(n)))
+      throw Invalid_input(m_name + ": the file ends in element " + quote_token(element.name) + " " + std::to_string(r) +
                           " of " + std::to_string(element.count));
-    consumed += n;
+    m_consumed += n;
     std::uint64_t bits = 0;
     for(std::size_t i = 0; i < n; ++i)
-      bits |= std::uint64_t(bytes[big_endian ? i : n - 1 - i]) << (8 * (n - 1 - i));
+      bits |= std::uint64_t(bytes[m_big_endian ? i : n - 1 - i]) << (8 * (n - 1 - i));
     Ply_value v;
     switch(type)
     {
@@ -831,10 +931,34 @@ inline void read_ply(std::istream& in, std::uintmax_t size, const std::string& n
     }
     v.real = static_cast<double>(v.integer);
     return v;
-  };
-  for(std::size_t e = 0; e < elements.size(); ++e)
+  }
+
+  /// Skips `bytes` bytes.
+  void skip(std::uintmax_t bytes)
   {
-    const Ply_element& element = elements[e];
+    m_in.ignore(static_cast<std::streamsize>(bytes));
+    m_consumed += bytes;
+  }
+
+  /// The bytes not read yet.
+  std::uintmax_t left() const { return m_size - m_consumed; }
+
+private:
+  std::istream& m_in;
+  std::uintmax_t m_size, m_consumed;
+  bool m_big_endian;
+  const std::string& m_name;
+};
+
+/// Reads the binary body of the PLY file `name` of `header` (`size` bytes in all, the
+/// header's among them) into `soup`.
+inline void read_ply_binary_body(std::istream& in, std::uintmax_t size, const std::string& name,
+                                 const Ply_header& header, Triangle_soup& soup)
+{
+  Ply_binary_values values(in, size, header.bytes, header.encoding == Ply_encoding::big_endian, name);
+  for(std::size_t e = 0; e < header.elements.size(); ++e)
+  {
+    const Ply_element& element = header.elements[e];
     for(std::uintmax_t r = 0; r < element.count && !element.properties.empty(); ++r)
     {
       std::array<double, 3> p{0, 0, 0};
@@ -842,47 +966,69 @@ inline void read_ply(std::istream& in, std::uintmax_t size, const std::string& n
       for(std::size_t k = 0; k < element.properties.size(); ++k)
       {
         const Ply_property& property = element.properties[k];
-        const int role = roles[e][k];
+        const int role = header.roles[e][k];
         if(!property.list)
         {
-          const Ply_value v = read(property.type, element, r);
+          const Ply_value v = values.read(property.type, element, r);
           if(role >= 0)
             p[role] = v.real;
           continue;
         }
-        const long long n = read(property.count_type, element, r).integer;
+        const long long n = values.read(property.count_type, element, r).integer;
         if(n < 0)
           throw Invalid_input(name + ": a negative list count in element " + quote_token(element.name) + " " +
                               std::to_string(r));
         if(role == 3 && n != 3)
-          throw Invalid_input(face_problem(r) + " is not a triangle");
+          throw Invalid_input(ply_face_problem(name, r) + " is not a triangle");
         const std::uintmax_t bytes = static_cast<std::uintmax_t>(n) * ply_size(property.type);
-        if(bytes > size - consumed)
+        if(bytes > values.left())
           throw Invalid_input(name + ": a list of " + std::to_string(n) + " items in element " +
                               quote_token(element.name) + " " + std::to_string(r) + ", more than the " +
-                              std::to_string(size - consumed) + " bytes left hold");
+                              std::to_string(values.left()) + " bytes left hold");
         if(role != 3)
         {
-          in.ignore(static_cast<std::streamsize>(bytes));
-          consumed += bytes;
+          values.skip(bytes);
           continue;
         }
         for(long long i = 0; i < n; ++i)
         {
-          const Ply_value v = read(property.type, element, r);
+          const Ply_value v = values.read(property.type, element, r);
           if(v.integer < 0)
-            throw Invalid_input(face_problem(r) + " refers to vertex " + std::to_string(v.integer));
+            throw Invalid_input(ply_face_problem(name, r) + " refers to vertex " + std::to_string(v.integer));
           triangle[i] = static_cast<std::size_t>(v.integer);
         }
       }
-      if(&element == vertex)
+      if(static_cast<int>(e) == header.vertex)
         soup.points.push_back(p);
-      if(&element == face)
+      if(static_cast<int>(e) == header.face)
         soup.triangles.push_back(triangle);
     }
   }
-  if(consumed < size && in.peek() != std::char_traits<char>::eof())
-    throw Invalid_input(name + ": " + std::to_string(size - consumed) + " bytes after the last element");
+  if(values.left() > 0 && in.peek() != std::char_traits<char>::eof())
+    throw Invalid_input(name + ": " + std::to_string(values.left()) + " bytes after the last element");
+}
+
+/// Reads a PLY file (`ascii`, `binary_little_endian` or `binary_big_endian`, version 1.0):
+/// element `vertex` with scalar properties `x`, `y`, `z`, element `face` with an integer
+/// list `vertex_indices` or `vertex_index` of 3 vertices; other properties and elements are
+/// skipped. ASCII records are one per line. A UTF-8 byte-order mark before `ply` is skipped.
+/// \throws Invalid_input naming `name` if the header is malformed, longer than
+///         `max_ply_header_lines` lines or has a line longer than `max_ply_header_line`, if an
+///         element or a list announces more than the bytes left can hold, on a face of other
+///         than 3 vertices, a negative vertex index, a value that is not of its property's
+///         type, a truncated body or data after the last element.
+inline void read_ply(std::istream& in, std::uintmax_t size, const std::string& name, Triangle_soup& soup)
+{
+  soup = Triangle_soup();
+  const Ply_header header = read_ply_header(in, size, name);
+  const std::uintmax_t body = size - header.bytes;
+  check_ply_counts(header, body, name);
+  soup.points.reserve(header.vertex >= 0 ? static_cast<std::size_t>(header.elements[header.vertex].count) : 0);
+  soup.triangles.reserve(header.face >= 0 ? static_cast<std::size_t>(header.elements[header.face].count) : 0);
+  if(header.encoding == Ply_encoding::ascii)
+    read_ply_ascii_body(in, body, name, header, soup);
+  else
+    read_ply_binary_body(in, size, name, header, soup);
 }
 
 /// Reads the mesh of `format` from `in`, which holds `size` bytes, into `soup`.
