@@ -150,6 +150,52 @@ py::array_t<std::int64_t> faces_to_numpy(const Faces& faces)
   return a;
 }
 
+// A weight vector from Python: a sequence of numbers. Weights of a NumPy floating dtype of less
+// than double precision (float32, float16) are checked to sum to 1 at their own precision (to
+// within 4 k epsilon of the dtype, times the largest magnitude if above 1, for k weights) and
+// then divided by their sum, so that the library's check in double precision sees their
+// intended sum.
+std::vector<double> weight_vector(const py::handle& object)
+{
+  std::vector<double> w;
+  try
+  {
+    w = object.cast<std::vector<double> >();
+  }
+  catch(const py::cast_error&)
+  {
+    throw py::type_error("weights: expected a sequence of numbers, got " +
+                         py::str(py::type::of(object).attr("__name__")).cast<std::string>());
+  }
+  const py::array a = py::array::ensure(object);
+  if(!a || a.dtype().kind() != 'f' || a.itemsize() >= 8)
+    return w;
+  const double epsilon = a.itemsize() == 4 ? std::numeric_limits<float>::epsilon() : std::ldexp(1., -10);
+  double sum = 0, magnitude = 1;
+  for(double x : w)
+  {
+    sum += x;
+    magnitude = (std::max)(magnitude, std::abs(x));
+  }
+  const double tolerance = 4 * static_cast<double>(w.size()) * epsilon * magnitude;
+  if(!(std::abs(sum - 1) <= tolerance))
+    throw SI::Invalid_input("the weights (" + py::str(a.dtype()).cast<std::string>() + ") sum to " +
+                            py::repr(py::float_(sum)).cast<std::string>() + ", not 1 within " +
+                            py::repr(py::float_(tolerance)).cast<std::string>() + " (4 k epsilon of the dtype)");
+  for(double& x : w)
+    x /= sum;
+  return w;
+}
+
+// Weight vectors from Python: a sequence of weight vectors (weight_vector()).
+std::vector<std::vector<double> > weight_vectors(const py::handle& object)
+{
+  std::vector<std::vector<double> > out;
+  for(const py::handle row : py::reinterpret_borrow<py::sequence>(object))
+    out.push_back(weight_vector(row));
+  return out;
+}
+
 // shape_interpolation.Cancelled, the exception of SI::Cancelled.
 py::handle cancelled_exception;
 
@@ -314,10 +360,10 @@ void refuse_second_init(py::class_<Python_interpolation, Held<Python_interpolati
 }
 
 SI::Weight_path make_weight_path(const Interpolation& interpolation,
-                                 const std::optional<std::vector<std::vector<double> > >& weights)
+                                 const py::object& weights)
 {
-  if(weights)
-    return SI::Weight_path::through(*weights);
+  if(!weights.is_none())
+    return SI::Weight_path::through(weight_vectors(weights));
   if(interpolation.number_of_poses() != 2)
     throw SI::Invalid_input("a path without weights goes from pose 1 to pose 2 of two poses; these are " +
                             std::to_string(interpolation.number_of_poses()) +
@@ -491,7 +537,8 @@ PYBIND11_MODULE(shape_interpolation, m)
       "the poses, as (n, 3) float64 arrays")
     .def(
       "interpolate",
-      [](const Held<Python_interpolation>& self, const std::vector<double>& weights, py::object cancel) {
+      [](const Held<Python_interpolation>& self, const py::handle& weights_object, py::object cancel) {
+        const std::vector<double> weights = weight_vector(weights_object);
         return to_numpy(
           Cancellable_call(std::move(cancel))([&] { return self->interpolation().interpolate(weights); }));
       },
@@ -500,8 +547,9 @@ PYBIND11_MODULE(shape_interpolation, m)
       "float64 array. Weights (1, 0, ...) return pose 1.\n" CANCEL_DOC)
     .def(
       "interpolate_frames",
-      [](const Held<Python_interpolation>& self, const std::vector<std::vector<double> >& weights,
-         bool independent_frames, py::object cancel) {
+      [](const Held<Python_interpolation>& self, const py::handle& weights_object, bool independent_frames,
+         py::object cancel) {
+        const std::vector<std::vector<double> > weights = weight_vectors(weights_object);
         const std::vector<SI::Point_matrix> frames = Cancellable_call(std::move(cancel))([&] {
           return self->interpolation().interpolate_frames(weights,
                                                           SI::parameters::independent_frames(independent_frames));
@@ -517,20 +565,22 @@ PYBIND11_MODULE(shape_interpolation, m)
       "with independent_frames=True, every frame is interpolate(weights[i]).\n" CANCEL_DOC)
     .def(
       "unrefined_frame",
-      [](const Held<Python_interpolation>& self, const std::vector<double>& weights) {
+      [](const Held<Python_interpolation>& self, const py::handle& weights_object) {
+        const std::vector<double> weights = weight_vector(weights_object);
         return to_numpy(
           Cancellable_call(py::none())([&] { return self->interpolation().unrefined_frame(weights); }));
       },
       py::arg("weights"), "The hierarchy's frame of `weights` before the refinement (refinement='none').")
     .def(
       "linear_blend",
-      [](const Held<Python_interpolation>& self, const std::vector<double>& weights) {
-        return to_numpy(self->interpolation().linear_blend(weights));
+      [](const Held<Python_interpolation>& self, const py::handle& weights) {
+        return to_numpy(self->interpolation().linear_blend(weight_vector(weights)));
       },
       py::arg("weights"), "The weighted average of the poses' positions (for comparison).")
     .def(
       "intrinsic_errors",
-      [](const Held<Python_interpolation>& self, const std::vector<double>& weights, const py::handle& positions) {
+      [](const Held<Python_interpolation>& self, const py::handle& weights_object, const py::handle& positions) {
+        const std::vector<double> weights = weight_vector(weights_object);
         const SI::Point_matrix x = to_point_matrix(positions, "positions");
         py::gil_scoped_release release;
         SI::check_weights(weights, self->interpolation().number_of_poses());
@@ -545,16 +595,15 @@ PYBIND11_MODULE(shape_interpolation, m)
     .def(
       "path",
       [](const Held<Python_interpolation>& self,
-         const std::optional<std::vector<std::vector<double> > >& weights, std::size_t samples,
-         std::optional<int> polish_solves, py::object cancel) {
+         const py::object& weights, std::size_t samples, std::optional<int> polish_solves, py::object cancel) {
         Python_path out;
         out.owner = self;
+        const SI::Weight_path weight_path = make_weight_path(self->interpolation(), weights);
         out.path = Cancellable_call(std::move(cancel))([&] {
           SI::Path_settings settings;
           settings.samples = samples;
           settings.polish_solves = polish_solves;
-          return std::make_unique<Path>(self->interpolation(), make_weight_path(self->interpolation(), weights),
-                                        SI::parameters::path_settings(settings));
+          return std::make_unique<Path>(self->interpolation(), weight_path, SI::parameters::path_settings(settings));
         });
         return out;
       },
@@ -570,7 +619,8 @@ PYBIND11_MODULE(shape_interpolation, m)
                             "continued from one weight vector to the next, as under a dragged slider.")
     .def(
       "move_to",
-      [](const Held<Python_cursor>& self, const std::vector<double>& weights, py::object cancel) {
+      [](const Held<Python_cursor>& self, const py::handle& weights_object, py::object cancel) {
+        const std::vector<double> weights = weight_vector(weights_object);
         return self->frame_of(std::move(cancel), [&](Cursor& c) { return c.move_to(weights); });
       },
       py::arg("weights"), py::kw_only(), py::arg("cancel") = py::none(),

@@ -288,16 +288,7 @@ public:
   Point_matrix interpolate(const std::vector<double>& weights, Frame_timings* timings = nullptr) const
   {
     check_weights(weights, number_of_poses());
-    const auto pose = std::find(weights.begin(), weights.end(), 1.);
-    if(pose != weights.end() && std::count(weights.begin(), weights.end(), 0.) + 1 == std::ptrdiff_t(weights.size()))
-    {
-      if(timings != nullptr)
-        *timings = Frame_timings();
-      return m_pipeline.poses()[static_cast<std::size_t>(pose - weights.begin())];
-    }
-    Point_matrix out;
-    m_pipeline.interpolate(weights, {}, out, timings);
-    return out;
+    return frame_of(weights, timings);
   }
 
   /// The hierarchy's frame of `weights` before the refinement policy (and the choice of its
@@ -412,7 +403,7 @@ public:
     if(independent || weights.size() < 2)
     {
       internal::for_each_index<ConcurrencyTag>(weights.size(), [&](std::size_t i) {
-        m_pipeline.interpolate(weights[i], {}, frames[i], nullptr);
+        frames[i] = frame_of(weights[i], nullptr);
       });
       return frames;
     }
@@ -459,6 +450,21 @@ public:
 private:
   typedef internal::Multiscale_pipeline<Registration_policy, Blending_policy, Refinement_policy, ConcurrencyTag>
     Pipeline;
+
+  // The frame of checked weights: for the weights of a pose that pose, else the pipeline's.
+  Point_matrix frame_of(const std::vector<double>& weights, Frame_timings* timings) const
+  {
+    const auto pose = std::find(weights.begin(), weights.end(), 1.);
+    if(pose != weights.end() && std::count(weights.begin(), weights.end(), 0.) + 1 == std::ptrdiff_t(weights.size()))
+    {
+      if(timings != nullptr)
+        *timings = Frame_timings();
+      return m_pipeline.poses()[static_cast<std::size_t>(pose - weights.begin())];
+    }
+    Point_matrix out;
+    m_pipeline.interpolate(weights, {}, out, timings);
+    return out;
+  }
 
   template <class PoseRange, class NamedParameters>
   static Pipeline make_pipeline(const PoseRange& poses, const NamedParameters& np)

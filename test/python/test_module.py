@@ -368,6 +368,26 @@ print(len(classes), checked)
     assert classes >= 6 and checked >= 20
 
 
+def test_lower_precision_weights_are_checked_at_their_precision(interpolation):
+    # 0.1 and 0.9 in float32 sum to 1 in float32 but not within 1e-9 in double: accepted and
+    # divided by their sum; weights that do not sum to 1 at their precision are refused.
+    for dtype in (np.float32, np.float16):
+        w = np.array([0.1, 0.9], dtype=dtype)
+        assert abs(float(w[0]) + float(w[1]) - 1) > 1e-9
+        wide = w.astype(np.float64) / w.astype(np.float64).sum()
+        assert np.array_equal(interpolation.interpolate(w), interpolation.interpolate(wide.tolist()))
+        assert np.array_equal(interpolation.linear_blend(w), interpolation.linear_blend(wide.tolist()))
+        cursor = interpolation.cursor()
+        assert np.array_equal(cursor.move_to(w), interpolation.cursor().move_to(wide.tolist()))
+        frames = interpolation.interpolate_frames(np.array([[1, 0], [0.1, 0.9]], dtype=dtype), independent_frames=True)
+        assert np.array_equal(frames[1], interpolation.interpolate(wide.tolist()))
+        with pytest.raises(ValueError, match="not 1 within"):
+            interpolation.interpolate(np.array([0.1, 0.89], dtype=dtype))
+    assert interpolation.path(weights=np.array([[1, 0], [0.1, 0.9]], dtype=np.float32), samples=5).end == 1
+    with pytest.raises(ValueError, match="sum to 1"):
+        interpolation.interpolate(np.array([0.3, 0.7 + 1e-7]))  # float64 keeps the library's tolerance
+
+
 def test_cancel_stops_long_calls_and_changes_nothing(interpolation):
     poses, faces = pair()
     asked = []
