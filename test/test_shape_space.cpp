@@ -37,8 +37,9 @@ double shortest_relative_edge(const Interpolation& interp, const Point_matrix& x
   return *std::min_element(l.begin(), l.end()) / diagonal_of(x);
 }
 
-// Checks an extrapolated frame: finite, every edge positive, errors within the bounds.
-void check_extrapolated(const Interpolation& interp, double t, double edge_p99, double dihedral_p99)
+// Checks an extrapolated frame: finite, every edge positive, errors within the bounds (99 %
+// of the edges and the worst edge, 99 % of the dihedral angles).
+void check_extrapolated(const Interpolation& interp, double t, double edge_p99, double edge_max, double dihedral_p99)
 {
   const std::vector<double> w{1 - t, t};
   const Point_matrix x = interp.interpolate(w);
@@ -49,6 +50,7 @@ void check_extrapolated(const Interpolation& interp, double t, double edge_p99, 
                             << 100 * e.edge_length.max << " %, dihedral p99 " << e.dihedral_degrees.p99
                             << " deg, max " << e.dihedral_degrees.max << " deg, E " << e.energy);
   BOOST_TEST(e.edge_length.p99 <= edge_p99, "t = " << t << ": edge p99 " << e.edge_length.p99);
+  BOOST_TEST(e.edge_length.max <= edge_max, "t = " << t << ": worst edge " << e.edge_length.max);
   BOOST_TEST(e.dihedral_degrees.p99 <= dihedral_p99, "t = " << t << ": dihedral p99 " << e.dihedral_degrees.p99);
 }
 
@@ -58,26 +60,26 @@ void check_extrapolated(const Interpolation& interp, double t, double edge_p99, 
 BOOST_AUTO_TEST_SUITE(extrapolation)
 
 // The tube wound into a 3-turn helix, extrapolated backwards (1.5 turns the other way)
-// and forwards (4.5 and 6 turns). Bounds: edge p99 0.5 % and dihedral p99 1 degree at
-// t = -0.5 and 1.5 (measured 0.30 % / 0.87 and 0.32 % / 0.85); at t = 2 the blended
-// targets are far from any embedding (6 turns of the same radius do not fit the
-// tube's length), 1.5 % and 3 degrees (measured 0.98 % / 2.2).
+// and forwards (4.5 and 6 turns). Bounds: edge p99 0.5 %, worst edge 0.75 % and dihedral
+// p99 1 degree at t = -0.5 and 1.5; at t = 2 the blended targets are far from any
+// embedding (6 turns of the same radius do not fit the tube's length), 1.5 %, 2 % and 3
+// degrees.
 BOOST_AUTO_TEST_CASE(tube_to_helix_extrapolated)
 {
   const Interpolation interp(test_helpers::tube_and_helix<Mesh>(12, 100, 3));
-  check_extrapolated(interp, -0.5, 0.005, 1.0);
-  check_extrapolated(interp, 1.5, 0.005, 1.0);
-  check_extrapolated(interp, 2.0, 0.015, 3.0);
+  check_extrapolated(interp, -0.5, 0.005, 0.0075, 1.0);
+  check_extrapolated(interp, 1.5, 0.005, 0.0075, 1.0);
+  check_extrapolated(interp, 2.0, 0.015, 0.02, 3.0);
 }
 
 // Near-identical poses (Fig. 10): a tube and the same tube wound a quarter turn, taken to
-// t = 2, 3, 4 (half a turn to a whole turn). Bounds: edge p99 0.1 %, dihedral p99 0.25
-// degrees (measured at t = 4: 0.052 % and 0.125).
+// t = 2, 3, 4 (half a turn to a whole turn). Bounds: edge p99 and worst edge 0.1 %,
+// dihedral p99 0.25 degrees.
 BOOST_AUTO_TEST_CASE(near_identical_poses_extrapolated_far)
 {
   const Interpolation interp(test_helpers::tube_and_helix<Mesh>(12, 100, 0.25));
   for(double t : {2., 3., 4.})
-    check_extrapolated(interp, t, 0.001, 0.25);
+    check_extrapolated(interp, t, 0.001, 0.001, 0.25);
 }
 
 // The repair rule of Intrinsic_coordinates: lengths floored, angles clamped beyond pi and
