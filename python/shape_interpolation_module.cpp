@@ -38,6 +38,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -89,6 +90,27 @@ std::vector<std::array<double, 3> > point_rows(const py::handle& object, const s
   return rows;
 }
 
+// The faces of an (f, 3) array of `Index` (signed or unsigned, as the array's dtype is).
+template <class Index>
+Faces face_rows_as(const py::array& a)
+{
+  const auto f = py::array_t<Index, py::array::c_style | py::array::forcecast>::ensure(a);
+  Faces faces(static_cast<std::size_t>(f.shape(0)));
+  const auto view = f.template unchecked<2>();
+  for(py::ssize_t i = 0; i < f.shape(0); ++i)
+    for(int j = 0; j < 3; ++j)
+    {
+      const Index v = view(i, j);
+      bool negative = false;
+      if constexpr(std::is_signed<Index>::value)
+        negative = v < 0;
+      if(negative || v > static_cast<Index>(std::numeric_limits<int>::max()))
+        throw SI::Invalid_input("faces: face " + std::to_string(i) + " has the vertex index " + std::to_string(v));
+      faces[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = static_cast<int>(v);
+    }
+  return faces;
+}
+
 // An (f, 3) array of integer vertex indices; floats are refused rather than truncated.
 Faces face_rows(const py::handle& object)
 {
@@ -97,18 +119,7 @@ Faces face_rows(const py::handle& object)
     throw SI::Invalid_input("faces: expected an (f, 3) array of integer vertex indices");
   if(a.ndim() != 2 || a.shape(1) != 3)
     throw SI::Invalid_input("faces: expected an (f, 3) array of vertex indices, got shape " + shape_of(a));
-  const auto f = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(a);
-  Faces faces(static_cast<std::size_t>(f.shape(0)));
-  const auto view = f.unchecked<2>();
-  for(py::ssize_t i = 0; i < f.shape(0); ++i)
-    for(int j = 0; j < 3; ++j)
-    {
-      const long long v = view(i, j);
-      if(v < 0 || v > std::numeric_limits<int>::max())
-        throw SI::Invalid_input("faces: face " + std::to_string(i) + " has the vertex index " + std::to_string(v));
-      faces[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = static_cast<int>(v);
-    }
-  return faces;
+  return a.dtype().kind() == 'u' ? face_rows_as<unsigned long long>(a) : face_rows_as<long long>(a);
 }
 
 // A Point_matrix as a new (n, 3) C-ordered float64 array.

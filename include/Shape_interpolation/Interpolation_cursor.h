@@ -103,7 +103,8 @@ public:
       m_continuation(interpolation.refinement(), interpolation.refinement_state())
   {
     if(!(jump_distance > 0))
-      throw Invalid_input("the jump distance of a cursor must be positive, got " + std::to_string(jump_distance));
+      throw Invalid_input("the jump distance of a cursor must be positive, got " +
+                          internal::exact_number(jump_distance));
   }
 
   /// The largest change of any weight that `move_to()` continues from the last frame.

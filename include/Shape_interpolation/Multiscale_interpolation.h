@@ -561,7 +561,7 @@ private:
                           std::to_string(connectivity().number_of_edges()) + " edges");
     for(std::size_t e = 0; e < scales.size(); ++e)
       if(!(scales[e] >= 1e-6 && scales[e] <= 1e6))
-        throw Invalid_input("the length scale of edge " + std::to_string(e) + " is " + std::to_string(scales[e]) +
+        throw Invalid_input("the length scale of edge " + std::to_string(e) + " is " + internal::exact_number(scales[e]) +
                             ", outside the supported range [1e-6, 1e6]");
   }
 

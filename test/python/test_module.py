@@ -213,6 +213,10 @@ def test_bad_input_raises_value_error_with_the_library_message():
         si.Interpolation(poses, faces.astype(np.float64))
     with pytest.raises(ValueError, match="vertex index -1"):
         si.Interpolation(poses, np.where(faces == 5, -1, faces))
+    huge = faces.astype(np.uint64)
+    huge[faces == 5] = np.iinfo(np.uint64).max
+    with pytest.raises(ValueError, match="vertex index 18446744073709551615"):
+        si.Interpolation(poses, huge)
     with pytest.raises(ValueError, match="refers to vertex 72"):
         si.Interpolation(poses, np.where(faces == 5, 72, faces))
     with pytest.raises(ValueError, match="pose 2"):
