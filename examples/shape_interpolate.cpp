@@ -63,7 +63,8 @@ const char* const usage =
   "  --t T                 two poses: weights (1-T, T); T outside [0,1] extrapolates\n"
   "  --weights w1,...,wk   any number of poses (sum 1)\n"
   "  --frames N            N frames with T = 0, 1/(N-1), ..., 1 (two poses); with --keys\n"
-  "                        N frames evenly spaced over the key times (default 30)\n"
+  "                        N frames evenly spaced over the key times (default 30);\n"
+  "                        N <= 100000, frames written as they are made\n"
   "  --keys FILE           frames along a key-frame path, one key per line:\n"
   "                        'time w1 ... wk' (k poses; whitespace or commas, # comments)\n"
   "  --key-interpolation M linear or catmull-rom (default) between the keys\n"
@@ -75,7 +76,8 @@ const char* const usage =
   "                        width needs the 0: %4d, which pads with spaces, is refused)\n"
   "  --glb FILE.glb        also write the frames as one animated glTF 2.0 binary (morph\n"
   "                        targets, a step animation; frame times from the keys, else\n"
-  "                        1/24 s apart); -o is then optional\n"
+  "                        1/24 s apart; every frame is kept until it is written,\n"
+  "                        at most 4 GB); -o is then optional\n"
   "  --seed S              hierarchy seed (default 0)\n"
   "  --patches M           patches per node (default 6; 24 on refined meshes of 20,000\n"
   "                        faces or more)\n"
@@ -837,10 +839,14 @@ std::unique_ptr<Interpolation> make_interpolation(const Options& o, const std::v
 }
 
 // The frames and their times, made one at a time: along one coherent path, or each solved
-// on its own (--independent-frames).
+// on its own (--independent-frames). Only the last frame is kept, unless `keep_all` (the
+// frames of a .glb, written at once).
 struct Frames
 {
-  std::vector<SI::Point_matrix> points;
+  SI::Point_matrix last;
+  std::size_t count = 0;
+  bool keep_all = false;
+  std::vector<SI::Point_matrix> all;      // with keep_all
   std::vector<SI::Frame_timings> timings; // independent frames
   std::vector<double> path_frame_ms;      // frames of the path
   std::unique_ptr<Path> coherent;
@@ -852,13 +858,18 @@ struct Frames
     if(!coherent)
     {
       SI::Frame_timings t;
-      points.push_back(interpolation.interpolate(w, &t));
+      last = interpolation.interpolate(w, &t);
       timings.push_back(t);
-      return;
     }
-    SI::internal::Stopwatch clock;
-    points.push_back(coherent->frame(path_parameters[points.size()]));
-    path_frame_ms.push_back(clock.lap());
+    else
+    {
+      SI::internal::Stopwatch clock;
+      last = coherent->frame(path_parameters[count]);
+      path_frame_ms.push_back(clock.lap());
+    }
+    ++count;
+    if(keep_all)
+      all.push_back(last);
   }
 };
 
@@ -870,10 +881,14 @@ Frames start_frames(const Options& o, const Interpolation& interpolation, const 
                     Progress& progress)
 {
   Frames frames;
+  frames.keep_all = !o.glb.empty();
   const bool along_a_path = !o.independent_frames && (path ? path->number_of_keys() > 1 : o.frames > 0);
   if(!along_a_path)
     return frames;
-  const std::size_t samples = (std::max)(Path::default_samples, weights.size());
+  // A sample per frame, as many as the path may hold (the frames between samples are blends).
+  const std::size_t samples =
+    (std::min)((std::max)(Path::default_samples, weights.size()),
+               SI::Path_settings::max_sample_coordinates / (3 * interpolation.number_of_vertices()));
   progress.begin("coherent path of " + std::to_string(samples) + " samples");
   try
   {
@@ -963,7 +978,7 @@ int run(const Options& o)
   for(std::size_t f = 0; f < weights.size(); ++f)
   {
     frames.add(*interpolation, weights[f]);
-    const SI::Point_matrix& x = frames.points[f];
+    const SI::Point_matrix& x = frames.last;
     Mesh frame = poses[0];
     for(Mesh::Vertex_index v : vertices(frame))
       frame.point(v) = Point(x(v.idx(), 0), x(v.idx(), 1), x(v.idx(), 2));
@@ -975,7 +990,7 @@ int run(const Options& o)
   }
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
   if(!o.glb.empty())
-    writer.add_glb(interpolation->connectivity().faces(), frames.points, glb_times, o.glb);
+    writer.add_glb(interpolation->connectivity().faces(), frames.all, glb_times, o.glb);
 #endif
   writer.commit();
   if(o.timings)

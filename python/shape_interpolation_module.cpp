@@ -161,6 +161,9 @@ py::array_t<std::int64_t> faces_to_numpy(const Faces& faces)
   return a;
 }
 
+// The most coordinates of the frames one call returns (2^28 doubles, 2 GiB).
+constexpr std::size_t max_frame_coordinates = std::size_t(1) << 28;
+
 // A weight vector from Python: a sequence of numbers. Weights of a NumPy floating dtype of less
 // than double precision (float32, float16) are checked to sum to 1 at their own precision (to
 // within 4 k epsilon of the dtype, times the largest magnitude if above 1, for k weights) and
@@ -202,7 +205,7 @@ std::vector<double> weight_vector(const py::handle& object)
 std::vector<std::vector<double> > weight_vectors(const py::handle& object)
 {
   std::vector<std::vector<double> > out;
-  for(const py::handle row : py::reinterpret_borrow<py::sequence>(object))
+  for(const py::object row : py::reinterpret_borrow<py::sequence>(object)) // owned: a NumPy row is a new view
     out.push_back(weight_vector(row));
   return out;
 }
@@ -623,7 +626,8 @@ PYBIND11_MODULE(shape_interpolation, m)
       "A coherent animation path (no pops between neighbouring frames): the polyline through the weight\n"
       "vectors `weights` (a list of at least 2, parameter s = i at weights[i]), or, when None, from pose 1\n"
       "to pose 2 of two poses (s from 0 to 1). `samples` evenly spaced samples are precomputed; Path.frame(s)\n"
-      "then returns the frame at any s.\n" CANCEL_DOC);
+      "then returns the frame at any s. `samples` times 3 n is at most 2**26 (the samples' memory), checked\n"
+      "before any sample is made.\n" CANCEL_DOC);
 
   py::class_<Python_cursor, Held<Python_cursor> >(m, "Cursor",
                             "A live position in the shape space of an Interpolation (Interpolation.cursor()): frames\n"
@@ -699,22 +703,27 @@ PYBIND11_MODULE(shape_interpolation, m)
       [](const Held<Python_path>& self, std::size_t count, py::object cancel) {
         if(count < 2)
           throw SI::Invalid_input("frames: the count must be at least 2, got " + std::to_string(count));
-        std::vector<SI::Point_matrix> frames(count);
-        Cancellable_call(std::move(cancel))([&] {
-          const double b = self->path->path().begin(), e = self->path->path().end();
-          for(std::size_t i = 0; i < count; ++i)
-          {
-            SI::internal::throw_if_cancelled();
-            frames[i] = self->path->frame(i + 1 == count ? e : b + (e - b) * double(i) / double(count - 1));
-          }
-        });
+        const std::size_t per_frame = 3 * self->owner->interpolation().number_of_vertices();
+        if(count > max_frame_coordinates / per_frame)
+          throw SI::Invalid_input("frames: " + std::to_string(count) + " frames exceed the bound of 2^28 coordinates; " +
+                                  "at most " + std::to_string(max_frame_coordinates / per_frame) +
+                                  " (call frame(s) for each frame to write them one at a time)");
+        const double b = self->path->path().begin(), e = self->path->path().end();
+        Cancellable_call call(std::move(cancel));
         py::list out;
-        for(const SI::Point_matrix& x : frames)
-          out.append(to_numpy(x));
+        for(std::size_t i = 0; i < count; ++i)
+        {
+          const double s = i + 1 == count ? e : b + (e - b) * double(i) / double(count - 1);
+          out.append(to_numpy(call([&] {
+            SI::internal::throw_if_cancelled();
+            return self->path->frame(s);
+          })));
+        }
         return out;
       },
       py::arg("count"), py::kw_only(), py::arg("cancel") = py::none(),
-      "`count` frames at evenly spaced parameters from begin to end, both included.\n" CANCEL_DOC);
+      "`count` frames at evenly spaced parameters from begin to end, both included; count times 3 n is at\n"
+      "most 2**28 (2 GiB of frames), checked first.\n" CANCEL_DOC);
 
 #if defined(SHAPE_INTERPOLATION_HAS_TINYGLTF)
   m.def(

@@ -156,6 +156,10 @@ struct Path_settings
   static constexpr std::size_t default_samples = 41;
   /// `polish_solves` by default for a policy that refines with Gauss-Newton solves.
   static constexpr int default_polish_solves = 5;
+  /// The most coordinates the samples of a path may hold: `samples` times 3 times the
+  /// number of vertices is at most 2^26 (512 MiB of samples; the precomputation's work
+  /// arrays add a few times that), checked before any sample is made.
+  static constexpr std::size_t max_sample_coordinates = std::size_t(1) << 26;
 
   /// Evenly spaced samples over the path (step 1); at least 2. The named parameter
   /// `path_samples`, when given, replaces it.
@@ -370,7 +374,8 @@ public:
   /// \cgalNamedParamsEnd
   ///
   /// \throws Invalid_input if the path's weights do not match the poses (one per pose,
-  ///         summing to 1) at a sample, or a setting is outside its range (`Path_settings::check()`).
+  ///         summing to 1) at a sample, a setting is outside its range (`Path_settings::check()`),
+  ///         or the samples would hold more than `Path_settings::max_sample_coordinates`.
   /// \throws Numerical_failure if a sample cannot be made finite.
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   Interpolation_path(const Interpolation& interpolation, const Weight_path& path,
@@ -468,6 +473,12 @@ private:
       settings.polish_solves =
         internal::uses_gauss_newton(interpolation.refinement()) ? Path_settings::default_polish_solves : 0;
     settings.check();
+    const std::size_t per_sample = 3 * (std::max)(std::size_t(1), interpolation.number_of_vertices());
+    if(settings.samples > Path_settings::max_sample_coordinates / per_sample)
+      throw Invalid_input("path samples: " + std::to_string(settings.samples) + " samples of " +
+                          std::to_string(interpolation.number_of_vertices()) + " vertices exceed the bound of 2^26 " +
+                          "sample coordinates; at most " +
+                          std::to_string(Path_settings::max_sample_coordinates / per_sample) + " samples");
     return settings;
   }
 

@@ -456,6 +456,17 @@ print(interpolation.interpolate([1.0, 0.0]).shape)
     assert lines[1] == "(%d, 3)" % (60 * 30)
 
 
+def test_counts_are_bounded_before_allocation(interpolation):
+    # Counts whose memory would be out of reach are refused before anything is allocated.
+    n = interpolation.number_of_vertices
+    with pytest.raises(ValueError, match="exceed the bound of 2\\^26 sample coordinates; at most %d" % (2**26 // (3 * n))):
+        interpolation.path(samples=10**7)
+    path = interpolation.path(samples=5)
+    with pytest.raises(ValueError, match="exceed the bound of 2\\^28 coordinates"):
+        path.frames(10**9)
+    assert len(path.frames(3)) == 3
+
+
 def test_out_of_memory_raises_memory_error():
     # Under address-space limits from too little to enough, each child process either finishes
     # or catches MemoryError, within 60 s: never a hang, a crash or an exit of the interpreter.
