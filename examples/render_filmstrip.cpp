@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 //
-// render_filmstrip: renders triangle meshes (OBJ, OFF, PLY, read as read_pose() reads them),
+// render_filmstrip: renders meshes (OBJ, OFF, PLY, read as read_pose() reads them, faces of
+// more than 3 vertices split into the fan of their first vertex),
 // e.g. the frames written by shape_interpolate, offscreen with OSMesa and tiles the pictures, in order, into one PNG.
 // One camera, fitted to all the meshes together, shows every mesh, so the frames are
 // comparable and the motion between them is visible.
@@ -188,7 +189,8 @@ void compute_vertex_normals(Mesh& m)
       m.normals.push_back(static_cast<float>(x));
 }
 
-// Reads a triangle mesh with the bounded, strict readers of read_pose().
+// Reads a mesh with the bounded, strict readers of read_pose(), its faces triangulated as
+// read_pose() triangulates them.
 Mesh read_mesh(const std::string& path)
 {
   SI::internal::Triangle_soup soup;

@@ -18,6 +18,7 @@
 #include <Shape_interpolation/IO/Write_gltf.h>
 #endif
 
+#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -377,12 +378,29 @@ public:
     interruption::folder_count = 0;
     interruption::file_count = 0;
   }
+  // The meshes added from now on are written with the vertices and faces of the pose file
+  // read into `faces`: the first `faces.vertex_count` vertices of a mesh, the copies of split
+  // vertices left out, and `faces.polygons`.
+  void keep_file_faces(const SI::Pose_file_faces& faces) { m_file_faces = &faces; }
   void add(const Mesh& mesh, const std::string& path)
   {
     const std::string tmp = temporary(path);
     if(!std::ofstream(tmp))
       throw SI::Invalid_input(path + ": cannot be written (" + std::strerror(errno) + ")");
-    if(!CGAL::IO::write_polygon_mesh(tmp, mesh, CGAL::parameters::stream_precision(17)))
+    bool written = false;
+    if(m_file_faces)
+    {
+      std::vector<Point> points;
+      points.reserve(m_file_faces->vertex_count);
+      for(Mesh::Vertex_index v : vertices(mesh))
+        if(v.idx() < m_file_faces->vertex_count)
+          points.push_back(mesh.point(v));
+      written =
+        CGAL::IO::write_polygon_soup(tmp, points, m_file_faces->polygons, CGAL::parameters::stream_precision(17));
+    }
+    else
+      written = CGAL::IO::write_polygon_mesh(tmp, mesh, CGAL::parameters::stream_precision(17));
+    if(!written)
       throw SI::Invalid_input(path + ": cannot be written");
   }
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
@@ -484,6 +502,7 @@ private:
 
   std::map<std::string, std::string> m_staging;                 // output folder -> its staging folder
   std::vector<std::pair<std::string, std::string> > m_pending; // staged file, target
+  const SI::Pose_file_faces* m_file_faces = nullptr;
 };
 
 // The progress of a run on the standard error: none, one line that every update rewrites in
@@ -954,10 +973,14 @@ int run(const Options& o)
   }
   const std::unique_ptr<SI::Key_frame_path> path = read_keys(o);
   std::vector<Mesh> poses;
+  SI::Pose_file_faces file_faces; // of the first pose: the frames are written with its faces
   for(const std::string& p : o.poses)
   {
     poses.emplace_back();
-    SI::read_pose(p, poses.back());
+    if(poses.size() == 1)
+      SI::read_pose(p, poses.back(), file_faces);
+    else
+      SI::read_pose(p, poses.back());
   }
   std::vector<double> times; // seconds of the frames along the keys
   const std::vector<std::vector<double> > weights = frame_weights(o, path.get(), poses.size(), times);
@@ -973,6 +996,7 @@ int run(const Options& o)
   // Every frame is made, measured and staged before the next one.
   const bool numbered = o.frames > 0 || path;
   Frame_writer writer;
+  writer.keep_file_faces(file_faces);
   std::vector<std::string> errors;
   progress.begin_steps("frame");
   for(std::size_t f = 0; f < weights.size(); ++f)

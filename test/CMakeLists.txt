@@ -23,6 +23,7 @@ else()
   if(TARGET shape_interpolation_cholmod)
     list(APPEND test_suites cholmod_solver)
   endif()
+  list(APPEND test_suites real_world_meshes)
 endif()
 add_executable(test_shape_interpolation ${test_sources})
 target_link_libraries(test_shape_interpolation PRIVATE
@@ -61,7 +62,7 @@ if(TARGET shape_interpolate)
   set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_output)
   function(cli_test name)
-    cmake_parse_arguments(T "FAIL;ABSENT" "ERROR;OUTPUT;STDOUT;STDERR;INPUT" "ARGS;INPUT_LINES" ${ARGN})
+    cmake_parse_arguments(T "FAIL;ABSENT" "ERROR;OUTPUT;STDOUT;STDERR;INPUT;OUTPUT_MATCHES" "ARGS;INPUT_LINES" ${ARGN})
     string(REPLACE ";" "|" args "${T_ARGS}") # a CMake list cannot cross the command line
     set(defs -DCLI=$<TARGET_FILE:shape_interpolate> "-DARGS=${args}" -DEXPECT_FAIL=${T_FAIL})
     if(T_INPUT)
@@ -79,6 +80,9 @@ if(TARGET shape_interpolate)
     endif()
     if(T_STDERR)
       list(APPEND defs "-DEXPECT_STDERR=${T_STDERR}")
+    endif()
+    if(T_OUTPUT_MATCHES)
+      list(APPEND defs "-DOUTPUT_MATCHES=${T_OUTPUT_MATCHES}")
     endif()
     add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
   endfunction()
@@ -104,8 +108,16 @@ if(TARGET shape_interpolate)
   cli_test(cli_missing_file FAIL ERROR "missing.off: no such file"
            ARGS --t 0.5 -o ${out}/missing.off ${data}/missing.off ${data}/strip_b.off
            OUTPUT ${out}/missing.off ABSENT)
-  cli_test(cli_quad FAIL ERROR "quad.off: face 0 is not a triangle"
-           ARGS -o ${out}/quad.off ${data}/quad.off ${data}/strip_b.off OUTPUT ${out}/quad.off ABSENT)
+  # Faces of more than 3 vertices and non-manifold vertices: the frames have the file's faces
+  # and vertices.
+  cli_test(cli_quad ARGS --t 0.5 -o ${out}/quad.off ${data}/quad.off ${data}/quad.off
+           OUTPUT ${out}/quad.off OUTPUT_MATCHES "^OFF\n4 1 0\n.*\n4 +0 1 3 2\n")
+  cli_test(cli_quad_grid ARGS --t 0.5 -o ${out}/quad_grid.obj ${data}/quad_grid_a.obj ${data}/quad_grid_b.obj
+           OUTPUT ${out}/quad_grid.obj OUTPUT_MATCHES "# 12 vertices.*# 6 facets.*\nf +1 2 6 5\n.*\nf +7 8 12 11\n")
+  cli_test(cli_polygons_ply ARGS --t 0.5 -o ${out}/quad_grid.ply ${data}/quad_grid_a.obj ${data}/quad_grid_b.obj
+           OUTPUT ${out}/quad_grid.ply OUTPUT_MATCHES "element vertex 12\n.*element face 6\n")
+  cli_test(cli_nonmanifold_vertex ARGS --t 0.5 -o ${out}/nonmanifold_vertex.off ${data}/nonmanifold_vertex.off
+           ${data}/nonmanifold_vertex.off OUTPUT ${out}/nonmanifold_vertex.off OUTPUT_MATCHES "^OFF\n5 2 0\n")
   cli_test(cli_vertex_count FAIL ERROR "isolated_vertex.off"
            ARGS -o ${out}/iso.off ${data}/strip_a.off ${data}/isolated_vertex.off OUTPUT ${out}/iso.off ABSENT)
   cli_test(cli_nan FAIL ERROR "nan.off"
@@ -227,7 +239,7 @@ if(TARGET shape_interpolate)
              ARGS --frames 4 --glb ${out}/strip.glb ${data}/strip_a.off ${data}/strip_b.off)
   endif()
   # Surfaces that are not oriented manifolds: a clear error, no output.
-  foreach(bad nonmanifold_edge nonmanifold_vertex repeated_vertex moebius)
+  foreach(bad nonmanifold_edge repeated_vertex moebius)
     cli_test(cli_${bad} FAIL ERROR "${bad}.off: not an oriented manifold surface"
              ARGS -o ${out}/${bad}.off ${data}/${bad}.off ${data}/${bad}.off OUTPUT ${out}/${bad}.off ABSENT)
   endforeach()
@@ -261,8 +273,8 @@ if(TARGET render_filmstrip)
               ARGS --view 30 -o ${render_out}/bad_view.png ${render_data}/strip_a.off)
   render_test(render_filmstrip_coincident FAIL ERROR "all coincide" OUTPUT ${render_out}/coincident.png
               ARGS -o ${render_out}/coincident.png ${render_data}/coincident.off)
-  render_test(render_filmstrip_quad FAIL ERROR "quad.off: face 0 is not a triangle" OUTPUT ${render_out}/quad.png
-              ARGS -o ${render_out}/quad.png ${render_data}/quad.off)
+  render_test(render_filmstrip_quad SIZE 64x48 OUTPUT ${render_out}/quad.png
+              ARGS --width 64 --height 48 --columns 1 -o ${render_out}/quad.png ${render_data}/quad.off)
 endif()
 
 # Examples: a smoke test each, on their generated default input.

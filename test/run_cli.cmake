@@ -3,6 +3,7 @@
 #   -DCLI=path -DARGS="a|b|..." -DEXPECT_FAIL=ON|OFF [-DEXPECT_ERROR=regex] [-DOUTPUT=path]
 #   [-DOUTPUT_ABSENT=ON] [-DEXPECT_STDOUT=regex] [-DEXPECT_STDERR=regex (on success)]
 #   [-DINPUT=path -DINPUT_LINES="line|line|..." (written to INPUT first)]
+#   [-DOUTPUT_MATCHES=regex (the content of OUTPUT)]
 if(DEFINED INPUT)
   string(REPLACE "|" ";" lines "${INPUT_LINES}")
   get_filename_component(dir ${INPUT} DIRECTORY)
@@ -46,6 +47,12 @@ if(DEFINED OUTPUT)
   endif()
   if(NOT OUTPUT_ABSENT AND NOT EXISTS ${OUTPUT})
     message(FATAL_ERROR "${OUTPUT} was not written")
+  endif()
+  if(DEFINED OUTPUT_MATCHES)
+    file(READ ${OUTPUT} content)
+    if(NOT content MATCHES "${OUTPUT_MATCHES}")
+      message(FATAL_ERROR "${OUTPUT} does not match '${OUTPUT_MATCHES}':\n${content}")
+    endif()
   endif()
 endif()
 message("${out}")

@@ -813,7 +813,7 @@ BOOST_AUTO_TEST_CASE(read_pose_keeps_the_order_and_names_defects)
   BOOST_TEST(num_faces(mesh) == 2u);
   BOOST_TEST(points_of(mesh)(0, 2) == 1.0);
   BOOST_TEST(points_of(mesh)(3, 0) == 1.0);
-  check_refused(files.write("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"), {"is not a triangle"});
+  check_refused(files.write("segment.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1 # a segment\n"), {"fewer than 3"});
   check_refused(files.write("isolated.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n5 5 5\n3 0 1 2\n"), {"used by no face"});
   check_refused(files.write("flipped.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n"),
                 {"oriented manifold"});

@@ -27,6 +27,8 @@
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Rigid_motion.h>
 
+#include <CGAL/IO/polygon_soup_io.h>
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -139,7 +141,7 @@ BOOST_AUTO_TEST_CASE(seed_outcomes)
     {"grid_scaled_1e80", SF::Outcome::Invalid_input},
     {"other_combinatorics", SF::Outcome::Invalid_input},
     {"vertex_count", SF::Outcome::Invalid_input},
-    {"quad", SF::Outcome::Rejected},       // the reader refuses faces of other than 3 vertices
+    {"quad", SF::Outcome::Interpolated},   // faces of 4 vertices and more are triangulated
     {"nan", SF::Outcome::Rejected},        // read_pose() refuses non-finite coordinates, as the library does
     {"nan_binary", SF::Outcome::Rejected}, // the reader refuses binary OFF
     {"non_manifold_edge", SF::Outcome::Rejected},
@@ -311,11 +313,13 @@ BOOST_AUTO_TEST_CASE(announced_counts_are_bounded_by_the_file_size)
 {
   const test_helpers::Mesh_files files("mesh_readers");
   test_helpers::check_refused(files.write("huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n300000000 0 1 2\n"),
-                {"face 0 is not a triangle"});
+                {"line 6", "a face of 300000000 vertices"});
   test_helpers::check_refused(files.write("huge_counts.off", "OFF\n400000000 1 0\n0 0 0\n"),
                 {"line 2", "400000000 vertices", "bytes"});
-  test_helpers::check_refused(files.write("huge_face_list.ply", triangle_ply(300000000, 0)), {"face 0 is not a triangle"});
-  test_helpers::check_refused(files.write("huge_face_list_4e9.ply", triangle_ply(4000000000u, 0)), {"face 0 is not a triangle"});
+  test_helpers::check_refused(files.write("huge_face_list.ply", triangle_ply(300000000, 0)),
+                {"a list of 300000000 items", "'face'", "bytes left"});
+  test_helpers::check_refused(files.write("huge_face_list_4e9.ply", triangle_ply(4000000000u, 0)),
+                {"a list of 4000000000 items", "'face'", "bytes left"});
   test_helpers::check_refused(files.write("huge_list.ply", triangle_ply(3, 300000000)),
                 {"a list of 300000000 items", "'extra'", "bytes left"});
   test_helpers::check_refused(files.write("huge_list_4e9.ply", triangle_ply(3, 4000000000u)),
@@ -360,7 +364,7 @@ BOOST_AUTO_TEST_CASE(strict_obj_and_off)
   test_helpers::check_refused(files.write("number_garbage.obj", "v 0 0 0x\n"), {"line 1", "'0x' is not a number"});
   test_helpers::check_refused(files.write("face_garbage.obj", triangle + "f 1 2 3 x\n"), {"line 4", "'x'"});
   test_helpers::check_refused(files.write("face_slashes.obj", triangle + "f 1/ 2 3\n"), {"line 4", "'1/'"});
-  test_helpers::check_refused(files.write("quad.obj", triangle + "v 1 1 0\nf 1 2 4 3\n"), {"face 0 is not a triangle", "line 5"});
+  test_helpers::check_refused(files.write("segment.obj", triangle + "f 1 2\n"), {"face 0 has 2 vertices", "line 4"});
   test_helpers::check_refused(files.write("line.obj", triangle + "l 1 2\n"), {"line 4", "unknown statement 'l'"});
   test_helpers::check_refused(files.write("index_zero.obj", triangle + "f 0 1 2\n"), {"line 4", "vertex index '0'"});
   test_helpers::check_refused(files.write("before_first.obj", triangle + "f -4 1 2\n"), {"line 4", "vertex index '-4'"});
@@ -765,6 +769,231 @@ BOOST_AUTO_TEST_CASE(control_polygons_of_any_size)
   check_holds(message_of([] { Polygon({Point_2(1, 1), Point_2(1, 1), Point_2(1, 1)}); }), "they all lie at one point");
   check_holds(message_of([] { Polygon({Point_2(0, 0), Point_2(1, 1), Point_2(1, 0), Point_2(0, 1)}); }),
               "crossing sides");
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// Meshes as scanners and modelling programs write them: faces of more than 3 vertices,
+// triangulated by the fan of their first vertex, and non-manifold vertices, split, read,
+// interpolated and written back with the file's vertices and faces.
+BOOST_AUTO_TEST_SUITE(real_world_meshes)
+
+namespace {
+
+typedef std::vector<std::array<double, 3> > Points;
+typedef std::vector<std::vector<std::size_t> > Polygons;
+
+// An OBJ (`obj`) or OFF file of `points` and `polygons`.
+std::string mesh_text(const Points& points, const Polygons& polygons, bool obj)
+{
+  std::ostringstream text;
+  text.precision(17);
+  if(!obj)
+    text << "OFF\n" << points.size() << " " << polygons.size() << " 0\n";
+  for(const std::array<double, 3>& p : points)
+    text << (obj ? "v " : "") << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for(const std::vector<std::size_t>& polygon : polygons)
+  {
+    text << (obj ? "f" : std::to_string(polygon.size()));
+    for(std::size_t v : polygon)
+      text << " " << v + (obj ? 1 : 0);
+    text << "\n";
+  }
+  return text.str();
+}
+
+// Two tetrahedra sharing vertex 0, a vertex whose faces form two fans; in `bent` the
+// second one turned by 40 degrees about the y axis through the shared vertex and the
+// first one stretched.
+Points pinch_points(bool bent)
+{
+  Points p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
+  if(!bent)
+    return p;
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  for(std::size_t v = 4; v < 7; ++v)
+    p[v] = {c * p[v][0] + s * p[v][2], p[v][1], -s * p[v][0] + c * p[v][2]};
+  p[3][2] = 1.5;
+  return p;
+}
+const Polygons pinch_faces{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 5, 4}, {0, 4, 6}, {0, 6, 5}, {4, 5, 6}};
+
+// A grid of `n` x `n` quads in the plane z = 0, or bent into z = 0.4 x^2.
+Points grid_points(int n, bool bent)
+{
+  Points p;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i)
+    {
+      const double x = double(i) / n, y = double(j) / n;
+      p.push_back({x, y, bent ? 0.4 * x * x : 0.});
+    }
+  return p;
+}
+Polygons grid_faces(int n)
+{
+  Polygons f;
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+    {
+      const std::size_t v = std::size_t(j * (n + 1) + i);
+      f.push_back({v, v + 1, v + std::size_t(n) + 2, v + std::size_t(n) + 1});
+    }
+  return f;
+}
+
+// A closed prism over a regular `n`-gon: two n-gon caps and n quads; in `bent` its top
+// turned by 20 degrees and raised.
+Points prism_points(std::size_t n, bool bent)
+{
+  Points p;
+  for(int level = 0; level < 2; ++level)
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      const double a = 2 * 3.14159265358979323846 * double(k) / double(n) + (bent && level == 1 ? 0.35 : 0.);
+      p.push_back({std::cos(a), std::sin(a), level * (bent ? 1.4 : 1.)});
+    }
+  return p;
+}
+Polygons prism_faces(std::size_t n)
+{
+  Polygons f(2);
+  for(std::size_t k = 0; k < n; ++k)
+  {
+    f[0].push_back(n - 1 - k); // the bottom, seen from below
+    f[1].push_back(n + k);
+    f.push_back({k, (k + 1) % n, n + (k + 1) % n, n + k});
+  }
+  return f;
+}
+
+Point_matrix points_of(const Mesh& mesh)
+{
+  Point_matrix x(static_cast<Eigen::Index>(num_vertices(mesh)), 3);
+  for(Mesh::Vertex_index v : vertices(mesh))
+    x.row(v.idx()) << mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z();
+  return x;
+}
+
+// Reads the two poses `a` and `b` of `polygons`, written as OBJ and as OFF files, checks what
+// read_pose() made of them (`copies` copies of split vertices), interpolates them, and
+// checks the frames: the weights of a pose give it exactly, a middle frame is finite and,
+// written with the file's vertices and faces, reads back with as many.
+void check_poses(const Points& a, const Points& b, const Polygons& polygons, const std::string& name,
+                 std::size_t copies)
+{
+  const test_helpers::Mesh_files files("real_world_meshes");
+  for(const bool obj : {true, false})
+  {
+    const std::string extension = obj ? ".obj" : ".off";
+    std::vector<Mesh> poses(2);
+    SI::Pose_file_faces faces;
+    SI::read_pose(files.write(name + "_a" + extension, mesh_text(a, polygons, obj)), poses[0], faces);
+    SI::read_pose(files.write(name + "_b" + extension, mesh_text(b, polygons, obj)), poses[1]);
+    BOOST_TEST(faces.polygons == polygons, name);
+    BOOST_TEST(faces.vertex_count == a.size(), name);
+    BOOST_TEST(faces.copied_vertices.size() == copies, name);
+    BOOST_TEST(num_vertices(poses[0]) == a.size() + copies, name);
+    const SI::Multiscale_interpolation<Mesh> interpolation(poses);
+    for(std::size_t p = 0; p < 2; ++p)
+    {
+      const Points& pose = p == 0 ? a : b;
+      const Point_matrix x = interpolation.interpolate({p == 0 ? 1. : 0., p == 0 ? 0. : 1.});
+      BOOST_TEST(x.rows() == static_cast<Eigen::Index>(a.size() + copies), name);
+      for(std::size_t v = 0; v < pose.size(); ++v)
+        for(int k = 0; k < 3; ++k)
+          BOOST_TEST(x(static_cast<Eigen::Index>(v), k) == pose[v][k], name << " pose " << p << " vertex " << v);
+      for(std::size_t c = 0; c < copies; ++c)
+        BOOST_TEST((x.row(static_cast<Eigen::Index>(a.size() + c)) ==
+                    x.row(static_cast<Eigen::Index>(faces.copied_vertices[c]))), name);
+    }
+    const Point_matrix middle = interpolation.interpolate({0.5, 0.5});
+    BOOST_TEST(middle.allFinite(), name);
+    BOOST_TEST(test_helpers::max_distance(middle, points_of(poses[0])) > 0.01, name);
+    std::vector<test_helpers::K::Point_3> points;
+    for(std::size_t v = 0; v < faces.vertex_count; ++v)
+      points.emplace_back(middle(Eigen::Index(v), 0), middle(Eigen::Index(v), 1), middle(Eigen::Index(v), 2));
+    const std::string written = (files.folder / (name + "_middle" + extension)).string();
+    BOOST_TEST(CGAL::IO::write_polygon_soup(written, points, faces.polygons, CGAL::parameters::stream_precision(17)));
+    SI::internal::Polygon_soup soup;
+    SI::internal::read_pose_file(written, soup);
+    BOOST_TEST(soup.points.size() == a.size(), name);
+    BOOST_TEST(soup.polygons == polygons, name);
+  }
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(pinch_vertex_is_split_and_written_back)
+{
+  check_poses(pinch_points(false), pinch_points(true), pinch_faces, "pinch", 1);
+}
+
+BOOST_AUTO_TEST_CASE(quads_are_triangulated_and_written_back)
+{
+  check_poses(grid_points(4, false), grid_points(4, true), grid_faces(4), "quad_grid", 0);
+}
+
+BOOST_AUTO_TEST_CASE(pentagons_and_hexagons_are_triangulated_and_written_back)
+{
+  check_poses(prism_points(5, false), prism_points(5, true), prism_faces(5), "pentagonal_prism", 0);
+  check_poses(prism_points(6, false), prism_points(6, true), prism_faces(6), "hexagonal_prism", 0);
+}
+
+// A face of n vertices gives the n - 2 triangles of the fan of its first vertex, in order,
+// in every format.
+BOOST_AUTO_TEST_CASE(fan_of_the_first_vertex)
+{
+  const test_helpers::Mesh_files files("real_world_meshes");
+  Points hexagon = prism_points(6, false);
+  hexagon.resize(6);
+  const Polygons face{{2, 3, 4, 5, 0, 1}};
+  std::string ply = "ply\nformat ascii 1.0\nelement vertex 6\nproperty double x\nproperty double y\n"
+                    "property double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  ply += mesh_text(hexagon, face, false).substr(std::string("OFF\n6 1 0\n").size());
+  const std::vector<std::array<std::size_t, 3> > fan{{2, 3, 4}, {2, 4, 5}, {2, 5, 0}, {2, 0, 1}};
+  for(const std::string& path : {files.write("hexagon.obj", mesh_text(hexagon, face, true)),
+                                 files.write("hexagon.off", mesh_text(hexagon, face, false)),
+                                 files.write("hexagon.ply", ply)})
+  {
+    SI::internal::Triangle_soup soup;
+    SI::internal::read_pose_file(path, soup);
+    BOOST_TEST((soup.triangles == fan), path);
+  }
+}
+
+// Non-manifold edges are refused naming their vertices as the file numbers them; a
+// non-manifold vertex is refused by the soup reader that does not split (Python's arrays).
+BOOST_AUTO_TEST_CASE(non_manifold_edges_are_named)
+{
+  const test_helpers::Mesh_files files("real_world_meshes");
+  const Points points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
+  const Polygons fin{{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+  test_helpers::check_refused(files.write("fin.obj", mesh_text(points, fin, true)),
+                              {"non-manifold edge", "the edge of vertices 1 and 2"});
+  test_helpers::check_refused(files.write("fin.off", mesh_text(points, fin, false)),
+                              {"non-manifold edge", "the edge of vertices 0 and 1"});
+  const Polygons flipped{{0, 1, 2}, {0, 1, 3}};
+  const Points four(points.begin(), points.begin() + 4);
+  test_helpers::check_refused(files.write("flipped.obj", mesh_text(four, flipped, true)),
+                              {"inconsistent orientation", "the edge of vertices 1 and 2"});
+  SI::internal::Triangle_soup soup;
+  soup.points = pinch_points(false);
+  for(const std::vector<std::size_t>& f : pinch_faces)
+    soup.triangles.push_back({f[0], f[1], f[2]});
+  Mesh mesh;
+  try
+  {
+    SI::internal::triangle_soup_to_pose(soup, "pinch", mesh);
+    BOOST_ERROR("a non-manifold vertex was accepted");
+  }
+  catch(const SI::Invalid_input& e)
+  {
+    BOOST_TEST(std::string(e.what()) == "pinch: not an oriented manifold surface (non-manifold vertex 0: its faces "
+                                        "form several fans)");
+  }
+  test_helpers::check_refused(files.write("segment.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1 # a segment\n"),
+                              {"face 0 has 2 vertices, fewer than 3", "line 6"});
 }
 
 BOOST_AUTO_TEST_SUITE_END()

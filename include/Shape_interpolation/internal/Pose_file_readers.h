@@ -5,7 +5,7 @@
 #define SHAPE_INTERPOLATION_INTERNAL_POSE_FILE_READERS_H
 
 /// \file Pose_file_readers.h
-/// The readers of read_pose(): OBJ, OFF (ASCII) and PLY (ASCII and binary) triangle meshes
+/// The readers of read_pose(): OBJ, OFF (ASCII) and PLY (ASCII and binary) polygon meshes
 /// from a stream of known size, strict and bounded. Every count a file announces is checked
 /// against the bytes left before anything is allocated for it, so that what a reader holds
 /// stays proportional to the size of its input; text is refused at the first byte that is
@@ -37,11 +37,23 @@
 namespace Shape_interpolation {
 namespace internal {
 
-/// The points and triangles of a mesh file, in the file's order, the vertex indices from 0.
+/// The points and triangles of a mesh, in the file's order, the vertex indices from 0.
 struct Triangle_soup
 {
   std::vector<std::array<double, 3> > points;
   std::vector<std::array<std::size_t, 3> > triangles;
+  /// The number of the first vertex in messages: 1 for OBJ, 0 for OFF, PLY and arrays.
+  std::size_t first_index = 0;
+};
+
+/// The points and faces (polygons of 3 vertices or more) of a mesh file, in the file's
+/// order, the vertex indices from 0.
+struct Polygon_soup
+{
+  std::vector<std::array<double, 3> > points;
+  std::vector<std::vector<std::size_t> > polygons;
+  /// The number of the first vertex in the file's own numbering: 1 for OBJ, 0 for OFF and PLY.
+  std::size_t first_index = 0;
 };
 
 /// The mesh file formats, chosen by the file's extension (`pose_file_format()`).
@@ -302,18 +314,26 @@ inline bool is_integer_out_of_range(std::string_view token)
   return r.ec == std::errc::result_out_of_range && r.ptr == last;
 }
 
-/// Reads an OBJ file: `v x y z [w]` and `f` of three vertex references (`i`, `i/t`,
+/// \throws Invalid_input naming `name`, face `f` (from 0) of `n` vertices and its line.
+[[noreturn]] inline void throw_short_face(const std::string& name, std::uintmax_t f, std::uintmax_t n, std::size_t line)
+{
+  throw Invalid_input(name + ": face " + std::to_string(f) + " has " + std::to_string(n) +
+                      " vertices, fewer than 3" + (line > 0 ? " (line " + std::to_string(line) + ")" : std::string()));
+}
+
+/// Reads an OBJ file: `v x y z [w]` and `f` of three vertex references or more (`i`, `i/t`,
 /// `i/t/n`, `i//n`; negative ones relative to the last vertex), skipping `vt`, `vn`, `vp`,
 /// `g`, `o`, `s`, `usemtl`, `mtllib`, comments and blank lines.
 /// A UTF-8 byte-order mark at the start of the file is skipped.
 /// \throws Invalid_input naming `name` (and the line) on any other statement (its name
 ///         quoted with every byte that is not printable ASCII as its hex code, "\\xc2"), a
-///         number token that is not all a number, a face of other than 3 vertices, an index 0,
+///         number token that is not all a number, a face of fewer than 3 vertices, an index 0,
 ///         beyond the vertices so far or before the first vertex (quoted as written), or
 ///         non-text bytes.
-inline void read_obj(std::istream& in, std::uintmax_t size, const std::string& name, Triangle_soup& soup)
+inline void read_obj(std::istream& in, std::uintmax_t size, const std::string& name, Polygon_soup& soup)
 {
-  soup = Triangle_soup();
+  soup = Polygon_soup();
+  soup.first_index = 1;
   Text_lines lines(in, size, name);
   std::string_view line, token;
   while(lines.next(line))
@@ -337,7 +357,7 @@ inline void read_obj(std::istream& in, std::uintmax_t size, const std::string& n
     }
     else if(keyword == "f")
     {
-      std::array<std::size_t, 3> face;
+      std::vector<std::size_t> face;
       std::size_t n = 0;
       for(; tokens.next(token); ++n)
       {
@@ -369,14 +389,12 @@ inline void read_obj(std::istream& in, std::uintmax_t size, const std::string& n
            (index < 0 && static_cast<unsigned long long>(-(index + 1)) >= soup.points.size()))
           throw Invalid_input(lines.where() + "vertex index " + quote_token(parts[0]) + " refers to no vertex (" +
                               std::to_string(soup.points.size()) + " so far)");
-        if(n < 3)
-          face[n] = index > 0 ? static_cast<std::size_t>(index - 1)
-                              : soup.points.size() - static_cast<std::size_t>(-(index + 1)) - 1;
+        face.push_back(index > 0 ? static_cast<std::size_t>(index - 1)
+                                 : soup.points.size() - static_cast<std::size_t>(-(index + 1)) - 1);
       }
-      if(n != 3)
-        throw Invalid_input(name + ": face " + std::to_string(soup.triangles.size()) + " is not a triangle (line " +
-                            std::to_string(lines.line_number()) + ")");
-      soup.triangles.push_back(face);
+      if(n < 3)
+        throw_short_face(name, soup.polygons.size(), n, lines.line_number());
+      soup.polygons.push_back(std::move(face));
     }
     else if(keyword != "vt" && keyword != "vn" && keyword != "vp" && keyword != "g" && keyword != "o" &&
             keyword != "s" && keyword != "usemtl" && keyword != "mtllib")
@@ -418,16 +436,16 @@ inline Off_keyword off_keyword(std::string_view keyword, const std::string& wher
 /// Reads an ASCII OFF file: the header keyword `OFF` with the prefixes `ST` (texture
 /// coordinates), `C` (a colour of 3 or 4 numbers) and `N` (a normal), in this order; the
 /// counts (vertices, faces, edges) on the keyword's line or the next; then one vertex or face
-/// per line, a face `3 i j k` optionally followed by a colour of up to 4 numbers; `#`
+/// per line, a face `n i1 ... in` (n >= 3) optionally followed by a colour of up to 4 numbers; `#`
 /// comments and blank lines anywhere; a UTF-8 byte-order mark at the start of the file is
 /// skipped.
 /// \throws Invalid_input naming `name` (and the line) if the counts announce more than the
-///         rest of the file can hold, on a face of other than 3 vertices, a line with other
+///         rest of the file can hold, on a face of fewer than 3 vertices, a line with other
 ///         than the expected numbers, content after the last face, binary OFF, 4OFF and nOFF,
 ///         or non-text bytes.
-inline void read_off(std::istream& in, std::uintmax_t size, const std::string& name, Triangle_soup& soup)
+inline void read_off(std::istream& in, std::uintmax_t size, const std::string& name, Polygon_soup& soup)
 {
-  soup = Triangle_soup();
+  soup = Polygon_soup();
   Text_lines lines(in, size, name);
   std::string_view line, token;
   // The next line holding more than a comment, its tokens in `tokens`.
@@ -466,7 +484,7 @@ inline void read_off(std::istream& in, std::uintmax_t size, const std::string& n
     throw Invalid_input(lines.where() + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                         " faces announced, more than the " + std::to_string(left - 1) + " bytes after the counts hold");
   soup.points.reserve(static_cast<std::size_t>(nv));
-  soup.triangles.reserve(static_cast<std::size_t>(nf));
+  soup.polygons.reserve(static_cast<std::size_t>(nf));
   for(std::uintmax_t v = 0; v < nv; ++v)
   {
     if(!next_content(tokens))
@@ -492,14 +510,15 @@ inline void read_off(std::istream& in, std::uintmax_t size, const std::string& n
     std::uintmax_t k = 0;
     if(!tokens.next(token) || !parse_integer(token, k))
       throw Invalid_input(lines.where() + quote_token(token) + " is not a vertex count");
-    if(k != 3)
-      throw Invalid_input(name + ": face " + std::to_string(f) + " is not a triangle (line " +
-                          std::to_string(lines.line_number()) + ")");
-    std::array<std::size_t, 3> face;
+    if(k < 3)
+      throw_short_face(name, f, k, lines.line_number());
+    if(k > tokens.count())
+      throw Invalid_input(lines.where() + "a face of " + std::to_string(k) + " vertices has " + std::to_string(k) +
+                          " vertex indices, not " + std::to_string(tokens.count()) + " numbers");
+    std::vector<std::size_t> face(static_cast<std::size_t>(k));
     for(std::size_t& i : face)
     {
-      if(!tokens.next(token))
-        throw Invalid_input(lines.where() + "a triangle has 3 vertex indices");
+      tokens.next(token);
       if(!parse_integer(token, i))
         throw Invalid_input(lines.where() + quote_token(token) + " is not a vertex index");
     }
@@ -511,7 +530,7 @@ inline void read_off(std::istream& in, std::uintmax_t size, const std::string& n
     while(tokens.next(token))
       if(!parse_real(token, unused))
         throw Invalid_input(lines.where() + quote_token(token) + " is not a number");
-    soup.triangles.push_back(face);
+    soup.polygons.push_back(std::move(face));
   }
   if(next_content(tokens))
     throw Invalid_input(lines.where() + "content after the last face");
@@ -833,7 +852,7 @@ inline Ply_value ply_ascii_value(Tokens& tokens, Ply_type type, const Text_lines
 
 /// Reads the ASCII body of the PLY file `name` of `header`, `body` bytes, into `soup`.
 inline void read_ply_ascii_body(std::istream& in, std::uintmax_t body, const std::string& name,
-                                const Ply_header& header, Triangle_soup& soup)
+                                const Ply_header& header, Polygon_soup& soup)
 {
   Text_lines lines(in, body, name, header.lines);
   std::string_view text_line, token;
@@ -849,7 +868,7 @@ inline void read_ply_ascii_body(std::istream& in, std::uintmax_t body, const std
       while(Tokens(text_line).count() == 0);
       Tokens tokens(text_line);
       std::array<double, 3> p{0, 0, 0};
-      std::array<std::size_t, 3> triangle{0, 0, 0};
+      std::vector<std::size_t> polygon;
       for(std::size_t k = 0; k < element.properties.size(); ++k)
       {
         const Ply_property& property = element.properties[k];
@@ -864,16 +883,15 @@ inline void read_ply_ascii_body(std::istream& in, std::uintmax_t body, const std
         const long long n = ply_ascii_value(tokens, property.count_type, lines).integer;
         if(n < 0)
           throw Invalid_input(lines.where() + "a negative list count");
-        if(role == 3 && n != 3)
-          throw Invalid_input(ply_face_problem(name, r) + " is not a triangle (line " +
-                              std::to_string(lines.line_number()) + ")");
+        if(role == 3 && n < 3)
+          throw_short_face(name, r, static_cast<std::uintmax_t>(n), lines.line_number());
         for(long long i = 0; i < n; ++i)
         {
           const Ply_value v = ply_ascii_value(tokens, property.type, lines);
           if(role == 3 && v.integer < 0)
             throw Invalid_input(ply_face_problem(name, r) + " refers to vertex " + std::to_string(v.integer));
           if(role == 3)
-            triangle[i] = static_cast<std::size_t>(v.integer);
+            polygon.push_back(static_cast<std::size_t>(v.integer));
         }
       }
       if(tokens.next(token))
@@ -881,7 +899,7 @@ inline void read_ply_ascii_body(std::istream& in, std::uintmax_t body, const std
       if(static_cast<int>(e) == header.vertex)
         soup.points.push_back(p);
       if(static_cast<int>(e) == header.face)
-        soup.triangles.push_back(triangle);
+        soup.polygons.push_back(std::move(polygon));
     }
   }
   while(lines.next(text_line))
@@ -953,7 +971,7 @@ private:
 /// Reads the binary body of the PLY file `name` of `header` (`size` bytes in all, the
 /// header's among them) into `soup`.
 inline void read_ply_binary_body(std::istream& in, std::uintmax_t size, const std::string& name,
-                                 const Ply_header& header, Triangle_soup& soup)
+                                 const Ply_header& header, Polygon_soup& soup)
 {
   Ply_binary_values values(in, size, header.bytes, header.encoding == Ply_encoding::big_endian, name);
   for(std::size_t e = 0; e < header.elements.size(); ++e)
@@ -962,7 +980,7 @@ inline void read_ply_binary_body(std::istream& in, std::uintmax_t size, const st
     for(std::uintmax_t r = 0; r < element.count && !element.properties.empty(); ++r)
     {
       std::array<double, 3> p{0, 0, 0};
-      std::array<std::size_t, 3> triangle{0, 0, 0};
+      std::vector<std::size_t> polygon;
       for(std::size_t k = 0; k < element.properties.size(); ++k)
       {
         const Ply_property& property = element.properties[k];
@@ -978,8 +996,8 @@ inline void read_ply_binary_body(std::istream& in, std::uintmax_t size, const st
         if(n < 0)
           throw Invalid_input(name + ": a negative list count in element " + quote_token(element.name) + " " +
                               std::to_string(r));
-        if(role == 3 && n != 3)
-          throw Invalid_input(ply_face_problem(name, r) + " is not a triangle");
+        if(role == 3 && n < 3)
+          throw_short_face(name, r, static_cast<std::uintmax_t>(n), 0);
         const std::uintmax_t bytes = static_cast<std::uintmax_t>(n) * ply_size(property.type);
         if(bytes > values.left())
           throw Invalid_input(name + ": a list of " + std::to_string(n) + " items in element " +
@@ -995,13 +1013,13 @@ inline void read_ply_binary_body(std::istream& in, std::uintmax_t size, const st
           const Ply_value v = values.read(property.type, element, r);
           if(v.integer < 0)
             throw Invalid_input(ply_face_problem(name, r) + " refers to vertex " + std::to_string(v.integer));
-          triangle[i] = static_cast<std::size_t>(v.integer);
+          polygon.push_back(static_cast<std::size_t>(v.integer));
         }
       }
       if(static_cast<int>(e) == header.vertex)
         soup.points.push_back(p);
       if(static_cast<int>(e) == header.face)
-        soup.triangles.push_back(triangle);
+        soup.polygons.push_back(std::move(polygon));
     }
   }
   if(values.left() > 0 && in.peek() != std::char_traits<char>::eof())
@@ -1010,21 +1028,21 @@ inline void read_ply_binary_body(std::istream& in, std::uintmax_t size, const st
 
 /// Reads a PLY file (`ascii`, `binary_little_endian` or `binary_big_endian`, version 1.0):
 /// element `vertex` with scalar properties `x`, `y`, `z`, element `face` with an integer
-/// list `vertex_indices` or `vertex_index` of 3 vertices; other properties and elements are
+/// list `vertex_indices` or `vertex_index` of 3 vertices or more; other properties and elements are
 /// skipped. ASCII records are one per line. A UTF-8 byte-order mark before `ply` is skipped.
 /// \throws Invalid_input naming `name` if the header is malformed, longer than
 ///         `max_ply_header_lines` lines or has a line longer than `max_ply_header_line`, if an
-///         element or a list announces more than the bytes left can hold, on a face of other
+///         element or a list announces more than the bytes left can hold, on a face of fewer
 ///         than 3 vertices, a negative vertex index, a value that is not of its property's
 ///         type, a truncated body or data after the last element.
-inline void read_ply(std::istream& in, std::uintmax_t size, const std::string& name, Triangle_soup& soup)
+inline void read_ply(std::istream& in, std::uintmax_t size, const std::string& name, Polygon_soup& soup)
 {
-  soup = Triangle_soup();
+  soup = Polygon_soup();
   const Ply_header header = read_ply_header(in, size, name);
   const std::uintmax_t body = size - header.bytes;
   check_ply_counts(header, body, name);
   soup.points.reserve(header.vertex >= 0 ? static_cast<std::size_t>(header.elements[header.vertex].count) : 0);
-  soup.triangles.reserve(header.face >= 0 ? static_cast<std::size_t>(header.elements[header.face].count) : 0);
+  soup.polygons.reserve(header.face >= 0 ? static_cast<std::size_t>(header.elements[header.face].count) : 0);
   if(header.encoding == Ply_encoding::ascii)
     read_ply_ascii_body(in, body, name, header, soup);
   else
@@ -1034,7 +1052,7 @@ inline void read_ply(std::istream& in, std::uintmax_t size, const std::string& n
 /// Reads the mesh of `format` from `in`, which holds `size` bytes, into `soup`.
 /// \throws Invalid_input naming `name`, as the format's reader, or if memory runs out.
 inline void read_pose_file(std::istream& in, std::uintmax_t size, const std::string& name, Pose_file_format format,
-                           Triangle_soup& soup)
+                           Polygon_soup& soup)
 {
   try
   {
@@ -1047,7 +1065,7 @@ inline void read_pose_file(std::istream& in, std::uintmax_t size, const std::str
   }
   catch(const std::bad_alloc&)
   {
-    soup = Triangle_soup();
+    soup = Polygon_soup();
     throw Invalid_input(name + ": not enough memory to read the mesh");
   }
 }
@@ -1055,7 +1073,7 @@ inline void read_pose_file(std::istream& in, std::uintmax_t size, const std::str
 /// Reads the mesh file `path` (OBJ, OFF or PLY by its extension) into `soup`.
 /// \throws Invalid_input naming `path` if it is missing, not a regular file, has another
 ///         extension, cannot be read, or as `read_pose_file()`.
-inline void read_pose_file(const std::string& path, Triangle_soup& soup)
+inline void read_pose_file(const std::string& path, Polygon_soup& soup)
 {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
@@ -1077,28 +1095,86 @@ inline void read_pose_file(const std::string& path, Triangle_soup& soup)
   read_pose_file(in, size, path, *format, soup);
 }
 
-/// Checks that `soup` has a face, that every face refers to existing vertices, that every
-/// vertex is used by a face and that every coordinate is finite.
+/// Checks that `faces` (vertex indices from 0) are not empty, that every face refers to
+/// one of the `points`, that every point is used by a face and that every coordinate is finite.
 /// \throws Invalid_input naming `name` and the first problem.
-inline void check_triangle_soup(const Triangle_soup& soup, const std::string& name)
+template <class FaceRange>
+void check_soup(const std::vector<std::array<double, 3> >& points, const FaceRange& faces, const std::string& name)
 {
-  if(soup.points.empty() || soup.triangles.empty())
+  if(points.empty() || faces.empty())
     throw Invalid_input(name + ": the mesh is empty");
-  std::vector<char> used(soup.points.size(), 0);
-  for(std::size_t f = 0; f < soup.triangles.size(); ++f)
-    for(std::size_t v : soup.triangles[f])
+  std::vector<char> used(points.size(), 0);
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    for(std::size_t v : faces[f])
     {
-      if(v >= soup.points.size())
+      if(v >= points.size())
         throw Invalid_input(name + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " of " +
-                            std::to_string(soup.points.size()));
+                            std::to_string(points.size()));
       used[v] = 1;
     }
-  for(std::size_t v = 0; v < soup.points.size(); ++v)
+  for(std::size_t v = 0; v < points.size(); ++v)
     if(!used[v])
       throw Invalid_input(name + ": vertex " + std::to_string(v) + " is used by no face");
-  for(std::size_t v = 0; v < soup.points.size(); ++v)
-    if(!std::isfinite(soup.points[v][0]) || !std::isfinite(soup.points[v][1]) || !std::isfinite(soup.points[v][2]))
+  for(std::size_t v = 0; v < points.size(); ++v)
+    if(!std::isfinite(points[v][0]) || !std::isfinite(points[v][1]) || !std::isfinite(points[v][2]))
       throw Invalid_input(name + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+}
+
+/// `check_soup()` of the triangles of `soup`.
+inline void check_triangle_soup(const Triangle_soup& soup, const std::string& name)
+{
+  check_soup(soup.points, soup.triangles, name);
+}
+
+/// Checks `polygons` (`check_soup()`) and appends to `triangles` the triangulation of each
+/// face by the fan of its first vertex: face (v0, v1, ..., vn-1) gives the triangles
+/// (v0, vk, vk+1), k = 1, ..., n - 2, in this order. The rule depends on the vertex order
+/// only, so that every pose of the same faces is triangulated the same way; the triangles
+/// of a face are contiguous, in the order of the faces.
+/// \throws Invalid_input naming `name` and the first problem.
+inline void fan_triangulation(const std::vector<std::array<double, 3> >& points,
+                              const std::vector<std::vector<std::size_t> >& polygons, const std::string& name,
+                              std::vector<std::array<std::size_t, 3> >& triangles)
+{
+  check_soup(points, polygons, name);
+  std::size_t count = 0;
+  for(const std::vector<std::size_t>& polygon : polygons)
+    count += polygon.size() - 2;
+  triangles.reserve(triangles.size() + count);
+  for(const std::vector<std::size_t>& polygon : polygons)
+    for(std::size_t k = 1; k + 1 < polygon.size(); ++k)
+      triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
+}
+
+/// The triangle soup of `polygons` (`fan_triangulation()`); `polygons`' points are moved.
+/// \throws Invalid_input naming `name` and the first problem.
+inline void triangulate_polygon_soup(Polygon_soup& polygons, const std::string& name, Triangle_soup& soup)
+{
+  soup = Triangle_soup();
+  fan_triangulation(polygons.points, polygons.polygons, name, soup.triangles);
+  soup.points = std::move(polygons.points);
+  soup.first_index = polygons.first_index;
+}
+
+/// Reads the mesh of `format` from `in` (`size` bytes) into `soup`, its faces triangulated
+/// by `fan_triangulation()` and checked.
+/// \throws Invalid_input naming `name`, as the format's reader or `fan_triangulation()`.
+inline void read_pose_file(std::istream& in, std::uintmax_t size, const std::string& name, Pose_file_format format,
+                           Triangle_soup& soup)
+{
+  Polygon_soup polygons;
+  read_pose_file(in, size, name, format, polygons);
+  triangulate_polygon_soup(polygons, name, soup);
+}
+
+/// Reads the mesh file `path` into `soup`, its faces triangulated by `fan_triangulation()`
+/// and checked.
+/// \throws Invalid_input naming `path`, as `read_pose_file()` or `fan_triangulation()`.
+inline void read_pose_file(const std::string& path, Triangle_soup& soup)
+{
+  Polygon_soup polygons;
+  read_pose_file(path, polygons);
+  triangulate_polygon_soup(polygons, path, soup);
 }
 
 } // namespace internal
