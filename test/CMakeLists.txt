@@ -16,7 +16,7 @@ else()
     determinism bad_input rigid_motion degenerate_geometry gauss_newton_refinement localized_gauss_newton
     wedge_refinement policies concept_archetypes fuzz_regressions mesh_readers concurrency metrics genericity
     parallel_execution three_column_solve extrapolation edge_length_scale control_polygon key_frames
-    messages_and_parsing coherent_paths cursor)
+    messages_and_parsing coherent_paths cursor cancellation)
   if(TARGET shape_interpolation_tinygltf)
     list(APPEND test_suites gltf_export)
   endif()
