@@ -454,8 +454,10 @@ PYBIND11_MODULE(shape_interpolation, m)
   });
 
   m.def("read_mesh", &read_mesh, py::arg("path"),
-        "Reads the triangle mesh in `path` (a str or os.PathLike; .obj, .off or .ply) in the file's vertex\n"
-        "and face order. Returns (vertices, faces): an (n, 3) float64 array and an (f, 3) int64 array.\n"
+        "Reads the mesh in `path` (a str or os.PathLike; .obj, .off or .ply) in the file's vertex and face\n"
+        "order, as read_pose() does: faces of more than 3 vertices become the fan of their first vertex, and\n"
+        "a vertex whose faces form several fans gets a copy per further fan, after the file's vertices.\n"
+        "Returns (vertices, faces): an (n, 3) float64 array and an (f, 3) int64 array of triangles.\n"
         "Raises FileNotFoundError if there is no such file, ValueError naming the file and the problem\n"
         "(unreadable, not an oriented manifold triangle mesh, ...).");
 
