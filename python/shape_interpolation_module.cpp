@@ -416,18 +416,11 @@ py::tuple read_mesh(const std::filesystem::path& path)
   return py::make_tuple(to_numpy(points), faces_to_numpy(faces));
 }
 
-} // namespace
+typedef py::class_<Python_interpolation, Held<Python_interpolation> > Interpolation_class;
 
-PYBIND11_MODULE(shape_interpolation, m)
+// shape_interpolation.Cancelled, and the library's exceptions as Python's.
+void register_exceptions(py::module_& m)
 {
-  m.doc() = "Multi-scale interpolation of triangle meshes with identical combinatorics (Winkler, Drieseberg, "
-            "Alexa, Hormann 2010): blended edge lengths and dihedral angles, rebuilt by hierarchical shape "
-            "matching and refined towards the minimum of the intrinsic energy.\n\n"
-            "Poses are (n, 3) float arrays of vertex positions, faces one (f, 3) integer array shared by all "
-            "poses. Invalid input raises ValueError, a numerical failure RuntimeError, with the library's "
-            "message. The GIL is released while the library works.";
-  m.attr("__version__") = SHAPE_INTERPOLATION_VERSION_STRING;
-
   cancelled_exception = py::register_exception<SI::Cancelled>(m, "Cancelled");
   py::register_exception_translator([](std::exception_ptr p) {
     try
@@ -452,15 +445,11 @@ PYBIND11_MODULE(shape_interpolation, m)
                                        "make it with its constructor or factory method");
     }
   });
+}
 
-  m.def("read_mesh", &read_mesh, py::arg("path"),
-        "Reads the mesh in `path` (a str or os.PathLike; .obj, .off or .ply) in the file's vertex and face\n"
-        "order, as read_pose() does: faces of more than 3 vertices become the fan of their first vertex, and\n"
-        "a vertex whose faces form several fans gets a copy per further fan, after the file's vertices.\n"
-        "Returns (vertices, faces): an (n, 3) float64 array and an (f, 3) int64 array of triangles.\n"
-        "Raises FileNotFoundError if there is no such file, ValueError naming the file and the problem\n"
-        "(unreadable, not an oriented manifold triangle mesh, ...).");
-
+// ErrorQuantiles, IntrinsicErrors, StepRatios and step_ratios().
+void bind_metrics(py::module_& m)
+{
   py::class_<SI::Error_quantiles, Held<SI::Error_quantiles> >(m, "ErrorQuantiles", "Quantiles of absolute errors.")
     .def_property_readonly("p99", member(&SI::Error_quantiles::p99), "99 % of the errors are at most this")
     .def_property_readonly("p999", member(&SI::Error_quantiles::p999), "99.9 % of the errors are at most this")
@@ -508,13 +497,17 @@ PYBIND11_MODULE(shape_interpolation, m)
     py::arg("frames"),
     "The step ratios of a sequence of frames ((n, 3) arrays): about 1 along a smooth animation, large where\n"
     "a part of the mesh pops. Raises ValueError for fewer than 3 frames or frames of different sizes.");
+}
 
-  py::class_<Python_interpolation, Held<Python_interpolation> > interpolation_class(
+// The class Interpolation: its constructor and properties.
+Interpolation_class bind_interpolation(py::module_& m)
+{
+  Interpolation_class cls(
     m, "Interpolation",
     "Multi-scale interpolation of k >= 2 poses of one triangle mesh. The constructor preprocesses the\n"
     "poses (edge lengths, dihedral angles, the patch hierarchy, the prefactored blending systems);\n"
     "every frame then costs a fraction of that. All methods may be called from several threads at once.");
-  interpolation_class
+  cls
     .def(py::init<const py::sequence&, const py::handle&, std::optional<int>, std::optional<int>, int, unsigned int,
                   const std::string&, std::optional<int>, py::object>(),
          py::arg("poses"), py::arg("faces"), py::arg("patches_per_node") = py::none(), py::arg("leaf_faces") = py::none(),
@@ -550,7 +543,14 @@ PYBIND11_MODULE(shape_interpolation, m)
           out.append(to_numpy(x));
         return out;
       },
-      "the poses, as (n, 3) float64 arrays")
+      "the poses, as (n, 3) float64 arrays");
+  return cls;
+}
+
+// The frames of an Interpolation: interpolate(), interpolate_frames(), path(), ...
+void bind_interpolation_frames(Interpolation_class& cls)
+{
+  cls
     .def(
       "interpolate",
       [](const Held<Python_interpolation>& self, const py::handle& weights_object, py::object cancel) {
@@ -630,7 +630,11 @@ PYBIND11_MODULE(shape_interpolation, m)
       "to pose 2 of two poses (s from 0 to 1). `samples` evenly spaced samples are precomputed; Path.frame(s)\n"
       "then returns the frame at any s. `samples` times 3 n is at most 2**26 (the samples' memory), checked\n"
       "before any sample is made.\n" CANCEL_DOC);
+}
 
+// The class Cursor, and Interpolation.cursor().
+void bind_cursor(py::module_& m, Interpolation_class& cls)
+{
   py::class_<Python_cursor, Held<Python_cursor> >(m, "Cursor",
                             "A live position in the shape space of an Interpolation (Interpolation.cursor()): frames\n"
                             "continued from one weight vector to the next, as under a dragged slider.")
@@ -663,9 +667,7 @@ PYBIND11_MODULE(shape_interpolation, m)
     .def_property_readonly(
       "jump_distance", [](const Held<Python_cursor>& self) { return self->cursor->jump_distance(); },
       "the largest change of any weight that move_to() continues");
-
-  refuse_second_init(interpolation_class);
-  interpolation_class.def(
+  cls.def(
     "cursor",
     [](const Held<Python_interpolation>& self, double jump_distance) {
       Python_cursor out;
@@ -675,7 +677,11 @@ PYBIND11_MODULE(shape_interpolation, m)
     },
     py::arg("jump_distance") = Cursor::default_jump_distance,
     "A live cursor in the shape space of the poses (Cursor): move_to(weights) and settle().");
+}
 
+// The class Path.
+void bind_path(py::module_& m)
+{
   py::class_<Python_path, Held<Python_path> >(m, "Path",
                                               "A coherent animation path of an Interpolation (Interpolation.path()).")
     .def_property_readonly("begin", [](const Held<Python_path>& self) { return self->path->path().begin(); },
@@ -726,7 +732,11 @@ PYBIND11_MODULE(shape_interpolation, m)
       py::arg("count"), py::kw_only(), py::arg("cancel") = py::none(),
       "`count` frames at evenly spaced parameters from begin to end, both included; count times 3 n is at\n"
       "most 2**28 (2 GiB of frames), checked first.\n" CANCEL_DOC);
+}
 
+// write_glb() (when the module is built with TinyGLTF) and has_glb_export.
+void bind_glb(py::module_& m)
+{
 #if defined(SHAPE_INTERPOLATION_HAS_TINYGLTF)
   m.def(
     "write_glb",
@@ -751,4 +761,33 @@ PYBIND11_MODULE(shape_interpolation, m)
 #else
   m.attr("has_glb_export") = false;
 #endif
+}
+
+} // namespace
+
+PYBIND11_MODULE(shape_interpolation, m)
+{
+  m.doc() = "Multi-scale interpolation of triangle meshes with identical combinatorics (Winkler, Drieseberg, "
+            "Alexa, Hormann 2010): blended edge lengths and dihedral angles, rebuilt by hierarchical shape "
+            "matching and refined towards the minimum of the intrinsic energy.\n\n"
+            "Poses are (n, 3) float arrays of vertex positions, faces one (f, 3) integer array shared by all "
+            "poses. Invalid input raises ValueError, a numerical failure RuntimeError, with the library's "
+            "message. The GIL is released while the library works; long calls take cancel= (Cancelled) and stop on "
+            "Ctrl-C (KeyboardInterrupt), changing nothing.";
+  m.attr("__version__") = SHAPE_INTERPOLATION_VERSION_STRING;
+  register_exceptions(m);
+  m.def("read_mesh", &read_mesh, py::arg("path"),
+        "Reads the mesh in `path` (a str or os.PathLike; .obj, .off or .ply) in the file's vertex and face\n"
+        "order, as read_pose() does: faces of more than 3 vertices become the fan of their first vertex, and\n"
+        "a vertex whose faces form several fans gets a copy per further fan, after the file's vertices.\n"
+        "Returns (vertices, faces): an (n, 3) float64 array and an (f, 3) int64 array of triangles.\n"
+        "Raises FileNotFoundError if there is no such file, ValueError naming the file and the problem\n"
+        "(unreadable, not an oriented manifold triangle mesh, ...).");
+  bind_metrics(m);
+  Interpolation_class interpolation = bind_interpolation(m);
+  bind_interpolation_frames(interpolation);
+  bind_cursor(m, interpolation);
+  refuse_second_init(interpolation);
+  bind_path(m);
+  bind_glb(m);
 }
