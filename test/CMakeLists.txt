@@ -11,14 +11,14 @@ if(SHAPE_INTERPOLATION_SANITIZE_THREAD)
 else()
   set(test_sources test_main.cpp test_interpolation.cpp test_gauss_newton.cpp test_wedge_refinement.cpp
     test_policies.cpp test_robustness.cpp test_metrics.cpp test_genericity.cpp test_shape_space.cpp
-    test_animation.cpp)
+    test_animation.cpp test_gltf_writer.cpp)
   set(test_suites reproduction rigid_invariance identical_poses helix_fidelity small_meshes multiple_poses
     determinism bad_input rigid_motion degenerate_geometry gauss_newton_refinement localized_gauss_newton
     wedge_refinement policies concept_archetypes fuzz_regressions mesh_readers concurrency metrics genericity
     parallel_execution three_column_solve extrapolation edge_length_scale control_polygon key_frames
     messages_and_parsing coherent_paths cursor cancellation)
   if(TARGET shape_interpolation_tinygltf)
-    list(APPEND test_suites gltf_export)
+    list(APPEND test_suites gltf_export gltf_streaming)
   endif()
   if(TARGET shape_interpolation_cholmod)
     list(APPEND test_suites cholmod_solver)
