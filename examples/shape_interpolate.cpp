@@ -77,8 +77,8 @@ const char* const usage =
   "                        width needs the 0: %4d, which pads with spaces, is refused)\n"
   "  --glb FILE.glb        also write the frames as one animated glTF 2.0 binary (morph\n"
   "                        targets, a step animation; frame times from the keys, else\n"
-  "                        1/24 s apart; every frame is kept until it is written,\n"
-  "                        at most 4 GB); -o is then optional\n"
+  "                        1/24 s apart; each frame is added as it is made, at most\n"
+  "                        4 GB); -o is then optional\n"
   "  --seed S              hierarchy seed (default 0)\n"
   "  --patches M           patches per node (default 6; 24 on refined meshes of 20,000\n"
   "                        faces or more)\n"
@@ -297,7 +297,7 @@ namespace interruption {
 constexpr int max_folders = 4, max_extensions = 4, max_path = 4096;
 char folders[max_folders][max_path];
 volatile std::sig_atomic_t folder_count = 0;
-char extensions[max_extensions][16];
+char extensions[max_extensions][32];
 volatile std::sig_atomic_t extension_count = 0;
 volatile std::sig_atomic_t file_count = 0; // staged files are 0<ext>, 1<ext>, ... (in some folder)
 std::atomic<bool> renaming{false};
@@ -343,6 +343,49 @@ extern "C" void remove_staging_folders(int signal)
 }
 
 } // namespace interruption
+
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+// An animated .glb written frame by frame to the staged file `staged` of the output
+// `target`; its errors name `target`.
+class Glb_output
+{
+public:
+  Glb_output(const std::string& staged, const std::string& target, const std::vector<std::array<int, 3> >& faces,
+             std::size_t vertices, const std::vector<double>& times)
+    : m_staged(staged), m_target(target)
+  {
+    guarded([&] { m_writer.reset(new SI::Gltf_animation_writer(staged, faces, vertices, times)); });
+  }
+  void add_frame(const SI::Point_matrix& x)
+  {
+    guarded([&] { m_writer->add_frame(x); });
+  }
+  void finish()
+  {
+    guarded([&] { m_writer->finish(); });
+  }
+
+private:
+  template <class Step>
+  void guarded(Step step)
+  {
+    try
+    {
+      step();
+    }
+    catch(const SI::Invalid_input& e)
+    {
+      const std::string what = e.what();
+      if(what.compare(0, m_staged.size() + 1, m_staged + ":") == 0)
+        throw SI::Invalid_input(m_target + what.substr(m_staged.size()));
+      throw SI::Invalid_input(m_target + ": " + what);
+    }
+  }
+
+  std::string m_staged, m_target;
+  std::unique_ptr<SI::Gltf_animation_writer> m_writer;
+};
+#endif
 
 // Writes every output first into a private staging folder beside it (one per output folder,
 // ".shape_interpolate-XXXXXX", made by mkdtemp: unique, unpredictable and created
@@ -404,24 +447,16 @@ public:
       throw SI::Invalid_input(path + ": cannot be written");
   }
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
-  // One animated .glb of `frames` at `times` (seconds).
-  void add_glb(const std::vector<std::array<int, 3> >& faces, const std::vector<SI::Point_matrix>& frames,
-               const std::vector<double>& times, const std::string& path)
+  // An animated .glb of `vertices` vertices with `faces` at `times` (seconds), staged as
+  // the other outputs are and written as its frames are added.
+  std::unique_ptr<Glb_output> start_glb(const std::string& path, const std::vector<std::array<int, 3> >& faces,
+                                        std::size_t vertices, const std::vector<double>& times)
   {
-    std::ofstream out(temporary(path), std::ios::out | std::ios::binary | std::ios::trunc);
-    if(!out)
-      throw SI::Invalid_input(path + ": cannot be written (" + std::strerror(errno) + ")");
-    try
-    {
-      SI::write_glb(out, faces, frames, times);
-    }
-    catch(const SI::Invalid_input& e)
-    {
-      throw SI::Invalid_input(path + ": " + e.what());
-    }
-    out.close();
-    if(!out)
-      throw SI::Invalid_input(path + ": cannot be written");
+    const std::string staged = temporary(path);
+    const std::string extension = fs::path(path).extension().string();
+    register_extension(extension + ".partial"); // the files of the Gltf_animation_writer
+    register_extension(extension + ".bin.partial");
+    return std::unique_ptr<Glb_output>(new Glb_output(staged, path, faces, vertices, times));
   }
 #endif
   void commit()
@@ -487,7 +522,8 @@ private:
     return tmp;
   }
 
-  // Makes `extension` known to the signal handler (outputs end in .off, .obj, .ply or .glb).
+  // Makes `extension` known to the signal handler (outputs end in .off, .obj, .ply or .glb;
+  // the staged .glb comes with the Gltf_animation_writer's .glb.partial and .glb.bin.partial).
   static void register_extension(const std::string& extension)
   {
     for(int e = 0; e < interruption::extension_count; ++e)
@@ -733,12 +769,19 @@ int run_demo(const Options& o)
   writer.add(poses[0], (fs::path(o.demo) / "pose_tube.obj").string());
   writer.add(poses[1], (fs::path(o.demo) / "pose_helix.obj").string());
   int index = 0;
-  std::vector<SI::Point_matrix> frames;
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+  // The same frames as one animation, 0.5 s each.
+  const std::unique_ptr<Glb_output> glb =
+    writer.start_glb((fs::path(o.demo) / "helix.glb").string(), interpolation.connectivity().faces(),
+                     interpolation.number_of_vertices(), {0.0, 0.5, 1.0, 1.5, 2.0});
+#endif
   for(double t : {0.0, 0.25, 0.5, 0.75, 1.0})
   {
     const std::vector<double> w{1 - t, t};
     const SI::Point_matrix x = coherent.frame(t);
-    frames.push_back(x);
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+    glb->add_frame(x);
+#endif
     Mesh frame = poses[0];
     for(Mesh::Vertex_index v : vertices(frame))
       frame.point(v) = Point(x(v.idx(), 0), x(v.idx(), 1), x(v.idx(), 2));
@@ -747,9 +790,7 @@ int run_demo(const Options& o)
     writer.add(frame, frame_path((fs::path(o.demo) / "frame_%04d.obj").string(), index++));
   }
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
-  // The same frames as one animation, 0.5 s each.
-  writer.add_glb(interpolation.connectivity().faces(), frames, {0.0, 0.5, 1.0, 1.5, 2.0},
-                 (fs::path(o.demo) / "helix.glb").string());
+  glb->finish();
 #endif
   writer.commit();
   std::printf("Frames written to %s/frame_0000.obj .. frame_0004.obj (t = 0, 0.25, 0.5, 0.75, 1)\n", o.demo.c_str());
@@ -858,14 +899,11 @@ std::unique_ptr<Interpolation> make_interpolation(const Options& o, const std::v
 }
 
 // The frames and their times, made one at a time: along one coherent path, or each solved
-// on its own (--independent-frames). Only the last frame is kept, unless `keep_all` (the
-// frames of a .glb, written at once).
+// on its own (--independent-frames). Only the last frame is kept.
 struct Frames
 {
   SI::Point_matrix last;
   std::size_t count = 0;
-  bool keep_all = false;
-  std::vector<SI::Point_matrix> all;      // with keep_all
   std::vector<SI::Frame_timings> timings; // independent frames
   std::vector<double> path_frame_ms;      // frames of the path
   std::unique_ptr<Path> coherent;
@@ -887,8 +925,6 @@ struct Frames
       path_frame_ms.push_back(clock.lap());
     }
     ++count;
-    if(keep_all)
-      all.push_back(last);
   }
 };
 
@@ -900,7 +936,6 @@ Frames start_frames(const Options& o, const Interpolation& interpolation, const 
                     Progress& progress)
 {
   Frames frames;
-  frames.keep_all = !o.glb.empty();
   const bool along_a_path = !o.independent_frames && (path ? path->number_of_keys() > 1 : o.frames > 0);
   if(!along_a_path)
     return frames;
@@ -997,12 +1032,22 @@ int run(const Options& o)
   const bool numbered = o.frames > 0 || path;
   Frame_writer writer;
   writer.keep_file_faces(file_faces);
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+  std::unique_ptr<Glb_output> glb; // the frames of --glb, added as they are made
+  if(!o.glb.empty())
+    glb = writer.start_glb(o.glb, interpolation->connectivity().faces(), interpolation->number_of_vertices(),
+                           glb_times);
+#endif
   std::vector<std::string> errors;
   progress.begin_steps("frame");
   for(std::size_t f = 0; f < weights.size(); ++f)
   {
     frames.add(*interpolation, weights[f]);
     const SI::Point_matrix& x = frames.last;
+#ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
+    if(glb)
+      glb->add_frame(x);
+#endif
     Mesh frame = poses[0];
     for(Mesh::Vertex_index v : vertices(frame))
       frame.point(v) = Point(x(v.idx(), 0), x(v.idx(), 1), x(v.idx(), 2));
@@ -1013,8 +1058,8 @@ int run(const Options& o)
     progress.step(f + 1, weights.size());
   }
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
-  if(!o.glb.empty())
-    writer.add_glb(interpolation->connectivity().faces(), frames.all, glb_times, o.glb);
+  if(glb)
+    glb->finish();
 #endif
   writer.commit();
   if(o.timings)

@@ -223,6 +223,14 @@ if(TARGET shape_interpolate)
              ARGS --keys ${data}/bad_line.keys --glb ${out}/bad_keys.glb ${data}/strip_a.off ${data}/strip_b.off
              OUTPUT ${out}/bad_keys.glb ABSENT)
     cli_test(cli_demo_glb ARGS --demo ${out}/demo_glb OUTPUT ${out}/demo_glb/helix.glb)
+    # The frames of --glb, written as they are made (run_cli_glb.cmake), and its size bound
+    # checked before the preprocessing.
+    add_test(NAME cli_glb_streamed
+             COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:shape_interpolate> -DPOSE_A=${data}/strip_a.off
+                     -DPOSE_B=${data}/strip_b.off -DOUT=${out}/glb_streamed -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_glb.cmake)
+    cli_test(cli_glb_too_large FAIL ERROR "huge.glb: glTF export: 100000 frames of 4 vertices exceed the 4 GB of a .glb"
+             ARGS --progress --frames 100000 --glb ${out}/huge.glb ${data}/strip_a.off ${data}/strip_b.off
+             OUTPUT ${out}/huge.glb ABSENT)
     # The glTF preconditions are checked before the preprocessing (whose progress line would
     # come first), in the user's terms.
     cli_test(cli_glb_one_key FAIL ERROR "one_glb.keys: a single key gives every frame the same time"
