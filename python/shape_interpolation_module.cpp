@@ -755,8 +755,9 @@ void bind_glb(py::module_& m)
     py::arg("normals") = true, py::arg("name") = SI::Gltf_animation_options().name,
     "Writes `frames` ((n, 3) arrays) with `faces` as one animated glTF 2.0 binary (.glb) at `path` (a str\n"
     "or os.PathLike): the first frame is the mesh, the others morph targets switched on in turn,\n"
-    "`frames_per_second` apart. The file is written to path + '.partial', which then replaces `path`: if\n"
-    "writing fails, ValueError is raised and a file that was at `path` is left as it was.");
+    "`frames_per_second` apart. The frames' data go to path + '.bin.partial' one frame at a time, the file\n"
+    "to path + '.partial', which then replaces `path`: if writing fails, ValueError is raised, the partial\n"
+    "files are removed and a file that was at `path` is left as it was.");
   m.attr("has_glb_export") = true;
 #else
   m.attr("has_glb_export") = false;
