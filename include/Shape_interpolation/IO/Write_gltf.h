@@ -582,10 +582,11 @@ inline tinygltf::Model morph_animation_model(const std::vector<std::array<int, 3
 /// Written to a file (the constructor with a `path`), the frames' data go to
 /// `path + ".bin.partial"` as they come; `finish()` writes the .glb to `path + ".partial"`,
 /// which then replaces `path`, and removes the data file. The writer keeps frame 0's
-/// positions and normals, the faces, and the bounds of each frame's positions, so that
-/// its memory does not depend on the number of frames beyond a few numbers per frame.
-/// Written to a stream, the frames' data are kept in memory until `finish()` writes the
-/// .glb to the stream (its JSON, which comes first, needs every frame's bounds).
+/// positions and normals, the faces, and the bounds of each frame's positions, and
+/// `finish()` builds the JSON (under 1 kB per frame): beyond these, its memory does not
+/// depend on the number of frames. Written to a stream, the frames' data are kept in
+/// memory until `finish()` writes the .glb to the stream (its JSON, which comes first,
+/// needs every frame's bounds).
 ///
 /// A writer destroyed without a `finish()` that succeeded removes the files it made and
 /// leaves a file that was at `path` as it was; so does a `finish()` that throws.
