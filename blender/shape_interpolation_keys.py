@@ -8,8 +8,10 @@ their order, a number of in-betweens and a quality, and press
 key's offset from its relative key, times its vertex group's weights, added to the reference
 key) along one coherent path (no pops between neighbouring in-betweens) with the Python module shape_interpolation,
 adds the in-betweens as shape keys, and optionally keyframes the key values so that the
-timeline plays the path from the first key to the last. What the library refuses (a vertex in
-no face, a non-manifold edge, ...) is reported with its message and changes nothing.
+timeline plays the path from the first key to the last. Vertices in no face are kept, near the
+linear blend of their positions in the keys (the input requirements of the library's manual). What the
+library refuses (a non-manifold edge, an inconsistent orientation, ...) is reported with its
+message and changes nothing.
 """
 
 bl_info = {

@@ -515,7 +515,8 @@ Interpolation_class bind_interpolation(py::module_& m)
          py::arg("refinement") = std::string(SI::refinement_method_name(SI::Selectable_refinement::default_method)),
          py::arg("refinement_iterations") = py::none(), py::kw_only(), py::arg("cancel") = py::none(),
          "poses: a list of k >= 2 (n, 3) float arrays; faces: one (f, 3) integer array, the triangles of\n"
-         "every pose (an oriented manifold surface, open or closed, every vertex in a face).\n"
+         "every pose (an oriented manifold surface, open or closed; interpolate() gives a vertex in no face\n"
+         "the linear blend of its positions).\n"
          "patches_per_node: seed patches per split (m of the paper), at least 2 (None: 6, the paper's;\n"
          "24 on refined meshes of 20,000 faces or more).\n"
          "leaf_faces: patches of fewer faces are leaves (0: fewer than patches_per_node, as in the paper;\n"

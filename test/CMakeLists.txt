@@ -118,6 +118,9 @@ if(TARGET shape_interpolate)
            OUTPUT ${out}/quad_grid.ply OUTPUT_MATCHES "element vertex 12\n.*element face 6\n")
   cli_test(cli_nonmanifold_vertex ARGS --t 0.5 -o ${out}/nonmanifold_vertex.off ${data}/nonmanifold_vertex.off
            ${data}/nonmanifold_vertex.off OUTPUT ${out}/nonmanifold_vertex.off OUTPUT_MATCHES "^OFF\n5 2 0\n")
+  # A vertex in no face (the third of the file) is kept in its place, at the linear blend.
+  cli_test(cli_stray_vertex ARGS --t 0.5 -o ${out}/stray_vertex.obj ${data}/stray_vertex_a.obj
+           ${data}/stray_vertex_b.obj OUTPUT ${out}/stray_vertex.obj OUTPUT_MATCHES "# 5 vertices.*\nv [^\n]*\nv [^\n]*\nv 3 2 1\nv [^\n]*\nv [^\n]*\n")
   cli_test(cli_vertex_count FAIL ERROR "isolated_vertex.off"
            ARGS -o ${out}/iso.off ${data}/strip_a.off ${data}/isolated_vertex.off OUTPUT ${out}/iso.off ABSENT)
   cli_test(cli_nan FAIL ERROR "nan.off"

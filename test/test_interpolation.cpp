@@ -814,7 +814,11 @@ BOOST_AUTO_TEST_CASE(read_pose_keeps_the_order_and_names_defects)
   BOOST_TEST(points_of(mesh)(0, 2) == 1.0);
   BOOST_TEST(points_of(mesh)(3, 0) == 1.0);
   check_refused(files.write("segment.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1 # a segment\n"), {"fewer than 3"});
-  check_refused(files.write("isolated.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n5 5 5\n3 0 1 2\n"), {"used by no face"});
+  // A vertex in no face is kept, in its place.
+  SI::read_pose(files.write("isolated.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n5 5 5\n3 0 1 2\n"), mesh);
+  BOOST_TEST(num_vertices(mesh) == 4u);
+  BOOST_TEST(num_faces(mesh) == 1u);
+  BOOST_TEST(points_of(mesh)(3, 1) == 5.0);
   check_refused(files.write("flipped.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n"),
                 {"oriented manifold"});
   check_refused((files.folder / "missing.off").string(), {"no such file"});
@@ -1090,6 +1094,67 @@ BOOST_AUTO_TEST_CASE(degenerate_triangles_in_every_pose)
   BOOST_TEST(max_distance(frames[0], p1) <= 1e-6 * diagonal_of(p1));
   for(std::size_t f = 0; f < frames.size(); ++f)
     BOOST_TEST(frames[f](free_vertex.idx(), 0) == 4 * degenerate_times[f], boost::test_tools::tolerance(1e-12));
+}
+
+// A grid of 20 x 20 squares over [0, 1] x [0, h], flat, or bent by z = 0.3 sin(pi x): for a
+// small h, every face is a sliver whose height over its longest edge is about h.
+Mesh sliver_grid(double h, bool bent)
+{
+  const int n = 20;
+  Mesh mesh;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i)
+    {
+      const double x = double(i) / n;
+      mesh.add_vertex(Point(x, h * j / n, bent ? 0.3 * std::sin(CGAL_PI * x) : 0.));
+    }
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+    {
+      const Mesh::Vertex_index a(static_cast<Mesh::size_type>(j * (n + 1) + i)), b(a.idx() + 1),
+        c(a.idx() + n + 1), d(a.idx() + n + 2);
+      mesh.add_face(a, b, d);
+      mesh.add_face(a, d, c);
+    }
+  return mesh;
+}
+
+// Slivers in every pose: down to a height of 2e-7 times the longest edge they are interpolated
+// (their triangle inequality is repaired relative to their shortest side, not their
+// perimeter); thinner in every pose, the edge lengths no longer carry their heights, and the
+// poses are refused with the share of thin faces and the bound. A pose of slivers beside a
+// pose of ordinary faces is interpolated.
+BOOST_AUTO_TEST_CASE(slivers_are_interpolated_or_refused_by_a_documented_bound)
+{
+  const std::vector<double> w{0.5, 0.5};
+  for(double h : {1e-5, 1e-6, 3e-7})
+  {
+    const std::vector<Mesh> poses{sliver_grid(h, false), sliver_grid(h, true)};
+    for(SI::Refinement_method method : {SI::Refinement_method::None, SI::Selectable_refinement::default_method})
+    {
+      const Interpolation interpolation(poses, SIP::refinement(method));
+      const SI::Intrinsic_errors e = SI::intrinsic_errors(interpolation, w, interpolation.interpolate(w));
+      const bool refined = method != SI::Refinement_method::None;
+      BOOST_TEST(e.edge_length.max <= (refined ? 1e-9 : 5e-3), "h " << h << ": edge error " << e.edge_length.max);
+      BOOST_TEST(e.dihedral_degrees.max <= (refined ? 1e-5 : 1e-4), "h " << h << ": " << e.dihedral_degrees.max);
+    }
+  }
+  for(double h : {1e-8, 1e-9})
+  {
+    try
+    {
+      Interpolation interpolation(std::vector<Mesh>{sliver_grid(h, false), sliver_grid(h, true)});
+      BOOST_ERROR("slivers of height " << h << " accepted");
+    }
+    catch(const SI::Invalid_input& e)
+    {
+      const std::string expected = "every pose is too thin to interpolate: in pose 1, the least thin, 100 % of the "
+                                   "faces have a height below 2e-07 times their longest edge (the bound: at most 10 %";
+      BOOST_TEST(std::string(e.what()).find(expected) != std::string::npos, e.what());
+    }
+  }
+  const Interpolation beside(std::vector<Mesh>{sliver_grid(1e-9, false), sliver_grid(1, true)});
+  BOOST_TEST(beside.interpolate(w).allFinite());
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -16,6 +16,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <boost/property_map/function_property_map.hpp>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -123,6 +124,12 @@ BOOST_AUTO_TEST_CASE(repair_rule)
   BOOST_TEST(r[0] < r[1] + r[2]);
   BOOST_TEST(r[1] == 1.);
   BOOST_TEST(r[2] == 1.);
+  // A valid sliver (height 1e-7 of its longest edge) is left as it is, and a repaired
+  // triangle with a short side stays a triangle (its longest side not below the second).
+  const std::array<double, 3> sliver{1e-7, 1, std::sqrt(1 + 1e-14)};
+  BOOST_TEST((SI::Intrinsic_coordinates::repaired_triangle(sliver) == sliver));
+  const std::array<double, 3> q = SI::Intrinsic_coordinates::repaired_triangle({1e-3, 1, 2});
+  BOOST_TEST((q[2] < q[0] + q[1] && q[2] >= q[1] && q[1] < q[0] + q[2]));
 }
 
 // Extreme extrapolation of a pair whose blend breaks triangles and folds wedges past

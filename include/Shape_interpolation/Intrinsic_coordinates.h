@@ -112,8 +112,11 @@ public:
                                              const Point_matrix& x);
 
   /// Repairs the three side lengths of one triangle so that they satisfy the strict
-  /// triangle inequality: a side longer than (1 - 1e-6) times the sum of the two others is
-  /// shortened to that value. Lengths that already form a triangle are returned unchanged.
+  /// triangle inequality: the longest side, if longer than the sum of the two others less
+  /// 1e-6 times the shorter of them, is shortened to that value, which is at least the second
+  /// longest side, so that the lengths form a triangle. Lengths that form a triangle with
+  /// that margin are returned unchanged, slivers too: a sliver whose height is r times its
+  /// longest edge has a margin of about r times its shortest side.
   static std::array<double, 3> repaired_triangle(std::array<double, 3> l);
 
 private:

@@ -24,6 +24,7 @@
 #include <Shape_interpolation/internal/Parallel_for.h>
 #include <Shape_interpolation/internal/Policy_from_parameters.h>
 #include <Shape_interpolation/internal/Stopwatch.h>
+#include <Shape_interpolation/internal/Thin_poses.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Eigen_solver_traits.h>
@@ -531,6 +532,7 @@ private:
     internal::require_at_least("leaf_faces", leaf_faces, 0);
     const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
     check_magnitude(points);
+    internal::check_not_too_thin(points, faces);
     Registration_policy registration =
       internal::make_policy<Registration_policy, internal_np::registration_policy_t, internal_np::registration_sweeps_t,
                             internal_np::registration_start_t>(np, internal_np::registration_policy);

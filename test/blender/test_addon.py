@@ -112,11 +112,29 @@ def test_keys_between():
     assert obj.data.shape_keys.key_blocks[-1].name == "Down > Basis 1/2"
 
 
+def test_vertices_in_no_face_are_kept():
+    poses, faces = pair(6, 3)
+    loose = [np.vstack([p, [[5.0 + 2.0 * i, 5.0, 5.0]]]) for i, p in enumerate(poses)]  # vertex 18: in no face
+    obj = mesh_object("loose", loose, faces, ["Bent"])
+    obj.data.shape_interpolation.inbetweens = 3
+    run_operator()
+    blocks = obj.data.shape_keys.key_blocks
+    assert len(blocks) == 5
+    inputs = [positions(blocks["Basis"]).astype(np.float64), positions(blocks["Bent"]).astype(np.float64)]
+    path = si.Interpolation(inputs, faces).path(weights=[[1, 0], [0, 1]], samples=41)
+    for block, s in zip(blocks[2:], (0.25, 0.5, 0.75)):
+        middle = positions(block)
+        assert middle.shape == (19, 3) and np.isfinite(middle).all()
+        assert np.array_equal(middle, path.frame(s).astype(np.float32)), block.name
+
+
 def test_refusals():
     poses, faces = pair(6, 3)
-    loose = [np.vstack([p, [[5.0, 5.0, 5.0]]]) for p in poses]  # a vertex in no face
-    obj = mesh_object("loose", loose, faces, ["Bent"])
-    expect_refusal("pose 1: vertex 18 is used by no face (poses: 1 = 'Basis', 2 = 'Bent')")
+    # A second face on the border edge of vertices 0 and 1, traversing it as the first does.
+    extra = [np.vstack([p, [[0.1, -0.5, 0.5]]]) for p in poses]
+    obj = mesh_object("nonmanifold", extra, np.vstack([faces, [[0, 1, 18]]]), ["Bent"])
+    expect_refusal("pose 1: not an oriented manifold surface")
+    expect_refusal("(poses: 1 = 'Basis', 2 = 'Bent')")
     assert len(obj.data.shape_keys.key_blocks) == 2  # nothing added
     obj = mesh_object("same", poses, faces, ["Bent"])
     obj.data.shape_interpolation.key_from = "Bent"
@@ -227,7 +245,8 @@ def test_cancelled_job_adds_nothing():
 bpy.ops.wm.read_factory_settings(use_empty=True)
 addon.register()
 try:
-    for test in (test_two_keys, test_all_keys_keyframed_along_the_path, test_keys_between, test_refusals,
+    for test in (test_two_keys, test_all_keys_keyframed_along_the_path, test_keys_between,
+                 test_vertices_in_no_face_are_kept, test_refusals,
                  test_quads_are_triangulated, test_keys_are_read_as_blender_shows_them,
                  test_absolute_keys_and_meshes_without_faces_are_refused, test_long_key_names_keep_their_number,
                  test_cancelled_job_adds_nothing):

@@ -201,6 +201,31 @@ def test_read_mesh_errors(tmp_path):
         si.read_mesh(str(bad))
 
 
+def test_vertices_in_no_face_follow_the_linear_blend(tmp_path):
+    # Vertex 5 of the file, between the grid's vertices, is in no face: read_mesh() keeps it in
+    # its place, and interpolate() gives it the linear blend of its positions.
+    poses, faces = pair(6, 3)
+    stray = 5
+    files = []
+    for p, x in enumerate(poses):
+        loose = np.insert(x, stray, [1.0 + 2.0 * p, 2.0, 3.0], axis=0)
+        path = tmp_path / ("loose%d.obj" % p)
+        write_obj(path, loose, np.where(faces >= stray, faces + 1, faces))
+        files.append(si.read_mesh(path))
+    (a, read_faces), (b, _) = files
+    assert a.shape == (len(poses[0]) + 1, 3) and np.array_equal(a[stray], [1.0, 2.0, 3.0])
+    assert read_faces.max() == len(poses[0]) and stray not in read_faces
+    interpolation = si.Interpolation([a, b], read_faces)
+    for w in ([0.5, 0.5], [0.25, 0.75], [1.5, -0.5]):
+        frame = interpolation.interpolate(w)
+        assert np.isfinite(frame).all()
+        assert np.allclose(frame[stray], w[0] * a[stray] + w[1] * b[stray], rtol=0, atol=1e-12), (w, frame[stray])
+        assert np.array_equal(np.delete(frame, stray, axis=0),
+                              si.Interpolation(poses, faces).interpolate(w)), "the stray vertex changed the frame"
+    path_frame = interpolation.path().frame(0.5)  # carried by the path's rigid fits, near the blend
+    assert path_frame.shape == a.shape and np.isfinite(path_frame).all()
+
+
 def test_bad_input_raises_value_error_with_the_library_message():
     poses, faces = pair()
     with pytest.raises(ValueError, match="at least two poses"):

@@ -184,7 +184,8 @@ void triangle_soup_to_pose(Triangle_soup& soup, const std::string& name, Triangl
 ///         above, holds no face, a face of fewer than 3 vertices or that refers to a missing
 ///         vertex, a non-finite coordinate, a non-manifold edge (naming its vertices, numbered
 ///         as in the file: from 1 in OBJ, from 0 in OFF and PLY), an inconsistent orientation,
-///         a face that repeats a vertex, or a vertex in no face, or if memory runs out.
+///         or a face that repeats a vertex, or if memory runs out. A vertex in no face is
+///         kept (a frame gives it the linear blend of its positions in the poses).
 template <class TriangleMesh>
 void read_pose(const std::string& path, TriangleMesh& mesh, Pose_file_faces& faces)
 {

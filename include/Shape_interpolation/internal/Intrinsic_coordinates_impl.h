@@ -110,11 +110,11 @@ SHAPE_INTERPOLATION_INLINE std::vector<double> Intrinsic_coordinates::dihedral_a
 
 SHAPE_INTERPOLATION_INLINE std::array<double, 3> Intrinsic_coordinates::repaired_triangle(std::array<double, 3> l)
 {
-  const double slack = 1 - 1e-6;
   const int longest = static_cast<int>(std::max_element(l.begin(), l.end()) - l.begin());
-  const double others = l[(longest + 1) % 3] + l[(longest + 2) % 3];
-  if(l[longest] > slack * others)
-    l[longest] = slack * others;
+  const double a = l[(longest + 1) % 3], b = l[(longest + 2) % 3];
+  const double bound = a + b - 1e-6 * (std::min)(a, b);
+  if(l[longest] > bound)
+    l[longest] = bound;
   return l;
 }
 

@@ -1096,25 +1096,19 @@ inline void read_pose_file(const std::string& path, Polygon_soup& soup)
 }
 
 /// Checks that `faces` (vertex indices from 0) are not empty, that every face refers to
-/// one of the `points`, that every point is used by a face and that every coordinate is finite.
+/// one of the `points` and that every coordinate is finite. Points used by no face are
+/// allowed (they follow the linear blend of the poses).
 /// \throws Invalid_input naming `name` and the first problem.
 template <class FaceRange>
 void check_soup(const std::vector<std::array<double, 3> >& points, const FaceRange& faces, const std::string& name)
 {
   if(points.empty() || faces.empty())
     throw Invalid_input(name + ": the mesh is empty");
-  std::vector<char> used(points.size(), 0);
   for(std::size_t f = 0; f < faces.size(); ++f)
     for(std::size_t v : faces[f])
-    {
       if(v >= points.size())
         throw Invalid_input(name + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " of " +
                             std::to_string(points.size()));
-      used[v] = 1;
-    }
-  for(std::size_t v = 0; v < points.size(); ++v)
-    if(!used[v])
-      throw Invalid_input(name + ": vertex " + std::to_string(v) + " is used by no face");
   for(std::size_t v = 0; v < points.size(); ++v)
     if(!std::isfinite(points[v][0]) || !std::isfinite(points[v][1]) || !std::isfinite(points[v][2]))
       throw Invalid_input(name + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
