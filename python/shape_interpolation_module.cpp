@@ -171,6 +171,10 @@ constexpr std::size_t max_frame_coordinates = std::size_t(1) << 28;
 // intended sum.
 std::vector<double> weight_vector(const py::handle& object)
 {
+  const py::array a = py::array::ensure(object);
+  if(a && a.dtype().kind() == 'c') // NumPy's complex numbers would convert, dropping their imaginary parts
+    throw py::type_error("weights: expected real numbers, got complex numbers (" +
+                         py::str(a.dtype()).cast<std::string>() + ")");
   std::vector<double> w;
   try
   {
@@ -181,7 +185,6 @@ std::vector<double> weight_vector(const py::handle& object)
     throw py::type_error("weights: expected a sequence of numbers, got " +
                          py::str(py::type::of(object).attr("__name__")).cast<std::string>());
   }
-  const py::array a = py::array::ensure(object);
   if(!a || a.dtype().kind() != 'f' || a.itemsize() >= 8)
     return w;
   const double epsilon = a.itemsize() == 4 ? std::numeric_limits<float>::epsilon() : std::ldexp(1., -10);

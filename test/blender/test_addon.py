@@ -5,6 +5,7 @@
 # that of the add-on; Blender ignores PYTHONPATH. Any failure raises, and Blender exits with 1.
 import math
 import os
+import random
 import sys
 import time
 
@@ -222,6 +223,77 @@ def test_long_key_names_keep_their_number():
     assert all(len(n.encode()) <= 63 and n.startswith("Basis > Ä") for n in names), names
 
 
+def evaluated_positions(obj, block):
+    """The positions Blender itself shows with `block` at value 1 and every other key at 0."""
+    blocks = obj.data.shape_keys.key_blocks
+    values = [b.value for b in blocks]
+    for b in blocks:
+        b.value = 1.0 if b == block else 0.0
+    bpy.context.view_layer.update()
+    mesh = obj.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
+    co = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
+    mesh.vertices.foreach_get("co", co)
+    for b, v in zip(blocks, values):
+        b.value = v
+    return co.reshape(-1, 3).astype(np.float64)
+
+
+def random_key_setup(rng, case):
+    """A strip with 2 to 4 random keys (relative to a random earlier key, to itself or to the
+    reference), some limited to vertex groups of random weights, one to a missing group."""
+    columns, rows = rng.choice(((6, 3), (8, 4), (5, 5)))
+    poses, faces = pair(columns, rows)
+    count = rng.randrange(1, 4)
+    shapes = [poses[0]] + [poses[rng.randrange(2)] + np.array([rng.uniform(-0.5, 0.5) for _ in range(3)]) *
+                           rng.random() for _ in range(count)]
+    obj = mesh_object("random %d" % case, shapes, faces, ["Key %d" % i for i in range(1, count + 1)])
+    blocks = obj.data.shape_keys.key_blocks
+    for i in range(1, len(blocks)):
+        blocks[i].relative_key = blocks[rng.randrange(i + 1)]
+        kind = rng.randrange(4)
+        if kind == 1:
+            group = obj.vertex_groups.new(name="group %d" % i)
+            for v in range(len(poses[0])):
+                if rng.random() < 0.7:
+                    group.add([v], rng.choice((0.0, 1.0, rng.random())), 'REPLACE')
+            blocks[i].vertex_group = group.name
+        elif kind == 2:
+            blocks[i].vertex_group = "missing group"
+    return obj, faces
+
+
+def test_random_key_setups():
+    # Fixed seeds: relative keys, vertex groups and key counts at random. The add-on reads every
+    # key as Blender evaluates it, and its in-betweens are the module's path of those shapes, or
+    # the operator refuses with a message and adds nothing.
+    rng = random.Random(7)
+    for case in range(12):
+        obj, faces = random_key_setup(rng, case)
+        blocks = obj.data.shape_keys.key_blocks
+        for block in blocks:
+            shown = evaluated_positions(obj, block)
+            assert np.allclose(addon.visible_positions(obj, block), shown, rtol=0, atol=1e-6), (case, block.name)
+        settings = obj.data.shape_interpolation
+        settings.mode = rng.choice(("PAIR", "ALL"))
+        settings.inbetweens, settings.quality = rng.randrange(1, 4), "DRAFT"
+        keys = addon.chosen_keys(obj.data, settings)
+        before = len(blocks)
+        try:
+            bpy.ops.object.shape_interpolation_inbetweens()
+        except RuntimeError as error:  # a refusal: nothing added
+            assert len(obj.data.shape_keys.key_blocks) == before, (case, str(error))
+            continue
+        added = list(obj.data.shape_keys.key_blocks)[before:]
+        assert len(added) == (len(keys) - 1) * settings.inbetweens, (case, [b.name for b in added])
+        inputs = [addon.visible_positions(obj, k) for k in keys]
+        n = settings.inbetweens + 1
+        path = si.Interpolation(inputs, faces, refinement="none").path(
+            weights=np.eye(len(keys)).tolist(), samples=addon.path_samples(len(keys) - 1, settings.inbetweens))
+        for j, block in enumerate(added):
+            expected = path.frame((j // settings.inbetweens) + (j % settings.inbetweens + 1) / n)
+            assert np.allclose(positions(block), expected, rtol=0, atol=1e-5), (case, block.name)
+
+
 def test_cancelled_job_adds_nothing():
     # What Esc does in the modal operator: the worker stops with Cancelled, and no key is added.
     poses, faces = pair(24, 12)
@@ -249,7 +321,7 @@ try:
                  test_vertices_in_no_face_are_kept, test_refusals,
                  test_quads_are_triangulated, test_keys_are_read_as_blender_shows_them,
                  test_absolute_keys_and_meshes_without_faces_are_refused, test_long_key_names_keep_their_number,
-                 test_cancelled_job_adds_nothing):
+                 test_random_key_setups, test_cancelled_job_adds_nothing):
         test()
         print("blender add-on:", test.__name__, "passed")
 finally:
