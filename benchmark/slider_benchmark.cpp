@@ -32,6 +32,9 @@
 //                                          and the mean over the stops of the jumped frame's
 //                                          E over the independent frame's there
 //   dg_frame_ms                            median frame time of the deformation-gradient peer
+//   dg_rms_step_ratio, dg_max_step_ratio   the step ratios of the peer's frames along the same
+//                                          trajectory (a frame per weight vector, no branch to
+//                                          follow: how evenly the shapes themselves change)
 //   threaded_move_ms, threaded_move_ratio, threaded_same_frames
 //                                          with --cursor-threads T (T >= 2): T cursors on the
 //                                          interpolation dragged along the trajectory at once,
@@ -202,24 +205,27 @@ void run(const benchmark::Named_pair& set, const benchmark::Hierarchy_settings& 
 
   const benchmark::Deformation_gradient_peer peer(interpolation.connectivity(), interpolation.pose_points());
   std::vector<double> dg_ms;
+  std::vector<SI::Point_matrix> dg_frames;
   SI::internal::Stopwatch clock;
-  for(int m = 0; m < moves; m += (std::max)(1, moves / 50))
+  for(int m = 0; m <= moves; ++m)
   {
     clock.lap();
-    const SI::Point_matrix x = peer.interpolate(trajectory_weights(k, m, moves, outside));
+    dg_frames.push_back(peer.interpolate(trajectory_weights(k, m, moves, outside)));
     dg_ms.push_back(clock.lap());
   }
+  const SI::Step_ratios dg_coherence = SI::step_ratios(dg_frames);
   std::printf("{\"set\": \"%s\", \"poses\": %zu, \"vertices\": %zu, \"moves\": %d, \"outside\": %g, "
               "\"move_ms\": %.3f, \"move_ms_p95\": %.3f, \"settle_ms\": %.1f, \"jump_ms\": %.1f, "
               "\"independent_frame_ms\": %.1f, \"dg_frame_ms\": %.3f, \"e_mean_moves\": %.4e, "
               "\"e_mean_moves_at_stops\": %.4e, \"e_mean_settled\": %.4e, \"e_mean_independent\": %.4e, "
               "\"e_jump_over_independent\": %.3f, "
-              "\"rms_step_ratio\": %.4f, \"max_step_ratio\": %.4f",
+              "\"rms_step_ratio\": %.4f, \"max_step_ratio\": %.4f, \"dg_rms_step_ratio\": %.4f, "
+              "\"dg_max_step_ratio\": %.4f",
               set.name.c_str(), k, interpolation.number_of_vertices(), moves, outside, benchmark::median(move_ms),
               percentile(move_ms, 0.95), benchmark::median(at.settle_ms), benchmark::median(at.jump_ms),
               benchmark::median(at.independent_ms), benchmark::median(dg_ms), mean(moved_energy),
               mean(at.moved_energy), mean(at.settled_energy), mean(at.independent_energy), mean(at.jump_energy),
-              coherence.rms, coherence.largest);
+              coherence.rms, coherence.largest, dg_coherence.rms, dg_coherence.largest);
   if(cursor_threads >= 2)
     print_threaded(interpolation, moves, outside, cursor_threads, drag);
   std::printf("}\n");

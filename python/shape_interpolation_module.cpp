@@ -651,7 +651,7 @@ void bind_cursor(py::module_& m, Interpolation_class& cls)
       py::arg("weights"), py::kw_only(), py::arg("cancel") = py::none(),
       "The frame at `weights` (one per pose, summing to 1), continued from the cursor's last frame: cheap\n"
       "while the weights change a little; the first move, and one that changes a weight by more than\n"
-      "jump_distance, is continued from the nearest pose instead and refined in full (as settle()).\n"
+      "jump_distance, is the independent frame interpolate(weights) instead (a jump).\n"
       "An (n, 3) float64 array. When cancelled, the cursor stays where it was.\n" CANCEL_DOC)
     .def(
       "settle",
@@ -659,8 +659,9 @@ void bind_cursor(py::module_& m, Interpolation_class& cls)
         return self->frame_of(std::move(cancel), [](Cursor& c) { return c.settle(); });
       },
       py::kw_only(), py::arg("cancel") = py::none(),
-      "The current frame refined in full by the interpolation's refinement (what to call when a slider\n"
-      "rests): an (n, 3) float64 array. When cancelled, the cursor stays as it was.\n" CANCEL_DOC)
+      "The independent frame interpolate(weights) at the cursor's weights, rigidly fitted onto the current\n"
+      "frame (what to call when a slider rests): an (n, 3) float64 array. The moves after it return to\n"
+      "their own branch gradually. When cancelled, the cursor stays as it was.\n" CANCEL_DOC)
     .def_property_readonly(
       "weights",
       [](const Held<Python_cursor>& self) {

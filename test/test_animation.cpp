@@ -934,9 +934,9 @@ using Interpolation_with = SI::Multiscale_interpolation<test_helpers::Mesh, CGAL
 
 BOOST_AUTO_TEST_SUITE(cursor)
 
-// The first move and every jump continue from the nearest pose; moves along a closed circle
-// through the simplex stay finite, without a pop, and below the linear blend's energy;
-// settle() lowers the energy; the same weights return the same frame.
+// The first move and every jump are independent frames; moves along a closed circle through
+// the simplex stay finite, without a pop, and below the linear blend's energy; settle()
+// gives the independent frame's energy; the same weights return the same frame.
 BOOST_AUTO_TEST_CASE(moves_jumps_and_settles)
 {
   const Path_interpolation interpolation(three_tubes());
@@ -944,8 +944,7 @@ BOOST_AUTO_TEST_CASE(moves_jumps_and_settles)
   BOOST_TEST(!cursor.has_frame());
   BOOST_CHECK_THROW(cursor.frame(), SI::Invalid_input);
   BOOST_CHECK_THROW(cursor.settle(), SI::Invalid_input);
-  const double linear_start = energy_at(interpolation, around(0), interpolation.linear_blend(around(0)));
-  BOOST_TEST(energy_at(interpolation, around(0), cursor.move_to(around(0))) < linear_start);
+  BOOST_TEST(test_helpers::max_distance(cursor.move_to(around(0)), interpolation.interpolate(around(0))) == 0);
   BOOST_TEST(cursor.is_settled()); // a jump settles
   std::vector<SI::Point_matrix> frames{cursor.frame()};
   double e_moves = 0, e_linear = 0;
@@ -968,18 +967,21 @@ BOOST_AUTO_TEST_CASE(moves_jumps_and_settles)
   const double moved = energy_at(interpolation, around(40), cursor.frame());
   const SI::Point_matrix same = cursor.move_to(around(40));
   BOOST_TEST(test_helpers::max_distance(same, frames.back()) == 0);
-  BOOST_TEST(energy_at(interpolation, around(40), cursor.settle()) <= moved);
+  const SI::Point_matrix settled = cursor.settle();
+  const SI::Point_matrix independent = interpolation.interpolate(around(40));
+  const double independent_energy = energy_at(interpolation, around(40), independent);
+  BOOST_TEST(independent_energy < moved);
+  BOOST_TEST(energy_at(interpolation, around(40), settled) == independent_energy, boost::test_tools::tolerance(1e-9));
+  // rigidly fitted onto the moved frame: the same shape, in the moved frame's place
+  BOOST_TEST(test_helpers::max_distance(settled, SI::best_rigid_motion(independent, frames.back()).transformed(
+                                                   independent)) <= 1e-12 * test_helpers::diagonal_of(settled));
   BOOST_TEST(cursor.is_settled());
 
-  // A jump, half the circle away, is the frame the continuation from the nearest pose
-  // reaches, settled: that of a new cursor, with the energy of an independent frame (within
-  // the spread of the minima); a pose's weights give the pose.
-  Cursor fresh(interpolation);
+  // A jump, half the circle away, is the independent frame there, settled; a pose's weights
+  // give the pose.
   const SI::Point_matrix jumped = cursor.move_to(around(20));
   BOOST_TEST(cursor.is_settled());
-  BOOST_TEST(test_helpers::max_distance(jumped, fresh.move_to(around(20))) == 0);
-  BOOST_TEST(energy_at(interpolation, around(20), jumped) <=
-             1.5 * energy_at(interpolation, around(20), interpolation.interpolate(around(20))));
+  BOOST_TEST(test_helpers::max_distance(jumped, interpolation.interpolate(around(20))) == 0);
   BOOST_TEST(test_helpers::max_distance(cursor.move_to({0, 1, 0}), interpolation.pose_points()[1]) == 0);
   BOOST_TEST(cursor.is_settled());
 }
@@ -1063,9 +1065,9 @@ BOOST_AUTO_TEST_CASE(users_policies_receive_the_calls)
   const int refinements = *continuing.refinements;
   SI::Interpolation_cursor<Interpolation_with<Continuing_refinement> > b(own);
   BOOST_TEST(*continuing.continuations == 1);
-  b.move_to(around(0)); // a jump: corrections along the way from pose 1 (weight 2/3 there), settled
+  b.move_to(around(0)); // a jump: an independent frame, its start corrected for the moves
   const int along_the_jump = *continuing.corrections;
-  BOOST_TEST(along_the_jump == 14); // ceil((1 - 2/3) / jump_step)
+  BOOST_TEST(along_the_jump == SI::Interpolation_cursor<Interpolation_with<Continuing_refinement> >::jump_corrections);
   BOOST_TEST(*continuing.refinements == refinements + 1);
   b.move_to(around(1));
   b.move_to(around(2));

@@ -18,9 +18,9 @@
 /// Sequences of frames (`Shape_interpolation::Interpolation_cursor`) continue each frame
 /// from the one before: the prediction of the next frame gets the policy's `correct()`, a
 /// bounded correction that may keep data from one frame to the next in a `Continuation`
-/// (one per sequence), and `refine()` when the sequence rests
-/// (`Interpolation_cursor::settle()`). The three continuation members are optional as a
-/// group: a policy without them gets `refine()` as its correction.
+/// (one per sequence); where a sequence rests or jumps (`Interpolation_cursor::settle()`),
+/// it gets an independent frame, probed and refined as above. The three continuation members
+/// are optional as a group: a policy without them gets `refine()` as its correction.
 ///
 /// Requirements: copy-constructible; default-constructible unless an object is passed with
 /// the named parameter `refinement_policy` or the policy has `from_named_parameters()`;

@@ -44,25 +44,26 @@ namespace Shape_interpolation {
 ///   (`Multiscale_interpolation::unrefined_frame()`) instead, rigidly fitted onto the last
 ///   frame.
 /// - **A jump** (the first `move_to()`, and one farther than `jump_distance()`) follows no
-///   branch from the last frame: it continues from the nearest pose (the one of largest
-///   weight) along the straight segment from that pose to the weights, in moves of at most
-///   `jump_step` in every weight (the first move predicted half-way towards the hierarchy's
-///   frame, `Multiscale_interpolation::unrefined_frame()`, as a path's first step from a
-///   pose is), and refines the frame it reaches in full with the interpolation's refinement
-///   policy, as `settle()` does: the refined frame of the branch that a path from that pose
-///   reaches (`is_settled()`). A policy that is not
-///   enabled, or has no `correct()`, jumps to the independent frame
-///   `Multiscale_interpolation::interpolate()` instead.
-/// - **`settle()`** runs the refinement policy in full from the current frame (what an
-///   application calls when the slider rests): the frame then has the quality of a refined
-///   frame, on the cursor's branch. The moves keep continuing from the frames of their own
-///   corrections (whose fixed points lie above the refined minima: a move from a refined
-///   frame would relax towards them at once, a pop), and release the settled frame's
-///   correction (the settled frame minus the moves' frame there) gradually: each move
-///   releases `release_rate` times its own step (root mean square and largest vertex
-///   displacement, the smaller share) of it, and at least 1 / `release_moves` of it, so
-///   that the frames after a rest do not jump back at once and the release ends within
-///   `release_moves` moves.
+///   branch from the last frame: it returns the independent frame
+///   `Multiscale_interpolation::interpolate()` of the weights, settled (`is_settled()`).
+///   The moves after it continue from the start that frame's refinement ran from
+///   (`Multiscale_interpolation::interpolate_with_start()`), corrected `jump_corrections`
+///   times by the policy, and release the difference to the independent frame as after
+///   `settle()`; with a policy that has no `correct()` they continue from the independent
+///   frame itself.
+/// - **`settle()`** (what an application calls when the slider rests) gives the current
+///   weights their independent frame, `Multiscale_interpolation::interpolate()`, rigidly
+///   fitted onto the current frame: a settled frame has the energy of the independent frame
+///   (up to rounding), whichever branch the moves followed. For a policy that is not enabled
+///   the current frame is the hierarchy's already and stays as it is.
+///   The moves keep continuing from the frames of their own corrections (whose fixed points
+///   lie above the refined minima: a move from a refined frame would relax towards them at
+///   once, a pop), and release the settled frame's correction (the settled frame minus the
+///   moves' frame there) gradually: each move releases `release_rate` times its own step
+///   (root mean square and largest vertex displacement, the smaller share) of it, and at
+///   least 1 / `release_moves` of it, so that the frames after a rest do not jump back at
+///   once (also when the independent frame lies on another branch than the moves) and the
+///   release ends within `release_moves` moves.
 ///
 /// Weights outside [0, 1] extrapolate, as for `Multiscale_interpolation::interpolate()`.
 /// Frames are in the poses' units and vertex order; their placement follows the frames
@@ -82,8 +83,9 @@ public:
   /// The share of a remembered step's weight change that must be orthogonal to the newer
   /// steps' for the prediction of a move to use it (see the class description).
   static constexpr double independent_step_share = 0.5;
-  /// The largest change of any weight per move of a jump's continuation from a pose.
-  static constexpr double jump_step = 0.025;
+  /// The policy's corrections of a jump's refinement start, from which the moves after the
+  /// jump continue.
+  static constexpr int jump_corrections = 1;
   /// The largest displacement per move added by releasing a settled frame's correction, as a
   /// fraction of the move's own step, unless `release_moves` needs more (see the class
   /// description).
@@ -162,15 +164,13 @@ public:
       throw Invalid_input("the cursor has no frame to settle: call move_to() first");
     if(m_at.settled)
       return m_at.frame;
-    Point_matrix x = m_at.release > 0 ? Point_matrix(m_at.x + m_at.release * m_at.correction) : m_at.x;
-    if(m_interpolation->refinement().is_enabled())
-      m_interpolation->refinement().refine(m_interpolation->refinement_state(), m_interpolation->connectivity(),
-                                           normalised_targets(m_at.weights), x);
-    Point_matrix frame = scaled(x);
-    m_at.correction = x - m_at.x;
-    m_at.release = 1;
-    m_at.frame = std::move(frame);
-    m_at.settled = true;
+    if(!m_interpolation->refinement().is_enabled())
+    {
+      m_at.settled = true;
+      return m_at.frame;
+    }
+    const Point_matrix independent = m_interpolation->interpolate(m_at.weights);
+    rest_at(normalised(best_rigid_motion(independent, m_at.frame).transformed(independent)));
     return m_at.frame;
   }
 
@@ -217,46 +217,38 @@ private:
     return targets;
   }
 
-  // A jump: the independent frame for a policy that is not enabled or has no correct();
-  // else the continuation from the nearest pose (largest weight) along the straight
-  // segment to `weights`, in moves of at most `jump_step` in every weight, the first one
-  // predicted half-way towards the hierarchy's frame (as a path's first step from a pose),
-  // settled.
+  // A jump: the independent frame, settled; the moves' frame is its refinement's start,
+  // corrected `jump_corrections` times when the policy has corrections of its own, else the
+  // frame itself (see the class description).
   const Point_matrix& jump(const std::vector<double>& weights)
   {
     m_at = Position();
+    Point_matrix start;
+    Point_matrix frame = normalised(m_interpolation->interpolate_with_start(weights, start));
     if(!m_interpolation->refinement().is_enabled() || !internal::has_continuation<Refinement_policy>::value)
     {
-      advance(weights, normalised(m_interpolation->interpolate(weights)));
+      advance(weights, frame);
       m_at.settled = true;
       return m_at.frame;
     }
-    const std::size_t pose =
-      static_cast<std::size_t>(std::max_element(weights.begin(), weights.end()) - weights.begin());
-    std::vector<double> from(weights.size(), 0.);
-    from[pose] = 1;
-    advance(from, normalised(m_interpolation->pose_points()[pose]));
-    if(weights == from) // the pose itself
-    {
-      m_at.settled = true;
-      return m_at.frame;
-    }
-    const int moves = (std::max)(1, static_cast<int>(std::ceil(distance(weights, from) / jump_step)));
-    auto along = [&](int m) {
-      std::vector<double> w(weights.size());
-      for(std::size_t i = 0; i < w.size(); ++i)
-        w[i] = m == moves ? weights[i] : from[i] + (weights[i] - from[i]) * m / moves;
-      return w;
-    };
-    const std::vector<double> first = along(1);
-    Point_matrix x = normalised(m_interpolation->unrefined_frame(first));
-    continue_with(first, m_at.x + 0.5 * (best_rigid_motion(x, m_at.x).transformed(x) - m_at.x));
-    for(int m = 2; m <= moves; ++m)
-    {
-      const std::vector<double> w = along(m);
-      continue_with(w, m_at.x + predicted_change(w));
-    }
-    return settle();
+    Point_matrix x = normalised(std::move(start));
+    const Intrinsic_targets targets = normalised_targets(weights);
+    for(int i = 0; i < jump_corrections; ++i)
+      m_continuation.correct(m_interpolation->connectivity(), targets, x);
+    advance(weights, std::move(x));
+    rest_at(std::move(frame));
+    return m_at.frame;
+  }
+
+  // Makes `x` (normalised) the settled frame at the current weights, its correction of the
+  // moves' frame released from now on.
+  void rest_at(Point_matrix x)
+  {
+    Point_matrix frame = scaled(x);
+    m_at.correction = x - m_at.x;
+    m_at.release = 1;
+    m_at.frame = std::move(frame);
+    m_at.settled = true;
   }
 
   // A move by continuation from the prediction `x` of the frame at `weights` (see move_to()).

@@ -304,6 +304,25 @@ public:
     return out;
   }
 
+  /// `interpolate(weights)`, with the start its refinement policy ran from: the hierarchy's
+  /// frame or the linear blend of the poses, whichever has the lower energy after the
+  /// policy's `probe()`, as it was after that probe. For a policy that is not enabled the
+  /// start is the hierarchy's frame (the result); for the weights of a pose it is the pose.
+  /// A continuation that follows the policy's corrections (`Interpolation_cursor`) starts
+  /// from it.
+  /// \param weights as for `interpolate()`.
+  /// \param start receives the start, in the poses' units and placement.
+  /// \throws Invalid_input as `interpolate()`.
+  Point_matrix interpolate_with_start(const std::vector<double>& weights, Point_matrix& start) const
+  {
+    check_weights(weights, number_of_poses());
+    if(is_pose(weights))
+      return start = frame_of(weights, nullptr);
+    Point_matrix out;
+    m_pipeline.interpolate(weights, {}, out, nullptr, true, &start);
+    return out;
+  }
+
   /// The interpolated positions of a constrained frame (paper section 3.2 and figure 12): the
   /// blended target length of edge e is multiplied by `edge_length_scales[e]` before the
   /// frame is built, so a region whose edges all get the factor s grows by s while the
@@ -453,11 +472,18 @@ private:
     Pipeline;
 
   // The frame of checked weights: for the weights of a pose that pose, else the pipeline's.
+  // Whether `weights` are those of a pose (1 for one pose, 0 for the others).
+  static bool is_pose(const std::vector<double>& weights)
+  {
+    return std::count(weights.begin(), weights.end(), 1.) == 1 &&
+           std::count(weights.begin(), weights.end(), 0.) + 1 == std::ptrdiff_t(weights.size());
+  }
+
   Point_matrix frame_of(const std::vector<double>& weights, Frame_timings* timings) const
   {
-    const auto pose = std::find(weights.begin(), weights.end(), 1.);
-    if(pose != weights.end() && std::count(weights.begin(), weights.end(), 0.) + 1 == std::ptrdiff_t(weights.size()))
+    if(is_pose(weights))
     {
+      const auto pose = std::find(weights.begin(), weights.end(), 1.);
       if(timings != nullptr)
         *timings = Frame_timings();
       return m_pipeline.poses()[static_cast<std::size_t>(pose - weights.begin())];

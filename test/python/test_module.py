@@ -135,14 +135,15 @@ def test_coherent_path(interpolation):
 def test_cursor(interpolation):
     cursor = interpolation.cursor()
     assert cursor.weights == [] and cursor.jump_distance == 0.25
-    first = cursor.move_to([0.8, 0.2])  # a jump: continued from pose 1
-    linear = interpolation.intrinsic_errors([0.8, 0.2], interpolation.linear_blend([0.8, 0.2])).energy
-    assert interpolation.intrinsic_errors([0.8, 0.2], first).energy < linear
+    first = cursor.move_to([0.8, 0.2])  # a jump: the independent frame
+    assert np.array_equal(first, interpolation.interpolate([0.8, 0.2]))
     frames = [first] + [cursor.move_to([1 - t, t]) for t in np.linspace(0.21, 0.4, 20)]
     assert all(f.shape == first.shape and np.isfinite(f).all() for f in frames)
     assert cursor.weights == pytest.approx([0.6, 0.4])
     moved = interpolation.intrinsic_errors([0.6, 0.4], frames[-1]).energy
-    assert interpolation.intrinsic_errors([0.6, 0.4], cursor.settle()).energy <= moved
+    settled = interpolation.intrinsic_errors([0.6, 0.4], cursor.settle()).energy
+    independent = interpolation.intrinsic_errors([0.6, 0.4], interpolation.interpolate([0.6, 0.4])).energy
+    assert settled == pytest.approx(independent, rel=1e-9) and settled <= moved
     with pytest.raises(ValueError):
         cursor.move_to([0.5, 0.6])
     with pytest.raises(ValueError):

@@ -71,8 +71,9 @@ public:
 
   /// One frame. `weights` and `length_scales` (empty, or one positive factor per edge)
   /// are already validated. Without `refined` the hierarchy's result is returned as it is.
+  /// If `start` is not null it receives the start of the refinement (Refinement_start).
   void interpolate(const std::vector<double>& weights, const std::vector<double>& length_scales, Point_matrix& out,
-                   Frame_timings* timings, bool refined = true) const;
+                   Frame_timings* timings, bool refined = true, Point_matrix* start = nullptr) const;
 
 private:
   // The targets of the poses scaled by 2^-m_exponent.
@@ -154,7 +155,7 @@ Intrinsic_targets Multiscale_pipeline<Registration, Blending, Refinement, Concur
 template <class Registration, class Blending, class Refinement, class ConcurrencyTag>
 void Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::interpolate(
   const std::vector<double>& weights, const std::vector<double>& length_scales, Point_matrix& out,
-  Frame_timings* timings, bool refined) const
+  Frame_timings* timings, bool refined, Point_matrix* start) const
 {
   Stopwatch total, clock;
   Frame_timings t;
@@ -168,8 +169,12 @@ void Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::in
   place_roots(coordinates, scaled_by_power_of_two(linear_blend(weights), -m_exponent), out);
   t.blending_ms += clock.lap();
   if(refined)
-    m_refinement.refine(m_connectivity, targets, weights, out);
+    m_refinement.refine(m_connectivity, targets, weights, out, start);
+  else if(start != nullptr)
+    *start = out;
   out = scaled_by_power_of_two(std::move(out), m_exponent);
+  if(start != nullptr)
+    *start = scaled_by_power_of_two(std::move(*start), m_exponent);
   if(!out.allFinite())
     throw Numerical_failure("interpolation: the frame has a non-finite coordinate");
   t.refinement_ms = clock.lap();

@@ -49,12 +49,17 @@ public:
   }
 
   /// Refines `x`, the hierarchy's frame of `weights`, from the better start; a policy
-  /// that is not enabled leaves it as it is.
+  /// that is not enabled leaves it as it is. If `start` is not null it receives the start
+  /// the refinement ran from, after its probe (`x` itself when the policy is not enabled).
   void refine(const Triangle_connectivity& c, const Intrinsic_targets& targets, const std::vector<double>& weights,
-              Point_matrix& x) const
+              Point_matrix& x, Point_matrix* start = nullptr) const
   {
     if(!m_refinement.is_enabled())
+    {
+      if(start != nullptr)
+        *start = x;
       return;
+    }
     Point_matrix from_linear = weighted_sum(m_aligned_poses, weights);
     from_linear = best_rigid_motion(from_linear, x).transformed(from_linear);
     m_refinement.probe(m_state, c, targets, x);
@@ -65,6 +70,8 @@ public:
         from_linear.row(v) = x.row(v);
       x.swap(from_linear);
     }
+    if(start != nullptr)
+      *start = x;
     m_refinement.refine(m_state, c, targets, x);
   }
 
