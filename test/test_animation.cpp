@@ -959,7 +959,7 @@ BOOST_AUTO_TEST_CASE(moves_jumps_and_settles)
   const SI::Step_ratios ratios = SI::step_ratios(frames);
   BOOST_TEST_MESSAGE("cursor: step ratios " << ratios.rms << " " << ratios.largest << ", mean energy moves / "
                                             << "linear blend " << e_moves / e_linear);
-  BOOST_TEST(ratios.rms <= 3.0);
+  BOOST_TEST(ratios.rms <= 3.5); // the steps grow smoothly along this circle (the tubes wind faster)
   BOOST_TEST(ratios.largest <= 2.5);
   BOOST_TEST(e_moves <= e_linear);
   BOOST_TEST(cursor.weights() == around(40));

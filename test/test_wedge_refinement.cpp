@@ -330,6 +330,83 @@ BOOST_AUTO_TEST_CASE(energy_checked_after_the_last_iteration)
 }
 
 // ---------------------------------------------------------------------------------------
+// Relative weights of the corrections
+
+// A state prepared with reference lengths keeps refine() as it was and weights correct()
+// relatively: on a fat torus (inner edges 9 x shorter than outer ones) bent by a third of a
+// turn, repeated corrections reach a lower E than with uniform weights, never raising it.
+BOOST_AUTO_TEST_CASE(corrections_with_relative_weights)
+{
+  std::vector<Mesh> poses(2);
+  SI::make_torus(poses[0], 24, 12, 1, 0.8, 0);
+  SI::make_torus(poses[1], 24, 12, 1, 0.8, 0.3);
+  const Interpolation interp = unrefined(poses);
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const SI::Intrinsic_targets t = interp.targets(half);
+  const Refinement r;
+  const Refinement::State uniform = r.prepare(c), relative = r.prepare(c, t.edge_lengths);
+  BOOST_TEST(!uniform.has_relative_weights());
+  BOOST_TEST(relative.has_relative_weights());
+  const Point_matrix start = interp.interpolate(half);
+  BOOST_TEST((refined(r, uniform, c, t, start) == refined(r, relative, c, t, start)));
+
+  Point_matrix a = start, b = start;
+  Refinement::Continuation none;
+  double previous = SI::intrinsic_energy(c, t, b);
+  for(int k = 0; k < 40; ++k)
+  {
+    r.correct(uniform, none, c, t, a);
+    r.correct(relative, none, c, t, b);
+    const double e = SI::intrinsic_energy(c, t, b);
+    BOOST_TEST(e <= previous);
+    previous = e;
+  }
+  BOOST_TEST(b.allFinite());
+  const double e_uniform = SI::intrinsic_energy(c, t, a), e_relative = SI::intrinsic_energy(c, t, b);
+  BOOST_TEST(e_relative < e_uniform);
+  BOOST_TEST_MESSAGE("fat torus, 40 corrections: E uniform " << e_uniform << ", relative " << e_relative);
+
+  std::vector<double> bad = t.edge_lengths;
+  BOOST_CHECK_THROW(r.prepare(c, std::vector<double>(bad.begin(), bad.end() - 1)), SI::Invalid_input);
+  for(double v : {0., -1., std::nan(""), HUGE_VAL})
+  {
+    bad[3] = v;
+    BOOST_CHECK_THROW(r.prepare(c, bad), SI::Invalid_input);
+  }
+}
+
+// A policy with the optional prepare(c, reference_lengths) receives the mean of the
+// normalised poses' edge lengths from Multiscale_interpolation.
+struct Reference_recording_refinement
+{
+  struct State
+  {
+    std::vector<double> reference;
+  };
+  bool is_enabled() const { return true; }
+  State prepare(const SI::Triangle_connectivity&) const { return State(); }
+  State prepare(const SI::Triangle_connectivity&, const std::vector<double>& lengths) const { return State{lengths}; }
+  void probe(const State&, const SI::Triangle_connectivity&, const SI::Intrinsic_targets&, Point_matrix&) const {}
+  void refine(const State&, const SI::Triangle_connectivity&, const SI::Intrinsic_targets&, Point_matrix&) const {}
+};
+
+BOOST_AUTO_TEST_CASE(reference_lengths_reach_the_policy)
+{
+  const std::vector<Mesh> poses = torus_pair();
+  const SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default,
+                                     Reference_recording_refinement>
+    interp(poses);
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const std::vector<double>& reference = interp.refinement_state().reference;
+  BOOST_TEST_REQUIRE(reference.size() == c.number_of_edges());
+  const double scale = std::ldexp(1., -interp.normalisation_exponent());
+  const std::vector<double> a = SI::Intrinsic_coordinates::edge_lengths(c, interp.pose_points()[0]),
+                            b = SI::Intrinsic_coordinates::edge_lengths(c, interp.pose_points()[1]);
+  for(std::size_t e = 0; e < reference.size(); ++e)
+    BOOST_TEST(reference[e] == 0.5 * (a[e] + b[e]) * scale, boost::test_tools::tolerance(1e-12));
+}
+
+// ---------------------------------------------------------------------------------------
 // Compatible targets: the minimum E = 0 is reached
 
 BOOST_AUTO_TEST_CASE(real_embedding_is_recovered)

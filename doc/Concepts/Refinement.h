@@ -53,6 +53,13 @@ public:
   /// Builds the state for `c` (preprocessing: analyse and factor what can be).
   State prepare(const Shape_interpolation::Triangle_connectivity& c) const;
 
+  /// Optional: as `prepare(c)`, for frames whose target edge lengths are close to
+  /// `reference_lengths` (one per edge of `c`, as `c` numbers them). `Multiscale_interpolation`
+  /// calls it, when it exists, with the mean of the poses' edge lengths (in the units of the
+  /// normalised poses the policy refines). The library's wedge refinement weights its
+  /// corrections with them.
+  State prepare(const Shape_interpolation::Triangle_connectivity& c, const std::vector<double>& reference_lengths) const;
+
   /// Improves the candidate start `x` a little, so that the energies of the candidates
   /// compare what they refine to (the library's models: one iteration; the combined
   /// methods of `Shape_interpolation::Selectable_refinement`: up to three wedge

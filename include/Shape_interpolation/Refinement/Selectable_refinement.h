@@ -20,6 +20,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace Shape_interpolation {
 
@@ -173,6 +174,12 @@ public:
   /// Prepares what the chosen method runs on `c`.
   State prepare(const Triangle_connectivity& c) const;
 
+  /// As `prepare(c)`, the wedge's state prepared with `reference_lengths`
+  /// (`Wedge_local_global_refinement::prepare(c, reference_lengths)`: its corrections then
+  /// iterate with relative weights).
+  /// \throws Invalid_input as `Wedge_local_global_refinement::prepare(c, reference_lengths)`.
+  State prepare(const Triangle_connectivity& c, const std::vector<double>& reference_lengths) const;
+
   /// The probe of a start: min(`probe_iterations`, K) wedge iterations for the combined
   /// methods, one wedge iteration for the wedge, one solve for Gauss-Newton.
   void probe(const State& s, const Triangle_connectivity& c, const Intrinsic_targets& targets,
@@ -194,6 +201,9 @@ public:
                const Intrinsic_targets& targets, Point_matrix& x) const;
 
 private:
+  // prepare(), with the wedge's reference lengths when not null.
+  State prepared(const Triangle_connectivity& c, const std::vector<double>* reference_lengths) const;
+
   static bool combined(Refinement_method method)
   {
     return method == Refinement_method::Wedge_then_gauss_newton ||

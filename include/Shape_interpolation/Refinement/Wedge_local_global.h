@@ -50,11 +50,17 @@ namespace Shape_interpolation {
 /// whose entries count how many elements hold an edge) depends on the connectivity only and
 /// `prepare()` factors it once (Eigen `SimplicialLDLT`); an iteration then costs one
 /// assembly of the right-hand side and one back-substitution of its three columns
-/// together. Weights 1/l*^2 would make the energy scale-relative like E, but the matrix
-/// would depend on the targets: factored at every call they lower the reached E somewhat
-/// at the price of a factorization per frame, and a few conjugate-gradient steps
-/// preconditioned by the uniform factorization converge too slowly on irregular meshes
-/// (figures in \ref md_doc_benchmarks "Benchmarks").
+/// together.
+///
+/// Relative weights for continuations: a state prepared with reference lengths L
+/// (`prepare(c, reference_lengths)`, which `Multiscale_interpolation` calls with the mean of
+/// the poses' lengths) also factors the matrix with the weight (m / L_e)^2 on every element
+/// edge e (m the median of L; clamped to `relative_weight_range`), so that the global step
+/// minimises relative residuals like E's edge term, and `correct()` (the continuation of
+/// cursors and paths) iterates with it: its fixed point lies closer to the minimum of E on
+/// meshes whose edge lengths vary. `refine()` and `probe()` keep the uniform weights of the
+/// paper. Weights from the frame's own targets would need a factorization per frame; the
+/// reference lengths are those of near-isometric poses, so the weights fit every frame.
 ///
 /// Gauge: the energy is invariant under translating a connected piece of the mesh, so
 /// `prepare()` pins one vertex (the smallest index) of every vertex-connected component
@@ -96,7 +102,16 @@ public:
     std::vector<int> m_component;
     std::vector<int> m_pinned; // per component
     int m_unknowns = 0;
+    // The factored global matrix, uniform weights.
     std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > m_solver;
+    // With reference lengths: the relative weight of every edge and the matrix factored with them.
+    std::vector<double> m_relative_weights;
+    std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > m_relative_solver;
+
+  public:
+    /// Whether the state was prepared with reference lengths (`correct()` then iterates
+    /// with relative weights).
+    bool has_relative_weights() const { return m_relative_solver != nullptr; }
   };
 
   /// When `refine()` evaluates E (see the class description).
@@ -114,9 +129,21 @@ public:
   {
   }
 
+  /// The range of the relative weights: they are clamped to [1 / r, r] (edges shorter than
+  /// a hundredth of the median length, or longer than a hundred times it, all get the
+  /// weight of that length), which keeps the matrix well conditioned.
+  static constexpr double relative_weight_range = 1e4;
+
   /// Builds the elements of `c`, numbers the unknowns and factors the matrix of the global step.
   /// \throws Numerical_failure if the factorization fails.
   State prepare(const Triangle_connectivity& c) const;
+
+  /// As `prepare(c)`, and also factors the global matrix with the relative weights of
+  /// `reference_lengths` (one per edge of `c`, as `c` numbers them), which `correct()` then
+  /// uses (see the class description).
+  /// \throws Invalid_input if there is not one positive finite length per edge.
+  /// \throws Numerical_failure if a factorization fails.
+  State prepare(const Triangle_connectivity& c, const std::vector<double>& reference_lengths) const;
 
   using internal::Counted_refinement<Wedge_local_global_refinement>::refine;
 
@@ -133,13 +160,15 @@ public:
   static constexpr int correction_iterations = 2;
 
   /// Corrects `x`, a prediction close to a minimum of E for `targets` (a frame of a
-  /// sequence moved towards the next one): `correction_iterations` iterations, E checked
-  /// after the last one only (`Energy_checks::last_iteration`). E does not increase.
+  /// sequence moved towards the next one): `correction_iterations` iterations, with the
+  /// relative weights when the state has them, E checked after the last one only
+  /// (`Energy_checks::last_iteration`). E does not increase.
   /// \throws Invalid_input as `refine()`.
   void correct(const State& state, Continuation&, const Triangle_connectivity& c, const Intrinsic_targets& targets,
                Point_matrix& x) const
   {
-    refine(state, c, targets, x, correction_iterations, Energy_checks::last_iteration);
+    iterate(state, state.has_relative_weights() ? Weighting::relative : Weighting::uniform, c, targets, x,
+            correction_iterations, Energy_checks::last_iteration);
   }
 
   /// The rest wedge of the interior edge from i to j with target lengths `lengths` =
@@ -153,12 +182,27 @@ private:
   // step's reads and writes by vertex.
   typedef Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> Row_points;
 
+  enum class Weighting
+  {
+    uniform,
+    relative
+  };
+
+  // The iterations of refine() with the matrix of `weighting`.
+  void iterate(const State& state, Weighting weighting, const Triangle_connectivity& c,
+               const Intrinsic_targets& targets, Point_matrix& x, int iterations, Energy_checks checks) const;
+
+  // The global matrix with weight `weights[e]` on every element edge e (1 when empty), factored.
+  static std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > >
+  factored_matrix(const State& state, const Triangle_connectivity& c, const std::vector<double>& weights);
+
   static std::vector<internal::Rest_element_shape> rest_shapes(const State& state, const Intrinsic_targets& targets);
 
   // Local step (a rotation per element) fused with the assembly of the global step's
-  // right-hand side; row m_unknowns collects the pinned vertices' terms and is dropped.
+  // right-hand side, every element edge e weighted by `weights[e]` (1 when empty); row
+  // m_unknowns collects the pinned vertices' terms and is dropped.
   static void assemble_right_hand_side(const State& state, const std::vector<internal::Rest_element_shape>& rest,
-                                       const Row_points& x, Row_points& rhs);
+                                       const std::vector<double>& weights, const Row_points& x, Row_points& rhs);
 
   // Moves every component of `y` by the rigid motion best fitting it onto `x`.
   static void align_components(const State& state, const Point_matrix& x, Point_matrix& y);

@@ -12,6 +12,8 @@
 #include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <array>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace Shape_interpolation {
@@ -23,17 +25,48 @@ namespace internal {
 /// change the result's shape, and is itself aligned onto the hierarchy's result. Both
 /// starts get the policy's probe (an unrefined start can look better than it refines), and
 /// the one of lower energy then gets the full refinement.
+/// Whether `Refinement` has the optional `prepare(c, reference_lengths)` of the concept.
+template <class Refinement, class = void>
+struct takes_reference_lengths : std::false_type
+{
+};
+
+template <class Refinement>
+struct takes_reference_lengths<Refinement,
+                               std::void_t<decltype(std::declval<const Refinement&>().prepare(
+                                 std::declval<const Triangle_connectivity&>(), std::declval<const std::vector<double>&>()))> >
+  : std::true_type
+{
+};
+
+/// The mean over `poses` of every edge's length.
+inline std::vector<double> mean_edge_lengths(const Triangle_connectivity& c, const std::vector<Point_matrix>& poses)
+{
+  std::vector<double> mean(c.number_of_edges(), 0.);
+  for(const Point_matrix& pose : poses)
+  {
+    const std::vector<double> lengths = Intrinsic_coordinates::edge_lengths(c, pose);
+    for(std::size_t e = 0; e < mean.size(); ++e)
+      mean[e] += lengths[e] / static_cast<double>(poses.size());
+  }
+  return mean;
+}
+
 template <class Refinement>
 class Refinement_start
 {
 public:
   explicit Refinement_start(const Refinement& refinement) : m_refinement(refinement) {}
 
-  /// Prepares the policy for `c` (the factorizations of the preprocessing) and the linear
-  /// start for `poses`.
+  /// Prepares the policy for `c` (the factorizations of the preprocessing), with the mean of
+  /// the poses' edge lengths as reference lengths when the policy takes them, and the
+  /// linear start for `poses`.
   void prepare(const Triangle_connectivity& c, const std::vector<Point_matrix>& poses)
   {
-    m_state = m_refinement.prepare(c);
+    if constexpr(takes_reference_lengths<Refinement>::value)
+      m_state = m_refinement.prepare(c, mean_edge_lengths(c, poses));
+    else
+      m_state = m_refinement.prepare(c);
     m_aligned_poses.clear();
     m_aligned_poses.push_back(poses[0]);
     for(std::size_t p = 1; p < poses.size(); ++p)

@@ -70,9 +70,21 @@ SHAPE_INTERPOLATION_INLINE int Selectable_refinement::default_iterations(Refinem
 SHAPE_INTERPOLATION_INLINE Selectable_refinement::State
 Selectable_refinement::prepare(const Triangle_connectivity& c) const
 {
+  return prepared(c, nullptr);
+}
+
+SHAPE_INTERPOLATION_INLINE Selectable_refinement::State
+Selectable_refinement::prepare(const Triangle_connectivity& c, const std::vector<double>& reference_lengths) const
+{
+  return prepared(c, &reference_lengths);
+}
+
+SHAPE_INTERPOLATION_INLINE Selectable_refinement::State
+Selectable_refinement::prepared(const Triangle_connectivity& c, const std::vector<double>* reference_lengths) const
+{
   State s;
   if(m_method == Refinement_method::Wedge || combined(m_method))
-    s.m_wedge.emplace(m_wedge.prepare(c));
+    s.m_wedge.emplace(reference_lengths == nullptr ? m_wedge.prepare(c) : m_wedge.prepare(c, *reference_lengths));
   internal::throw_if_cancelled();
   if(m_method == Refinement_method::Gauss_newton)
     s.m_gauss_newton.emplace(m_gauss_newton.prepare(c));

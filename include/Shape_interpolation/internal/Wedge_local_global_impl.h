@@ -83,14 +83,47 @@ Wedge_local_global_refinement::prepare(const Triangle_connectivity& c) const
   for(int v : state.m_pinned)
     state.m_column[v] = state.m_unknowns;
 
+  state.m_solver = factored_matrix(state, c, {});
+  return state;
+}
+
+SHAPE_INTERPOLATION_INLINE Wedge_local_global_refinement::State
+Wedge_local_global_refinement::prepare(const Triangle_connectivity& c, const std::vector<double>& reference_lengths) const
+{
+  if(reference_lengths.size() != c.number_of_edges())
+    throw Invalid_input("wedge refinement: " + std::to_string(reference_lengths.size()) + " reference lengths for " +
+                        std::to_string(c.number_of_edges()) + " edges");
+  for(std::size_t e = 0; e < reference_lengths.size(); ++e)
+    if(!(reference_lengths[e] > 0) || !std::isfinite(reference_lengths[e]))
+      throw Invalid_input("wedge refinement: the reference length of edge " + std::to_string(e) + " is " +
+                          internal::exact_number(reference_lengths[e]) + ", not a positive finite length");
+  State state = prepare(c);
+  std::vector<double> sorted(reference_lengths);
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  state.m_relative_weights.resize(reference_lengths.size());
+  for(std::size_t e = 0; e < reference_lengths.size(); ++e)
+  {
+    const double ratio = median / reference_lengths[e];
+    state.m_relative_weights[e] =
+      (std::max)(1 / relative_weight_range, (std::min)(ratio * ratio, relative_weight_range));
+  }
+  state.m_relative_solver = factored_matrix(state, c, state.m_relative_weights);
+  return state;
+}
+
+SHAPE_INTERPOLATION_INLINE std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > >
+Wedge_local_global_refinement::factored_matrix(const State& state, const Triangle_connectivity& c,
+                                               const std::vector<double>& weights)
+{
   if(state.m_unknowns == 0)
-    return state;
-  // Entry of an edge: minus the number of elements holding it; only the lower triangle
-  // is given, the only part SimplicialLDLT reads.
+    return nullptr;
+  // Entry of an edge: minus the summed weights of the elements holding it; only the lower
+  // triangle is given, the only part SimplicialLDLT reads.
   std::vector<double> multiplicity(c.number_of_edges(), 0.);
   for(const internal::Refinement_element& el : state.m_elements)
     for(int k = 0; k < el.number_of_edges(); ++k)
-      multiplicity[el.edges[k]] += 1;
+      multiplicity[el.edges[k]] += weights.empty() ? 1. : weights[el.edges[k]];
   std::vector<double> diagonal(state.m_unknowns + 1, 0.);
   std::vector<Eigen::Triplet<double> > entries;
   entries.reserve(c.number_of_edges() + state.m_unknowns);
@@ -106,16 +139,25 @@ Wedge_local_global_refinement::prepare(const Triangle_connectivity& c) const
     entries.emplace_back(u, u, diagonal[u]);
   Eigen::SparseMatrix<double> matrix(state.m_unknowns, state.m_unknowns);
   matrix.setFromTriplets(entries.begin(), entries.end());
-  state.m_solver.reset(new Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> >(matrix));
-  if(state.m_solver->info() != Eigen::Success)
+  std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > solver(
+    new Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> >(matrix));
+  if(solver->info() != Eigen::Success)
     throw Numerical_failure("wedge refinement: factorization of the global matrix failed");
-  return state;
+  return solver;
 }
 
 SHAPE_INTERPOLATION_INLINE void
 Wedge_local_global_refinement::refine(const State& state, const Triangle_connectivity& c,
                                       const Intrinsic_targets& targets, Point_matrix& x, int iterations,
                                       Energy_checks checks) const
+{
+  iterate(state, Weighting::uniform, c, targets, x, iterations, checks);
+}
+
+SHAPE_INTERPOLATION_INLINE void
+Wedge_local_global_refinement::iterate(const State& state, Weighting weighting, const Triangle_connectivity& c,
+                                       const Intrinsic_targets& targets, Point_matrix& x, int iterations,
+                                       Energy_checks checks) const
 {
   if(state.m_vertices != c.number_of_vertices() || state.m_faces != c.number_of_faces() ||
      state.m_edges != c.number_of_edges())
@@ -128,6 +170,10 @@ Wedge_local_global_refinement::refine(const State& state, const Triangle_connect
   if(iterations <= 0 || state.m_unknowns == 0)
     return;
 
+  const bool relative = weighting == Weighting::relative;
+  const std::vector<double> uniform;
+  const std::vector<double>& weights = relative ? state.m_relative_weights : uniform;
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> >& solver = relative ? *state.m_relative_solver : *state.m_solver;
   const std::vector<internal::Rest_element_shape> rest = rest_shapes(state, targets);
   double best_energy = intrinsic_energy(c, targets, x), previous = best_energy;
   Point_matrix current = x, best;
@@ -137,9 +183,9 @@ Wedge_local_global_refinement::refine(const State& state, const Triangle_connect
   for(int it = 0; it < iterations; ++it)
   {
     internal::throw_if_cancelled();
-    assemble_right_hand_side(state, rest, rows, rhs);
+    assemble_right_hand_side(state, rest, weights, rows, rhs);
     solution = rhs.topRows(state.m_unknowns);
-    internal::solve_three_columns(*state.m_solver, solution);
+    internal::solve_three_columns(solver, solution);
     for(std::size_t v = 0; v < state.m_column.size(); ++v)
     {
       const int col = state.m_column[v];
@@ -198,7 +244,8 @@ Wedge_local_global_refinement::rest_shapes(const State& state, const Intrinsic_t
 SHAPE_INTERPOLATION_INLINE void
 Wedge_local_global_refinement::assemble_right_hand_side(const State& state,
                                                         const std::vector<internal::Rest_element_shape>& rest,
-                                                        const Row_points& x, Row_points& rhs)
+                                                        const std::vector<double>& weights, const Row_points& x,
+                                                        Row_points& rhs)
 {
   rhs.setZero();
   Eigen::Vector3d d[5], e[5];
@@ -208,20 +255,22 @@ Wedge_local_global_refinement::assemble_right_hand_side(const State& state,
     const int ne = el.number_of_edges();
     internal::rest_edge_vectors(rest[k], d);
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    double dd = 0, ee = 0;
+    double dd = 0, ee = 0, w[5] = {1, 1, 1, 1, 1};
     for(int q = 0; q < ne; ++q)
     {
+      if(!weights.empty())
+        w[q] = weights[el.edges[q]];
       e[q] = (x.row(el.vertices[internal::element_edge_ends[q][1]]) -
               x.row(el.vertices[internal::element_edge_ends[q][0]])).transpose();
-      covariance.noalias() += d[q] * e[q].transpose();
-      dd += d[q].squaredNorm();
-      ee += e[q].squaredNorm();
+      covariance.noalias() += w[q] * d[q] * e[q].transpose();
+      dd += w[q] * d[q].squaredNorm();
+      ee += w[q] * e[q].squaredNorm();
     }
-    // sqrt(sum |d|^2 sum |e|^2) >= sum |d| |e| >= trace(R covariance) for every rotation R
+    // sqrt(sum w |d|^2 sum w |e|^2) >= sum w |d| |e| >= trace(R covariance) for every rotation R
     const Eigen::Matrix3d R = internal::closest_rotation_from_trace_bound(covariance, std::sqrt(dd * ee));
     for(int q = 0; q < ne; ++q)
     {
-      const Eigen::RowVector3d v = (R * d[q]).transpose();
+      const Eigen::RowVector3d v = w[q] * (R * d[q]).transpose();
       rhs.row(state.m_column[el.vertices[internal::element_edge_ends[q][1]]]) += v;
       rhs.row(state.m_column[el.vertices[internal::element_edge_ends[q][0]]]) -= v;
     }
