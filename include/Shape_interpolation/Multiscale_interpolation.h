@@ -237,8 +237,11 @@ public:
   ///         that were not collected), a `vertex_point_map` that cannot tell the poses apart
   ///         (see above), a non-triangle face, a non-finite coordinate, a largest
   ///         coordinate magnitude outside [1e-150, 1e50] (within it, the results do not
-  ///         depend on the scale), poses with different combinatorics, a non-manifold or inconsistently oriented edge, an edge of zero
-  ///         length in every pose, or an invalid parameter value.
+  ///         depend on the scale), poses with different combinatorics, a non-manifold or
+  ///         inconsistently oriented edge, an edge of zero length in every pose, poses that
+  ///         are all too thin (in every pose more than 10 % of the faces have a height below
+  ///         2e-7 times their longest edge; manual, "Input requirements"), or an invalid
+  ///         parameter value.
   /// \throws Numerical_failure if a node system cannot be factored.
   template <class PoseRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Multiscale_interpolation(const PoseRange& poses,
