@@ -12,6 +12,11 @@ timeline plays the path from the first key to the last. Vertices in no face are 
 linear blend of their positions in the keys (the input requirements of the library's manual). What the
 library refuses (a non-manifold edge, an inconsistent orientation, ...) is reported with its
 message and changes nothing.
+
+The sub-panel Nonlinear Mix is a live mixer of the same keys: with Live Mix on, a slider per key
+(the reference key has 1 minus their sum) drives the mesh through the module's cursor while it is
+dragged, the frame settles when the sliders rest, keyframed weights play back along the timeline,
+and Bake Mix adds the mix as a shape key. The mesh shows the mix through the key Nonlinear Mix.
 """
 
 bl_info = {
@@ -25,6 +30,7 @@ bl_info = {
 }
 
 import math
+import textwrap
 import threading
 import time
 
@@ -37,6 +43,9 @@ QUALITY_REFINEMENT = {"DRAFT": "none", "GOOD": "wedge", "BEST": "wedge+gauss-new
 MAX_INBETWEENS = 64
 # At least this many path samples (the library's default) are precomputed.
 MIN_PATH_SAMPLES = 41
+# The shape key into which the live mixer writes its frames (value 1, relative to the reference
+# key); it is no pose of the in-betweens or of the mixer.
+LIVE_KEY_NAME = "Nonlinear Mix"
 
 
 def shape_interpolation_module():
@@ -47,6 +56,35 @@ def shape_interpolation_module():
         raise RuntimeError("the Python module shape_interpolation is not installed (cmake --install build "
                            "--component python puts it into the system's Python site directory): %s" % error)
     return shape_interpolation
+
+
+# The live mixer's settings (mesh.shape_interpolation.mixer); the mixer itself (LiveMix) follows
+# the in-betweens' operator.
+def on_weight_changed(slider, context):
+    mesh = slider.id_data
+    if mesh.shape_interpolation.mixer.live:
+        show_mix(mesh, context=context)
+
+
+def on_live_changed(mixer, context):
+    if mixer.live:
+        show_mix(mixer.id_data, restart=True, context=context)
+    else:
+        stop_mix(mixer.id_data, context)
+
+
+class ShapeInterpolationMixSlider(bpy.types.PropertyGroup):
+    """The weight of the pose key named `name` in the live mix."""
+    weight: bpy.props.FloatProperty(
+        name="Weight", description="The key's weight in the nonlinear mix (the reference key has 1 minus the sum)",
+        default=0.0, min=-1.0, max=2.0, soft_min=0.0, soft_max=1.0, update=on_weight_changed)
+
+
+class ShapeInterpolationMixer(bpy.types.PropertyGroup):
+    live: bpy.props.BoolProperty(
+        name="Live Mix", description="Show the mesh at the nonlinear mix of its shape keys at the sliders' weights",
+        default=False, update=on_live_changed)
+    sliders: bpy.props.CollectionProperty(type=ShapeInterpolationMixSlider)
 
 
 class ShapeInterpolationSettings(bpy.types.PropertyGroup):
@@ -73,22 +111,31 @@ class ShapeInterpolationSettings(bpy.types.PropertyGroup):
         name="Keyframe Values",
         description="Keyframe the key values over the scene's frame range so that the timeline plays the path",
         default=False)
+    mixer: bpy.props.PointerProperty(type=ShapeInterpolationMixer)
+
+
+
+def pose_keys(mesh):
+    """The key blocks that are poses, in the list's order (the reference key first): all but the
+    live mixer's key."""
+    return [block for block in mesh.shape_keys.key_blocks if block.name != LIVE_KEY_NAME]
 
 
 def chosen_keys(mesh, settings):
     """The key blocks to interpolate, in path order."""
-    blocks = mesh.shape_keys.key_blocks
+    blocks = pose_keys(mesh)
     if len(blocks) < 2:
         raise ValueError("the mesh needs at least two shape keys (Basis and one more)")
     if settings.mode == "ALL":
-        return list(blocks)
-    names = (settings.key_from or blocks[0].name, settings.key_to or blocks[1].name)
-    for name in names:
-        if name not in blocks:
+        return blocks
+    names = [block.name for block in blocks]
+    chosen = (settings.key_from or names[0], settings.key_to or names[1])
+    for name in chosen:
+        if name not in names:
             raise ValueError("there is no shape key '%s': pick two keys" % name)
-    if names[0] == names[1]:
+    if chosen[0] == chosen[1]:
         raise ValueError("pick two different shape keys")
-    first, last = blocks.find(names[0]), blocks.find(names[1])
+    first, last = names.index(chosen[0]), names.index(chosen[1])
     if not settings.through_between:
         return [blocks[first], blocks[last]]
     step = 1 if first < last else -1
@@ -212,19 +259,54 @@ class InbetweenJob:
 MAX_NAME_BYTES = 63
 
 
-def inbetween_name(first, last, number, count):
-    """'first > last number/count', the keys' names shortened (with '...') so that the whole
-    name fits in MAX_NAME_BYTES and keeps its number."""
-    suffix = " %d/%d" % (number, count)
-    stem = "%s > %s" % (first, last)
+def fitted_name(stem, suffix):
+    """stem + suffix, the stem shortened (with '...') so that the whole name fits in
+    MAX_NAME_BYTES and keeps its suffix."""
     budget = MAX_NAME_BYTES - len(suffix.encode())
     if len(stem.encode()) > budget:
         stem = stem.encode()[:budget - 3].decode("utf-8", "ignore") + "..."
     return stem + suffix
 
 
+def inbetween_name(first, last, number, count):
+    """'first > last number/count', the keys' names shortened so that it fits and keeps its number."""
+    return fitted_name("%s > %s" % (first, last), " %d/%d" % (number, count))
+
+
+def order_keys(obj, order):
+    """Puts the object's key blocks in the order of the names `order` (all of them, the reference
+    key first) with Blender's Move to Bottom, moving only the blocks from the first one out of
+    place on. The active key stays active."""
+    blocks = obj.data.shape_keys.key_blocks
+    misplaced = next((i for i, (block, name) in enumerate(zip(blocks, order)) if block.name != name), len(order))
+    active = obj.active_shape_key.name if obj.active_shape_key else None
+    with bpy.context.temp_override(object=obj, active_object=obj):
+        for name in order[misplaced:]:
+            obj.active_shape_key_index = blocks.find(name)
+            bpy.ops.object.shape_key_move(type='BOTTOM')
+    if active is not None:
+        obj.active_shape_key_index = blocks.find(active)
+
+
+def inbetween_order(blocks, keys, new_keys, inbetweens):
+    """The names of `blocks` in the list's order with the in-betweens of each pair of keys just
+    before the pair's later-listed key, from the earlier-listed key to it, as an animator's
+    in-between keys stand between their two keys."""
+    new_names = {block.name for block in new_keys}
+    order = [block.name for block in blocks if block.name not in new_names]
+    for j in range(len(keys) - 1):
+        group = [block.name for block in new_keys[j * inbetweens:(j + 1) * inbetweens]]
+        earlier, later = keys[j].name, keys[j + 1].name
+        if order.index(earlier) > order.index(later):
+            earlier, later = later, earlier
+            group.reverse()
+        at = order.index(later)
+        order[at:at] = group
+    return order
+
+
 def add_inbetween_keys(obj, keys, frames, inbetweens):
-    """Adds the in-betweens as shape keys after the last key, named after their neighbours."""
+    """Adds the in-betweens as shape keys between their neighbours, named after them."""
     new_keys = []
     for index, frame in enumerate(frames):
         j, i = divmod(index, inbetweens)
@@ -233,6 +315,7 @@ def add_inbetween_keys(obj, keys, frames, inbetweens):
         block.data.foreach_set("co", frame.astype(np.float32).ravel())
         block.value = 0.0
         new_keys.append(block)
+    order_keys(obj, inbetween_order(obj.data.shape_keys.key_blocks, keys, new_keys, inbetweens))
     obj.data.update()
     return new_keys
 
@@ -273,22 +356,29 @@ def apply_inbetweens(context, obj, keys, frames, inbetweens, animate):
     return new_keys
 
 
-def gather_input(obj, settings):
-    """The chosen keys, their positions and the mesh's triangles, read on the main thread."""
+def check_mesh(obj):
+    """Raises ValueError (or RuntimeError when the module is missing) with what keeps the
+    object's shape keys from being interpolated."""
     if obj is None or obj.type != 'MESH':
         raise ValueError("the active object is not a mesh")
     if obj.mode == 'EDIT':
-        raise ValueError("the mesh is in Edit Mode: switch to Object Mode to add shape keys")
+        raise ValueError("the mesh is in Edit Mode: switch to Object Mode to interpolate its shape keys")
     shape_interpolation_module()  # says how to install it if it is missing
     mesh = obj.data
     if mesh.shape_keys is None:
         raise ValueError("the mesh has no shape keys")
     if not mesh.shape_keys.use_relative:
         raise ValueError("the shape keys are absolute (Relative is off): Blender blends them by Evaluation Time, "
-                         "not by their values; turn Relative on in the Shape Keys panel to make in-betweens")
+                         "not by their values; turn Relative on in the Shape Keys panel to interpolate them")
     if len(mesh.polygons) == 0:
-        raise ValueError("the mesh has %d vertices but no faces: in-betweens interpolate the edge lengths and "
-                         "the angles between faces of a surface" % len(mesh.vertices))
+        raise ValueError("the mesh has %d vertices but no faces: shape interpolation blends the edge lengths "
+                         "and the angles between faces of a surface" % len(mesh.vertices))
+
+
+def gather_input(obj, settings):
+    """The chosen keys, their positions and the mesh's triangles, read on the main thread."""
+    check_mesh(obj)
+    mesh = obj.data
     keys = chosen_keys(mesh, settings)
     return keys, [visible_positions(obj, k) for k in keys], mesh_triangles(mesh)
 
@@ -402,6 +492,270 @@ class OBJECT_OT_shape_interpolation_inbetweens(bpy.types.Operator):
         context.window_manager.shape_interpolation_progress.running = False
 
 
+# The live mixer: one weight per pose key, and the mesh shown at the multi-scale interpolation
+# of the keys' shapes at those weights through a cursor (Interpolation.cursor()): each change of
+# a weight continues the last frame (cheap, while a slider is dragged), and once the weights rest
+# for SETTLE_DELAY seconds the cursor settles on the independent frame in a worker thread. The
+# frames are written into the live key (LIVE_KEY_NAME, value 1, relative to the reference key).
+
+# Seconds the weights rest before the mixer settles its frame.
+SETTLE_DELAY = 0.4
+# Seconds between two looks of the mixer's timer at the resting mixes.
+MIX_TIMER_INTERVAL = 0.1
+
+
+class LiveMix:
+    """The interpolation of a mesh's pose keys and its cursor, built from the object `obj`;
+    `signature` is mix_signature(obj) at the time."""
+
+    def __init__(self, obj, signature):
+        check_mesh(obj)
+        keys = pose_keys(obj.data)
+        self.signature = signature
+        self.object_name, self.mesh_name = obj.name, obj.data.name_full
+        self.key_names = [key.name for key in keys]
+        poses = [visible_positions(obj, key) for key in keys]
+        refinement = QUALITY_REFINEMENT[obj.data.shape_interpolation.quality]
+        try:
+            self.interpolation = shape_interpolation_module().Interpolation(poses, mesh_triangles(obj.data),
+                                                                            refinement=refinement)
+        except (ValueError, RuntimeError) as error:
+            raise ValueError(refusal(error, self.key_names))
+        self.cursor = self.interpolation.cursor()
+        self.moved_at = None  # when the weights last changed, while the frame is not settled
+        self._settling = None  # (thread, stop event, [settled frame or error]) while a worker settles
+
+    def move(self, weights, restart=False):
+        """Shows the frame at `weights`, continued from the last one; with `restart`, the
+        independent frame (a new cursor's first move)."""
+        self.stop_settling()
+        if restart:
+            self.cursor = self.interpolation.cursor()
+        elif list(self.cursor.weights) == weights:
+            return
+        self.write(self.cursor.move_to(weights))
+        self.moved_at = time.monotonic()
+        start_mix_timer()
+
+    def write(self, frame):
+        obj = bpy.data.objects.get(self.object_name)
+        if obj is None or obj.type != 'MESH' or obj.mode == 'EDIT' or len(obj.data.vertices) != len(frame):
+            return
+        live_key(obj).data.foreach_set("co", frame.astype(np.float32).ravel())
+        obj.data.update()
+
+    def settle(self, wait=False):
+        """Starts settling the frame in a worker thread (the module releases the GIL); with
+        `wait`, finishes it and shows the settled frame."""
+        self.stop_settling()
+        stop, result = threading.Event(), []
+
+        def work():
+            try:
+                result.append(self.cursor.settle(cancel=stop.is_set))
+            except shape_interpolation_module().Cancelled:
+                pass
+            except (ValueError, RuntimeError, MemoryError) as error:
+                result.append(error)
+
+        self._settling = (threading.Thread(target=work, daemon=True), stop, result)
+        self._settling[0].start()
+        self.moved_at = None
+        if wait:
+            self._settling[0].join()
+            self.tend()
+
+    def stop_settling(self):
+        """Cancels a settling worker (the cursor stays where it was) and waits for it."""
+        if self._settling is not None:
+            thread, stop, _ = self._settling
+            stop.set()
+            thread.join()
+            self._settling = None
+
+    def tend(self):
+        """The timer's look at the mix: settles it once its weights rest, shows a settled frame
+        once the worker has it. Whether the mix still needs the timer."""
+        if self._settling is not None:
+            thread, _, result = self._settling
+            if thread.is_alive():
+                return True
+            self._settling = None
+            if result and isinstance(result[0], Exception):
+                mix_errors[self.mesh_name] = "the frame could not be settled: %s" % result[0]
+                redraw_properties()
+            elif result:
+                self.write(result[0])
+            return False
+        if self.moved_at is not None and time.monotonic() - self.moved_at >= SETTLE_DELAY:
+            self.settle()
+        return self.moved_at is not None or self._settling is not None
+
+
+# The live mixes by mesh name, and the last error of each mesh's mixer (shown in its panel).
+live_mixes = {}
+mix_errors = {}
+
+
+def mix_signature(obj):
+    """What a mix is built from, but for the keys' shapes: a change rebuilds it."""
+    mesh = obj.data
+    keys = tuple((k.name, k.relative_key.name, k.vertex_group) for k in pose_keys(mesh))
+    return obj.name, len(mesh.vertices), len(mesh.polygons), mesh.shape_interpolation.quality, keys
+
+
+def live_key(obj):
+    """The key block the mixer writes into, added (value 1, relative to the reference key) when missing."""
+    shape_keys = obj.data.shape_keys
+    block = shape_keys.key_blocks.get(LIVE_KEY_NAME)
+    if block is None:
+        block = obj.shape_key_add(name=LIVE_KEY_NAME, from_mix=False)
+        block.relative_key = shape_keys.reference_key
+        block.value = 1.0
+    return block
+
+
+def object_showing(mesh, context=None):
+    """The object that shows `mesh`: the active one when it does, else the first."""
+    active = getattr(context, "object", None)
+    if active is not None and active.data == mesh:
+        return active
+    return next((obj for obj in bpy.data.objects if obj.data == mesh), None)
+
+
+def sync_sliders(mesh):
+    """A slider for every pose key but the reference key (weight 0 for a new one)."""
+    sliders = mesh.shape_interpolation.mixer.sliders
+    for key in pose_keys(mesh)[1:]:
+        if key.name not in sliders:
+            sliders.add().name = key.name
+
+
+def slider_weights(mesh, key_names):
+    """The weight of every pose key: its slider's (0 without one), the reference key's 1 minus
+    their sum."""
+    sliders = mesh.shape_interpolation.mixer.sliders
+    weights = [sliders[name].weight if name in sliders else 0.0 for name in key_names[1:]]
+    return [1.0 - math.fsum(weights)] + weights
+
+
+def live_mix(obj):
+    """The object's mix, built (or rebuilt, when its keys changed) on demand."""
+    signature = mix_signature(obj)
+    mix = live_mixes.get(obj.data.name_full)
+    if mix is None or mix.signature != signature:
+        drop_mix(obj.data.name_full)
+        sync_sliders(obj.data)
+        mix = LiveMix(obj, signature)
+        live_mixes[obj.data.name_full] = mix
+    return mix
+
+
+def drop_mix(mesh_name):
+    mix = live_mixes.pop(mesh_name, None)
+    if mix is not None:
+        mix.stop_settling()
+
+
+def show_mix(mesh, restart=False, context=None):
+    """Moves the mix of `mesh` to its sliders' weights; what fails is shown in the panel."""
+    had_error = mix_errors.pop(mesh.name_full, None) is not None
+    try:
+        obj = object_showing(mesh, context)
+        check_mesh(obj)
+        mix = live_mix(obj)
+        mix.move(slider_weights(mesh, mix.key_names), restart)
+    except (ValueError, RuntimeError, MemoryError) as error:
+        mix_errors[mesh.name_full] = str(error) or type(error).__name__
+    if had_error or mesh.name_full in mix_errors:
+        redraw_properties()
+
+
+def stop_mix(mesh, context=None):
+    """Drops the mix of `mesh` and removes its live key: Blender's own mix shows again."""
+    drop_mix(mesh.name_full)
+    mix_errors.pop(mesh.name_full, None)
+    obj = object_showing(mesh, context)
+    block = mesh.shape_keys.key_blocks.get(LIVE_KEY_NAME) if mesh.shape_keys else None
+    if obj is not None and block is not None:
+        obj.shape_key_remove(block)
+
+
+@bpy.app.handlers.persistent
+def forget_mixes(*_):
+    """Drops every mix and error (a file is loaded, or the add-on is disabled)."""
+    for mesh_name in list(live_mixes):
+        drop_mix(mesh_name)
+    mix_errors.clear()
+
+
+def tend_mixes():
+    """The timer of the mixes (bpy.app.timers): settles the resting ones."""
+    busy = [mix.tend() for mix in list(live_mixes.values())]
+    return MIX_TIMER_INTERVAL if any(busy) else None
+
+
+def start_mix_timer():
+    if not bpy.app.timers.is_registered(tend_mixes):
+        bpy.app.timers.register(tend_mixes, first_interval=MIX_TIMER_INTERVAL)
+
+
+def redraw_properties():
+    for window in getattr(bpy.context.window_manager, "windows", []):
+        for area in window.screen.areas:
+            if area.type == 'PROPERTIES':
+                area.tag_redraw()
+
+
+@bpy.app.handlers.persistent
+def follow_timeline(scene, depsgraph=None):
+    """Moves the live mixes of the scene to their weights of the frame (keyframed weights play
+    back); at the scene's first frame a mix restarts with the independent frame, so that playing
+    from there gives the same frames every time."""
+    restart = scene.frame_current == scene.frame_start
+    meshes = {obj.data.name_full: obj.data for obj in scene.objects if obj.type == 'MESH'}
+    for mesh in meshes.values():
+        if mesh.shape_interpolation.mixer.live:
+            show_mix(mesh, restart)
+
+
+def mix_name(mesh, key_names):
+    """'Mix key 0.30 key 0.20' of the nonzero weights but the reference key's."""
+    weights = slider_weights(mesh, key_names)
+    terms = ["%s %.2f" % (name, w) for name, w in zip(key_names[1:], weights[1:]) if w != 0.0]
+    return fitted_name("Mix " + " ".join(terms) if terms else "Mix " + key_names[0], "")
+
+
+class OBJECT_OT_shape_interpolation_bake_mix(bpy.types.Operator):
+    """Add the live nonlinear mix, as shown, as a new shape key"""
+    bl_idname = "object.shape_interpolation_bake_mix"
+    bl_label = "Bake Mix"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.object
+        return (obj is not None and obj.type == 'MESH' and obj.data.shape_keys is not None and
+                LIVE_KEY_NAME in obj.data.shape_keys.key_blocks)
+
+    def execute(self, context):
+        obj = context.object
+        mix = live_mixes.get(obj.data.name_full)
+        if mix is None or obj.mode == 'EDIT':
+            self.report({'ERROR'}, "no live mix to bake: turn Live Mix on (in Object Mode) and move a slider")
+            return {'CANCELLED'}
+        mix.tend()  # a settled frame the worker has finished is shown first
+        frame = key_positions(obj.data.shape_keys.key_blocks[LIVE_KEY_NAME])
+        block = obj.shape_key_add(name=mix_name(obj.data, mix.key_names), from_mix=False)
+        block.data.foreach_set("co", frame.astype(np.float32).ravel())
+        block.value = 0.0
+        order = [b.name for b in obj.data.shape_keys.key_blocks if b.name != LIVE_KEY_NAME] + [LIVE_KEY_NAME]
+        order_keys(obj, order)  # the live key stays last
+        obj.data.update()
+        self.report({'INFO'}, "shape key '%s' added" % block.name)
+        return {'FINISHED'}
+
+
 class ShapeInterpolationProgress(bpy.types.PropertyGroup):
     running: bpy.props.BoolProperty(default=False)
     stage: bpy.props.StringProperty(default="")
@@ -449,8 +803,56 @@ class DATA_PT_shape_interpolation(bpy.types.Panel):
             layout.operator(OBJECT_OT_shape_interpolation_inbetweens.bl_idname, icon='SHAPEKEY_DATA')
 
 
-classes = (ShapeInterpolationSettings, ShapeInterpolationProgress, OBJECT_OT_shape_interpolation_inbetweens,
-           DATA_PT_shape_interpolation)
+def draw_message(layout, text, icon, width=60):
+    """`text` in lines of about `width` characters, the first with `icon`."""
+    for number, line in enumerate(textwrap.wrap(text, width)):
+        layout.label(text=line, icon=icon if number == 0 else 'BLANK1')
+
+
+class DATA_PT_shape_interpolation_mixer(bpy.types.Panel):
+    bl_label = "Nonlinear Mix"
+    bl_space_type = 'PROPERTIES'
+    bl_region_type = 'WINDOW'
+    bl_context = "data"
+    bl_parent_id = "DATA_PT_shape_keys"
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.object
+        return obj is not None and obj.type == 'MESH'
+
+    def draw_header(self, context):
+        self.layout.prop(context.object.data.shape_interpolation.mixer, "live", text="")
+
+    def draw(self, context):
+        layout = self.layout
+        mesh = context.object.data
+        if mesh.shape_keys is None or len(pose_keys(mesh)) < 2:
+            layout.label(text="Add at least two shape keys (Basis and one more)", icon='INFO')
+            return
+        mixer = mesh.shape_interpolation.mixer
+        if mesh.name_full in mix_errors:
+            draw_message(layout, mix_errors[mesh.name_full], 'ERROR')
+        keys = pose_keys(mesh)
+        column = layout.column()
+        column.active = mixer.live
+        reference_weight = slider_weights(mesh, [key.name for key in keys])[0]
+        column.label(text="%s: %.3f (1 minus the sum of the weights)" % (keys[0].name, reference_weight))
+        for key in keys[1:]:
+            slider = mixer.sliders.get(key.name)
+            if slider is None:
+                column.label(text="%s: a slider once Live Mix is on" % key.name)
+            else:
+                column.prop(slider, "weight", text=key.name, slider=True)
+        if mixer.live and any(k.value != 0.0 for k in keys[1:]):
+            draw_message(layout, "Blender adds the keys' own values linearly on top of the mix: set them to 0",
+                         'INFO')
+        layout.operator(OBJECT_OT_shape_interpolation_bake_mix.bl_idname, icon='SHAPEKEY_DATA')
+
+
+classes = (ShapeInterpolationMixSlider, ShapeInterpolationMixer, ShapeInterpolationSettings,
+           ShapeInterpolationProgress, OBJECT_OT_shape_interpolation_inbetweens,
+           OBJECT_OT_shape_interpolation_bake_mix, DATA_PT_shape_interpolation, DATA_PT_shape_interpolation_mixer)
 
 
 def register():
@@ -459,9 +861,16 @@ def register():
     bpy.types.Mesh.shape_interpolation = bpy.props.PointerProperty(type=ShapeInterpolationSettings)
     bpy.types.WindowManager.shape_interpolation_progress = bpy.props.PointerProperty(type=ShapeInterpolationProgress)
     bpy.types.STATUSBAR_HT_header.append(draw_status_bar)
+    bpy.app.handlers.frame_change_post.append(follow_timeline)
+    bpy.app.handlers.load_post.append(forget_mixes)
 
 
 def unregister():
+    bpy.app.handlers.load_post.remove(forget_mixes)
+    bpy.app.handlers.frame_change_post.remove(follow_timeline)
+    if bpy.app.timers.is_registered(tend_mixes):
+        bpy.app.timers.unregister(tend_mixes)
+    forget_mixes()
     bpy.types.STATUSBAR_HT_header.remove(draw_status_bar)
     del bpy.types.WindowManager.shape_interpolation_progress
     del bpy.types.Mesh.shape_interpolation

@@ -64,15 +64,16 @@ def test_two_keys():
     run_operator()
     blocks = obj.data.shape_keys.key_blocks
     names = [b.name for b in blocks]
-    assert names == ["Basis", "Bent", "Basis > Bent 1/4", "Basis > Bent 2/4", "Basis > Bent 3/4"], names
+    # The in-betweens stand between their two keys in the list.
+    assert names == ["Basis", "Basis > Bent 1/4", "Basis > Bent 2/4", "Basis > Bent 3/4", "Bent"], names
     # The module's frames of the same float32 positions, at the same path parameters.
     inputs = [positions(blocks["Basis"]).astype(np.float64), positions(blocks["Bent"]).astype(np.float64)]
     path = si.Interpolation(inputs, faces).path(weights=[[1, 0], [0, 1]], samples=41)
-    for name, s in zip(names[2:], (0.25, 0.5, 0.75)):
+    for name, s in zip(names[1:4], (0.25, 0.5, 0.75)):
         expected = path.frame(s).astype(np.float32)
         assert np.array_equal(positions(blocks[name]), expected), name
         assert blocks[name].relative_key == blocks["Basis"] and blocks[name].value == 0.0
-    errors = si.Interpolation(inputs, faces).intrinsic_errors([0.5, 0.5], positions(blocks[names[3]]))
+    errors = si.Interpolation(inputs, faces).intrinsic_errors([0.5, 0.5], positions(blocks[names[2]]))
     assert errors.energy < 1e-3, errors.energy
 
 
@@ -87,7 +88,7 @@ def test_all_keys_keyframed_along_the_path():
     scene.frame_start, scene.frame_end = 1, 9
     run_operator()
     blocks = obj.data.shape_keys.key_blocks
-    assert [b.name for b in blocks][3:] == ["Basis > Up 1/2", "Up > Down 1/2"]
+    assert [b.name for b in blocks] == ["Basis", "Basis > Up 1/2", "Up", "Up > Down 1/2", "Down"]
     # Sequence Basis, Basis > Up, Up, Up > Down, Down at frames 1, 3, 5, 7, 9.
     for frame, shown in ((1, None), (3, "Basis > Up 1/2"), (5, "Up"), (7, "Up > Down 1/2"), (9, "Down")):
         scene.frame_set(frame)
@@ -107,10 +108,14 @@ def test_keys_between():
     settings = obj.data.shape_interpolation
     settings.key_from, settings.key_to, settings.through_between, settings.inbetweens = "Down", "Basis", True, 1
     run_operator()
-    assert [b.name for b in obj.data.shape_keys.key_blocks][3:] == ["Down > Up 1/2", "Up > Basis 1/2"]
+    # Listed from the earlier-listed key of each pair to the later-listed one.
+    names = [b.name for b in obj.data.shape_keys.key_blocks]
+    assert names == ["Basis", "Up > Basis 1/2", "Up", "Down > Up 1/2", "Down"], names
     settings.through_between = False
     run_operator()
-    assert obj.data.shape_keys.key_blocks[-1].name == "Down > Basis 1/2"
+    # Just before the later-listed key of the pair (Down), after the other keys between them.
+    names = [b.name for b in obj.data.shape_keys.key_blocks]
+    assert names == ["Basis", "Up > Basis 1/2", "Up", "Down > Up 1/2", "Down > Basis 1/2", "Down"], names
 
 
 def test_vertices_in_no_face_are_kept():
@@ -123,7 +128,7 @@ def test_vertices_in_no_face_are_kept():
     assert len(blocks) == 5
     inputs = [positions(blocks["Basis"]).astype(np.float64), positions(blocks["Bent"]).astype(np.float64)]
     path = si.Interpolation(inputs, faces).path(weights=[[1, 0], [0, 1]], samples=41)
-    for block, s in zip(blocks[2:], (0.25, 0.5, 0.75)):
+    for block, s in zip(blocks[1:4], (0.25, 0.5, 0.75)):
         middle = positions(block)
         assert middle.shape == (19, 3) and np.isfinite(middle).all()
         assert np.array_equal(middle, path.frame(s).astype(np.float32)), block.name
@@ -165,7 +170,7 @@ def test_quads_are_triangulated():
     bpy.context.view_layer.objects.active = obj
     obj.data.shape_interpolation.inbetweens = 1
     run_operator()
-    middle = positions(obj.data.shape_keys.key_blocks[2])
+    middle = positions(obj.data.shape_keys.key_blocks[1])
     assert np.isfinite(middle).all() and not np.array_equal(middle, positions(obj.data.shape_keys.key_blocks[0]))
 
 
@@ -218,7 +223,7 @@ def test_long_key_names_keep_their_number():
     obj = mesh_object("long names", poses, faces, [long_name])
     obj.data.shape_interpolation.inbetweens = 2
     run_operator()
-    names = [b.name for b in obj.data.shape_keys.key_blocks][2:]
+    names = [b.name for b in obj.data.shape_keys.key_blocks][1:3]
     assert [n[-4:] for n in names] == [" 1/3", " 2/3"], names
     assert all(len(n.encode()) <= 63 and n.startswith("Basis > Ä") for n in names), names
 
@@ -283,15 +288,18 @@ def test_random_key_setups():
         except RuntimeError as error:  # a refusal: nothing added
             assert len(obj.data.shape_keys.key_blocks) == before, (case, str(error))
             continue
-        added = list(obj.data.shape_keys.key_blocks)[before:]
-        assert len(added) == (len(keys) - 1) * settings.inbetweens, (case, [b.name for b in added])
+        blocks = obj.data.shape_keys.key_blocks
+        assert len(blocks) == before + (len(keys) - 1) * settings.inbetweens, (case, [b.name for b in blocks])
         inputs = [addon.visible_positions(obj, k) for k in keys]
         n = settings.inbetweens + 1
         path = si.Interpolation(inputs, faces, refinement="none").path(
             weights=np.eye(len(keys)).tolist(), samples=addon.path_samples(len(keys) - 1, settings.inbetweens))
-        for j, block in enumerate(added):
-            expected = path.frame((j // settings.inbetweens) + (j % settings.inbetweens + 1) / n)
-            assert np.allclose(positions(block), expected, rtol=0, atol=1e-5), (case, block.name)
+        for j in range(len(keys) - 1):
+            ends = sorted((blocks.find(keys[j].name), blocks.find(keys[j + 1].name)))
+            for i in range(1, n):
+                name = addon.inbetween_name(keys[j].name, keys[j + 1].name, i, n)
+                assert ends[0] < blocks.find(name) < ends[1], (case, name, [b.name for b in blocks])
+                assert np.allclose(positions(blocks[name]), path.frame(j + i / n), rtol=0, atol=1e-5), (case, name)
 
 
 def test_cancelled_job_adds_nothing():
@@ -314,6 +322,134 @@ def test_cancelled_job_adds_nothing():
     assert len(obj.data.shape_keys.key_blocks) == 2
 
 
+def three_key_object(name, columns=10, rows=5):
+    """A strip with the keys Up and Down (rolled the other way), and its faces."""
+    poses, faces = pair(columns, rows)
+    down = poses[1].copy()
+    down[:, 2] *= -1.0
+    return mesh_object(name, [poses[0], poses[1], down], faces, ["Up", "Down"]), faces
+
+
+def mix_weights(sliders):
+    """The weights the mixer gives the module: Basis 1 minus the sliders' (float32) values."""
+    values = [sliders["Up"].weight, sliders["Down"].weight]
+    return [1.0 - math.fsum(values)] + values
+
+
+def shown_positions(obj):
+    """The live key's positions, checked against the mesh Blender evaluates."""
+    live = positions(obj.data.shape_keys.key_blocks[addon.LIVE_KEY_NAME])
+    bpy.context.view_layer.update()
+    mesh = obj.evaluated_get(bpy.context.evaluated_depsgraph_get()).data
+    evaluated = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
+    mesh.vertices.foreach_get("co", evaluated)
+    assert np.allclose(evaluated.reshape(-1, 3), live, rtol=0, atol=1e-6)
+    return live
+
+
+def test_live_mix_follows_the_cursor():
+    obj, faces = three_key_object("mixed")
+    blocks = obj.data.shape_keys.key_blocks
+    cursor = si.Interpolation([positions(b).astype(np.float64) for b in blocks], faces).cursor()
+    mixer = obj.data.shape_interpolation.mixer
+    mixer.live = True
+    assert [s.name for s in mixer.sliders] == ["Up", "Down"] and blocks[-1].name == addon.LIVE_KEY_NAME
+    assert blocks[-1].value == 1.0 and blocks[-1].relative_key == blocks["Basis"]
+    assert np.array_equal(shown_positions(obj), cursor.move_to([1.0, 0.0, 0.0]).astype(np.float32))
+    # Every change of a slider moves the cursor once; the last one is a jump (more than jump_distance).
+    for name, weight in (("Up", 0.05), ("Up", 0.1), ("Down", 0.05), ("Up", 0.15), ("Down", 0.1), ("Up", 0.6)):
+        mixer.sliders[name].weight = weight
+        expected = cursor.move_to(mix_weights(mixer.sliders))
+        assert np.array_equal(shown_positions(obj), expected.astype(np.float32)), (name, weight)
+    addon.live_mixes[obj.data.name_full].settle(wait=True)
+    assert np.array_equal(shown_positions(obj), cursor.settle().astype(np.float32))
+    mixer.live = False
+    assert addon.LIVE_KEY_NAME not in obj.data.shape_keys.key_blocks and obj.data.name_full not in addon.live_mixes
+
+
+def test_keyframed_weights_play_back():
+    obj, faces = three_key_object("played")
+    mixer = obj.data.shape_interpolation.mixer
+    mixer.live = True
+    scene = bpy.context.scene
+    scene.frame_start, scene.frame_end = 1, 9
+    for frame, up, down in ((1, 0.0, 0.0), (9, 0.8, 0.3)):
+        mixer.sliders["Up"].weight, mixer.sliders["Down"].weight = up, down
+        mixer.sliders["Up"].keyframe_insert("weight", frame=frame)
+        mixer.sliders["Down"].keyframe_insert("weight", frame=frame)
+
+    def play():
+        frames, weights = [], []
+        for frame in range(scene.frame_start, scene.frame_end + 1):
+            scene.frame_set(frame)
+            frames.append(shown_positions(obj))
+            weights.append(mix_weights(mixer.sliders))
+        return frames, weights
+
+    frames, weights = play()
+    assert math.isclose(weights[-1][1], 0.8, abs_tol=1e-6) and math.isclose(weights[-1][2], 0.3, abs_tol=1e-6)
+    assert 0.0 < weights[4][1] < 0.8  # the keyframes' curve in between
+    blocks = obj.data.shape_keys.key_blocks
+    cursor = si.Interpolation([positions(blocks[n]).astype(np.float64) for n in ("Basis", "Up", "Down")],
+                              faces).cursor()
+    for frame, w in zip(frames, weights):
+        assert np.array_equal(frame, cursor.move_to(w).astype(np.float32)), w
+    again, _ = play()  # from the first frame: the same frames again
+    assert all(np.array_equal(a, b) for a, b in zip(frames, again))
+
+
+def test_bake_mix():
+    obj, faces = three_key_object("baked")
+    mixer = obj.data.shape_interpolation.mixer
+    mixer.live = True
+    mixer.sliders["Up"].weight = 0.5
+    mixer.sliders["Down"].weight = 0.25
+    shown = shown_positions(obj)
+    assert bpy.ops.object.shape_interpolation_bake_mix() == {'FINISHED'}
+    names = [b.name for b in obj.data.shape_keys.key_blocks]
+    assert names == ["Basis", "Up", "Down", "Mix Up 0.50 Down 0.25", addon.LIVE_KEY_NAME], names
+    baked = obj.data.shape_keys.key_blocks["Mix Up 0.50 Down 0.25"]
+    assert np.array_equal(positions(baked), shown) and baked.value == 0.0
+    # The baked key is a pose of the mix from then on (weight 0), and of the in-betweens; the live key is not.
+    mixer.sliders["Up"].weight = 0.4
+    assert [s.name for s in mixer.sliders] == ["Up", "Down", "Mix Up 0.50 Down 0.25"]
+    assert addon.live_mixes[obj.data.name_full].key_names == names[:4]
+    obj.data.shape_interpolation.mode, obj.data.shape_interpolation.inbetweens = "ALL", 1
+    run_operator()
+    names = [b.name for b in obj.data.shape_keys.key_blocks]
+    assert len(names) == 8 and names[-1] == addon.LIVE_KEY_NAME, names
+    mixer.live = False
+
+
+def test_mixer_errors_are_shown_in_the_panel():
+    poses, faces = pair(6, 3)
+    extra = [np.vstack([p, [[0.1, -0.5, 0.5]]]) for p in poses]
+    obj = mesh_object("mix refused", extra, np.vstack([faces, [[0, 1, 18]]]), ["Bent"])
+    mixer = obj.data.shape_interpolation.mixer
+    mixer.live = True  # refused: no exception, a message for the panel, the mesh unchanged
+    assert "not an oriented manifold surface" in addon.mix_errors[obj.data.name_full]
+    assert "(poses: 1 = 'Basis', 2 = 'Bent')" in addon.mix_errors[obj.data.name_full]
+    assert addon.LIVE_KEY_NAME not in obj.data.shape_keys.key_blocks
+    mixer.live = False
+    assert obj.data.name_full not in addon.mix_errors
+    obj, _ = three_key_object("mix in edit mode")
+    mixer = obj.data.shape_interpolation.mixer
+    mixer.live = True
+    bpy.ops.object.mode_set(mode='EDIT')
+    mixer.sliders["Up"].weight = 0.5
+    assert "switch to Object Mode" in addon.mix_errors[obj.data.name_full]
+    bpy.ops.object.mode_set(mode='OBJECT')
+    mixer.sliders["Up"].weight = 0.4
+    assert obj.data.name_full not in addon.mix_errors
+    mixer.live = False
+    try:
+        bpy.ops.object.shape_interpolation_bake_mix()
+    except RuntimeError:  # no live key: the operator's poll refuses
+        pass
+    else:
+        raise AssertionError("Bake Mix ran without a live mix")
+
+
 bpy.ops.wm.read_factory_settings(use_empty=True)
 addon.register()
 try:
@@ -321,7 +457,8 @@ try:
                  test_vertices_in_no_face_are_kept, test_refusals,
                  test_quads_are_triangulated, test_keys_are_read_as_blender_shows_them,
                  test_absolute_keys_and_meshes_without_faces_are_refused, test_long_key_names_keep_their_number,
-                 test_random_key_setups, test_cancelled_job_adds_nothing):
+                 test_random_key_setups, test_cancelled_job_adds_nothing, test_live_mix_follows_the_cursor,
+                 test_keyframed_weights_play_back, test_bake_mix, test_mixer_errors_are_shown_in_the_panel):
         test()
         print("blender add-on:", test.__name__, "passed")
 finally:
