@@ -422,6 +422,11 @@ if(SHAPE_INTERPOLATION_PYTHON_EXECUTABLE)
     set_tests_properties(blender_addon PROPERTIES
                          ENVIRONMENT "SHAPE_INTERPOLATION_PYTHONPATH=${SHAPE_INTERPOLATION_PYTHON_MODULE_DIR};SHAPE_INTERPOLATION_ADDON=${CMAKE_SOURCE_DIR}/blender;PYTHONDONTWRITEBYTECODE=1"
                          PASS_REGULAR_EXPRESSION "blender add-on: all tests passed")
+    add_test(NAME example_blender_shape_keys
+             COMMAND ${CMAKE_COMMAND} -DBLENDER=${BLENDER_EXECUTABLE} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                     -DMODULE=$<TARGET_FILE:shape_interpolation_python>
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/blender_example
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_example.cmake)
   else()
     message(STATUS "Blender: not found (install blender); the add-on is not tested")
   endif()
