@@ -450,6 +450,12 @@ void register_exceptions(py::module_& m)
   });
 }
 
+// Python's repr of a float (the shortest string that reads back as x).
+std::string float_repr(double x)
+{
+  return py::repr(py::float_(x)).cast<std::string>();
+}
+
 // ErrorQuantiles, IntrinsicErrors, StepRatios and step_ratios().
 void bind_metrics(py::module_& m)
 {
@@ -458,9 +464,8 @@ void bind_metrics(py::module_& m)
     .def_property_readonly("p999", member(&SI::Error_quantiles::p999), "99.9 % of the errors are at most this")
     .def_property_readonly("max", member(&SI::Error_quantiles::max), "the largest error")
     .def("__repr__", [](const Held<SI::Error_quantiles>& q) {
-      return "ErrorQuantiles(p99=" + py::repr(py::float_(q->p99)).cast<std::string>() +
-             ", p999=" + py::repr(py::float_(q->p999)).cast<std::string>() +
-             ", max=" + py::repr(py::float_(q->max)).cast<std::string>() + ")";
+      return "ErrorQuantiles(p99=" + float_repr(q->p99) + ", p999=" + float_repr(q->p999) +
+             ", max=" + float_repr(q->max) + ")";
     });
 
   py::class_<SI::Intrinsic_errors, Held<SI::Intrinsic_errors> >(
@@ -476,7 +481,11 @@ void bind_metrics(py::module_& m)
     .def_property_readonly("nonfinite_coordinates", member(&SI::Intrinsic_errors::nonfinite_coordinates),
                            "number of non-finite coordinates in the frame")
     .def("__repr__", [](const Held<SI::Intrinsic_errors>& e) {
-      return "IntrinsicErrors(energy=" + py::repr(py::float_(e->energy)).cast<std::string>() + ", ...)";
+      return "IntrinsicErrors(energy=" + float_repr(e->energy) +
+             ", edge_length=" + py::repr(py::cast(e->edge_length)).cast<std::string>() +
+             ", dihedral_degrees=" + py::repr(py::cast(e->dihedral_degrees)).cast<std::string>() +
+             ", volume_relative=" + float_repr(e->volume_relative) +
+             ", nonfinite_coordinates=" + std::to_string(e->nonfinite_coordinates) + ")";
     });
 
   py::class_<SI::Step_ratios, Held<SI::Step_ratios> >(m, "StepRatios",
@@ -486,8 +495,7 @@ void bind_metrics(py::module_& m)
     .def_property_readonly("largest", member(&SI::Step_ratios::largest),
                            "the same for the largest single-vertex displacement of each step")
     .def("__repr__", [](const Held<SI::Step_ratios>& r) {
-      return "StepRatios(rms=" + py::repr(py::float_(r->rms)).cast<std::string>() +
-             ", largest=" + py::repr(py::float_(r->largest)).cast<std::string>() + ")";
+      return "StepRatios(rms=" + float_repr(r->rms) + ", largest=" + float_repr(r->largest) + ")";
     });
 
   m.def(

@@ -99,6 +99,22 @@ def test_intrinsic_errors_and_energy(interpolation):
     assert interpolation.intrinsic_errors([1.0, 0.0], interpolation.poses[0]).energy < 1e-24
 
 
+def test_reprs_show_every_field_and_read_back(interpolation):
+    w = [0.5, 0.5]
+    errors = interpolation.intrinsic_errors(w, interpolation.interpolate(w))
+    text = repr(errors)
+    assert text.startswith("IntrinsicErrors(energy=%r, edge_length=ErrorQuantiles(p99=%r, "
+                           % (errors.energy, errors.edge_length.p99))
+    fields = eval(text, {"IntrinsicErrors": dict, "ErrorQuantiles": dict})  # the repr's names and values
+    assert fields["energy"] == errors.energy and fields["volume_relative"] == errors.volume_relative
+    assert fields["nonfinite_coordinates"] == errors.nonfinite_coordinates
+    for name in ("edge_length", "dihedral_degrees"):
+        quantiles = getattr(errors, name)
+        assert fields[name] == {"p99": quantiles.p99, "p999": quantiles.p999, "max": quantiles.max}
+    ratios = si.step_ratios(interpolation.path().frames(5))
+    assert eval(repr(ratios), {"StepRatios": dict}) == {"rms": ratios.rms, "largest": ratios.largest}
+
+
 def test_interpolate_frames_equal_single_frames(interpolation):
     weights = [[1 - t, t] for t in (0.0, 0.25, 0.5, 1.25)]
     independent = interpolation.interpolate_frames(weights, independent_frames=True)
