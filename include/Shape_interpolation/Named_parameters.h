@@ -37,7 +37,8 @@
 /// | `independent_frames` | `bool` (default false) | `Multiscale_interpolation::interpolate_frames()` |
 ///
 /// The functions and members that take them are generated from one list; the documentation
-/// of the functions that read them gives their meaning.
+/// of the functions that read them gives their meaning. A value of another type than the
+/// table's fails to compile with one `static_assert` that names the parameter and its type.
 
 #include <CGAL/Named_function_parameters.h>
 
@@ -52,6 +53,11 @@ namespace internal_np {
 #undef SHAPE_INTERPOLATION_CGAL_PARAMETER
 } // namespace internal_np
 /// \endcond
+} // namespace Shape_interpolation
+
+#include <Shape_interpolation/internal/Named_parameter_checks.h>
+
+namespace Shape_interpolation {
 
 /// A pack of named parameters (a `CGAL::Named_function_parameters`) whose members also
 /// chain the Shape_interpolation parameters: every parameter of the table of
@@ -73,9 +79,9 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   /// \cond SKIP_IN_MANUAL
 #define SHAPE_INTERPOLATION_MEMBER(TAG, NAME)                                      \
   template <class K>                                                               \
-  Named_function_parameters<K, TAG, Self> NAME(const K& k) const                   \
+  Named_function_parameters<K, internal_np::Checked_tag<TAG, K>, Self> NAME(const K& k) const \
   {                                                                                \
-    return Named_function_parameters<K, TAG, Self>(k, *this);                      \
+    return Named_function_parameters<K, internal_np::Checked_tag<TAG, K>, Self>(k, *this); \
   }
 #define SHAPE_INTERPOLATION_PARAMETER(NAME) SHAPE_INTERPOLATION_MEMBER(internal_np::NAME##_t, NAME)
 #define SHAPE_INTERPOLATION_CGAL_PARAMETER(TAG, NAME) SHAPE_INTERPOLATION_MEMBER(CGAL::internal_np::TAG, NAME)
@@ -93,9 +99,9 @@ namespace parameters {
 /// \cond SKIP_IN_MANUAL
 #define SHAPE_INTERPOLATION_FUNCTION(TAG, NAME)                                    \
   template <class K>                                                               \
-  Named_function_parameters<K, TAG> NAME(const K& k)                               \
+  Named_function_parameters<K, internal_np::Checked_tag<TAG, K> > NAME(const K& k) \
   {                                                                                \
-    return Named_function_parameters<K, TAG>(k);                                   \
+    return Named_function_parameters<K, internal_np::Checked_tag<TAG, K> >(k);     \
   }
 #define SHAPE_INTERPOLATION_PARAMETER(NAME) SHAPE_INTERPOLATION_FUNCTION(internal_np::NAME##_t, NAME)
 #define SHAPE_INTERPOLATION_CGAL_PARAMETER(TAG, NAME) SHAPE_INTERPOLATION_FUNCTION(CGAL::internal_np::TAG, NAME)
