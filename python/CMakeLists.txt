@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 # The Python module shape_interpolation (pybind11), built when pybind11 and a Python 3
 # interpreter with its headers and numpy are found (Debian: pybind11-dev, python3-dev,
-# python3-numpy). Python3_EXECUTABLE chooses the interpreter; the module is installed into
-# its site directory (SHAPE_INTERPOLATION_PYTHON_INSTALL_DIR, install component "python").
+# python3-numpy). Python3_EXECUTABLE chooses the interpreter; the module is installed under
+# the install prefix (SHAPE_INTERPOLATION_PYTHON_INSTALL_DIR, install component "python"), and
+# pip installs it through pyproject.toml and build_backend.py.
 
 find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
 if(NOT Python3_FOUND)
@@ -36,8 +37,16 @@ if(TARGET shape_interpolation_tinygltf)
   target_link_libraries(shape_interpolation_python PRIVATE shape_interpolation_tinygltf)
 endif()
 
-set(SHAPE_INTERPOLATION_PYTHON_INSTALL_DIR "${Python3_SITEARCH}" CACHE PATH
-    "Where cmake --install puts the Python module (default: the interpreter's site directory)")
+# Under the install prefix, like the rest (cmake --install build --prefix P): P/lib/pythonX.Y/
+# site-packages, the site directory of a venv P and, for P = ~/.local, the user's. An
+# absolute directory, such as the interpreter's own site directory, is used as it is. Build
+# trees configured when the default was the interpreter's site directory move to the new one.
+if(NOT SHAPE_INTERPOLATION_PYTHON_INSTALL_DIR_UNDER_PREFIX AND SHAPE_INTERPOLATION_PYTHON_INSTALL_DIR STREQUAL Python3_SITEARCH)
+  unset(SHAPE_INTERPOLATION_PYTHON_INSTALL_DIR CACHE)
+endif()
+set(SHAPE_INTERPOLATION_PYTHON_INSTALL_DIR_UNDER_PREFIX ON CACHE INTERNAL "")
+set(SHAPE_INTERPOLATION_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
+    CACHE STRING "Where cmake --install puts the Python module: relative to the install prefix, or absolute")
 install(TARGETS shape_interpolation_python LIBRARY DESTINATION ${SHAPE_INTERPOLATION_PYTHON_INSTALL_DIR}
         COMPONENT python)
 

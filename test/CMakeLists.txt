@@ -428,6 +428,13 @@ if(SHAPE_INTERPOLATION_PYTHON_EXECUTABLE)
     set_tests_properties(example_python_interpolate PROPERTIES ENVIRONMENT "${python_environment}"
                          PASS_REGULAR_EXPRESSION "9 frames of 4 vertices written to .*python_example.glb")
   endif()
+  # pip install into a fresh venv, from this build tree (nothing compiled again), and a wheel.
+  # It builds in the build tree, as the compile-fail tests do: not at once with them.
+  add_test(NAME python_pip_install
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${SHAPE_INTERPOLATION_PYTHON_EXECUTABLE} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                   -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/pip_install
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_pip_install.cmake)
+  set_tests_properties(python_pip_install PROPERTIES RESOURCE_LOCK build_tree)
   # The Blender add-on (blender/), headless in Blender's own Python (Debian's blender uses
   # the system's Python 3, the one of the module).
   find_program(BLENDER_EXECUTABLE blender)
@@ -453,6 +460,7 @@ add_test(NAME install_and_find_package
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
                  -DVERSION=${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                  -DCOMPILED=$<TARGET_EXISTS:Shape_interpolation_compiled>
+                 -DCLI=$<TARGET_EXISTS:shape_interpolate>
                  -DPYTHON=${SHAPE_INTERPOLATION_PYTHON_EXECUTABLE} -DPYTHON_INSTALL_DIR=${SHAPE_INTERPOLATION_PYTHON_INSTALL_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 

@@ -4,29 +4,42 @@
 # and in the build tree (-DShape_interpolation_DIR=BUILD_DIR), linked with
 # Shape_interpolation::Compiled (COMPILED=ON: the library was built) and, from the prefix,
 # header-only. A request for another 0.y version is refused (releases of different 0.y
-# versions are not compatible). With PYTHON (the Python module was built), the install
-# component "python" is installed under a DESTDIR, outside the system's site directory
-# PYTHON_INSTALL_DIR, and the module imports from there.
+# versions are not compatible). Every component goes into the prefix: with CLI (the program
+# was built) it holds bin/shape_interpolate, and with PYTHON (the Python module was built) the
+# module, in PYTHON_INSTALL_DIR under the prefix, imports from there (an absolute
+# PYTHON_INSTALL_DIR is installed under a DESTDIR instead).
 #   -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DVERSION=major.minor -DCOMPILED=ON|OFF
-#   [-DPYTHON=interpreter -DPYTHON_INSTALL_DIR=...]
+#   [-DCLI=ON|OFF] [-DPYTHON=interpreter -DPYTHON_INSTALL_DIR=...]
 file(REMOVE_RECURSE ${WORK_DIR})
-execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix --component Unspecified
-                RESULT_VARIABLE status OUTPUT_QUIET)
+# Every component into the prefix, as a user without write access elsewhere would install.
+if(PYTHON AND IS_ABSOLUTE "${PYTHON_INSTALL_DIR}")
+  set(component --component Unspecified) # the module goes to its own directory, tested below
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix ${component}
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
-  message(FATAL_ERROR "install failed")
+  message(FATAL_ERROR "install failed:\n${out}${err}")
+endif()
+if(CLI AND NOT EXISTS ${WORK_DIR}/prefix/bin/shape_interpolate)
+  message(FATAL_ERROR "shape_interpolate is not in ${WORK_DIR}/prefix/bin:\n${out}")
 endif()
 if(PYTHON)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E env DESTDIR=${WORK_DIR}/destdir
-                          ${CMAKE_COMMAND} --install ${BUILD_DIR} --component python
-                  RESULT_VARIABLE status OUTPUT_QUIET)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "installing the Python module failed")
+  if(component)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env DESTDIR=${WORK_DIR}/destdir
+                            ${CMAKE_COMMAND} --install ${BUILD_DIR} --component python
+                    RESULT_VARIABLE status OUTPUT_QUIET)
+    if(NOT status EQUAL 0)
+      message(FATAL_ERROR "installing the Python module failed")
+    endif()
+    set(module_dir ${WORK_DIR}/destdir${PYTHON_INSTALL_DIR})
+  else()
+    set(module_dir ${WORK_DIR}/prefix/${PYTHON_INSTALL_DIR})
   endif()
-  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${WORK_DIR}/destdir${PYTHON_INSTALL_DIR}
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${module_dir}
                           ${PYTHON} -c "import shape_interpolation as si; print(si.__file__, si.__version__)"
                   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT status EQUAL 0 OR NOT out MATCHES "^${WORK_DIR}/destdir${PYTHON_INSTALL_DIR}/shape_interpolation.* ${VERSION}\\.")
-    message(FATAL_ERROR "the installed Python module does not import from ${PYTHON_INSTALL_DIR}:\n${out}${err}")
+  if(NOT status EQUAL 0 OR NOT out MATCHES "^${module_dir}/shape_interpolation.* ${VERSION}\\.")
+    message(FATAL_ERROR "the installed Python module does not import from ${module_dir}:\n${out}${err}")
   endif()
   message("python: ${out}")
 endif()
