@@ -118,7 +118,9 @@ def _record_line(name, data):
 
 def _write_wheel(wheel_directory, module_path):
     wheel_name = "%s-%s-%s.whl" % (NAME, _version(), _tag())
-    files = {os.path.basename(module_path): open(module_path, "rb").read(),
+    with open(module_path, "rb") as f:
+        module = f.read()
+    files = {os.path.basename(module_path): module,
              _dist_info() + "/METADATA": _metadata().encode(),
              _dist_info() + "/WHEEL": ("Wheel-Version: 1.0\nGenerator: shape_interpolation build_backend\n"
                                        "Root-Is-Purelib: false\nTag: %s\n" % _tag()).encode()}
