@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
-# The add-on and the module installed as doc/python.md says, into an isolated Blender profile
-# (BLENDER_USER_CONFIG, BLENDER_USER_SCRIPTS under WORK_DIR) from a directory outside the source
-# tree, then examples/blender/shape_keys.py run with them under --factory-startup (CTest:
+# The add-on and the module installed as doc/python.md says (its install line, run from outside
+# the source tree), into an isolated Blender profile
+# (BLENDER_USER_CONFIG, BLENDER_USER_SCRIPTS under WORK_DIR), then examples/blender/shape_keys.py
+# run with them under --factory-startup (CTest:
 # example_blender_shape_keys). -DBLENDER=... -DSOURCE_DIR=... -DMODULE=the module's file -DWORK_DIR=...
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR}/scripts/addons/modules)
@@ -16,12 +17,19 @@ function(check_run what)
   endif()
 endfunction()
 
-# The install line of doc/python.md, its semicolons in one argument.
-execute_process(COMMAND ${BLENDER} -b --python-exit-code 1 --python-expr
-                        "import bpy, sys; bpy.ops.preferences.addon_install(filepath=sys.argv[-1]); bpy.ops.preferences.addon_enable(module='shape_interpolation_keys'); bpy.ops.wm.save_userpref()"
-                        -- ${SOURCE_DIR}/blender/shape_interpolation_keys.py
+# The install line of doc/python.md, run by the shell with SI the source tree.
+file(STRINGS ${SOURCE_DIR}/doc/python.md install_line REGEX "^blender -b --python-expr .*addon_install")
+if(NOT install_line)
+  message(FATAL_ERROR "doc/python.md has no line 'blender -b --python-expr ...addon_install...'")
+endif()
+string(REPLACE "\\;" ";" install_line "${install_line}")  # file(STRINGS) escapes the semicolons
+set(ENV{SI} ${SOURCE_DIR})
+execute_process(COMMAND sh -c "${install_line}"
                 WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
 check_run("installing the add-on")
+if(NOT EXISTS ${WORK_DIR}/scripts/addons/shape_interpolation_keys.py)
+  message(FATAL_ERROR "the install line of doc/python.md installed no add-on:\n${install_line}\n${output}")
+endif()
 execute_process(COMMAND ${BLENDER} -b --factory-startup --python-exit-code 1
                         --python ${SOURCE_DIR}/examples/blender/shape_keys.py --
                         ${SOURCE_DIR}/test/data/strip_a.off ${SOURCE_DIR}/test/data/strip_b.off --mix 0.5
