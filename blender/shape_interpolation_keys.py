@@ -505,11 +505,10 @@ MIX_TIMER_INTERVAL = 0.1
 
 
 class LiveMix:
-    """The interpolation of a mesh's pose keys and its cursor, built from the object `obj`;
-    `signature` is mix_signature(obj) at the time."""
+    """The interpolation of a mesh's pose keys and its cursor, built from the object `obj`
+    (check_mesh() passed); `signature` is mix_signature(obj) at the time."""
 
     def __init__(self, obj, signature):
-        check_mesh(obj)
         keys = pose_keys(obj.data)
         self.signature = signature
         self.object_name, self.mesh_name = obj.name, obj.data.name_full
