@@ -361,8 +361,18 @@ def test_live_mix_follows_the_cursor():
         mixer.sliders[name].weight = weight
         expected = cursor.move_to(mix_weights(mixer.sliders))
         assert np.array_equal(shown_positions(obj), expected.astype(np.float32)), (name, weight)
-    addon.live_mixes[obj.data.name_full].settle(wait=True)
+    # The sliders rest: the mixer's timer (not run in the background: called here) settles the
+    # frame in a worker thread and shows it.
+    addon.live_mixes[obj.data.name_full].moved_at -= addon.SETTLE_DELAY
+    while addon.tend_mixes() is not None:
+        time.sleep(0.01)
     assert np.array_equal(shown_positions(obj), cursor.settle().astype(np.float32))
+    # A slider moved while the worker settles cancels it (or it is done): no error, the frame moves.
+    mixer.sliders["Down"].weight = 0.15
+    addon.live_mixes[obj.data.name_full].settle()
+    mixer.sliders["Down"].weight = 0.2
+    assert obj.data.name_full not in addon.mix_errors
+    assert addon.live_mixes[obj.data.name_full].cursor.weights == mix_weights(mixer.sliders)
     mixer.live = False
     assert addon.LIVE_KEY_NAME not in obj.data.shape_keys.key_blocks and obj.data.name_full not in addon.live_mixes
 
