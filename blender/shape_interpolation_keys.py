@@ -630,11 +630,25 @@ def sync_sliders(mesh):
             sliders.add().name = key.name
 
 
-def slider_weights(mesh, key_names):
-    """The weight of every pose key: its slider's (0 without one), the reference key's 1 minus
-    their sum."""
+def animated_weight(slider, frame):
+    """The slider's weight at `frame` by the keyframes of its mesh's action (as Blender stores
+    it: a 32-bit float within the property's range), or its value when it has none or `frame`
+    is None."""
+    animation = slider.id_data.animation_data
+    action = animation.action if animation is not None and frame is not None else None
+    curve = action.fcurves.find(slider.path_from_id("weight")) if action is not None else None
+    if curve is None or curve.mute:
+        return slider.weight
+    value = min(max(curve.evaluate(frame), slider.bl_rna.properties["weight"].hard_min),
+                slider.bl_rna.properties["weight"].hard_max)
+    return float(np.float32(value))
+
+
+def slider_weights(mesh, key_names, frame=None):
+    """The weight of every pose key: its slider's (0 without one; at `frame` by its keyframes when
+    given), the reference key's 1 minus their sum."""
     sliders = mesh.shape_interpolation.mixer.sliders
-    weights = [sliders[name].weight if name in sliders else 0.0 for name in key_names[1:]]
+    weights = [animated_weight(sliders[name], frame) if name in sliders else 0.0 for name in key_names[1:]]
     return [1.0 - math.fsum(weights)] + weights
 
 
@@ -656,14 +670,15 @@ def drop_mix(mesh_name):
         mix.stop_settling()
 
 
-def show_mix(mesh, restart=False, context=None):
-    """Moves the mix of `mesh` to its sliders' weights; what fails is shown in the panel."""
+def show_mix(mesh, restart=False, context=None, frame=None):
+    """Moves the mix of `mesh` to its sliders' weights (at `frame`, when given, by their
+    keyframes); what fails is shown in the panel."""
     had_error = mix_errors.pop(mesh.name_full, None) is not None
     try:
         obj = object_showing(mesh, context)
         check_mesh(obj)
         mix = live_mix(obj)
-        mix.move(slider_weights(mesh, mix.key_names), restart)
+        mix.move(slider_weights(mesh, mix.key_names, frame), restart)
     except (ValueError, RuntimeError, MemoryError) as error:
         mix_errors[mesh.name_full] = str(error) or type(error).__name__
     if had_error or mesh.name_full in mix_errors:
@@ -707,15 +722,17 @@ def redraw_properties():
 
 
 @bpy.app.handlers.persistent
-def follow_timeline(scene, depsgraph=None):
-    """Moves the live mixes of the scene to their weights of the frame (keyframed weights play
-    back); at the scene's first frame a mix restarts with the independent frame, so that playing
-    from there gives the same frames every time."""
+def follow_timeline(scene, *_):
+    """Moves the live mixes of the scene to their weights of the new frame, by their keyframes,
+    before Blender evaluates the frame (frame_change_pre: so that renders show it too); at the
+    scene's first frame a mix restarts with the independent frame, so that playing from there
+    gives the same frames every time."""
     restart = scene.frame_current == scene.frame_start
+    frame = scene.frame_current + scene.frame_subframe
     meshes = {obj.data.name_full: obj.data for obj in scene.objects if obj.type == 'MESH'}
     for mesh in meshes.values():
         if mesh.shape_interpolation.mixer.live:
-            show_mix(mesh, restart)
+            show_mix(mesh, restart, frame=frame)
 
 
 def mix_name(mesh, key_names):
@@ -860,13 +877,13 @@ def register():
     bpy.types.Mesh.shape_interpolation = bpy.props.PointerProperty(type=ShapeInterpolationSettings)
     bpy.types.WindowManager.shape_interpolation_progress = bpy.props.PointerProperty(type=ShapeInterpolationProgress)
     bpy.types.STATUSBAR_HT_header.append(draw_status_bar)
-    bpy.app.handlers.frame_change_post.append(follow_timeline)
+    bpy.app.handlers.frame_change_pre.append(follow_timeline)
     bpy.app.handlers.load_post.append(forget_mixes)
 
 
 def unregister():
     bpy.app.handlers.load_post.remove(forget_mixes)
-    bpy.app.handlers.frame_change_post.remove(follow_timeline)
+    bpy.app.handlers.frame_change_pre.remove(follow_timeline)
     if bpy.app.timers.is_registered(tend_mixes):
         bpy.app.timers.unregister(tend_mixes)
     forget_mixes()

@@ -7,6 +7,7 @@ import math
 import os
 import random
 import sys
+import tempfile
 import time
 
 for variable in ("SHAPE_INTERPOLATION_PYTHONPATH", "SHAPE_INTERPOLATION_ADDON"):
@@ -460,6 +461,53 @@ def test_mixer_errors_are_shown_in_the_panel():
         raise AssertionError("Bake Mix ran without a live mix")
 
 
+def grid(count, size):
+    """A flat square grid of count x count vertices, side `size`, centred at the origin, and its triangles."""
+    ticks = np.linspace(-size / 2, size / 2, count)
+    vertices = np.array([(x, y, 0.0) for y in ticks for x in ticks])
+    corners = [(j * count + i, j * count + i + 1, (j + 1) * count + i + 1, (j + 1) * count + i)
+               for j in range(count - 1) for i in range(count - 1)]
+    return vertices, np.array([t for a, b, c, d in corners for t in ((a, b, c), (a, c, d))])
+
+
+def test_rendered_animation_shows_the_mix():
+    # A glowing plane that fills the camera's view at weight 0 and leaves it at weight 1 (the key
+    # "Away"): rendering the animation (Cycles, 16 x 16 pixels) shows the mix of every frame.
+    plane, faces = grid(6, 4.0)
+    obj = mesh_object("rendered", [plane, plane + [10.0, 0.0, 0.0]], faces, ["Away"])
+    material = bpy.data.materials.new("glow")
+    material.use_nodes = True
+    emission = material.node_tree.nodes.new("ShaderNodeEmission")
+    material.node_tree.links.new(emission.outputs[0], material.node_tree.nodes["Material Output"].inputs[0])
+    obj.data.materials.append(material)
+    camera = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
+    camera.data.type, camera.data.ortho_scale, camera.location = 'ORTHO', 3.0, (0.0, 0.0, 5.0)
+    scene = bpy.context.scene
+    scene.collection.objects.link(camera)
+    scene.camera, scene.world = camera, bpy.data.worlds.new("black")
+    scene.world.color = (0.0, 0.0, 0.0)
+    scene.render.engine, scene.cycles.samples, scene.cycles.use_denoising = 'CYCLES', 1, False
+    scene.render.resolution_x = scene.render.resolution_y = 16
+    mixer = obj.data.shape_interpolation.mixer
+    mixer.live = True
+    scene.frame_start, scene.frame_end = 1, 3
+    for frame, weight in ((1, 0.0), (2, 1.0), (3, 0.0)):
+        mixer.sliders["Away"].weight = weight
+        mixer.sliders["Away"].keyframe_insert("weight", frame=frame)
+    for point in obj.data.animation_data.action.fcurves[0].keyframe_points:
+        point.interpolation = 'CONSTANT'
+    scene.frame_set(1)
+    with tempfile.TemporaryDirectory() as directory:
+        scene.render.filepath = os.path.join(directory, "frame_")
+        bpy.ops.render.render(animation=True)
+        images = [bpy.data.images.load(os.path.join(directory, "frame_%04d.png" % frame)) for frame in (1, 2, 3)]
+        brightness = [np.reshape(image.pixels[:], (-1, 4))[:, :3].mean() for image in images]
+    assert brightness[0] > 0.5 and brightness[1] < 0.1 and brightness[2] > 0.5, brightness
+    mixer.live = False
+    bpy.data.objects.remove(obj)
+    bpy.data.objects.remove(camera)
+
+
 bpy.ops.wm.read_factory_settings(use_empty=True)
 addon.register()
 try:
@@ -468,7 +516,8 @@ try:
                  test_quads_are_triangulated, test_keys_are_read_as_blender_shows_them,
                  test_absolute_keys_and_meshes_without_faces_are_refused, test_long_key_names_keep_their_number,
                  test_random_key_setups, test_cancelled_job_adds_nothing, test_live_mix_follows_the_cursor,
-                 test_keyframed_weights_play_back, test_bake_mix, test_mixer_errors_are_shown_in_the_panel):
+                 test_keyframed_weights_play_back, test_bake_mix, test_mixer_errors_are_shown_in_the_panel,
+                 test_rendered_animation_shows_the_mix):
         test()
         print("blender add-on:", test.__name__, "passed")
 finally:
