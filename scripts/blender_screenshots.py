@@ -26,7 +26,8 @@ def lion_object(data_dir, names):
     obj.rotation_euler = (math.pi / 2, 0, 0)  # the poses are y-up
     obj.shape_key_add(name="Basis")
     for name, (vertices, _) in zip(names[1:], poses[1:]):
-        obj.shape_key_add(name="Pose " + name, from_mix=False).data.foreach_set("co", vertices.astype(np.float32).ravel())
+        key = obj.shape_key_add(name="Pose " + name, from_mix=False)
+        key.data.foreach_set("co", vertices.astype(np.float32).ravel())
     bpy.context.view_layer.objects.active = obj
     obj.select_set(True)
     return obj
