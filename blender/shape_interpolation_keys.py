@@ -380,6 +380,10 @@ def gather_input(obj, settings):
     check_mesh(obj)
     mesh = obj.data
     keys = chosen_keys(mesh, settings)
+    muted = [k.name for k in keys if k.mute and k != mesh.shape_keys.reference_key]
+    if muted:
+        raise ValueError("the shape key '%s' is muted: Blender shows none of it; unmute it to interpolate it"
+                         % muted[0])
     return keys, [visible_positions(obj, k) for k in keys], mesh_triangles(mesh)
 
 

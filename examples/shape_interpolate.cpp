@@ -828,8 +828,15 @@ std::vector<std::vector<double> > frame_weights(const Options& o, const SI::Key_
   if(path)
   {
     const std::size_t n = static_cast<std::size_t>(o.frames > 0 ? o.frames : default_key_frames);
-    times = path->sample_times(n);
-    frames = path->sample(n);
+    try
+    {
+      times = path->sample_times(n);
+      frames = path->sample(n);
+    }
+    catch(const SI::Invalid_input& e)
+    {
+      throw SI::Invalid_input(o.keys + ": " + e.what());
+    }
   }
   else if(o.frames > 0)
     for(int i = 0; i < o.frames; ++i)

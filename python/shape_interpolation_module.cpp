@@ -122,12 +122,14 @@ Faces face_rows(const py::handle& object)
   return a.dtype().kind() == 'u' ? face_rows_as<unsigned long long>(a) : face_rows_as<long long>(a);
 }
 
-// A Point_matrix as a new (n, 3) C-ordered float64 array.
-py::array_t<double> to_numpy(const SI::Point_matrix& x)
+// The first `rows` rows of a Point_matrix (all when -1) as a new (rows, 3) C-ordered float64 array.
+py::array_t<double> to_numpy(const SI::Point_matrix& x, Eigen::Index rows = -1)
 {
-  py::array_t<double> a({static_cast<py::ssize_t>(x.rows()), py::ssize_t(3)});
+  if(rows < 0)
+    rows = x.rows();
+  py::array_t<double> a({static_cast<py::ssize_t>(rows), py::ssize_t(3)});
   auto view = a.mutable_unchecked<2>();
-  for(Eigen::Index i = 0; i < x.rows(); ++i)
+  for(Eigen::Index i = 0; i < rows; ++i)
     for(int j = 0; j < 3; ++j)
       view(i, j) = x(i, j);
   return a;
@@ -163,6 +165,16 @@ py::array_t<std::int64_t> faces_to_numpy(const Faces& faces)
 
 // The most coordinates of the frames one call returns (2^28 doubles, 2 GiB).
 constexpr std::size_t max_frame_coordinates = std::size_t(1) << 28;
+
+// Checks that `count` frames of `vertices` vertices, returned by `call` (its name), hold at
+// most max_frame_coordinates coordinates; `alternative` says how to get more frames.
+void check_frame_count(const std::string& call, std::size_t count, std::size_t vertices, const std::string& alternative)
+{
+  const std::size_t most = max_frame_coordinates / (3 * vertices);
+  if(count > most)
+    throw SI::Invalid_input(call + ": " + std::to_string(count) + " frames exceed the bound of 2^28 coordinates; " +
+                            "at most " + std::to_string(most) + " (" + alternative + ")");
+}
 
 // A weight vector from Python: a sequence of numbers. Weights of a NumPy floating dtype of less
 // than double precision (float32, float16) are checked to sum to 1 at their own precision (to
@@ -302,10 +314,11 @@ public:
         soups[p].triangles.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
     }
     const SI::Refinement_method method = SI::refinement_method_from_name(refinement);
+    m_input_vertices = soups.empty() ? 0 : soups[0].points.size();
     m_interpolation = Cancellable_call(std::move(cancel))([&] {
       std::vector<Mesh> meshes(soups.size());
-      for(std::size_t p = 0; p < soups.size(); ++p)
-        SI::internal::triangle_soup_to_pose(soups[p], "pose " + std::to_string(p + 1), meshes[p]);
+      for(std::size_t p = 0; p < soups.size(); ++p) // the same faces: the same copies in every pose
+        SI::internal::triangle_soup_to_pose(soups[p], "pose " + std::to_string(p + 1), meshes[p], &m_copied);
       const SI::Selectable_refinement policy(method, refinement_iterations.value_or(-1));
       const SI::Patch_hierarchy_settings hierarchy =
         SI::Patch_hierarchy_settings::defaults_for(m_faces.size(), policy.is_enabled()).with(patches_per_node, leaf_faces);
@@ -319,9 +332,30 @@ public:
 
   const Interpolation& interpolation() const { return *m_interpolation; }
   const Faces& faces() const { return m_faces; }
+  // The number of vertices given (the interpolation's, less the copies of split vertices).
+  std::size_t number_of_vertices() const { return m_input_vertices; }
+
+  // A frame of the interpolation as an array of the vertices given: without the copies.
+  py::array_t<double> frame_to_numpy(const SI::Point_matrix& x) const
+  {
+    return to_numpy(x, static_cast<Eigen::Index>(m_input_vertices));
+  }
+
+  // Positions of the vertices given, with those of the copies appended: a frame of the
+  // interpolation.
+  SI::Point_matrix with_copies(const SI::Point_matrix& x) const
+  {
+    SI::Point_matrix out(x.rows() + static_cast<Eigen::Index>(m_copied.size()), 3);
+    out.topRows(x.rows()) = x;
+    for(std::size_t i = 0; i < m_copied.size(); ++i)
+      out.row(x.rows() + static_cast<Eigen::Index>(i)) = x.row(static_cast<Eigen::Index>(m_copied[i]));
+    return out;
+  }
 
 private:
   Faces m_faces;
+  std::size_t m_input_vertices = 0;
+  std::vector<std::size_t> m_copied; // the interpolation's vertex m_input_vertices + i copies m_copied[i]
   std::unique_ptr<Interpolation> m_interpolation;
 };
 
@@ -343,7 +377,7 @@ struct Python_cursor
   template <class Call>
   py::array_t<double> frame_of(py::object cancel, Call call)
   {
-    return to_numpy(Cancellable_call(std::move(cancel))([&] {
+    return owner->frame_to_numpy(Cancellable_call(std::move(cancel))([&] {
       const std::lock_guard<std::mutex> lock(*turn);
       return SI::Point_matrix(call(*cursor));
     }));
@@ -527,7 +561,8 @@ Interpolation_class bind_interpolation(py::module_& m)
          py::arg("refinement_iterations") = py::none(), py::kw_only(), py::arg("cancel") = py::none(),
          "poses: a list of k >= 2 (n, 3) float arrays; faces: one (f, 3) integer array, the triangles of\n"
          "every pose (an oriented manifold surface, open or closed; interpolate() gives a vertex in no face\n"
-         "the linear blend of its positions).\n"
+         "the linear blend of its positions; a vertex whose faces form several fans is split inside, and every\n"
+         "frame has the vertices given).\n"
          "patches_per_node: seed patches per split (m of the paper), at least 2 (None: 6, the paper's;\n"
          "24 on refined meshes of 20,000 faces or more).\n"
          "leaf_faces: patches of fewer faces are leaves (0: fewer than patches_per_node, as in the paper;\n"
@@ -542,7 +577,7 @@ Interpolation_class bind_interpolation(py::module_& m)
       "the number of poses k")
     .def_property_readonly(
       "number_of_vertices",
-      [](const Held<Python_interpolation>& self) { return self->interpolation().number_of_vertices(); },
+      [](const Held<Python_interpolation>& self) { return self->number_of_vertices(); },
       "the number of vertices n of every pose")
     .def_property_readonly(
       "faces", [](const Held<Python_interpolation>& self) { return faces_to_numpy(self->faces()); },
@@ -552,7 +587,7 @@ Interpolation_class bind_interpolation(py::module_& m)
       [](const Held<Python_interpolation>& self) {
         py::list out;
         for(const SI::Point_matrix& x : self->interpolation().pose_points())
-          out.append(to_numpy(x));
+          out.append(self->frame_to_numpy(x));
         return out;
       },
       "the poses, as (n, 3) float64 arrays");
@@ -567,7 +602,7 @@ void bind_interpolation_frames(Interpolation_class& cls)
       "interpolate",
       [](const Held<Python_interpolation>& self, const py::handle& weights_object, py::object cancel) {
         const std::vector<double> weights = weight_vector(weights_object);
-        return to_numpy(
+        return self->frame_to_numpy(
           Cancellable_call(std::move(cancel))([&] { return self->interpolation().interpolate(weights); }));
       },
       py::arg("weights"), py::kw_only(), py::arg("cancel") = py::none(),
@@ -577,6 +612,12 @@ void bind_interpolation_frames(Interpolation_class& cls)
       "interpolate_frames",
       [](const Held<Python_interpolation>& self, const py::handle& weights_object, bool independent_frames,
          py::object cancel) {
+        const Py_ssize_t count = PyObject_Length(weights_object.ptr()); // checked before the weights are read
+        if(count < 0)
+          PyErr_Clear(); // weight_vectors() names what is wrong
+        else
+          check_frame_count("interpolate_frames", static_cast<std::size_t>(count),
+                            self->interpolation().number_of_vertices(), "take the frames of path() one at a time");
         const std::vector<std::vector<double> > weights = weight_vectors(weights_object);
         const std::vector<SI::Point_matrix> frames = Cancellable_call(std::move(cancel))([&] {
           return self->interpolation().interpolate_frames(weights,
@@ -584,25 +625,26 @@ void bind_interpolation_frames(Interpolation_class& cls)
         });
         py::list out;
         for(const SI::Point_matrix& x : frames)
-          out.append(to_numpy(x));
+          out.append(self->frame_to_numpy(x));
         return out;
       },
       py::arg("weights"), py::arg("independent_frames") = false, py::kw_only(), py::arg("cancel") = py::none(),
       "The frames of a list of weight vectors (an animation), as a list of (n, 3) arrays: frames of one\n"
       "coherent path through the weights (Interpolation.path()), so that neighbouring frames never pop;\n"
-      "with independent_frames=True, every frame is interpolate(weights[i]).\n" CANCEL_DOC)
+      "with independent_frames=True, every frame is interpolate(weights[i]). The count of weight vectors\n"
+      "times 3 n is at most 2**28 (2 GiB of frames), checked first.\n" CANCEL_DOC)
     .def(
       "unrefined_frame",
       [](const Held<Python_interpolation>& self, const py::handle& weights_object) {
         const std::vector<double> weights = weight_vector(weights_object);
-        return to_numpy(
+        return self->frame_to_numpy(
           Cancellable_call(py::none())([&] { return self->interpolation().unrefined_frame(weights); }));
       },
       py::arg("weights"), "The hierarchy's frame of `weights` before the refinement (refinement='none').")
     .def(
       "linear_blend",
       [](const Held<Python_interpolation>& self, const py::handle& weights) {
-        return to_numpy(self->interpolation().linear_blend(weight_vector(weights)));
+        return self->frame_to_numpy(self->interpolation().linear_blend(weight_vector(weights)));
       },
       py::arg("weights"), "The weighted average of the poses' positions (for comparison).")
     .def(
@@ -612,10 +654,10 @@ void bind_interpolation_frames(Interpolation_class& cls)
         const SI::Point_matrix x = to_point_matrix(positions, "positions");
         py::gil_scoped_release release;
         SI::check_weights(weights, self->interpolation().number_of_poses());
-        if(x.rows() != static_cast<Eigen::Index>(self->interpolation().number_of_vertices()))
+        if(x.rows() != static_cast<Eigen::Index>(self->number_of_vertices()))
           throw SI::Invalid_input("positions: " + std::to_string(x.rows()) + " rows for a mesh of " +
-                                  std::to_string(self->interpolation().number_of_vertices()) + " vertices");
-        return SI::intrinsic_errors(self->interpolation(), weights, x);
+                                  std::to_string(self->number_of_vertices()) + " vertices");
+        return SI::intrinsic_errors(self->interpolation(), weights, self->with_copies(x));
       },
       py::arg("weights"), py::arg("positions"),
       "The errors of `positions` (an (n, 3) array, e.g. a frame) against the blended edge lengths, dihedral\n"
@@ -716,7 +758,7 @@ void bind_path(py::module_& m)
     .def(
       "frame",
       [](const Held<Python_path>& self, double s) {
-        return to_numpy(Cancellable_call(py::none())([&] { return self->path->frame(s); }));
+        return self->owner->frame_to_numpy(Cancellable_call(py::none())([&] { return self->path->frame(s); }));
       },
       py::arg("s"), "The frame at parameter s in [begin, end]: an (n, 3) float64 array.")
     .def(
@@ -724,22 +766,15 @@ void bind_path(py::module_& m)
       [](const Held<Python_path>& self, std::size_t count, py::object cancel) {
         if(count < 2)
           throw SI::Invalid_input("frames: the count must be at least 2, got " + std::to_string(count));
-        const std::size_t per_frame = 3 * self->owner->interpolation().number_of_vertices();
-        if(count > max_frame_coordinates / per_frame)
-          throw SI::Invalid_input("frames: " + std::to_string(count) + " frames exceed the bound of 2^28 coordinates; " +
-                                  "at most " + std::to_string(max_frame_coordinates / per_frame) +
-                                  " (call frame(s) for each frame to write them one at a time)");
-        const double b = self->path->path().begin(), e = self->path->path().end();
+        check_frame_count("frames", count, self->owner->interpolation().number_of_vertices(),
+                          "call frame(s) for each frame to write them one at a time");
         Cancellable_call call(std::move(cancel));
         py::list out;
-        for(std::size_t i = 0; i < count; ++i)
-        {
-          const double s = i + 1 == count ? e : b + (e - b) * double(i) / double(count - 1);
-          out.append(to_numpy(call([&] {
+        for(const double s : self->path->evenly_spaced_parameters(count))
+          out.append(self->owner->frame_to_numpy(call([&] {
             SI::internal::throw_if_cancelled();
             return self->path->frame(s);
           })));
-        }
         return out;
       },
       py::arg("count"), py::kw_only(), py::arg("cancel") = py::none(),
@@ -754,27 +789,52 @@ void bind_glb(py::module_& m)
   m.def(
     "write_glb",
     [](const std::filesystem::path& path, const py::sequence& frames, const py::handle& faces_object,
-       double frames_per_second,
-       bool normals, const std::string& name) {
+       double frames_per_second, bool normals, const std::string& name, py::object cancel) {
       const std::vector<SI::Point_matrix> x = to_point_matrices(frames, "frame");
       const Faces faces = face_rows(faces_object);
       SI::Gltf_animation_options options;
       options.normals = normals;
       options.name = name;
-      py::gil_scoped_release release;
-      SI::write_glb(path.string(), faces, x, SI::evenly_spaced_frame_times(x.size(), frames_per_second), options);
+      Cancellable_call(std::move(cancel))([&] {
+        SI::write_glb(path.string(), faces, x, SI::evenly_spaced_frame_times(x.size(), frames_per_second), options);
+      });
     },
     py::arg("path"), py::arg("frames"), py::arg("faces"), py::arg("frames_per_second") = 24.0,
-    py::arg("normals") = true, py::arg("name") = SI::Gltf_animation_options().name,
+    py::arg("normals") = true, py::arg("name") = SI::Gltf_animation_options().name, py::kw_only(),
+    py::arg("cancel") = py::none(),
     "Writes `frames` ((n, 3) arrays) with `faces` as one animated glTF 2.0 binary (.glb) at `path` (a str\n"
     "or os.PathLike): the first frame is the mesh, the others morph targets switched on in turn,\n"
     "`frames_per_second` apart. The frames' data go to path + '.bin.partial' one frame at a time, the file\n"
     "to path + '.partial', which then replaces `path`: if writing fails, ValueError is raised, the partial\n"
-    "files are removed and a file that was at `path` is left as it was.");
+    "files are removed and a file that was at `path` is left as it was; the same when the call is\n"
+    "cancelled.\n" CANCEL_DOC);
   m.attr("has_glb_export") = true;
 #else
   m.attr("has_glb_export") = false;
 #endif
+}
+
+// Gives every class of `m` a __reduce_ex__ and a __reduce__ that raise TypeError, as pickling
+// with protocol 2 or more already does: object.__reduce_ex__ with protocols 0 and 1 (and
+// object.__reduce__) would construct pybind11's base class, which aborts the interpreter.
+void refuse_pickling(py::module_& m)
+{
+  const py::cpp_function refuse(
+    [](const py::handle& self, const py::args&) {
+      const py::handle type = py::type::handle_of(self);
+      throw py::type_error("cannot pickle '" + py::str(type.attr("__module__")).cast<std::string>() + "." +
+                           py::str(type.attr("__qualname__")).cast<std::string>() + "' object");
+    },
+    py::name("__reduce_ex__"));
+  for(const auto& item : m.attr("__dict__").cast<py::dict>())
+  {
+    const py::handle value = item.second;
+    if(!PyType_Check(value.ptr()) || PyType_IsSubtype(reinterpret_cast<PyTypeObject*>(value.ptr()),
+                                                      reinterpret_cast<PyTypeObject*>(PyExc_BaseException)))
+      continue;
+    for(const char* name : {"__reduce_ex__", "__reduce__"})
+      value.attr(name) = py::reinterpret_steal<py::object>(PyInstanceMethod_New(refuse.ptr()));
+  }
 }
 
 } // namespace
@@ -804,4 +864,5 @@ PYBIND11_MODULE(shape_interpolation, m)
   refuse_second_init(interpolation);
   bind_path(m);
   bind_glb(m);
+  refuse_pickling(m);
 }

@@ -178,6 +178,10 @@ if(TARGET shape_interpolate)
   cli_test(cli_keys_one_key INPUT ${out}/one.keys INPUT_LINES "0.5 0.25 0.75"
            ARGS --keys ${out}/one.keys --frames 3 -o ${out}/one_%d.off ${data}/strip_a.off ${data}/strip_b.off
            OUTPUT ${out}/one_2.off)
+  # Key times spanning nearly the largest double: finite frame times.
+  cli_test(cli_keys_huge_span INPUT ${out}/huge_span.keys INPUT_LINES "0 1 0" "1e308 0 1"
+           ARGS --keys ${out}/huge_span.keys --frames 4 -o ${out}/hs_%d.off ${data}/strip_a.off ${data}/strip_b.off
+           OUTPUT ${out}/hs_3.off)
   # The standard error on success: progress (--progress, --quiet) and the summary of the outputs.
   if(TARGET shape_interpolation_tinygltf)
     set(progress_glb ON)

@@ -223,6 +223,29 @@ BOOST_AUTO_TEST_CASE(sampling_is_even_over_the_keys)
   BOOST_TEST(std::string(SI::key_interpolation_name(SI::Key_interpolation::Linear)) == "linear");
 }
 
+// Key times that span nearly the largest double: the sample times stay finite, increase,
+// and end at the last key, in both modes; so do the weights there.
+BOOST_AUTO_TEST_CASE(sampling_spans_up_to_the_largest_double)
+{
+  const double largest = std::numeric_limits<double>::max();
+  for(SI::Key_interpolation mode : {SI::Key_interpolation::Linear, SI::Key_interpolation::Catmull_rom})
+    for(const std::vector<double>& ends : {std::vector<double>{0, 1e308}, std::vector<double>{0, 1, largest},
+                                           std::vector<double>{-largest / 2, largest / 2}})
+    {
+      std::vector<SI::Key_frame> keys;
+      for(std::size_t k = 0; k < ends.size(); ++k)
+        keys.push_back(key(ends[k], k % 2 == 0 ? std::vector<double>{1, 0} : std::vector<double>{0, 1}));
+      const SI::Key_frame_path path(keys, mode);
+      const std::vector<double> times = path.sample_times(30);
+      BOOST_TEST(times.front() == ends.front());
+      BOOST_TEST(times.back() == ends.back());
+      for(std::size_t i = 1; i < times.size(); ++i)
+        BOOST_TEST((std::isfinite(times[i]) && times[i] > times[i - 1]), "sample " << i << ": " << times[i]);
+      for(const std::vector<double>& w : path.sample(30))
+        BOOST_TEST((std::isfinite(w[0]) && std::isfinite(w[1])));
+    }
+}
+
 BOOST_AUTO_TEST_CASE(parser_accepts_comments_blank_lines_and_commas)
 {
   const std::vector<SI::Key_frame> keys = parse("# time tube helix\n"

@@ -9,6 +9,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/IO/Write_gltf.h>
 
@@ -226,6 +227,42 @@ BOOST_AUTO_TEST_CASE(abandoned_writer_leaves_no_file)
     BOOST_TEST(file_bytes(kept) == "previous");
   }
   BOOST_TEST(no_partial_files(kept));
+  fs::remove(kept);
+}
+
+// write_glb() under a Cancellation_scope stops at a frame or while it copies the frames into
+// the file: Cancelled, the file that was there as it was, no partial file. Stopping at the
+// n-th checkpoint for every n up to the last reaches every checkpoint; past it, the file
+// is written.
+BOOST_AUTO_TEST_CASE(cancelled_write_leaves_the_previous_file)
+{
+  const Grid_animation a(300, 300, 4); // about 11 MB of data: a checkpoint per MiB of the copy
+  const std::string kept = temporary_path("cancelled.glb");
+  int checkpoints = 0;
+  for(int stop_at = 1;; ++stop_at)
+  {
+    write_text(kept, "previous");
+    int calls = 0;
+    bool cancelled = false;
+    try
+    {
+      const SI::Cancellation_scope scope([&] { return ++calls == stop_at; });
+      SI::write_glb(kept, a.faces, a.frames, a.times);
+    }
+    catch(const SI::Cancelled&)
+    {
+      cancelled = true;
+    }
+    BOOST_TEST(no_partial_files(kept));
+    if(!cancelled)
+    {
+      BOOST_TEST(file_bytes(kept).compare(0, 4, "glTF") == 0);
+      checkpoints = calls;
+      break;
+    }
+    BOOST_TEST(file_bytes(kept) == "previous", "stopped at checkpoint " << stop_at);
+  }
+  BOOST_TEST(checkpoints >= int(a.frames.size()) + 2); // a frame each, and every MiB of the copy
   fs::remove(kept);
 }
 

@@ -20,6 +20,7 @@
 #include <Shape_interpolation/Triangle_connectivity.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
 #include <Shape_interpolation/internal/Displacement_norms.h>
+#include <Shape_interpolation/internal/Evenly_spaced.h>
 #include <Shape_interpolation/internal/Parallel_for.h>
 #include <Shape_interpolation/internal/Power_of_two_scaling.h>
 #include <Shape_interpolation/internal/Refinement_continuation.h>
@@ -447,12 +448,7 @@ public:
   {
     if(n < 2)
       throw Invalid_input("a path needs at least 2 frames, got " + std::to_string(n));
-    std::vector<double> s(n);
-    for(std::size_t i = 0; i < n; ++i)
-      s[i] = i + 1 == n ? m_path.end()
-                        : m_path.begin() + (m_path.end() - m_path.begin()) * static_cast<double>(i) /
-                                             static_cast<double>(n - 1);
-    return s;
+    return internal::evenly_spaced(m_path.begin(), m_path.end(), n);
   }
 
 private:

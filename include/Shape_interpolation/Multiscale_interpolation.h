@@ -394,8 +394,10 @@ public:
   /// The frames of the weight vectors `weights`, in order, as one animation. By default
   /// they are taken from one coherent path through them (`Interpolation_path` along
   /// `Weight_path::through(weights)`, with a sample at every weight vector and at least
-  /// `Interpolation_path::default_samples` samples), so that neighbouring frames never jump
-  /// between minima of the energy; a single weight vector gets `interpolate()`.
+  /// `Interpolation_path::default_samples` samples, as many as
+  /// `Path_settings::max_sample_coordinates` allows: beyond, the frames between samples are
+  /// the path's blends), so that neighbouring frames never jump between minima of the
+  /// energy; a single weight vector gets `interpolate()`.
   ///
   /// \cgalNamedParamsBegin
   ///   \cgalParamNBegin{independent_frames}
@@ -433,9 +435,10 @@ public:
     typedef Interpolation_path<Multiscale_interpolation> Path;
     const std::size_t steps = weights.size() - 1;
     const std::size_t per_step = (Path::default_samples - 2) / steps + 1; // at least default_samples in all
+    const std::size_t most_samples = Path_settings::max_sample_coordinates / (3 * number_of_vertices());
     // The caller's parameters (path_settings, path_polish_solves) with the number of samples in front.
     const Named_function_parameters<std::size_t, internal_np::path_samples_t, NamedParameters> path_np(
-      per_step * steps + 1, np);
+      (std::min)(per_step * steps + 1, most_samples), np);
     const Path path(*this, Weight_path::through(weights), path_np);
     for(std::size_t i = 0; i < weights.size(); ++i)
       frames[i] = path.frame(static_cast<double>(i));

@@ -218,6 +218,25 @@ def test_absolute_keys_and_meshes_without_faces_are_refused():
     expect_refusal("the mesh has %d vertices but no faces" % len(poses[0]))
 
 
+def test_muted_keys_and_pinched_meshes():
+    # A muted key shows nothing of its shape: refused with the reason. A vertex whose faces form
+    # two fans (two strips sharing a corner) is split inside: the in-betweens keep the mesh's
+    # vertices and reproduce the keys at their ends.
+    poses, faces = pair(6, 3)
+    obj = mesh_object("muted", poses, faces, ["Bent"])
+    obj.data.shape_keys.key_blocks["Bent"].mute = True
+    expect_refusal("the shape key 'Bent' is muted: Blender shows none of it")
+    assert len(obj.data.shape_keys.key_blocks) == 2
+    pinch = len(poses[0]) - 1
+    pinched = [np.vstack([p, p[1:] - p[0] + p[-1]]) for p in poses]
+    obj = mesh_object("pinched", pinched, np.vstack([faces, np.where(faces == 0, pinch, faces + pinch)]), ["Bent"])
+    obj.data.shape_interpolation.inbetweens = 1
+    run_operator()
+    blocks = obj.data.shape_keys.key_blocks
+    assert [b.name for b in blocks] == ["Basis", "Basis > Bent 1/2", "Bent"]
+    assert positions(blocks["Basis > Bent 1/2"]).shape == pinched[0].shape
+
+
 def test_long_key_names_keep_their_number():
     poses, faces = pair(6, 3)
     long_name = "Ä" * 30 + "b"  # 61 bytes in UTF-8
@@ -514,7 +533,8 @@ try:
     for test in (test_two_keys, test_all_keys_keyframed_along_the_path, test_keys_between,
                  test_vertices_in_no_face_are_kept, test_refusals,
                  test_quads_are_triangulated, test_keys_are_read_as_blender_shows_them,
-                 test_absolute_keys_and_meshes_without_faces_are_refused, test_long_key_names_keep_their_number,
+                 test_absolute_keys_and_meshes_without_faces_are_refused, test_muted_keys_and_pinched_meshes,
+                 test_long_key_names_keep_their_number,
                  test_random_key_setups, test_cancelled_job_adds_nothing, test_live_mix_follows_the_cursor,
                  test_keyframed_weights_play_back, test_bake_mix, test_mixer_errors_are_shown_in_the_panel,
                  test_rendered_animation_shows_the_mix):

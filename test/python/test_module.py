@@ -4,10 +4,12 @@
 # SHAPE_INTERPOLATION_MINIMAL names the C++ example program `minimal`, whose frame the module
 # must reproduce bit for bit.
 import os
+import pickle
 import struct
 import subprocess
 import sys
 import threading
+import time
 import json
 
 import numpy as np
@@ -551,3 +553,101 @@ def test_a_second_init_raises(interpolation):
     fresh = si.Interpolation.__new__(si.Interpolation)
     fresh.__init__(poses, faces, refinement="none")
     assert fresh.number_of_vertices == interpolation.number_of_vertices
+
+
+def test_pickling_and_copying_raise_type_error():
+    # Every class, built or made by __new__ alone, refuses pickling at every protocol, copying
+    # and __reduce__ with TypeError; in child processes, so that a crash fails the test.
+    script = r"""
+import copy, pickle, sys
+import shape_interpolation as si
+from meshes import pair
+poses, faces = pair(6, 3)
+interpolation = si.Interpolation(poses, faces, refinement="none")
+errors = interpolation.intrinsic_errors([0.5, 0.5], interpolation.interpolate([0.5, 0.5]))
+built = {"Interpolation": interpolation, "Path": interpolation.path(samples=3), "Cursor": interpolation.cursor(),
+         "IntrinsicErrors": errors, "ErrorQuantiles": errors.edge_length,
+         "StepRatios": si.step_ratios(interpolation.path(samples=3).frames(3))}
+calls = ["pickle.dumps(o, protocol=%d)" % p for p in range(pickle.HIGHEST_PROTOCOL + 1)]
+calls += ["copy.copy(o)", "copy.deepcopy(o)", "o.__reduce__()", "o.__reduce_ex__(0)"]
+for name, o in built.items():
+    for made in (o, type(o).__new__(type(o))):
+        for call in calls:
+            try:
+                eval(call)
+                print("no error", name, call)
+            except TypeError as error:
+                assert str(error) == "cannot pickle 'shape_interpolation.%s' object" % name, (name, call, error)
+print("refused", len(built) * 2 * len(calls))
+"""
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([os.path.dirname(__file__), os.environ.get("PYTHONPATH", "")]))
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120, env=env)
+    assert out.returncode == 0, (out.returncode, out.stdout[-1000:], out.stderr[-1000:])
+    assert out.stdout == "refused %d\n" % (6 * 2 * (pickle.HIGHEST_PROTOCOL + 5)), out.stdout
+
+
+def test_write_glb_stops_when_cancelled_and_keeps_the_previous_file(tmp_path, interpolation):
+    if not si.has_glb_export:
+        pytest.skip("the module was built without TinyGLTF")
+    target = tmp_path / "kept.glb"
+    target.write_bytes(b"previous")
+    frames = interpolation.path().frames(50)
+    with pytest.raises(si.Cancelled):
+        si.write_glb(target, frames, interpolation.faces, cancel=lambda: True)
+    with pytest.raises(KeyboardInterrupt):
+        si.write_glb(target, frames, interpolation.faces, cancel=raise_keyboard_interrupt)
+    assert target.read_bytes() == b"previous"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["kept.glb"]
+    si.write_glb(target, frames, interpolation.faces, cancel=lambda: False)
+    assert target.read_bytes()[:4] == b"glTF"
+
+
+def raise_keyboard_interrupt():
+    raise KeyboardInterrupt
+
+
+def test_interpolate_frames_count_is_bounded_before_the_weights_are_read(interpolation):
+    most = 2 ** 28 // (3 * interpolation.number_of_vertices)
+    weights = [[0.5, 0.5]] * (most + 1)  # one list repeated: cheap to make, long to read
+    start = time.monotonic()
+    with pytest.raises(ValueError, match="interpolate_frames: %d frames exceed the bound of 2\\^28 coordinates; "
+                                         "at most %d" % (most + 1, most)):
+        interpolation.interpolate_frames(weights, independent_frames=True)
+    assert time.monotonic() - start < 1.0
+
+
+def pinched_strips():
+    """Two strips of pair(6, 3) whose corners are one vertex, whose faces form two fans: the poses,
+    the faces and that vertex."""
+    poses, faces = pair(6, 3)
+    pinch = len(poses[0]) - 1
+    second = [p[1:] - p[0] + p[-1] for p in poses]  # the second strip's vertex 0 is the first's last
+    faces = np.vstack([faces, np.where(faces == 0, pinch, faces + pinch)])
+    return [np.vstack([p, q]) for p, q in zip(poses, second)], faces, pinch
+
+
+def test_a_vertex_of_several_fans_is_split_inside(tmp_path):
+    poses, faces, pinch = pinched_strips()
+    n = len(poses[0])
+    interpolation = si.Interpolation(poses, faces)
+    assert interpolation.number_of_vertices == n
+    assert np.array_equal(interpolation.faces, faces)
+    # The same frames as the split mesh that read_mesh() makes of the file, less the copy.
+    write_obj(tmp_path / "a.obj", poses[0], faces)
+    write_obj(tmp_path / "b.obj", poses[1], faces)
+    (a, split), (b, _) = si.read_mesh(tmp_path / "a.obj"), si.read_mesh(tmp_path / "b.obj")
+    assert len(a) == n + 1
+    reference = si.Interpolation([a, b], split)
+    w = [0.4, 0.6]
+    frame = interpolation.interpolate(w)
+    assert frame.shape == (n, 3)
+    assert np.array_equal(frame, reference.interpolate(w)[:n])
+    assert np.array_equal(interpolation.interpolate([0, 1]), poses[1])
+    assert [p.shape for p in interpolation.poses] == [(n, 3), (n, 3)]
+    # The errors of a frame given with the vertices given: the copy at the split vertex's place.
+    joined = reference.interpolate(w)
+    joined[n] = joined[pinch]
+    assert interpolation.intrinsic_errors(w, frame).energy == reference.intrinsic_errors(w, joined).energy
+    for x in (interpolation.linear_blend(w), interpolation.unrefined_frame(w), interpolation.path(samples=5).frame(0.5),
+              interpolation.cursor().move_to(w), *interpolation.interpolate_frames([[1, 0], w]), *interpolation.path().frames(3)):
+        assert x.shape == (n, 3)

@@ -28,6 +28,7 @@
 /// precision (a relative error of about 1e-7 of the coordinates' magnitude). Times are
 /// rounded to float too.
 
+#include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic_coordinates.h>
 
@@ -493,12 +494,14 @@ inline void write_glb_start(std::ostream& out, const std::string& json, std::siz
   write_uint32(out, 0x004E4942u); // "BIN"
 }
 
-// Copies the first `length` bytes of `in` to `out`; false if `in` has fewer.
+// Copies the first `length` bytes of `in` to `out`, a cancellation checkpoint every MiB;
+// false if `in` has fewer.
 inline bool copy_bytes(std::istream& in, std::ostream& out, std::size_t length)
 {
   std::vector<char> block(std::size_t(1) << 20);
   while(length > 0)
   {
+    throw_if_cancelled();
     const std::size_t n = (std::min)(length, block.size());
     in.read(block.data(), static_cast<std::streamsize>(n));
     if(static_cast<std::size_t>(in.gcount()) != n)
@@ -637,9 +640,11 @@ public:
   /// \throws Invalid_input if the frame has another number of vertices or a coordinate
   ///         that is not finite or does not fit a float (the frame is then not added), if
   ///         all frames were added, or naming `path` if the data cannot be written.
+  /// \throws Cancelled if a `Cancellation_scope` asks to stop (the frame is then not added).
   void add_frame(const Point_matrix& frame)
   {
     check_open();
+    internal::throw_if_cancelled();
     const std::size_t f = m_bounds.size();
     if(f == m_times.size())
       throw Invalid_input("glTF export: frame " + std::to_string(f) + " is one more than the " +
@@ -656,6 +661,8 @@ public:
   /// `path + ".partial"`).
   /// \throws Invalid_input if fewer frames than times were added, or if writing fails
   ///         (naming `path`); the file at `path` is then as it was.
+  /// \throws Cancelled if a `Cancellation_scope` asks to stop while the file is written (it
+  ///         checks every MiB); the file at `path` is then as it was.
   void finish()
   {
     check_open();
@@ -814,6 +821,8 @@ inline void write_glb(std::ostream& out, const std::vector<std::array<int, 3> >&
 /// files are removed.
 /// \throws Invalid_input as `morph_animation_model()`, or naming `path` if the file cannot
 ///         be written (Errors.h has no I/O exception).
+/// \throws Cancelled if a `Cancellation_scope` asks to stop (checked at every frame and every
+///         MiB of the file); the file at `path` is then as it was.
 inline void write_glb(const std::string& path, const std::vector<std::array<int, 3> >& faces,
                       const std::vector<Point_matrix>& frames, const std::vector<double>& times,
                       const Gltf_animation_options& options = Gltf_animation_options())

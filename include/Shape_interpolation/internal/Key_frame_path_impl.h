@@ -7,6 +7,7 @@
 // The definitions of Key_frame_path.h (see internal/Compiled_definitions.h).
 
 #include <Shape_interpolation/Key_frame_path.h>
+#include <Shape_interpolation/internal/Evenly_spaced.h>
 
 #include <algorithm>
 #include <charconv>
@@ -143,12 +144,7 @@ SHAPE_INTERPOLATION_INLINE std::vector<double> Key_frame_path::sample_times(std:
 {
   if(n == 0)
     throw Invalid_input("a key-frame path needs at least one sample");
-  std::vector<double> times(n, first_time());
-  for(std::size_t i = 1; i < n; ++i)
-    times[i] = i + 1 == n ? last_time()
-                          : first_time() + (last_time() - first_time()) * static_cast<double>(i) /
-                                             static_cast<double>(n - 1);
-  return times;
+  return internal::evenly_spaced(first_time(), last_time(), n); // the span is finite (the constructor checks it)
 }
 
 SHAPE_INTERPOLATION_INLINE std::vector<std::vector<double> > Key_frame_path::sample(std::size_t n) const
