@@ -31,6 +31,7 @@
 #include <array>
 #include <cerrno>
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <cstdint>
 #include <limits>
@@ -422,7 +423,7 @@ SI::Weight_path make_weight_path(const Interpolation& interpolation,
   return SI::Weight_path::two_poses();
 }
 
-py::tuple read_mesh(const std::filesystem::path& path)
+py::tuple read_mesh(const std::filesystem::path& path, py::object cancel)
 {
   std::error_code error;
   if(!std::filesystem::exists(path, error))
@@ -433,10 +434,7 @@ py::tuple read_mesh(const std::filesystem::path& path)
     throw py::error_already_set();
   }
   Mesh mesh;
-  {
-    py::gil_scoped_release release;
-    SI::read_pose(path.string(), mesh);
-  }
+  Cancellable_call(std::move(cancel))([&] { SI::read_pose(path.string(), mesh); });
   SI::Point_matrix points(static_cast<Eigen::Index>(num_vertices(mesh)), 3);
   for(Mesh::Vertex_index v : mesh.vertices())
     for(int j = 0; j < 3; ++j)
@@ -456,6 +454,24 @@ py::tuple read_mesh(const std::filesystem::path& path)
 typedef py::class_<Python_interpolation, Held<Python_interpolation> > Interpolation_class;
 
 // shape_interpolation.Cancelled, and the library's exceptions as Python's.
+// Whether `e` was thrown because memory ran out: a std::bad_alloc nested in it (the mesh
+// readers' "not enough memory to read the mesh").
+bool out_of_memory_underneath(const std::exception& e)
+{
+  try
+  {
+    std::rethrow_if_nested(e);
+  }
+  catch(const std::bad_alloc&)
+  {
+    return true;
+  }
+  catch(...)
+  {
+  }
+  return false;
+}
+
 void register_exceptions(py::module_& m)
 {
   cancelled_exception = py::register_exception<SI::Cancelled>(m, "Cancelled");
@@ -467,7 +483,7 @@ void register_exceptions(py::module_& m)
     }
     catch(const SI::Invalid_input& e)
     {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      PyErr_SetString(out_of_memory_underneath(e) ? PyExc_MemoryError : PyExc_ValueError, e.what());
     }
     catch(const SI::Numerical_failure& e)
     {
@@ -850,13 +866,14 @@ PYBIND11_MODULE(shape_interpolation, m)
             "Ctrl-C (KeyboardInterrupt), changing nothing.";
   m.attr("__version__") = SHAPE_INTERPOLATION_VERSION_STRING;
   register_exceptions(m);
-  m.def("read_mesh", &read_mesh, py::arg("path"),
+  m.def("read_mesh", &read_mesh, py::arg("path"), py::kw_only(), py::arg("cancel") = py::none(),
         "Reads the mesh in `path` (a str or os.PathLike; .obj, .off or .ply) in the file's vertex and face\n"
         "order, as read_pose() does: faces of more than 3 vertices become the fan of their first vertex, and\n"
         "a vertex whose faces form several fans gets a copy per further fan, after the file's vertices.\n"
         "Returns (vertices, faces): an (n, 3) float64 array and an (f, 3) int64 array of triangles.\n"
         "Raises FileNotFoundError if there is no such file, ValueError naming the file and the problem\n"
-        "(unreadable, not an oriented manifold triangle mesh, ...).");
+        "(unreadable, not an oriented manifold triangle mesh, ...), MemoryError naming the file when memory\n"
+        "runs out.\n" CANCEL_DOC);
   bind_metrics(m);
   Interpolation_class interpolation = bind_interpolation(m);
   bind_interpolation_frames(interpolation);

@@ -15,6 +15,7 @@
 #include "Test_helpers.h"
 #include "fuzz/Fuzz_input.h"
 
+#include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Control_polygon.h>
 #include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/IO/Read_pose.h>
@@ -420,6 +421,38 @@ BOOST_AUTO_TEST_CASE(ply_encodings_and_extra_properties)
   test_helpers::check_refused(files.write("no_faces.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
                                             "property float y\nend_header\n0 0\n"),
                 {"no x, y and z"});
+}
+
+// The readers are cancellation checkpoints: a scope that asks to stop at once stops the
+// reading of a text file (a checkpoint every 64 KiB) and of a binary PLY (every 65536 rows)
+// with Cancelled; without it the same files are read.
+BOOST_AUTO_TEST_CASE(reading_stops_when_cancelled)
+{
+  const int count = 70000; // more than 64 KiB of OBJ text and 65536 PLY rows
+  std::string obj, ply = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(count) +
+                         "\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+                         "property list uchar int vertex_indices\nend_header\n";
+  for(int i = 0; i < count; ++i)
+  {
+    obj += "v " + std::to_string(i) + " " + std::to_string(i % 2) + " 0\n";
+    for(float c : {float(i), float(i % 2), 0.f})
+      ply += bytes_of(c, false);
+  }
+  obj += "f 1 2 3\n";
+  ply += std::string(1, '\3');
+  for(std::int32_t v : {0, 1, 2})
+    ply += bytes_of(v, false);
+  const test_helpers::Mesh_files files("cancelled_reading");
+  for(const std::string& path : {files.write("many.obj", obj), files.write("many.ply", ply)})
+  {
+    Mesh mesh;
+    {
+      const SI::Cancellation_scope scope([] { return true; });
+      BOOST_CHECK_THROW(SI::read_pose(path, mesh), SI::Cancelled);
+    }
+    SI::read_pose(path, mesh);
+    BOOST_TEST(num_vertices(mesh) == std::size_t(count), path);
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -96,7 +96,8 @@ private:
 /// \ingroup PkgShapeInterpolationRef
 /// While a scope exists, the long computations that the thread which made it starts (the
 /// constructor of `Multiscale_interpolation`, its frames, paths and their frames, the
-/// cursor's moves, jumps and `settle()`, and the refinement policies of the library) ask
+/// cursor's moves, jumps and `settle()`, the refinement policies of the library, `read_pose()`
+/// and the glTF writer) ask
 /// `requested()` at their checkpoints and throw `Cancelled` once it returns true.
 ///
 /// The checkpoints are the steps of the pipeline's loops (a leaf, a node, a frame, a sample

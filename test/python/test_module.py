@@ -651,3 +651,53 @@ def test_a_vertex_of_several_fans_is_split_inside(tmp_path):
     for x in (interpolation.linear_blend(w), interpolation.unrefined_frame(w), interpolation.path(samples=5).frame(0.5),
               interpolation.cursor().move_to(w), *interpolation.interpolate_frames([[1, 0], w]), *interpolation.path().frames(3)):
         assert x.shape == (n, 3)
+
+
+def test_read_mesh_stops_when_cancelled(tmp_path):
+    poses, faces = pair(60, 30)  # more than 64 KiB of text: several checkpoints
+    path = tmp_path / "large.obj"
+    write_obj(path, poses[0], faces)
+    assert path.stat().st_size > 65536
+    with pytest.raises(si.Cancelled):
+        si.read_mesh(path, cancel=lambda: True)
+    with pytest.raises(KeyboardInterrupt):
+        si.read_mesh(path, cancel=raise_keyboard_interrupt)
+    vertices, _ = si.read_mesh(path, cancel=lambda: False)
+    assert np.array_equal(vertices, poses[0])
+
+
+def test_read_mesh_out_of_memory_raises_memory_error(tmp_path):
+    # Under address-space limits from too little to enough, reading a mesh of 45,000 vertices
+    # either finishes or raises MemoryError (never ValueError), in child processes; a limit too
+    # small for the imports themselves is skipped.
+    poses, faces = pair(300, 150)
+    path = tmp_path / "large.obj"
+    write_obj(path, poses[0], faces)
+    small_poses, small_faces = pair(3, 2)
+    small = tmp_path / "small.obj"
+    write_obj(small, small_poses[0], small_faces)
+    script = r"""
+import sys
+import shape_interpolation as si
+si.read_mesh(sys.argv[2])  # loads what a first call loads, so that the limit meets the reading
+print("imported", flush=True)
+try:
+    si.read_mesh(sys.argv[1])
+    print("finished")
+except MemoryError as error:
+    print("MemoryError", error)
+"""
+    import resource
+
+    outcomes = set()
+    for limit_mib in range(60, 201, 10):
+        def limit(b=limit_mib << 20):
+            resource.setrlimit(resource.RLIMIT_AS, (b, b))
+
+        out = subprocess.run([sys.executable, "-c", script, str(path), str(small)], capture_output=True, text=True,
+                             timeout=60, preexec_fn=limit)
+        if not out.stdout.startswith("imported"):
+            continue
+        assert out.returncode == 0, (limit_mib, out.returncode, out.stderr[-2000:])
+        outcomes.add(out.stdout.split()[1])
+    assert outcomes == {"finished", "MemoryError"}, outcomes

@@ -8,8 +8,10 @@
 /// Reading a pose from a file (OBJ, OFF or PLY) without reordering its vertices, with an
 /// error that names the file and the problem; the readers are internal/Pose_file_readers.h.
 
+#include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/internal/Pose_file_readers.h>
+#include <exception>
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -184,8 +186,11 @@ void triangle_soup_to_pose(Triangle_soup& soup, const std::string& name, Triangl
 ///         above, holds no face, a face of fewer than 3 vertices or that refers to a missing
 ///         vertex, a non-finite coordinate, a non-manifold edge (naming its vertices, numbered
 ///         as in the file: from 1 in OBJ, from 0 in OFF and PLY), an inconsistent orientation,
-///         or a face that repeats a vertex, or if memory runs out. A vertex in no face is
-///         kept (a frame gives it the linear blend of its positions in the poses).
+///         or a face that repeats a vertex, or if memory runs out (with the `std::bad_alloc`
+///         nested, `std::throw_with_nested()`). A vertex in no face is kept (a frame gives
+///         it the linear blend of its positions in the poses).
+/// \throws Cancelled if a `Cancellation_scope` asks to stop (a checkpoint every 64 KiB of
+///         text, 65536 binary PLY rows, and before the surface is made).
 template <class TriangleMesh>
 void read_pose(const std::string& path, TriangleMesh& mesh, Pose_file_faces& faces)
 {
@@ -198,11 +203,12 @@ void read_pose(const std::string& path, TriangleMesh& mesh, Pose_file_faces& fac
     internal::Triangle_soup soup;
     internal::triangulate_polygon_soup(polygons, path, soup);
     faces.polygons = std::move(polygons.polygons);
+    internal::throw_if_cancelled();
     internal::triangle_soup_to_pose(soup, path, mesh, &faces.copied_vertices);
   }
   catch(const std::bad_alloc&)
   {
-    throw Invalid_input(path + ": not enough memory to read the mesh");
+    std::throw_with_nested(Invalid_input(path + ": not enough memory to read the mesh"));
   }
 }
 

@@ -12,6 +12,7 @@
 /// neither printable nor white space, and at the first line longer than `max_text_line`.
 /// Every message starts with the name given for the input.
 
+#include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Errors.h>
 
 #include <algorithm>
@@ -23,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <istream>
@@ -161,6 +163,7 @@ public:
 private:
   void fill()
   {
+    throw_if_cancelled(); // a checkpoint every 64 KiB of text
     const std::size_t chunk = 1 << 16;
     const std::size_t old = m_buffer.size();
     const std::uintmax_t unread = m_size - m_buffer_offset - old;
@@ -979,6 +982,8 @@ inline void read_ply_binary_body(std::istream& in, std::uintmax_t size, const st
     const Ply_element& element = header.elements[e];
     for(std::uintmax_t r = 0; r < element.count && !element.properties.empty(); ++r)
     {
+      if(r % 65536 == 0)
+        throw_if_cancelled();
       std::array<double, 3> p{0, 0, 0};
       std::vector<std::size_t> polygon;
       for(std::size_t k = 0; k < element.properties.size(); ++k)
@@ -1049,8 +1054,11 @@ inline void read_ply(std::istream& in, std::uintmax_t size, const std::string& n
     read_ply_binary_body(in, size, name, header, soup);
 }
 
-/// Reads the mesh of `format` from `in`, which holds `size` bytes, into `soup`.
-/// \throws Invalid_input naming `name`, as the format's reader, or if memory runs out.
+/// Reads the mesh of `format` from `in`, which holds `size` bytes, into `soup`, a
+/// cancellation checkpoint every 64 KiB of text or 65536 binary rows.
+/// \throws Invalid_input naming `name`, as the format's reader, or if memory runs out (with
+///         the `std::bad_alloc` nested, `std::throw_with_nested()`).
+/// \throws Cancelled if a `Cancellation_scope` asks to stop.
 inline void read_pose_file(std::istream& in, std::uintmax_t size, const std::string& name, Pose_file_format format,
                            Polygon_soup& soup)
 {
@@ -1066,7 +1074,7 @@ inline void read_pose_file(std::istream& in, std::uintmax_t size, const std::str
   catch(const std::bad_alloc&)
   {
     soup = Polygon_soup();
-    throw Invalid_input(name + ": not enough memory to read the mesh");
+    std::throw_with_nested(Invalid_input(name + ": not enough memory to read the mesh"));
   }
 }
 
