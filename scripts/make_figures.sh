@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: LGPL-3.0-or-later
 # Regenerates the filmstrips in doc/figures/ with shape_interpolate and render_filmstrip:
+#   linear_blend_lion.png                lion-poses 01, the linear blend and the library's
+#                                        frame at t = 0.5 (scripts/linear_blend_frames.py, with
+#                                        the Python module of BUILD_DIR), 05
 #   filmstrip_helix.png                  the demo, tube -> 3-turn helix, t = 0 .. 1
 #   filmstrip_lion.png                   lion-poses 01 -> 05, t = 0, 0.25, 0.5, 0.75, 1
 #   filmstrip_lion_coherence.png         lion-poses 01 -> 05, t = 0.475 .. 0.6 in steps of
@@ -31,6 +34,16 @@ done
 mkdir -p "$out"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+
+echo "lion-poses 01 -> 05 at t = 0.5: the linear blend and the library"
+python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' "$build/CMakeCache.txt")
+energies=$(PYTHONPATH="$build/python" "${python:-python3}" "$(dirname "$0")/linear_blend_frames.py" \
+  "$data/lion-poses/01.obj" "$data/lion-poses/05.obj" 0.5 "$work/blend")
+linear=$(awk '$1 == "linear" { print $2 }' <<<"$energies")
+library=$(awk '$1 == "library" { print $2 }' <<<"$energies")
+"$build/render_filmstrip" --view 60,15 --width 320 --height 320 \
+  --labels "pose 01,linear blend: E=$linear,this library: E=$library,pose 05" -o "$out/linear_blend_lion.png" \
+  "$data/lion-poses/01.obj" "$work/blend/linear.obj" "$work/blend/library.obj" "$data/lion-poses/05.obj"
 
 echo "helix (demo)"
 "$build/shape_interpolate" --demo "$work/demo" >/dev/null

@@ -349,10 +349,14 @@ if(TARGET minimal_compiled AND TARGET shape_interpolate)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_compiled_mode.cmake)
 endif()
 
-# The README shows examples/minimal.cpp verbatim.
-add_test(NAME readme_minimal_example
-         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_readme_example.cmake)
+# The code blocks of README.md and doc/*.md are the sources they announce
+# (scripts/sync_doc_code.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs_code_in_sync
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_doc_code_check.cmake)
+endif()
 
 # A mesh type that is not a FaceGraph: the compiler's first error is the library's sentence
 # (the program is built by the test only; not under the sanitizers, whose builds skip it).
