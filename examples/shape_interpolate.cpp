@@ -542,10 +542,13 @@ private:
 };
 
 // The progress of a run on the standard error: none, one line that every update rewrites in
-// place (on a terminal), or every update on a line of its own (--progress on a file or pipe).
-// A phase is either one step that cannot be observed ("preprocessing ...", then
-// "preprocessing: 1.2 s") or a count of steps ("frame 3 of 10, 4.2 s elapsed, about 9.8 s
-// left", with an estimate from the mean time of the steps done).
+// place (on a terminal), or updates on lines of their own (--progress on a file or pipe).
+// A phase is one step that cannot be observed ("preprocessing ...", then "preprocessing:
+// 1.2 s"), one step whose share done is told ("coherent path of 41 samples: 45 %, 2.1 s
+// elapsed, about 2.6 s left"), or a count of steps ("frame 3 of 10, 4.2 s elapsed, about
+// 9.8 s left", with an estimate from the mean time of the steps done). Updates are shown at
+// most ten times a second in place and once a second on lines, the first and last always,
+// so that steps that take no time show no more than two lines.
 class Progress
 {
 public:
@@ -598,25 +601,29 @@ public:
     }
   }
 
+  // The share `done` (in [0, 1]) of the phase begun by begin() is done (all of it is always
+  // shown); end() ends the phase.
+  void share(double done)
+  {
+    if(!due(done >= 1))
+      return;
+    char percent[16];
+    std::snprintf(percent, sizeof percent, "%.0f %%", 100 * done);
+    show(m_what + ": " + percent + ", " + seconds(m_shown) + " elapsed" + left(done, 1), false);
+  }
+
   // A phase of counted steps, each a `what` ("frame"), begins.
   void begin_steps(const std::string& what) { start(what); }
 
-  // Step `done` (from 1) of `total` is done. A terminal shows the first and the last step,
-  // and the others at most ten times a second.
+  // Step `done` (from 1) of `total` is done.
   void step(std::size_t done, std::size_t total)
   {
-    if(m_mode == off)
-      return;
-    const double s = elapsed();
     const bool last = done >= total;
-    if(m_mode == in_place && !last && done > 1 && s - m_shown < 0.1)
+    if(!due(last))
       return;
-    m_shown = s;
-    std::string line = m_what + " " + std::to_string(done) + " of " + std::to_string(total) + ", " + seconds(s) +
-                       " elapsed";
-    if(!last)
-      line += ", about " + seconds(s / static_cast<double>(done) * static_cast<double>(total - done)) + " left";
-    show(line, last);
+    std::string line = m_what + " " + std::to_string(done) + " of " + std::to_string(total) + ", " +
+                       seconds(m_shown) + " elapsed";
+    show(line + left(static_cast<double>(done), static_cast<double>(total)), last);
   }
 
 private:
@@ -626,7 +633,26 @@ private:
   {
     m_what = what;
     m_start = Clock::now();
-    m_shown = 0;
+    m_shown = -1;
+  }
+
+  // Whether an update is shown now (see the class description); its time is then m_shown.
+  bool due(bool last)
+  {
+    if(m_mode == off)
+      return false;
+    const double s = elapsed();
+    if(!last && m_shown >= 0 && s - m_shown < (m_mode == in_place ? 0.1 : 1.0))
+      return false;
+    m_shown = s;
+    return true;
+  }
+
+  // ", about 2.6 s left" when `done` of `total` took m_shown seconds (nothing before any is
+  // done, or when all is).
+  std::string left(double done, double total) const
+  {
+    return done > 0 && done < total ? ", about " + seconds(m_shown / done * (total - done)) + " left" : std::string();
   }
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - m_start).count(); }
@@ -665,7 +691,7 @@ private:
   Mode m_mode;
   std::string m_what;
   Clock::time_point m_start = Clock::now();
-  double m_shown = 0;       // seconds into the phase of the last step shown
+  double m_shown = -1;     // seconds into the phase of the last update shown, -1 before the first
   std::size_t m_width = 0; // characters of the line in place, 0 if there is none
 };
 
@@ -759,7 +785,8 @@ int run_demo(const Options& o)
               interpolation.preprocessing_timings().splitting_ms + interpolation.preprocessing_timings().factorizing_ms);
   // The frames from one coherent path from the tube to the helix.
   progress.begin("coherent path of " + std::to_string(Path::default_samples) + " samples");
-  const Path coherent(interpolation, SI::Weight_path::two_poses());
+  const Path coherent(interpolation, SI::Weight_path::two_poses(),
+                      SI::parameters::progress([&](double done) { progress.share(done); }));
   progress.end(false);
   std::printf("Coherent path of %zu samples: %.1f ms\n", coherent.sample_parameters().size(),
               coherent.timings().total_ms);
@@ -954,7 +981,8 @@ Frames start_frames(const Options& o, const Interpolation& interpolation, const 
   try
   {
     const SI::Weight_path weight_path = path ? SI::Weight_path::key_frames(*path) : SI::Weight_path::two_poses();
-    frames.coherent.reset(new Path(interpolation, weight_path, SI::parameters::path_samples(samples)));
+    frames.coherent.reset(new Path(interpolation, weight_path,
+                                   SI::parameters::path_samples(samples).progress([&](double done) { progress.share(done); })));
   }
   catch(const SI::Invalid_input& e)
   {

@@ -32,6 +32,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -776,6 +777,50 @@ BOOST_AUTO_TEST_CASE(extrapolated_segment)
   BOOST_TEST_MESSAGE("extrapolated path step ratios " << ratios.rms << " " << ratios.largest);
   BOOST_TEST(ratios.rms <= 1.6);
   BOOST_TEST(ratios.largest <= 2.0);
+}
+
+// The named parameter `progress` is told shares in [0, 1], each larger than the one before,
+// at least one per sample that is not an anchor (9 of 11 here), the last 1, for every kind
+// of path (with and without refinement, through the poses and beyond them, sequential and
+// parallel); the samples are those of a path without it; an exception of the callable ends
+// the precomputation.
+BOOST_AUTO_TEST_CASE(progress_of_the_precomputation)
+{
+  const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 24, 1);
+  const Path_interpolation refined(poses);
+  const Path_interpolation unrefined(poses, SI::parameters::refinement(SI::Refinement_method::None));
+  for(const Path_interpolation* interpolation : {&refined, &unrefined})
+    for(const SI::Weight_path& weights : {SI::Weight_path::two_poses(), SI::Weight_path::two_poses(-0.25, 1.25),
+                                          SI::Weight_path::two_poses(0.2, 0.7)})
+    {
+      std::vector<double> shares;
+      const Path path(*interpolation, weights,
+                      SI::parameters::path_samples(11).progress([&](double share) { shares.push_back(share); }));
+      BOOST_TEST_REQUIRE(shares.size() >= 9u);
+      BOOST_TEST(shares.front() >= 0.);
+      BOOST_TEST(shares.back() == 1.);
+      BOOST_TEST((std::adjacent_find(shares.begin(), shares.end(), std::greater_equal<double>()) == shares.end()));
+      const Path quiet(*interpolation, weights, SI::parameters::path_samples(11));
+      BOOST_TEST((path.samples() == quiet.samples()));
+    }
+  std::mutex guard;
+  std::vector<double> parallel;
+  const SI::Parallel_multiscale_interpolation<test_helpers::Mesh> parallel_interpolation(poses);
+  const SI::Interpolation_path<SI::Parallel_multiscale_interpolation<test_helpers::Mesh> > in_parallel(
+    parallel_interpolation, SI::Weight_path::two_poses(), SI::parameters::path_samples(11).progress([&](double share) {
+      const std::lock_guard<std::mutex> lock(guard);
+      parallel.push_back(share);
+    }));
+  BOOST_TEST((std::adjacent_find(parallel.begin(), parallel.end(), std::greater_equal<double>()) == parallel.end()));
+  BOOST_TEST(parallel.back() == 1.);
+  struct Stop
+  {
+  };
+  BOOST_CHECK_THROW(Path(refined, SI::Weight_path::two_poses(), SI::parameters::progress([](double share) {
+                           if(share > 0.5)
+                             throw Stop();
+                         })),
+                    Stop);
 }
 
 BOOST_AUTO_TEST_CASE(frames_from_several_threads)

@@ -23,6 +23,7 @@
 #include <Shape_interpolation/internal/Evenly_spaced.h>
 #include <Shape_interpolation/internal/Parallel_for.h>
 #include <Shape_interpolation/internal/Power_of_two_scaling.h>
+#include <Shape_interpolation/internal/Progress_report.h>
 #include <Shape_interpolation/internal/Refinement_continuation.h>
 #include <Shape_interpolation/internal/Stopwatch.h>
 
@@ -372,6 +373,15 @@ public:
   ///     \cgalParamType{`int`, at least 0}
   ///     \cgalParamDefault{`Path_settings::polish_solves`}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{progress}
+  ///     \cgalParamDescription{told the share of the precomputation done, in [0, 1], as its
+  ///       samples are continued, checked against the hierarchy's frames and polished:
+  ///       each share larger than the one before, one call at a time (from the threads of the
+  ///       precomputation), the last with 1 when the precomputation ends; an exception it
+  ///       throws ends the precomputation}
+  ///     \cgalParamType{a callable `void(double)`}
+  ///     \cgalParamDefault{none}
+  ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///
   /// \throws Invalid_input if the path's weights do not match the poses (one per pose,
@@ -385,7 +395,11 @@ public:
   {
     internal::Stopwatch total;
     place_sample_parameters(m_settings.samples);
+    internal::Progress_report progress = internal::progress_report_of(np);
+    m_progress = progress.is_active() ? &progress : nullptr;
     compute_samples();
+    m_progress = nullptr;
+    progress.finish();
     m_timings.total_ms = total.lap();
   }
 
@@ -613,6 +627,11 @@ private:
       m_timings.anchors_ms = clock.lap();
     }
 
+    const std::size_t continued = continued_samples(anchors);
+    if(m_progress)
+      m_progress->begin(interp.refinement().is_enabled()
+                          ? continued + n + (polish_solves() > 0 ? n - anchors.size() : 0)
+                          : n - anchors.size());
     if(interp.refinement().is_enabled())
     {
       // Continuations: outwards beyond the first and last anchors, both ways between anchors.
@@ -622,6 +641,8 @@ private:
         join(work, anchors[a], anchors[a + 1]);
       m_timings.continuation_ms = clock.lap();
       follow_the_hierarchy_where_it_is_better(work, pinned);
+      if(m_progress)
+        m_progress->advance_to(continued + n);
       m_timings.hierarchy_ms = clock.lap();
       if(polish_solves() > 0)
       {
@@ -634,7 +655,10 @@ private:
       // Without refinement, the hierarchy's frames, placed as the continued ones are.
       for(std::size_t i = 0; i < n; ++i)
         if(!pinned[i])
+        {
           m_samples[i] = work.normalised(interp.unrefined_frame(m_weights[i]));
+          advance_progress();
+        }
       m_timings.hierarchy_ms = clock.lap();
     }
     place_coherently(anchors);
@@ -693,6 +717,7 @@ private:
       return;
     Branch hierarchy(m_samples);
     hierarchy[worst] = corrected_hierarchy_frame(work, worst);
+    advance_progress();
     double e_hierarchy = intrinsic_energy(c, work.targets[worst], hierarchy[worst]);
     if(!(e_hierarchy < m_settings.hierarchy_energy_ratio * energy[worst]))
       return;
@@ -702,6 +727,7 @@ private:
         return;
       hierarchy[i] = corrected_hierarchy_frame(work, i);
       hierarchy_energy[i] = intrinsic_energy(c, work.targets[i], hierarchy[i]);
+      advance_progress();
     });
     double e_continuation = energy[worst];
     for(std::size_t i = 0; i < n; ++i)
@@ -753,6 +779,7 @@ private:
       proximal.weight = m_settings.polish_weight;
       gauss_newton.refine(state, c, work.targets[i], x, polish_solves(), proximal);
       correction[i] = x - m_samples[i];
+      advance_progress();
     });
     for(std::size_t i = 0; i < n; ++i)
       if(!pinned[i])
@@ -844,7 +871,26 @@ private:
       i = up ? i + 1 : i - 1;
       const std::size_t before = previous == from ? branch.size() : up ? previous - 1 : previous + 1;
       branch[i] = continued(continuation, work, branch, i, previous, before, corrections);
+      advance_progress();
     }
+  }
+
+  // The samples that the continuations make (step 2) for `anchors`: those beyond the first
+  // and last anchors once, those between two anchors three times (two continuations and
+  // their blend's correction).
+  std::size_t continued_samples(const std::vector<std::size_t>& anchors) const
+  {
+    std::size_t count = anchors.front() + (m_parameters.size() - 1 - anchors.back());
+    for(std::size_t a = 0; a + 1 < anchors.size(); ++a)
+      count += 3 * (anchors[a + 1] - anchors[a] - 1);
+    return count;
+  }
+
+  // One more unit of the precomputation's work is done (see the named parameter `progress`).
+  void advance_progress() const
+  {
+    if(m_progress)
+      m_progress->advance();
   }
 
   // The samples strictly between anchors a < b: one branch from the two continuations.
@@ -877,6 +923,7 @@ private:
       Continuation continuation = work.continuation();
       correct(continuation, work, i, x, m_settings.blend_corrections);
       correction[i - a] = x - m_samples[i];
+      advance_progress();
     });
     for(std::size_t i = a + 1; i < b; ++i)
       m_samples[i] += smoothed(correction, i - a);
@@ -947,6 +994,7 @@ private:
   std::vector<std::vector<double> > m_weights;
   std::vector<Point_matrix> m_samples;
   Path_timings m_timings;
+  internal::Progress_report* m_progress = nullptr; // during the precomputation only
 };
 
 } // namespace Shape_interpolation

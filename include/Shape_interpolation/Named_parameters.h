@@ -35,6 +35,7 @@
 /// | `path_samples` | `std::size_t`, at least 2 | `Interpolation_path` |
 /// | `path_polish_solves` | `int`, at least 0 | `Interpolation_path` |
 /// | `independent_frames` | `bool` (default false) | `Multiscale_interpolation::interpolate_frames()` |
+/// | `progress` | a callable `void(double)`, told the share of the work done | `Interpolation_path` |
 ///
 /// The functions and members that take them are generated from one list; the documentation
 /// of the functions that read them gives their meaning. A value of another type than the
