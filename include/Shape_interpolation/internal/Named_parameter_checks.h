@@ -89,7 +89,7 @@ SHAPE_INTERPOLATION_VALUE_CHECK(refinement_t, refinement, (is_value_of<K, Refine
                                 "refinement(Shape_interpolation::refinement_method_from_name(\"wedge\"))")
 SHAPE_INTERPOLATION_VALUE_CHECK(path_settings_t, path_settings, (is_value_of<K, Path_settings>),
                                 "the value must be a Shape_interpolation::Path_settings")
-SHAPE_INTERPOLATION_VALUE_CHECK(progress_t, progress, (std::is_invocable_v<const K&, double>),
+SHAPE_INTERPOLATION_VALUE_CHECK(progress_t, progress, (std::is_invocable_v<K, double>),
                                 "the value must be callable with a double (the share of the work done)")
 
 #undef SHAPE_INTERPOLATION_NUMBER_CHECK
