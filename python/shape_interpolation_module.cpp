@@ -29,6 +29,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <array>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <exception>
@@ -238,16 +239,28 @@ class Cancellable_call
 public:
   static constexpr std::chrono::milliseconds poll_interval{20};
 
-  explicit Cancellable_call(py::object cancel) : m_cancel(std::move(cancel)) {}
+  // `progress`: None, or a callable told the share of the work done (see report()).
+  explicit Cancellable_call(py::object cancel, py::object progress = py::none())
+    : m_cancel(std::move(cancel)), m_progress(std::move(progress))
+  {
+  }
 
   template <class Call>
   auto operator()(Call call)
   {
     try
     {
-      py::gil_scoped_release release;
-      const SI::Cancellation_scope scope([this] { return requested(); });
-      return call();
+      if constexpr(std::is_void_v<std::invoke_result_t<Call&> >)
+      {
+        run(call);
+        finish();
+      }
+      else
+      {
+        auto result = run(call);
+        finish();
+        return result;
+      }
     }
     catch(const SI::Cancelled&)
     {
@@ -259,7 +272,27 @@ public:
     }
   }
 
+  // The share `done` of the work is done (from any thread, the GIL released): the progress
+  // callable is told it at the next poll, on the calling thread, and when the call ends.
+  void report(double done) { m_share.store(done, std::memory_order_relaxed); }
+
 private:
+  // `call()` with the GIL released, in a cancellation scope that polls requested().
+  template <class Call>
+  auto run(Call& call)
+  {
+    py::gil_scoped_release release;
+    const SI::Cancellation_scope scope([this] { return requested(); });
+    return call();
+  }
+
+  // The call is done: the progress callable is told the last share (what it raises is raised).
+  void finish()
+  {
+    if(!tell_progress())
+      throw py::error_already_set();
+  }
+
   bool requested()
   {
     const auto now = std::chrono::steady_clock::now();
@@ -267,7 +300,7 @@ private:
       return false;
     m_next_poll = now + poll_interval;
     py::gil_scoped_acquire gil;
-    if(PyErr_CheckSignals() != 0)
+    if(PyErr_CheckSignals() != 0 || !tell_progress())
       return stash_error();
     if(m_cancel.is_none())
       return false;
@@ -278,6 +311,18 @@ private:
     return truth < 0 ? stash_error() : truth == 1;
   }
 
+  // Tells the progress callable the share reported last, if it changed; false (a Python
+  // error pending) if the callable raised. Needs the GIL.
+  bool tell_progress()
+  {
+    const double share = m_share.load(std::memory_order_relaxed);
+    if(m_progress.is_none() || share == m_told)
+      return true;
+    m_told = share;
+    const py::object result = py::reinterpret_steal<py::object>(PyObject_CallOneArg(m_progress.ptr(), py::float_(share).ptr()));
+    return static_cast<bool>(result);
+  }
+
   bool stash_error()
   {
     m_error.emplace(); // takes the pending Python error
@@ -285,6 +330,9 @@ private:
   }
 
   py::object m_cancel;
+  py::object m_progress;
+  std::atomic<double> m_share{-1};
+  double m_told = -1;
   std::optional<py::error_already_set> m_error;
   std::chrono::steady_clock::time_point m_next_poll = std::chrono::steady_clock::now();
 };
@@ -681,25 +729,33 @@ void bind_interpolation_frames(Interpolation_class& cls)
     .def(
       "path",
       [](const Held<Python_interpolation>& self,
-         const py::object& weights, std::size_t samples, std::optional<int> polish_solves, py::object cancel) {
+         const py::object& weights, std::size_t samples, std::optional<int> polish_solves, py::object cancel,
+         py::object progress) {
         Python_path out;
         out.owner = self;
         const SI::Weight_path weight_path = make_weight_path(self->interpolation(), weights);
-        out.path = Cancellable_call(std::move(cancel))([&] {
+        Cancellable_call call(std::move(cancel), std::move(progress));
+        out.path = call([&] {
           SI::Path_settings settings;
           settings.samples = samples;
           settings.polish_solves = polish_solves;
-          return std::make_unique<Path>(self->interpolation(), weight_path, SI::parameters::path_settings(settings));
+          return std::make_unique<Path>(
+            self->interpolation(), weight_path,
+            SI::parameters::path_settings(settings).progress([&call](double done) { call.report(done); }));
         });
         return out;
       },
       py::arg("weights") = py::none(), py::arg("samples") = Path::default_samples,
       py::arg("polish_solves") = py::none(), py::kw_only(), py::arg("cancel") = py::none(),
+      py::arg("progress") = py::none(),
       "A coherent animation path (no pops between neighbouring frames): the polyline through the weight\n"
       "vectors `weights` (a list of at least 2, parameter s = i at weights[i]), or, when None, from pose 1\n"
       "to pose 2 of two poses (s from 0 to 1). `samples` evenly spaced samples are precomputed; Path.frame(s)\n"
       "then returns the frame at any s. `samples` times 3 n is at most 2**26 (the samples' memory), checked\n"
-      "before any sample is made.\n" CANCEL_DOC);
+      "before any sample is made.\n"
+      "progress: None, or a callable told the share of the precomputation done (a float in [0, 1], each\n"
+      "larger than the one before, the last 1.0), on the calling thread about every 20 ms; what it raises\n"
+      "ends the call.\n" CANCEL_DOC);
 }
 
 // The class Cursor, and Interpolation.cursor().

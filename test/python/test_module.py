@@ -149,7 +149,23 @@ def test_coherent_path(interpolation):
     assert np.isfinite(through.frame(1.5)).all()
 
 
-@pytest.mark.skipif(not si.has_glb_export, reason="built without TinyGLTF")
+def test_path_progress(interpolation):
+    shares = []
+    path = interpolation.path(samples=9, progress=shares.append)
+    assert shares and shares[-1] == 1.0 and shares == sorted(set(shares))
+    assert all(0 <= share <= 1 for share in shares)
+    assert np.array_equal(path.frame(0.5), interpolation.path(samples=9).frame(0.5))
+
+    class Stop(Exception):
+        pass
+
+    def stop(share):
+        raise Stop(share)
+
+    with pytest.raises(Stop):
+        interpolation.path(samples=9, progress=stop)
+
+
 def test_cursor(interpolation):
     cursor = interpolation.cursor()
     assert cursor.weights == [] and cursor.jump_distance == 0.25
@@ -170,6 +186,7 @@ def test_cursor(interpolation):
         interpolation.cursor().settle()
 
 
+@pytest.mark.skipif(not si.has_glb_export, reason="built without TinyGLTF")
 def test_write_glb(tmp_path, interpolation):
     frames = [interpolation.interpolate([1 - t, t]) for t in np.linspace(0, 1, 5)]
     out = tmp_path / "frames.glb"
