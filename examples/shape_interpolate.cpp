@@ -981,8 +981,8 @@ Frames start_frames(const Options& o, const Interpolation& interpolation, const 
   try
   {
     const SI::Weight_path weight_path = path ? SI::Weight_path::key_frames(*path) : SI::Weight_path::two_poses();
-    frames.coherent.reset(new Path(interpolation, weight_path,
-                                   SI::parameters::path_samples(samples).progress([&](double done) { progress.share(done); })));
+    const auto tell = [&](double done) { progress.share(done); };
+    frames.coherent.reset(new Path(interpolation, weight_path, SI::parameters::path_samples(samples).progress(tell)));
   }
   catch(const SI::Invalid_input& e)
   {

@@ -319,7 +319,8 @@ private:
     if(m_progress.is_none() || share == m_told)
       return true;
     m_told = share;
-    const py::object result = py::reinterpret_steal<py::object>(PyObject_CallOneArg(m_progress.ptr(), py::float_(share).ptr()));
+    const py::object result =
+      py::reinterpret_steal<py::object>(PyObject_CallOneArg(m_progress.ptr(), py::float_(share).ptr()));
     return static_cast<bool>(result);
   }
 
