@@ -120,7 +120,7 @@ function(shape_interpolation_compile_options target)
   endif()
   if(SHAPE_INTERPOLATION_SANITIZE_THREAD)
     # GCC 12 reports a spurious -Wfree-nonheap-object on a plain std::vector copy
-    # (quantile(), internal/Metrics_impl.h) in TSan-instrumented code only.
+    # (quantile(), Intrinsic/impl/Metrics_impl.h) in TSan-instrumented code only.
     target_compile_options(${target} PRIVATE -fsanitize=thread -fno-omit-frame-pointer
                                              $<$<CXX_COMPILER_ID:GNU>:-Wno-free-nonheap-object>)
     target_link_options(${target} PRIVATE -fsanitize=thread)

@@ -8,11 +8,11 @@
 #define SHAPE_INTERPOLATION_BENCHMARK_INPUTS_H
 
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/Hierarchy/Patch_hierarchy.h>
 #include <Shape_interpolation/IO/Read_pose.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Named_parameters.h>
-#include <Shape_interpolation/Patch_hierarchy.h>
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
 
 #include <CGAL/Simple_cartesian.h>

@@ -10,10 +10,10 @@
 #define SHAPE_INTERPOLATION_BENCHMARK_DEFORMATION_GRADIENT_PEER_H
 
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
-#include <Shape_interpolation/Rigid_motion.h>
-#include <Shape_interpolation/Triangle_connectivity.h>
-#include <Shape_interpolation/internal/Three_column_solve.h>
+#include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Mesh/Triangle_connectivity.h>
+#include <Shape_interpolation/Registration/Rigid_motion.h>
+#include <Shape_interpolation/Solvers/internal/Three_column_solve.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>

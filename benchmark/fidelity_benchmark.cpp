@@ -24,7 +24,7 @@
 #include "Benchmark_inputs.h"
 #include "Command_line.h"
 
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 
 #include <algorithm>

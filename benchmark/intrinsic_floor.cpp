@@ -18,11 +18,11 @@
 #include "Command_line.h"
 
 #include <Shape_interpolation/IO/Read_pose.h>
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
+#include <Shape_interpolation/Mesh/internal/Face_graph_io.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Refinement/Gauss_newton.h>
-#include <Shape_interpolation/internal/Face_graph_io.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Simple_cartesian.h>

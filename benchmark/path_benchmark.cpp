@@ -45,9 +45,9 @@
 #include "Command_line.h"
 #include "Deformation_gradient_peer.h"
 
-#include <Shape_interpolation/Interpolation_path.h>
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Shape_space/Interpolation_path.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 

@@ -48,9 +48,9 @@
 #include "Command_line.h"
 #include "Deformation_gradient_peer.h"
 
-#include <Shape_interpolation/Interpolation_cursor.h>
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Shape_space/Interpolation_cursor.h>
 #include <Shape_interpolation/internal/Stopwatch.h>
 
 #include <cmath>

@@ -32,7 +32,7 @@
 #include "Command_line.h"
 #include "Deformation_gradient_peer.h"
 
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 
 #include <malloc.h>

@@ -14,7 +14,7 @@ foreach(variable INCLUDE_DIR DATA_FLOW OUTPUT)
 endforeach()
 
 get_filename_component(INCLUDE_DIR "${INCLUDE_DIR}" ABSOLUTE)
-# A header's internal/*_impl.h file (its definitions) counts as part of it.
+# A header's *_impl.h file (its definitions) counts as part of it.
 file(GLOB_RECURSE headers RELATIVE "${INCLUDE_DIR}/Shape_interpolation" "${INCLUDE_DIR}/Shape_interpolation/*.h")
 list(FILTER headers EXCLUDE REGEX "_impl\\.h$")
 list(SORT headers)
@@ -25,7 +25,7 @@ foreach(h IN LISTS headers)
   set(name_${id} "${h}")
   file(STRINGS "${INCLUDE_DIR}/Shape_interpolation/${h}" lines REGEX "^#include <Shape_interpolation/")
   foreach(line IN LISTS lines)
-    if(line MATCHES "^#include <Shape_interpolation/(internal/[^>]+_impl\\.h)>")
+    if(line MATCHES "^#include <Shape_interpolation/([^>]+_impl\\.h)>")
       file(STRINGS "${INCLUDE_DIR}/Shape_interpolation/${CMAKE_MATCH_1}" impl_lines
            REGEX "^#include <Shape_interpolation/")
       list(APPEND lines ${impl_lines})
@@ -122,7 +122,7 @@ file(WRITE "${OUTPUT}" "${dot}")
 
 file(STRINGS "${DATA_FLOW}" named REGEX "[A-Z][A-Za-z_]*\\.h")
 foreach(line IN LISTS named)
-  string(REGEX MATCHALL "(internal/)?[A-Z][A-Za-z_]*(/[A-Z][A-Za-z_]*)?\\.h" files "${line}")
+  string(REGEX MATCHALL "([A-Z][A-Za-z_]*/)?((internal|impl)/)?[A-Z][A-Za-z_]*\\.h" files "${line}")
   foreach(file IN LISTS files)
     if(NOT EXISTS "${INCLUDE_DIR}/Shape_interpolation/${file}")
       message(FATAL_ERROR "include_graph.cmake: ${DATA_FLOW} names ${file}, which is not a header of the library")

@@ -13,10 +13,10 @@
 //   and (-0.5, 1.5);
 // - beyond_000.obj .. beyond_024.obj, a coherent path over t in [-0.5, 1.5].
 
-#include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/IO/Read_pose.h>
-#include <Shape_interpolation/Interpolation_path.h>
+#include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Shape_space/Interpolation_path.h>
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF // defined by the target shape_interpolation_tinygltf
 #include <Shape_interpolation/IO/Write_gltf.h>
 #endif

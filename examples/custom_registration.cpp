@@ -12,9 +12,9 @@
 
 #include "Command_line.h"
 
-#include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/IO/Read_pose.h>
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
+#include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Registration/Sequential_procrustes.h>

@@ -9,7 +9,7 @@
 
 #include "Command_line.h"
 
-#include <Shape_interpolation/internal/Pose_file_readers.h>
+#include <Shape_interpolation/IO/internal/Pose_file_readers.h>
 
 
 #include <GL/osmesa.h>

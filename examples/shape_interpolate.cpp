@@ -8,12 +8,12 @@
 
 #include "Command_line.h"
 
-#include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/IO/Read_pose.h>
-#include <Shape_interpolation/Interpolation_path.h>
-#include <Shape_interpolation/Key_frame_path.h>
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
+#include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Shape_space/Interpolation_path.h>
+#include <Shape_interpolation/Shape_space/Key_frame_path.h>
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
 #include <Shape_interpolation/IO/Write_gltf.h>
 #endif

@@ -19,12 +19,12 @@
 
 #include "Command_line.h"
 
-#include <Shape_interpolation/Control_polygon.h>
-#include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/IO/Read_pose.h>
-#include <Shape_interpolation/Interpolation_cursor.h>
-#include <Shape_interpolation/Interpolation_path.h>
+#include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Shape_space/Control_polygon.h>
+#include <Shape_interpolation/Shape_space/Interpolation_cursor.h>
+#include <Shape_interpolation/Shape_space/Interpolation_path.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Simple_cartesian.h>

@@ -10,10 +10,10 @@
 
 #include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/IO/Read_pose.h>
-#include <Shape_interpolation/Interpolation_cursor.h>
-#include <Shape_interpolation/Interpolation_path.h>
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Shape_space/Interpolation_cursor.h>
+#include <Shape_interpolation/Shape_space/Interpolation_path.h>
 #include <Shape_interpolation/Version.h>
 #if defined(SHAPE_INTERPOLATION_HAS_TINYGLTF)
 #  include <Shape_interpolation/IO/Write_gltf.h>

@@ -7,8 +7,8 @@
 #ifndef SHAPE_INTERPOLATION_TEST_HELPERS_H
 #define SHAPE_INTERPOLATION_TEST_HELPERS_H
 
-#include <Shape_interpolation/Generators.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 
 #include <CGAL/Simple_cartesian.h>

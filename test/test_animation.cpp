@@ -12,10 +12,10 @@
 
 #include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Interpolation_cursor.h>
-#include <Shape_interpolation/Interpolation_path.h>
-#include <Shape_interpolation/Key_frame_path.h>
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
+#include <Shape_interpolation/Shape_space/Interpolation_cursor.h>
+#include <Shape_interpolation/Shape_space/Interpolation_path.h>
+#include <Shape_interpolation/Shape_space/Key_frame_path.h>
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
 #include <Shape_interpolation/IO/Write_gltf.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>

@@ -8,17 +8,17 @@
 
 #include "Test_helpers.h"
 
-#include <Shape_interpolation/Generators.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
+#include <Shape_interpolation/Intrinsic/internal/Intrinsic_energy_derivatives.h>
+#include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Refinement/Gauss_newton.h>
 #include <Shape_interpolation/Refinement/Localized_gauss_newton.h>
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
-#include <Shape_interpolation/internal/Intrinsic_energy_derivatives.h>
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
-#include <Shape_interpolation/internal/Supernodal_cholesky.h>
+#include <Shape_interpolation/Solvers/internal/Supernodal_cholesky.h>
 #endif
 
 #include <CGAL/Simple_cartesian.h>

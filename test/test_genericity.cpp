@@ -10,7 +10,7 @@
 
 #include "Test_helpers.h"
 
-#include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>

@@ -5,8 +5,8 @@
 
 #include <boost/test/unit_test.hpp>
 
-#include <Shape_interpolation/Generators.h>
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
+#include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 
 #include <CGAL/Simple_cartesian.h>

@@ -13,16 +13,16 @@
 #include <Shape_interpolation/Blending/Edge_least_squares.h>
 #include <Shape_interpolation/Blending/Length_preserving.h>
 #include <Shape_interpolation/Blending/Vertex_averaging.h>
-#include <Shape_interpolation/Generators.h>
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
+#include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Registration/Alternating_procrustes.h>
 #include <Shape_interpolation/Registration/Sequential_procrustes.h>
 #include <Shape_interpolation/Registration/Williams_bennamoun.h>
-#include <Shape_interpolation/internal/Three_column_solve.h>
+#include <Shape_interpolation/Solvers/internal/Three_column_solve.h>
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
-#include <Shape_interpolation/Cholmod_solver_traits.h>
+#include <Shape_interpolation/Solvers/Cholmod_solver_traits.h>
 #endif
 
 #include <Eigen/Dense>

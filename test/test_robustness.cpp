@@ -16,17 +16,17 @@
 #include "fuzz/Fuzz_input.h"
 
 #include <Shape_interpolation/Cancellation.h>
-#include <Shape_interpolation/Control_polygon.h>
-#include <Shape_interpolation/Generators.h>
 #include <Shape_interpolation/IO/Read_pose.h>
+#include <Shape_interpolation/Mesh/Generators.h>
+#include <Shape_interpolation/Shape_space/Control_polygon.h>
 #ifdef SHAPE_INTERPOLATION_HAS_TINYGLTF
 #include <Shape_interpolation/IO/Write_gltf.h>
 #endif
-#include <Shape_interpolation/Interpolation_cursor.h>
-#include <Shape_interpolation/Key_frame_path.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
-#include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/Registration/Rigid_motion.h>
+#include <Shape_interpolation/Shape_space/Interpolation_cursor.h>
+#include <Shape_interpolation/Shape_space/Key_frame_path.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
 

@@ -9,9 +9,9 @@
 
 #include "Test_helpers.h"
 
-#include <Shape_interpolation/Control_polygon.h>
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Shape_space/Control_polygon.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <boost/property_map/function_property_map.hpp>

@@ -8,14 +8,14 @@
 
 #include "Test_helpers.h"
 
-#include <Shape_interpolation/Generators.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
-#include <Shape_interpolation/Metrics.h>
+#include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Intrinsic/Metrics.h>
+#include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
-#include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/Registration/Rigid_motion.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>

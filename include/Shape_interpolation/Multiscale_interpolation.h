@@ -10,21 +10,22 @@
 
 #include <Shape_interpolation/Blending/Length_preserving.h>
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Interpolation_path.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Hierarchy/Patch_hierarchy.h>
+#include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Intrinsic/Pose_weights.h>
+#include <Shape_interpolation/Mesh/Point_matrix.h>
+#include <Shape_interpolation/Mesh/internal/Face_graph_check.h>
+#include <Shape_interpolation/Mesh/internal/Face_graph_io.h>
+#include <Shape_interpolation/Mesh/internal/Thin_poses.h>
 #include <Shape_interpolation/Named_parameters.h>
-#include <Shape_interpolation/Patch_hierarchy.h>
-#include <Shape_interpolation/Pipeline_types.h>
+#include <Shape_interpolation/Pipeline/internal/Multiscale_pipeline.h>
+#include <Shape_interpolation/Pipeline/internal/Policy_from_parameters.h>
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
 #include <Shape_interpolation/Registration/Williams_bennamoun.h>
+#include <Shape_interpolation/Shape_space/Interpolation_path.h>
 #include <Shape_interpolation/Timings.h>
-#include <Shape_interpolation/internal/Face_graph_check.h>
-#include <Shape_interpolation/internal/Face_graph_io.h>
-#include <Shape_interpolation/internal/Multiscale_pipeline.h>
 #include <Shape_interpolation/internal/Parallel_for.h>
-#include <Shape_interpolation/internal/Policy_from_parameters.h>
 #include <Shape_interpolation/internal/Stopwatch.h>
-#include <Shape_interpolation/internal/Thin_poses.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Eigen_solver_traits.h>

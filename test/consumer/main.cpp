@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // A minimal user of the installed library: interpolates a strip between two folds.
-#include <Shape_interpolation/Generators.h>
+#include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Version.h>
 

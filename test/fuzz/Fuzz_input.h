@@ -16,7 +16,7 @@
 //                "ply" is read as PLY, one whose first word ends in "OFF" as OFF, any other
 //                as OBJ.
 // The meshes are read as the shape_interpolate program reads its files: read_pose()'s
-// readers (internal/Pose_file_readers.h), the soup turned into a Surface_mesh without
+// readers (IO/internal/Pose_file_readers.h), the soup turned into a Surface_mesh without
 // reordering. The checks read_pose() makes before the library sees the soup (indices in
 // range, an oriented manifold soup, every vertex in a face) are made here too; non-finite
 // points are left to the library. A text the reader refuses rejects the input.
@@ -29,10 +29,10 @@
 
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/IO/Read_pose.h>
-#include <Shape_interpolation/Key_frame_path.h>
+#include <Shape_interpolation/IO/internal/Pose_file_readers.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
-#include <Shape_interpolation/internal/Pose_file_readers.h>
+#include <Shape_interpolation/Shape_space/Key_frame_path.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>

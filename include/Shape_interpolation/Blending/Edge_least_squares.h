@@ -8,7 +8,7 @@
 /// %Blending policy of equation (1) of the paper: the registered child edge vectors in least
 /// squares.
 
-#include <Shape_interpolation/internal/Edge_blending_system.h>
+#include <Shape_interpolation/Blending/internal/Edge_blending_system.h>
 
 namespace Shape_interpolation {
 

@@ -8,7 +8,7 @@
 /// %Blending policy of equation (3) of the paper: child edge directions at the blended target
 /// lengths.
 
-#include <Shape_interpolation/internal/Edge_blending_system.h>
+#include <Shape_interpolation/Blending/internal/Edge_blending_system.h>
 
 namespace Shape_interpolation {
 

@@ -7,10 +7,11 @@
 /// \file Vertex_averaging.h
 /// %Blending policy of the paper's first attempt (section 3.2): mean of the registered copies.
 
+#include <Shape_interpolation/Blending/Blending_stencil.h>
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Pipeline_types.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
-#include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Mesh/Point_matrix.h>
+#include <Shape_interpolation/Registration/Rigid_motion.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
 
 #include <vector>
@@ -45,7 +46,7 @@ public:
 } // namespace Shape_interpolation
 
 #if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
-#include <Shape_interpolation/internal/Vertex_averaging_impl.h>
+#include <Shape_interpolation/Blending/impl/Vertex_averaging_impl.h>
 #endif
 
 #endif // SHAPE_INTERPOLATION_BLENDING_VERTEX_AVERAGING_H

@@ -6,11 +6,11 @@
 
 /// \file Read_pose.h
 /// Reading a pose from a file (OBJ, OFF or PLY) without reordering its vertices, with an
-/// error that names the file and the problem; the readers are internal/Pose_file_readers.h.
+/// error that names the file and the problem; the readers are IO/internal/Pose_file_readers.h.
 
 #include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/internal/Pose_file_readers.h>
+#include <Shape_interpolation/IO/internal/Pose_file_readers.h>
 #include <exception>
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>

@@ -30,7 +30,7 @@
 
 #include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
 
 #if defined(__has_include)
 #if !__has_include(<tiny_gltf.h>)

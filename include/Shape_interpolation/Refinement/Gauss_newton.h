@@ -11,13 +11,13 @@
 
 #include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
-#include <Shape_interpolation/internal/Analysed_solver_pool.h>
+#include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Intrinsic/internal/Intrinsic_energy_derivatives.h>
+#include <Shape_interpolation/Mesh/Triangle_connectivity.h>
+#include <Shape_interpolation/Refinement/internal/Counted_refinement.h>
+#include <Shape_interpolation/Solvers/internal/Analysed_solver_pool.h>
+#include <Shape_interpolation/Solvers/internal/Sparse_cholesky.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
-#include <Shape_interpolation/internal/Counted_refinement.h>
-#include <Shape_interpolation/internal/Intrinsic_energy_derivatives.h>
-#include <Shape_interpolation/internal/Sparse_cholesky.h>
-#include <Shape_interpolation/Triangle_connectivity.h>
 
 #include <Eigen/SparseCore>
 
@@ -505,7 +505,7 @@ private:
 } // namespace Shape_interpolation
 
 #if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
-#include <Shape_interpolation/internal/Gauss_newton_impl.h>
+#include <Shape_interpolation/Refinement/impl/Gauss_newton_impl.h>
 #endif
 
 #endif // SHAPE_INTERPOLATION_REFINEMENT_GAUSS_NEWTON_H

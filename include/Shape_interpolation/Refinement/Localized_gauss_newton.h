@@ -9,12 +9,12 @@
 /// largest residuals, in rounds.
 
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Intrinsic/internal/Intrinsic_energy_derivatives.h>
+#include <Shape_interpolation/Mesh/Triangle_connectivity.h>
 #include <Shape_interpolation/Refinement/Gauss_newton.h>
-#include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/Refinement/internal/Counted_refinement.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
-#include <Shape_interpolation/internal/Counted_refinement.h>
-#include <Shape_interpolation/internal/Intrinsic_energy_derivatives.h>
 
 #include <Eigen/Dense>
 
@@ -139,7 +139,7 @@ private:
 } // namespace Shape_interpolation
 
 #if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
-#include <Shape_interpolation/internal/Localized_gauss_newton_impl.h>
+#include <Shape_interpolation/Refinement/impl/Localized_gauss_newton_impl.h>
 #endif
 
 #endif // SHAPE_INTERPOLATION_REFINEMENT_LOCALIZED_GAUSS_NEWTON_H

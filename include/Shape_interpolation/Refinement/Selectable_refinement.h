@@ -10,12 +10,12 @@
 /// time.
 
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Mesh/Triangle_connectivity.h>
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Refinement/Gauss_newton.h>
 #include <Shape_interpolation/Refinement/Localized_gauss_newton.h>
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
-#include <Shape_interpolation/Triangle_connectivity.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
 
 #include <optional>
@@ -221,7 +221,7 @@ private:
 } // namespace Shape_interpolation
 
 #if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
-#include <Shape_interpolation/internal/Selectable_refinement_impl.h>
+#include <Shape_interpolation/Refinement/impl/Selectable_refinement_impl.h>
 #endif
 
 #endif // SHAPE_INTERPOLATION_REFINEMENT_SELECTABLE_REFINEMENT_H

@@ -9,13 +9,13 @@
 /// from the blended intrinsic targets.
 
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Intrinsic_coordinates.h>
-#include <Shape_interpolation/internal/Rest_wedges.h>
-#include <Shape_interpolation/internal/Three_column_solve.h>
-#include <Shape_interpolation/Rigid_motion.h>
-#include <Shape_interpolation/Triangle_connectivity.h>
+#include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
+#include <Shape_interpolation/Mesh/Triangle_connectivity.h>
+#include <Shape_interpolation/Refinement/internal/Counted_refinement.h>
+#include <Shape_interpolation/Refinement/internal/Rest_wedges.h>
+#include <Shape_interpolation/Registration/Rigid_motion.h>
+#include <Shape_interpolation/Solvers/internal/Three_column_solve.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
-#include <Shape_interpolation/internal/Counted_refinement.h>
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
@@ -212,7 +212,7 @@ private:
 } // namespace Shape_interpolation
 
 #if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
-#include <Shape_interpolation/internal/Wedge_local_global_impl.h>
+#include <Shape_interpolation/Refinement/impl/Wedge_local_global_impl.h>
 #endif
 
 #endif // SHAPE_INTERPOLATION_REFINEMENT_WEDGE_LOCAL_GLOBAL_H

@@ -8,12 +8,13 @@
 /// Multi-view registration by fitting each patch in turn onto all its neighbours.
 
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Mesh/Point_matrix.h>
 #include <Shape_interpolation/Named_parameters.h>
-#include <Shape_interpolation/Pipeline_types.h>
+#include <Shape_interpolation/Registration/Patch_overlap.h>
+#include <Shape_interpolation/Registration/Rigid_motion.h>
 #include <Shape_interpolation/Registration/Sequential_procrustes.h>
-#include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/Registration/internal/Overlap_moments.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
-#include <Shape_interpolation/internal/Overlap_moments.h>
 
 #include <Eigen/Dense>
 
@@ -70,7 +71,7 @@ private:
 } // namespace Shape_interpolation
 
 #if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
-#include <Shape_interpolation/internal/Alternating_procrustes_impl.h>
+#include <Shape_interpolation/Registration/impl/Alternating_procrustes_impl.h>
 #endif
 
 #endif // SHAPE_INTERPOLATION_REGISTRATION_ALTERNATING_PROCRUSTES_H

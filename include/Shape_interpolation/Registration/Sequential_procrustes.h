@@ -8,10 +8,11 @@
 /// Pairwise registration of overlapping patches along a spanning tree.
 
 #include <Shape_interpolation/Errors.h>
-#include <Shape_interpolation/Pipeline_types.h>
-#include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/Mesh/Point_matrix.h>
+#include <Shape_interpolation/Registration/Patch_overlap.h>
+#include <Shape_interpolation/Registration/Rigid_motion.h>
+#include <Shape_interpolation/Registration/internal/Overlap_moments.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
-#include <Shape_interpolation/internal/Overlap_moments.h>
 
 #include <Eigen/Dense>
 
@@ -58,7 +59,7 @@ public:
 } // namespace Shape_interpolation
 
 #if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
-#include <Shape_interpolation/internal/Sequential_procrustes_impl.h>
+#include <Shape_interpolation/Registration/impl/Sequential_procrustes_impl.h>
 #endif
 
 #endif // SHAPE_INTERPOLATION_REGISTRATION_SEQUENTIAL_PROCRUSTES_H

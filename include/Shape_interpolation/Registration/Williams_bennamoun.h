@@ -8,12 +8,13 @@
 /// Simultaneous multi-registration of overlapping patches (Williams and Bennamoun 2000).
 
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/Mesh/Point_matrix.h>
 #include <Shape_interpolation/Named_parameters.h>
-#include <Shape_interpolation/Pipeline_types.h>
+#include <Shape_interpolation/Registration/Patch_overlap.h>
+#include <Shape_interpolation/Registration/Rigid_motion.h>
 #include <Shape_interpolation/Registration/Sequential_procrustes.h>
-#include <Shape_interpolation/Rigid_motion.h>
+#include <Shape_interpolation/Registration/internal/Overlap_moments.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
-#include <Shape_interpolation/internal/Overlap_moments.h>
 
 #include <Eigen/Dense>
 
@@ -103,7 +104,7 @@ private:
 } // namespace Shape_interpolation
 
 #if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS
-#include <Shape_interpolation/internal/Williams_bennamoun_impl.h>
+#include <Shape_interpolation/Registration/impl/Williams_bennamoun_impl.h>
 #endif
 
 #endif // SHAPE_INTERPOLATION_REGISTRATION_WILLIAMS_BENNAMOUN_H
