@@ -46,21 +46,13 @@ struct Hierarchy_settings
     return true;
   }
 
-  /// The settings for a mesh of `faces` faces, `refined` or not.
-  Shape_interpolation::Patch_hierarchy_settings for_mesh(std::size_t faces, bool refined) const
+  /// The named parameters of these settings, with `refinement` as the refinement policy (a
+  /// setting not given is the library's default for the poses).
+  auto parameters(const Shape_interpolation::Selectable_refinement& refinement) const
   {
-    return Shape_interpolation::Patch_hierarchy_settings::defaults_for(faces, refined).with(patches_per_node,
-                                                                                         leaf_faces);
-  }
-
-  /// The named parameters for the poses `poses`, with `refinement` as the refinement policy.
-  template <class Mesh>
-  auto parameters(const Shape_interpolation::Selectable_refinement& refinement, const std::vector<Mesh>& poses) const
-  {
-    const Shape_interpolation::Patch_hierarchy_settings s = for_mesh(num_faces(poses.at(0)), refinement.is_enabled());
     return Shape_interpolation::parameters::refinement_policy(refinement)
-      .patches_per_node(s.patches_per_node)
-      .leaf_faces(s.leaf_faces);
+      .patches_per_node(patches_per_node)
+      .leaf_faces(leaf_faces);
   }
 };
 

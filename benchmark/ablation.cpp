@@ -73,17 +73,19 @@ struct Settings
 
 bool runs(const Settings& s, const char* study) { return s.study.empty() || s.study == study; }
 
-// The parameters of a row: the paper's leaves on every mesh, and the registration gets those
-// of its own that it reads.
+// The parameters of a row: the paper's leaves on every mesh, and the registration configured
+// with the row's sweeps and start where it has them.
 template <class Registration>
 auto row_parameters(const Row& row)
 {
-  const auto common = SIP::refinement(SI::Refinement_method::None).patches_per_node(row.m).leaf_faces(0);
+  const auto common = SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None))
+                        .patches_per_node(row.m)
+                        .leaf_faces(0);
   if constexpr(std::is_same<Registration, SI::Williams_bennamoun_registration>::value)
-    return common.registration_sweeps(row.sweeps).registration_start(
-      row.start == "identity" ? SI::Registration_start::Identity : SI::Registration_start::Spanning_tree);
+    return common.registration_policy(SI::Williams_bennamoun_registration(
+      row.sweeps, row.start == "identity" ? SI::Registration_start::Identity : SI::Registration_start::Spanning_tree));
   else if constexpr(std::is_same<Registration, SI::Alternating_procrustes_registration>::value)
-    return common.registration_sweeps(row.sweeps);
+    return common.registration_policy(SI::Alternating_procrustes_registration(row.sweeps));
   else
     return common;
 }
@@ -112,8 +114,8 @@ template <class Registration, class Blending>
 Row measure(const benchmark::Named_pair& pair, const Settings& settings, Row row)
 {
   SI::internal::Stopwatch clock;
-  const SI::Multiscale_interpolation<Mesh, Registration, Blending> interpolation(pair.poses,
-                                                                                row_parameters<Registration>(row));
+  typedef SI::Interpolation_policies<Registration, Blending> Policies;
+  const SI::Multiscale_interpolation<Policies> interpolation(pair.poses, row_parameters<Registration>(row));
   row.preprocessing_ms = clock.lap();
   row.pair = pair.name;
   return measure_frames(interpolation, settings, row);
@@ -126,11 +128,11 @@ Row measure_refinement(const benchmark::Named_pair& pair, const Settings& settin
   row.pair = pair.name;
   row.refinement = SI::refinement_method_name(method);
   SI::internal::Stopwatch clock;
-  const SI::Multiscale_interpolation<Mesh> interpolation(
-    pair.poses, SIP::refinement(method).patches_per_node(6).leaf_faces(0));
+  const SI::Multiscale_interpolation<> interpolation(
+    pair.poses, SIP::refinement_policy(SI::Selectable_refinement(method)).patches_per_node(6).leaf_faces(0));
   row.preprocessing_ms = clock.lap();
   row = measure_frames(interpolation, settings, row);
-  const SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> > path(interpolation, SI::Weight_path::two_poses());
+  const SI::Interpolation_path<SI::Multiscale_interpolation<> > path(interpolation, SI::Weight_path::two_poses());
   const std::vector<SI::Point_matrix> frames = path.frames(41);
   row.has_path = true;
   row.path_ratios = SI::step_ratios(frames);

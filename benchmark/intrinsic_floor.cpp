@@ -127,8 +127,8 @@ void run(const Options& o)
     SI::read_pose(o.poses[p], poses[p]);
 
   SI::internal::Stopwatch clock;
-  const SI::Multiscale_interpolation<Mesh> interpolation(
-    poses, SI::parameters::refinement(SI::Refinement_method::None).random_seed(o.seed));
+  const SI::Multiscale_interpolation<> interpolation(
+    poses, SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)).random_seed(o.seed));
   const double preprocessing_ms = clock.lap();
   // Unrefined: the hierarchy's result.
   const SI::Point_matrix hierarchy = interpolation.interpolate(o.weights);

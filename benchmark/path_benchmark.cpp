@@ -62,10 +62,8 @@
 
 namespace SI = Shape_interpolation;
 typedef benchmark::Mesh Mesh;
-typedef SI::Multiscale_interpolation<Mesh> Interpolation;
-typedef SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default,
-                                     CGAL::Parallel_if_available_tag>
-  Parallel_interpolation;
+typedef SI::Multiscale_interpolation<> Interpolation;
+typedef SI::Multiscale_interpolation<SI::Default_policies, CGAL::Parallel_if_available_tag> Parallel_interpolation;
 
 namespace {
 
@@ -141,7 +139,7 @@ void print_parallel(const benchmark::Named_pair& pair, const benchmark::Hierarch
                     double sequential_ms)
 {
   const Parallel_interpolation interpolation(pair.poses,
-                                             hierarchy.parameters(SI::Selectable_refinement(o.refinement), pair.poses));
+                                             hierarchy.parameters(SI::Selectable_refinement(o.refinement)));
   SI::internal::Stopwatch clock;
   const SI::Interpolation_path<Parallel_interpolation> path = make_path(interpolation, o);
   const double ms = clock.lap();
@@ -154,7 +152,7 @@ void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings&
   const int frames = o.frames;
   const double t0 = o.t0, t1 = o.t1;
   const Interpolation interpolation(pair.poses,
-                                    hierarchy.parameters(SI::Selectable_refinement(o.refinement), pair.poses));
+                                    hierarchy.parameters(SI::Selectable_refinement(o.refinement)));
   std::vector<double> ts(static_cast<std::size_t>(frames));
   std::vector<std::vector<double> > weights;
   for(int f = 0; f < frames; ++f)

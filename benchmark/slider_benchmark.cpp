@@ -61,7 +61,7 @@
 
 namespace SI = Shape_interpolation;
 typedef benchmark::Mesh Mesh;
-typedef SI::Multiscale_interpolation<Mesh> Interpolation;
+typedef SI::Multiscale_interpolation<> Interpolation;
 typedef SI::Interpolation_cursor<Interpolation> Cursor;
 
 namespace {
@@ -192,7 +192,7 @@ void print_threaded(const Interpolation& interpolation, int moves, double outsid
 void run(const benchmark::Named_pair& set, const benchmark::Hierarchy_settings& hierarchy, int moves, double outside,
          int stops, int cursor_threads)
 {
-  const Interpolation interpolation(set.poses, hierarchy.parameters(SI::Selectable_refinement(), set.poses));
+  const Interpolation interpolation(set.poses, hierarchy.parameters(SI::Selectable_refinement()));
   const std::size_t k = interpolation.number_of_poses();
   const Drag drag = dragged(interpolation, moves, outside);
   const std::vector<SI::Point_matrix>& frames = drag.frames;

@@ -46,10 +46,8 @@
 
 namespace SI = Shape_interpolation;
 typedef benchmark::Mesh Mesh;
-typedef SI::Multiscale_interpolation<Mesh> Interpolation;
-typedef SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default,
-                                     CGAL::Parallel_if_available_tag>
-  Parallel_interpolation;
+typedef SI::Multiscale_interpolation<> Interpolation;
+typedef SI::Multiscale_interpolation<SI::Default_policies, CGAL::Parallel_if_available_tag> Parallel_interpolation;
 
 namespace {
 
@@ -109,7 +107,7 @@ void measure_parallel(const std::vector<Mesh>& poses, int frames, SI::Refinement
                       const benchmark::Hierarchy_settings& hierarchy, Timing_row& row)
 {
   SI::internal::Stopwatch clock;
-  const Parallel_interpolation interpolation(poses, hierarchy.parameters(SI::Selectable_refinement(method), poses));
+  const Parallel_interpolation interpolation(poses, hierarchy.parameters(SI::Selectable_refinement(method)));
   row.parallel_preprocessing_ms = clock.lap();
   std::vector<double> totals;
   for(int f = 0; f < frames; ++f)
@@ -133,7 +131,7 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
   row.faces = num_faces(poses[0]);
   reset_peak_resident();
   {
-    const Interpolation interpolation(poses, hierarchy.parameters(SI::Selectable_refinement(method), poses));
+    const Interpolation interpolation(poses, hierarchy.parameters(SI::Selectable_refinement(method)));
     row.preprocessing = interpolation.preprocessing_timings();
     row.hierarchy = interpolation.hierarchy().settings();
     row.peak_preprocessing_mib = peak_resident_mib();
@@ -253,8 +251,8 @@ std::string ground_truth(const std::string& dir, const benchmark::Hierarchy_sett
   {
     const benchmark::Named_pair pair = benchmark::read_pair("gt=" + frame_path(k) + "," + frame_path(k + 4));
     const SI::Point_matrix reference = benchmark::points_of(benchmark::read_mesh(frame_path(k + 2)));
-    const Interpolation hierarchy(pair.poses, settings.parameters(SI::Selectable_refinement(SI::Refinement_method::None), pair.poses));
-    const Interpolation refined(pair.poses, settings.parameters(SI::Selectable_refinement(), pair.poses));
+    const Interpolation hierarchy(pair.poses, settings.parameters(SI::Selectable_refinement(SI::Refinement_method::None)));
+    const Interpolation refined(pair.poses, settings.parameters(SI::Selectable_refinement()));
     const benchmark::Deformation_gradient_peer peer(hierarchy.connectivity(), hierarchy.pose_points()[0],
                                                     hierarchy.pose_points()[1]);
     const double values[4] = {relative_rms(hierarchy.interpolate({0.5, 0.5}), reference),
@@ -279,8 +277,8 @@ std::string envelopes(const benchmark::Named_pair& pair, const benchmark::Hierar
   std::ostringstream out;
   out.precision(9);
   out << "method,t,edge_p99,edge_p999,edge_max,dihedral_p99_deg,dihedral_p999_deg,dihedral_max_deg,volume_relative,energy\n";
-  const Interpolation hierarchy(pair.poses, settings.parameters(SI::Selectable_refinement(SI::Refinement_method::None), pair.poses));
-  const Interpolation refined(pair.poses, settings.parameters(SI::Selectable_refinement(), pair.poses));
+  const Interpolation hierarchy(pair.poses, settings.parameters(SI::Selectable_refinement(SI::Refinement_method::None)));
+  const Interpolation refined(pair.poses, settings.parameters(SI::Selectable_refinement()));
   const benchmark::Deformation_gradient_peer peer(hierarchy.connectivity(), hierarchy.pose_points()[0],
                                                   hierarchy.pose_points()[1]);
   for(int i = 0; i <= 20; ++i)

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
-# Writes the include graph of the library's headers by floor, for the manual's architecture
-# section, and fails if the headers include each other in a cycle or if a header named in
+# Writes the include graph of the library's headers by floor, coloured by folder, for the
+# manual's architecture section, and fails if the headers include each other in a cycle or if a header named in
 # the data-flow picture does not exist (so that both pictures stay true).
 #   cmake -DINCLUDE_DIR=include -DDATA_FLOW=doc/data_flow.dot -DOUTPUT=BUILD/doc/include_graph.dot \
 #         -P doc/include_graph.cmake
@@ -87,12 +87,42 @@ foreach(f RANGE 0 ${top})
   endforeach()
 endforeach()
 
-set(dot "digraph include_floors {\n  rankdir=RL;\n  size=\"13.3,20\";\n  ranksep=0.3;\n  nodesep=0.08;\n  node [shape=box, fontname=Helvetica, fontsize=10, height=0.25];\n")
+# One colour a folder (a stage or layer of the library), and a legend of them.
+set(palette "#fde2e4" "#e2ece9" "#dfe7fd" "#fff1c1" "#e8dff5" "#d8f3dc" "#fce1c8" "#cde7f0" "#f1e3d3" "#e9edc9"
+    "#f0d9ff" "#ffffff")
+set(folders "")
+foreach(id IN LISTS ids)
+  if(name_${id} MATCHES "^([A-Za-z_]+)/")
+    set(folder_${id} "${CMAKE_MATCH_1}")
+  else()
+    set(folder_${id} "top level")
+  endif()
+  list(APPEND folders "${folder_${id}}")
+endforeach()
+list(REMOVE_DUPLICATES folders)
+list(SORT folders)
+set(dot "digraph include_floors {\n  rankdir=RL;\n  size=\"13.3,20\";\n  ranksep=0.3;\n  nodesep=0.08;\n  node [shape=box, style=filled, fontname=Helvetica, fontsize=10, height=0.25];\n")
+string(APPEND dot "  subgraph cluster_legend { label=\"folders\"; fontname=Helvetica; fontsize=10;")
+set(index 0)
+foreach(folder IN LISTS folders)
+  list(LENGTH palette colours)
+  math(EXPR pick "${index} % ${colours}")
+  list(GET palette ${pick} colour_of_${index})
+  string(MAKE_C_IDENTIFIER "legend_${folder}" legend_id)
+  string(APPEND dot " ${legend_id} [label=\"${folder}\", fillcolor=\"${colour_of_${index}}\"];")
+  foreach(id IN LISTS ids)
+    if(folder_${id} STREQUAL folder)
+      set(colour_${id} "${colour_of_${index}}")
+    endif()
+  endforeach()
+  math(EXPR index "${index} + 1")
+endforeach()
+string(APPEND dot " }\n")
 foreach(f RANGE 0 ${top})
-  string(APPEND dot "  { rank=same; floor${f} [shape=plaintext, label=\"floor ${f}\"];")
+  string(APPEND dot "  { rank=same; floor${f} [shape=plaintext, style=\"\", label=\"floor ${f}\"];")
   foreach(id IN LISTS ids)
     if(floor_${id} EQUAL f)
-      string(APPEND dot " ${id} [label=\"${name_${id}}\"];")
+      string(APPEND dot " ${id} [label=\"${name_${id}}\", fillcolor=\"${colour_${id}}\"];")
     endif()
   endforeach()
   string(APPEND dot " }\n")

@@ -36,7 +36,7 @@
 namespace SI = Shape_interpolation;
 typedef CGAL::Simple_cartesian<double> Kernel;
 typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
-typedef SI::Multiscale_interpolation<Mesh> Interpolation;
+typedef SI::Multiscale_interpolation<> Interpolation;
 
 namespace {
 

@@ -67,7 +67,7 @@ Point parse_point(const std::string& text)
 // factor changes: of the edges where it is 1 + t against (1 + t) times the blended
 // length, of the edges where it is 1 against the blended length. `weight` is the fading
 // weight of each vertex (1 in the region, 0 beyond the band).
-void report(const SI::Multiscale_interpolation<Mesh>& interpolation, const std::vector<double>& weight, double t,
+void report(const SI::Multiscale_interpolation<>& interpolation, const std::vector<double>& weight, double t,
             const SI::Point_matrix& x)
 {
   const SI::Triangle_connectivity& c = interpolation.connectivity();
@@ -120,7 +120,7 @@ int run(const Options& o)
   }
   //! [region]
 
-  const SI::Multiscale_interpolation<Mesh> interpolation(poses);
+  const SI::Multiscale_interpolation<> interpolation(poses);
   std::filesystem::create_directories(o.dir);
   for(double t : {0.25, 0.5, 0.75, 1.0})
   {

@@ -102,8 +102,8 @@ template <class Registration>
 void report(const char* name, const std::vector<Mesh>& poses)
 {
   //! [swap]
-  const SI::Multiscale_interpolation<Mesh, Registration> interpolation(
-    poses, SI::parameters::refinement(SI::Refinement_method::None));
+  const SI::Multiscale_interpolation<SI::Default_policies::with_registration<Registration> > interpolation(
+    poses, SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
   //! [swap]
   const std::vector<double> w{0.5, 0.5};
   SI::Frame_timings timings;

@@ -22,7 +22,7 @@ int main(int argc, char* argv[])
     if(!CGAL::IO::read_polygon_mesh(argv[1 + i], poses[i])) { std::cerr << "cannot read " << argv[1 + i] << "\n"; return 1; }
   try
   {
-    SI::Multiscale_interpolation<Mesh> interpolation(poses); // preprocessing, once
+    SI::Multiscale_interpolation<> interpolation(poses); // preprocessing, once
     Mesh frame = poses[0];
     interpolation.interpolate({0.5, 0.5}, frame);             // one weight per pose
     if(!CGAL::IO::write_polygon_mesh(argv[3], frame, CGAL::parameters::stream_precision(17))) return 1;

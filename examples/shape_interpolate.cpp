@@ -729,17 +729,14 @@ void print_row(double t, const SI::Intrinsic_errors& e, const SI::Intrinsic_erro
               linear.dihedral_degrees.p99);
 }
 
-// The named parameters of the options, for poses of `faces` faces.
-auto named_parameters(const Options& o, std::size_t faces)
+// The named parameters of the options (a hierarchy setting not given is the library's default).
+auto named_parameters(const Options& o)
 {
-  const SI::Selectable_refinement refinement(o.refinement, o.refinement_iterations);
-  const SI::Patch_hierarchy_settings hierarchy =
-    SI::Patch_hierarchy_settings::defaults_for(faces, refinement.is_enabled()).with(o.patches, o.leaf_faces);
   return SI::parameters::random_seed(o.seed)
-    .patches_per_node(hierarchy.patches_per_node)
-    .leaf_faces(hierarchy.leaf_faces)
-    .registration_sweeps(o.sweeps)
-    .refinement_policy(refinement);
+    .patches_per_node(o.patches)
+    .leaf_faces(o.leaf_faces)
+    .registration_policy(SI::Williams_bennamoun_registration(o.sweeps))
+    .refinement_policy(SI::Selectable_refinement(o.refinement, o.refinement_iterations));
 }
 
 // A JSON number, or null where `x` is not finite (JSON has no NaN; e.g. the relative volume
@@ -764,7 +761,7 @@ std::string json_errors(const SI::Intrinsic_errors& e)
          ", \"volume_relative\": " + json_number(e.volume_relative) + "}";
 }
 
-typedef SI::Multiscale_interpolation<Mesh> Interpolation;
+typedef SI::Multiscale_interpolation<> Interpolation;
 typedef SI::Interpolation_path<Interpolation> Path;
 
 int run_demo(const Options& o)
@@ -778,7 +775,7 @@ int run_demo(const Options& o)
   // reports their times.
   Progress progress(Progress::mode_of(o));
   progress.begin("preprocessing");
-  const Interpolation interpolation(poses, named_parameters(o, num_faces(poses.at(0))));
+  const Interpolation interpolation(poses, named_parameters(o));
   progress.end(false);
   std::printf("Tube (%zu vertices, %zu faces) -> helix of 3 turns; preprocessing %.1f ms\n",
               static_cast<std::size_t>(num_vertices(poses[0])), static_cast<std::size_t>(num_faces(poses[0])),
@@ -917,7 +914,7 @@ std::unique_ptr<Interpolation> make_interpolation(const Options& o, const std::v
 {
   try
   {
-    return std::unique_ptr<Interpolation>(new Interpolation(poses, named_parameters(o, num_faces(poses.at(0)))));
+    return std::unique_ptr<Interpolation>(new Interpolation(poses, named_parameters(o)));
   }
   catch(const SI::Invalid_input& e)
   {
@@ -976,7 +973,7 @@ Frames start_frames(const Options& o, const Interpolation& interpolation, const 
   // A sample per frame, as many as the path may hold (the frames between samples are blends).
   const std::size_t samples =
     (std::min)((std::max)(Path::default_samples, weights.size()),
-               SI::Path_settings::max_sample_coordinates / (3 * interpolation.number_of_vertices()));
+               SI::Path_settings::most_samples(interpolation.number_of_vertices()));
   progress.begin("coherent path of " + std::to_string(samples) + " samples");
   try
   {

@@ -81,12 +81,12 @@ void write_frame(const std::filesystem::path& file, Mesh& mesh, const SI::Point_
 
 // The live cursor dragged once around the circle of radius 1/2 about the polygon's centre;
 // prints the median time of a move and the time of settle().
-void drag_cursor(const SI::Multiscale_interpolation<Mesh>& interpolation, const Control_polygon& polygon,
+void drag_cursor(const SI::Multiscale_interpolation<>& interpolation, const Control_polygon& polygon,
                  const std::filesystem::path& dir, Mesh& mesh)
 {
   const int moves = 120;
   std::vector<double> move_seconds;
-  SI::Interpolation_cursor<SI::Multiscale_interpolation<Mesh> > cursor(interpolation);
+  SI::Interpolation_cursor<SI::Multiscale_interpolation<> > cursor(interpolation);
   for(int m = 0; m <= moves; ++m)
   {
     const double a = 2 * M_PI * m / moves;
@@ -111,7 +111,7 @@ int run(int grid, const std::filesystem::path& dir, std::vector<Mesh> poses)
 {
   const auto start = std::chrono::steady_clock::now();
   //! [polygon]
-  const SI::Multiscale_interpolation<Mesh> interpolation(poses);
+  const SI::Multiscale_interpolation<> interpolation(poses);
   const Control_polygon polygon(regular_polygon(poses.size()));
   //! [polygon]
   const double preprocessing =
@@ -150,7 +150,7 @@ int run(int grid, const std::filesystem::path& dir, std::vector<Mesh> poses)
   //! [segment]
   // A coherent path across the polygon: corner 1 to corner k/2 + 1, through the middle.
   const std::vector<Kernel::Point_2>& corners = polygon.corners();
-  const SI::Interpolation_path<SI::Multiscale_interpolation<Mesh> > segment(
+  const SI::Interpolation_path<SI::Multiscale_interpolation<> > segment(
     interpolation, SI::Weight_path::polyline(polygon, {corners.front(), corners[corners.size() / 2]}));
   const std::vector<SI::Point_matrix> path_frames = segment.frames(11);
   //! [segment]

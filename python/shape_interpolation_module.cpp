@@ -50,7 +50,7 @@ namespace SI = Shape_interpolation;
 namespace {
 
 typedef CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3> Mesh;
-typedef SI::Multiscale_interpolation<Mesh> Interpolation;
+typedef SI::Multiscale_interpolation<> Interpolation;
 typedef SI::Interpolation_path<Interpolation> Path;
 typedef SI::Interpolation_cursor<Interpolation> Cursor;
 typedef std::vector<std::array<int, 3> > Faces;
@@ -369,14 +369,12 @@ public:
       std::vector<Mesh> meshes(soups.size());
       for(std::size_t p = 0; p < soups.size(); ++p) // the same faces: the same copies in every pose
         SI::internal::triangle_soup_to_pose(soups[p], "pose " + std::to_string(p + 1), meshes[p], &m_copied);
-      const SI::Selectable_refinement policy(method, refinement_iterations.value_or(-1));
-      const SI::Patch_hierarchy_settings hierarchy =
-        SI::Patch_hierarchy_settings::defaults_for(m_faces.size(), policy.is_enabled()).with(patches_per_node, leaf_faces);
-      return std::make_unique<Interpolation>(meshes, SI::parameters::patches_per_node(hierarchy.patches_per_node)
-                                                       .leaf_faces(hierarchy.leaf_faces)
-                                                       .registration_sweeps(registration_sweeps)
-                                                       .random_seed(random_seed)
-                                                       .refinement_policy(policy));
+      return std::make_unique<Interpolation>(
+        meshes, SI::parameters::patches_per_node(patches_per_node)
+                  .leaf_faces(leaf_faces)
+                  .registration_policy(SI::Williams_bennamoun_registration(registration_sweeps))
+                  .random_seed(random_seed)
+                  .refinement_policy(SI::Selectable_refinement(method, refinement_iterations.value_or(-1))));
     });
   }
 

@@ -369,17 +369,17 @@ if(NOT SHAPE_INTERPOLATION_SANITIZE AND NOT SHAPE_INTERPOLATION_SANITIZE_THREAD)
   set_tests_properties(concept_check_message PROPERTIES RESOURCE_LOCK build_tree)
   # A named parameter's value of the wrong type: one static_assert naming the parameter and
   # its type, and nothing else (the build's whole output is short).
-  foreach(case refinement_from_string registration_start_from_string)
+  foreach(case refinement_policy_from_string registration_policy_from_string)
     add_executable(${case} EXCLUDE_FROM_ALL compile_fail/${case}.cpp)
     target_link_libraries(${case} PRIVATE Shape_interpolation::Shape_interpolation)
   endforeach()
   add_test(NAME named_parameter_type_message
-           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DTARGET=refinement_from_string
-                   "-DMESSAGE=Shape_interpolation::parameters::refinement(value): the value must be a Shape_interpolation::Refinement_method, such as Refinement_method::Wedge; a name converts with refinement(Shape_interpolation::refinement_method_from_name("
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DTARGET=refinement_policy_from_string
+                   "-DMESSAGE=Shape_interpolation::parameters::refinement_policy(value): the value must be a refinement policy object, such as Shape_interpolation::Selectable_refinement(Refinement_method::Wedge); a name converts with Selectable_refinement(Shape_interpolation::refinement_method_from_name("
                    -DMAX_LINES=30 -DMAX_BYTES=4000 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_compile_fail.cmake)
   add_test(NAME named_parameter_chain_type_message
-           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DTARGET=registration_start_from_string
-                   "-DMESSAGE=Shape_interpolation::parameters::registration_start(value): the value must be a Shape_interpolation::Registration_start"
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DTARGET=registration_policy_from_string
+                   "-DMESSAGE=Shape_interpolation::parameters::registration_policy(value): the value must be a registration policy object"
                    -DMAX_LINES=30 -DMAX_BYTES=4000 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_compile_fail.cmake)
   set_tests_properties(named_parameter_type_message named_parameter_chain_type_message PROPERTIES RESOURCE_LOCK build_tree)
 endif()

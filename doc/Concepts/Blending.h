@@ -12,10 +12,13 @@
 /// node vertices, where each child vertex lies in the node, and every occurrence of a node
 /// edge in a child) and keeps what it returns; per frame it calls `blend()`.
 ///
+/// A policy is chosen by its type in `Interpolation_policies` (it names its sparse solver,
+/// e.g. `Length_preserving_blending<Cholmod_solver_traits>`) and configured by passing the
+/// configured object with the named parameter `blending_policy`.
+///
 /// Requirements: copy-constructible; default-constructible unless an object is passed with
-/// the named parameter `blending_policy` or the policy has `static Blending
-/// from_named_parameters(const NamedParameters&)` (used when it exists); `blend()` is `const`
-/// and safe to call from several threads at once with the same `Node_system`.
+/// the named parameter `blending_policy`; `blend()` is `const` and safe to call from several
+/// threads at once with the same `Node_system`.
 ///
 /// \cgalHasModel `Shape_interpolation::Length_preserving_blending<SolverTraits>` (eq. 3, default)
 /// \cgalHasModel `Shape_interpolation::Edge_least_squares_blending<SolverTraits>` (eq. 1)

@@ -10,9 +10,12 @@
 /// motion per child patch such that the moved children agree where they overlap (paper
 /// section 3.1). `Multiscale_interpolation` calls it once per inner node and frame, bottom-up.
 ///
+/// A policy is chosen by its type in `Interpolation_policies` and configured by passing the
+/// configured object with the named parameter `registration_policy`.
+///
 /// Requirements: copy-constructible; default-constructible unless an object is passed with
-/// the named parameter `registration_policy` or the policy has `from_named_parameters()`;
-/// `operator()` is `const` and safe to call from several threads at once.
+/// the named parameter `registration_policy`; `operator()` is `const` and safe to call from
+/// several threads at once.
 ///
 /// \cgalHasModel `Shape_interpolation::Williams_bennamoun_registration` (default)
 /// \cgalHasModel `Shape_interpolation::Sequential_procrustes_registration`
@@ -20,13 +23,6 @@
 class MultiRegistration
 {
 public:
-  /// Optional: the policy configured by the named parameters `np` of the
-  /// `Multiscale_interpolation` constructor (read with `CGAL::parameters::get_parameter()`,
-  /// e.g. `registration_sweeps`). Used when it exists and no `registration_policy` is given;
-  /// without it, giving `registration_sweeps` or `registration_start` does not compile.
-  template <class NamedParameters>
-  static MultiRegistration from_named_parameters(const NamedParameters& np);
-
   /// Registers the m children of a node.
   ///
   /// \param patches `*patches[k]` holds the coordinates of child k in its own frame, one row

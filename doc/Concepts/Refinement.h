@@ -22,8 +22,11 @@
 /// it gets an independent frame, probed and refined as above. The three continuation members
 /// are optional as a group: a policy without them gets `refine()` as its correction.
 ///
+/// A policy is chosen by its type in `Interpolation_policies` and configured by passing the
+/// configured object with the named parameter `refinement_policy`.
+///
 /// Requirements: copy-constructible; default-constructible unless an object is passed with
-/// the named parameter `refinement_policy` or the policy has `from_named_parameters()`;
+/// the named parameter `refinement_policy`;
 /// `probe()`, `refine()`, `continuation()` and `correct()` are `const` and safe to call
 /// concurrently with one `State` (each sequence with its own `Continuation`).
 ///
@@ -39,13 +42,6 @@ public:
   /// Data that depends on the connectivity only (orderings, factorizations, pools).
   /// Movable; `refine()` takes it `const`.
   class State;
-
-  /// Optional: the policy configured by the named parameters `np` of the
-  /// `Multiscale_interpolation` constructor (read with `CGAL::parameters::get_parameter()`).
-  /// Used when it exists and no `refinement_policy` is given; without it, giving a parameter
-  /// that only this function reads (`refinement`, `refinement_iterations`) does not compile.
-  template <class NamedParameters>
-  static Refinement from_named_parameters(const NamedParameters& np);
 
   /// Whether the policy changes frames at all (false, e.g., for zero iterations).
   bool is_enabled() const;

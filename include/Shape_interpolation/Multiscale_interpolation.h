@@ -8,9 +8,9 @@
 /// The multi-scale interpolation pipeline (Winkler, Drieseberg, Alexa and Hormann 2010)
 /// and its one-shot function.
 
-#include <Shape_interpolation/Blending/Length_preserving.h>
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Hierarchy/Patch_hierarchy.h>
+#include <Shape_interpolation/Interpolation_policies.h>
 #include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Intrinsic/Pose_weights.h>
 #include <Shape_interpolation/Mesh/Point_matrix.h>
@@ -20,47 +20,26 @@
 #include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Pipeline/internal/Multiscale_pipeline.h>
 #include <Shape_interpolation/Pipeline/internal/Policy_from_parameters.h>
-#include <Shape_interpolation/Refinement/Selectable_refinement.h>
-#include <Shape_interpolation/Registration/Williams_bennamoun.h>
 #include <Shape_interpolation/Shape_space/Interpolation_path.h>
 #include <Shape_interpolation/Timings.h>
 #include <Shape_interpolation/internal/Parallel_for.h>
 #include <Shape_interpolation/internal/Stopwatch.h>
 
-#include <CGAL/Default.h>
-#include <CGAL/Eigen_solver_traits.h>
-#include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
-
-#include <Eigen/SparseCholesky>
+#include <CGAL/tags.h>
 
 #include <algorithm>
-#include <cstddef>
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <initializer_list>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 namespace Shape_interpolation {
-
-namespace internal {
-
-// The mesh's internal vertex point map type, only named when no other map is given.
-template <class TriangleMesh>
-struct Const_vertex_point_map
-{
-  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type type;
-};
-
-} // namespace internal
-
-/// \ingroup PkgShapeInterpolationRef
-/// The default sparse solver: Eigen's `SimplicialLDLT` behind CGAL's
-/// `SparseLinearAlgebraWithFactorTraits_d` interface.
-typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> >
-  Default_solver_traits;
 
 /// \ingroup PkgShapeInterpolationRef
 /// Multi-scale interpolation of k >= 2 poses of one triangle mesh (paper sections 3-3.4).
@@ -78,39 +57,29 @@ typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matri
 /// scaling) that brings their largest coordinate magnitude into [0.5, 1), and the frames
 /// are scaled back, so that results do not depend on the poses' size.
 ///
-/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` whose faces
-///         are triangles (checked), e.g. `CGAL::Surface_mesh`, `CGAL::Polyhedron_3` or
-///         OpenMesh's `TriMesh_ArrayKernelT` through CGAL's adapter. Of these concepts the
-///         library uses only `vertices(g)`, `num_vertices(g)`, `faces(g)` (ranges with
-///         `first`/`second`, as `CGAL::Iterator_range`), `halfedge(f, g)`, `next(h, g)`,
-///         `target(h, g)`, the vertex index map of `CGAL::get_initialized_vertex_index_map()`,
-///         and, unless point maps are given, the internal `CGAL::vertex_point` map; the test
-///         suite `genericity` runs on a structure that has nothing else. Writing a frame into
-///         a mesh also needs a writable point map.
-/// \tparam Registration a model of `MultiRegistration`; `Default` is `Williams_bennamoun_registration`
-///         (also: `Sequential_procrustes_registration`, `Alternating_procrustes_registration`).
-/// \tparam Blending a model of `Blending`; `Default` is `Length_preserving_blending<SolverTraits>`
-///         (also: `Edge_least_squares_blending<S>`, `Vertex_averaging_blending`).
-/// \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`, the solver of the
-///         default blending; `Default` is `Default_solver_traits`. One object is
-///         default-constructed per node. A `Blending` of your own names its solver itself:
-///         giving both does not compile.
-/// \tparam VertexPointMap vertex point map of the poses; `Default` is the internal one.
-/// \tparam Refinement a model of `Refinement`; `Default` is `Selectable_refinement`.
+/// The class works on positions and faces (`Point_matrix` poses and triangles of vertex
+/// indices), so one type serves every mesh type; its constructors from meshes are thin
+/// adapters that read any halfedge structure into them, and `interpolate(weights, mesh)`
+/// writes a frame back. A mesh is a model of `FaceListGraph` and `HalfedgeListGraph` whose
+/// faces are triangles (checked), e.g. `CGAL::Surface_mesh`, `CGAL::Polyhedron_3` or
+/// OpenMesh's `TriMesh_ArrayKernelT` through CGAL's adapter. Of these concepts the library
+/// uses only `vertices(g)`, `num_vertices(g)`, `faces(g)` (ranges with `first`/`second`, as
+/// `CGAL::Iterator_range`), `halfedge(f, g)`, `next(h, g)`, `target(h, g)`, the vertex index
+/// map of `CGAL::get_initialized_vertex_index_map()`, and, unless point maps are given, the
+/// internal `CGAL::vertex_point` map; the test suite `genericity` runs on a structure that
+/// has nothing else. Writing a frame into a mesh also needs a writable point map.
+///
+/// \tparam Policies an `Interpolation_policies`: the registration, blending and refinement
+///         policies (`Default_policies`: Williams-Bennamoun registration, length-preserving
+///         blending, `Selectable_refinement`).
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
 ///         `CGAL::Parallel_if_available_tag`. In parallel (TBB; link `CGAL::TBB_support`),
 ///         the leaves, the nodes of each level and the per-node preprocessing run
 ///         concurrently, and `interpolate_frames()` runs its frames concurrently. The results
-///         are the same. `Parallel_multiscale_interpolation<Mesh>` is the parallel default.
+///         are the same. `Parallel_multiscale_interpolation<>` is the parallel default.
 ///
 /// Each policy object is the one passed as a named parameter (`registration_policy`,
-/// `blending_policy`, `refinement_policy`), else the one its class builds from the named
-/// parameters with `static Policy from_named_parameters(const NamedParameters&)` when it
-/// has that function (the library's `Williams_bennamoun_registration` reads
-/// `registration_sweeps` and `registration_start`, `Alternating_procrustes_registration`
-/// `registration_sweeps`, `Selectable_refinement` `refinement` and
-/// `refinement_iterations`), else the default-constructed one. A parameter given to a
-/// policy that cannot read it does not compile.
+/// `blending_policy`, `refinement_policy`), else the default-constructed one.
 ///
 /// Numerics run in `double`: points of any CGAL kernel (inexact, exact, float) are
 /// converted with `CGAL::to_double` and written back through the point type's
@@ -121,37 +90,43 @@ typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matri
 ///
 /// Thread safety: after construction every member function is `const` and may be called
 /// from several threads at once.
-template <class TriangleMesh, class Registration = CGAL::Default, class Blending = CGAL::Default,
-          class SolverTraits = CGAL::Default, class VertexPointMap = CGAL::Default,
-          class Refinement = CGAL::Default, class ConcurrencyTag = CGAL::Sequential_tag>
+template <class Policies = Default_policies, class ConcurrencyTag = CGAL::Sequential_tag>
 class Multiscale_interpolation
 {
-  static_assert(internal::is_face_graph<TriangleMesh>::value, SHAPE_INTERPOLATION_FACE_GRAPH_MESSAGE);
-  static_assert(std::is_same<SolverTraits, CGAL::Default>::value || std::is_same<Blending, CGAL::Default>::value,
-                "SolverTraits is the solver of the default blending only: give the solver to your Blending instead");
+  static_assert(internal::is_interpolation_policies<Policies>::value,
+                "Multiscale_interpolation<Policies, ConcurrencyTag>: Policies must be an Interpolation_policies "
+                "(the class is not typed on the mesh: Multiscale_interpolation<> has the default policies, and "
+                "its constructors take the poses of any mesh type)");
 
 public:
   /// \name Types
   /** @{ */
-  /// The mesh type of the poses.
-  typedef TriangleMesh Triangle_mesh;
-  /// The sparse solver (`SolverTraits`, or `Default_solver_traits`).
-  typedef typename CGAL::Default::Get<SolverTraits, Default_solver_traits>::type Solver_traits;
-  /// The registration policy (`Registration`, or `Williams_bennamoun_registration`).
-  typedef typename CGAL::Default::Get<Registration, Williams_bennamoun_registration>::type Registration_policy;
-  /// The blending policy (`Blending`, or `Length_preserving_blending<Solver_traits>`).
-  typedef typename CGAL::Default::Get<Blending, Length_preserving_blending<Solver_traits> >::type Blending_policy;
-  /// The refinement policy (`Refinement`, or `Selectable_refinement`).
-  typedef typename CGAL::Default::Get<Refinement, Selectable_refinement>::type Refinement_policy;
+  /// The policy bundle.
+  typedef Policies Interpolation_policies_type;
+  /// The registration policy.
+  typedef typename Policies::Registration_policy Registration_policy;
+  /// The blending policy.
+  typedef typename Policies::Blending_policy Blending_policy;
+  /// The refinement policy.
+  typedef typename Policies::Refinement_policy Refinement_policy;
   /// The concurrency tag (`CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
   /// `CGAL::Parallel_if_available_tag`).
   typedef ConcurrencyTag Concurrency_tag;
-  /// The vertex point map of the poses (`VertexPointMap`, or the mesh's internal one).
-  typedef typename CGAL::Default::Lazy_get<VertexPointMap, internal::Const_vertex_point_map<TriangleMesh> >::type
-    Vertex_point_map;
-  /// The point type of the poses.
-  typedef typename boost::property_traits<Vertex_point_map>::value_type Point_3;
   /// @}
+
+  /// Preprocesses the poses `poses` (k >= 2 matrices of the same number of rows, one row of
+  /// x, y, z per vertex) of the triangles `faces` (vertex indices, consistently oriented,
+  /// the same in every pose). The core of the class: the constructors from meshes read the
+  /// meshes into these. Named parameters as for the constructor from meshes, except
+  /// `vertex_point_map`, which is not used.
+  /// \throws Invalid_input as the constructor from meshes, or for a face index outside the
+  ///         vertices.
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Multiscale_interpolation(std::vector<Point_matrix> poses, std::vector<std::array<int, 3> > faces,
+                           const NamedParameters& np = CGAL::parameters::default_values())
+    : m_pipeline((check_pose_matrices(poses, faces), assemble(std::move(poses), std::move(faces), np)))
+  {
+  }
 
   /// Preprocesses `poses` (k >= 2 meshes with identical combinatorics: the same numbers
   /// of vertices and faces, and face i made of the same vertex indices in every pose).
@@ -163,12 +138,12 @@ public:
   ///                           mesh (`CGAL::Polyhedron_3` handles do; `CGAL::Surface_mesh` indices
   ///                           do not, and are refused: poses that are point maps of one mesh
   ///                           take the constructor below)}
-  ///     \cgalParamType{`Vertex_point_map`}
+  ///     \cgalParamType{a readable property map from the poses' vertex descriptors to points of any CGAL kernel}
   ///     \cgalParamDefault{`get(CGAL::vertex_point, pose)`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{patches_per_node}
   ///     \cgalParamDescription{seed patches per split (m of the paper); patches of fewer faces are leaves}
-  ///     \cgalParamType{`int`, at least 2}
+  ///     \cgalParamType{`int` (at least 2), or `std::optional<int>` (empty: the default)}
   ///     \cgalParamDefault{`Patch_hierarchy_settings::defaults_for()`: 6 (the paper's), or 24 on
   ///                       refined meshes of 20,000 faces or more}
   ///   \cgalParamNEnd
@@ -178,7 +153,7 @@ public:
   ///                           refinement mostly recovers the quality (`doc/benchmarks.md` has
   ///                           eight settings on three meshes; `patches_per_node(24)` with
   ///                           `leaf_faces(384)` is its fast setting)}
-  ///     \cgalParamType{`int`, at least 0}
+  ///     \cgalParamType{`int` (at least 0), or `std::optional<int>` (empty: the default)}
   ///     \cgalParamDefault{`Patch_hierarchy_settings::defaults_for()`: 0 (leaves of fewer than
   ///                       `patches_per_node` faces, as in the paper), or 192 on refined meshes of 20,000
   ///                       faces or more}
@@ -188,48 +163,22 @@ public:
   ///     \cgalParamType{`unsigned int`}
   ///     \cgalParamDefault{0}
   ///   \cgalParamNEnd
-  ///   \cgalParamNBegin{registration_sweeps}
-  ///     \cgalParamDescription{sweeps of `Williams_bennamoun_registration` or `Alternating_procrustes_registration`}
-  ///     \cgalParamType{`int`, at least 0}
-  ///     \cgalParamDefault{4}
-  ///   \cgalParamNEnd
-  ///   \cgalParamNBegin{registration_start}
-  ///     \cgalParamDescription{start of `Williams_bennamoun_registration`}
-  ///     \cgalParamType{`Registration_start`}
-  ///     \cgalParamDefault{`Registration_start::Spanning_tree`}
-  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{registration_policy}
-  ///     \cgalParamDescription{the registration policy object (then `registration_sweeps` and
-  ///                           `registration_start` are not read)}
+  ///     \cgalParamDescription{the registration policy, configured (e.g.
+  ///                           `Williams_bennamoun_registration(8)` for 8 sweeps)}
   ///     \cgalParamType{`Registration_policy`}
-  ///     \cgalParamDefault{`Registration_policy::from_named_parameters(np)` if the policy has it,
-  ///                       else `Registration_policy()`}
+  ///     \cgalParamDefault{`Registration_policy()`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{blending_policy}
-  ///     \cgalParamDescription{the blending policy object}
+  ///     \cgalParamDescription{the blending policy, configured}
   ///     \cgalParamType{`Blending_policy`}
-  ///     \cgalParamDefault{`Blending_policy::from_named_parameters(np)` if the policy has it,
-  ///                       else `Blending_policy()`}
-  ///   \cgalParamNEnd
-  ///   \cgalParamNBegin{refinement}
-  ///     \cgalParamDescription{the method of `Selectable_refinement`}
-  ///     \cgalParamType{`Refinement_method`}
-  ///     \cgalParamDefault{`Refinement_method::Wedge_then_gauss_newton`}
-  ///   \cgalParamNEnd
-  ///   \cgalParamNBegin{refinement_iterations}
-  ///     \cgalParamDescription{the iteration count K of `Selectable_refinement`: wedge iterations
-  ///                           (solves for Gauss-Newton); the combined methods add up to ceil(K / 2)
-  ///                           Gauss-Newton solves or localized rounds}
-  ///     \cgalParamType{`int`, at least 0}
-  ///     \cgalParamDefault{the method's default: 20 for the combined methods, 10 for the wedge, 5
-  ///                       for Gauss-Newton}
+  ///     \cgalParamDefault{`Blending_policy()`}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{refinement_policy}
-  ///     \cgalParamDescription{the refinement policy object (then `refinement` and
-  ///                           `refinement_iterations` are not read)}
+  ///     \cgalParamDescription{the refinement policy, configured (e.g.
+  ///                           `Selectable_refinement(Refinement_method::Wedge, 5)`)}
   ///     \cgalParamType{`Refinement_policy`}
-  ///     \cgalParamDefault{`Refinement_policy::from_named_parameters(np)` if the policy has it,
-  ///                       else `Refinement_policy()`}
+  ///     \cgalParamDefault{`Refinement_policy()`}
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///
@@ -244,10 +193,11 @@ public:
   ///         2e-7 times their longest edge; manual, "Input requirements"), or an invalid
   ///         parameter value.
   /// \throws Numerical_failure if a node system cannot be factored.
-  template <class PoseRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  template <class PoseRange, class NamedParameters = CGAL::parameters::Default_named_parameters,
+            class = std::enable_if_t<!std::is_same<PoseRange, std::vector<Point_matrix> >::value> >
   explicit Multiscale_interpolation(const PoseRange& poses,
                                     const NamedParameters& np = CGAL::parameters::default_values())
-    : m_pipeline(make_pipeline(poses, np))
+    : m_pipeline(from_face_graphs(poses, np))
   {
   }
 
@@ -256,10 +206,20 @@ public:
   /// `pose_maps[p]`. Named parameters as for the other constructor, except
   /// `vertex_point_map`, which is not used.
   /// \throws Invalid_input for fewer than two maps, and as the other constructor.
-  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
-  Multiscale_interpolation(const TriangleMesh& mesh, const std::vector<Vertex_point_map>& pose_maps,
+  template <class TriangleMesh, class VertexPointMap,
+            class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Multiscale_interpolation(const TriangleMesh& mesh, const std::vector<VertexPointMap>& pose_maps,
                            const NamedParameters& np = CGAL::parameters::default_values())
-    : m_pipeline(make_pipeline_from_maps(mesh, pose_maps, np))
+    : m_pipeline(from_pose_maps(mesh, pose_maps, np))
+  {
+  }
+
+  /// The constructor above for maps listed in braces: `Multiscale_interpolation<>(mesh, {map1, map2})`.
+  template <class TriangleMesh, class VertexPointMap,
+            class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Multiscale_interpolation(const TriangleMesh& mesh, std::initializer_list<VertexPointMap> pose_maps,
+                           const NamedParameters& np = CGAL::parameters::default_values())
+    : m_pipeline(from_pose_maps(mesh, std::vector<VertexPointMap>(pose_maps), np))
   {
   }
 
@@ -292,8 +252,7 @@ public:
   /// \throws Invalid_input if the weights do not match the poses or do not sum to 1.
   Point_matrix interpolate(const std::vector<double>& weights, Frame_timings* timings = nullptr) const
   {
-    check_weights(weights, number_of_poses());
-    return frame_of(weights, timings);
+    return frame_of(checked(weights), timings, Units::poses);
   }
 
   /// The hierarchy's frame of `weights` before the refinement policy (and the choice of its
@@ -302,10 +261,7 @@ public:
   /// \throws Invalid_input as `interpolate()`.
   Point_matrix unrefined_frame(const std::vector<double>& weights) const
   {
-    check_weights(weights, number_of_poses());
-    Point_matrix out;
-    m_pipeline.interpolate(weights, {}, out, nullptr, false);
-    return out;
+    return unrefined(checked(weights), Units::poses);
   }
 
   /// `interpolate(weights)`, with the start its refinement policy ran from: the hierarchy's
@@ -319,12 +275,7 @@ public:
   /// \throws Invalid_input as `interpolate()`.
   Point_matrix interpolate_with_start(const std::vector<double>& weights, Point_matrix& start) const
   {
-    check_weights(weights, number_of_poses());
-    if(is_pose(weights))
-      return start = frame_of(weights, nullptr);
-    Point_matrix out;
-    m_pipeline.interpolate(weights, {}, out, nullptr, true, &start);
-    return out;
+    return frame_with_start(checked(weights), start, Units::poses);
   }
 
   /// The interpolated positions of a constrained frame (paper section 3.2 and figure 12): the
@@ -341,10 +292,10 @@ public:
   Point_matrix interpolate_scaled(const std::vector<double>& weights, const std::vector<double>& edge_length_scales,
                                   Frame_timings* timings = nullptr) const
   {
-    check_weights(weights, number_of_poses());
+    const Checked_weights w = checked(weights);
     check_edge_length_scales(edge_length_scales);
     Point_matrix out;
-    m_pipeline.interpolate(weights, edge_length_scales, out, timings);
+    m_pipeline.interpolate(w.values(), edge_length_scales, out, timings);
     return out;
   }
 
@@ -421,22 +372,23 @@ public:
   std::vector<Point_matrix> interpolate_frames(const std::vector<std::vector<double> >& weights,
                                                const NamedParameters& np = CGAL::parameters::default_values()) const
   {
+    std::vector<Checked_weights> checked_weights;
     for(const std::vector<double>& w : weights)
-      check_weights(w, number_of_poses());
+      checked_weights.push_back(checked(w));
     const bool independent = CGAL::parameters::choose_parameter(
       CGAL::parameters::get_parameter(np, internal_np::independent_frames), false);
     std::vector<Point_matrix> frames(weights.size());
     if(independent || weights.size() < 2)
     {
       internal::for_each_index<ConcurrencyTag>(weights.size(), [&](std::size_t i) {
-        frames[i] = frame_of(weights[i], nullptr);
+        frames[i] = frame_of(checked_weights[i], nullptr, Units::poses);
       });
       return frames;
     }
     typedef Interpolation_path<Multiscale_interpolation> Path;
     const std::size_t steps = weights.size() - 1;
     const std::size_t per_step = (Path::default_samples - 2) / steps + 1; // at least default_samples in all
-    const std::size_t most_samples = Path_settings::max_sample_coordinates / (3 * number_of_vertices());
+    const std::size_t most_samples = Path_settings::most_samples(number_of_vertices());
     // The caller's parameters (path_settings, path_polish_solves) with the number of samples in front.
     const Named_function_parameters<std::size_t, internal_np::path_samples_t, NamedParameters> path_np(
       (std::min)(per_step * steps + 1, most_samples), np);
@@ -449,24 +401,22 @@ public:
   /// The linear blend of the poses' vertex positions (a reference and a fallback).
   Point_matrix linear_blend(const std::vector<double>& weights) const
   {
-    check_weights(weights, number_of_poses());
-    return m_pipeline.linear_blend(weights);
+    return m_pipeline.linear_blend(checked(weights).values());
   }
 
   /// The blended intrinsic targets (edge lengths, dihedral angles) of `weights`.
   Intrinsic_targets targets(const std::vector<double>& weights) const
   {
-    check_weights(weights, number_of_poses());
-    return m_pipeline.targets(weights, {});
+    return m_pipeline.targets(checked(weights).values(), {});
   }
 
   /// The targets of the constrained frame of `interpolate_scaled()`: the blended lengths
   /// multiplied by `edge_length_scales`. \throws Invalid_input as `interpolate_scaled()`.
   Intrinsic_targets targets(const std::vector<double>& weights, const std::vector<double>& edge_length_scales) const
   {
-    check_weights(weights, number_of_poses());
+    const Checked_weights w = checked(weights);
     check_edge_length_scales(edge_length_scales);
-    return m_pipeline.targets(weights, edge_length_scales);
+    return m_pipeline.targets(w.values(), edge_length_scales);
   }
 
   /// The indexed connectivity the pipeline runs on.
@@ -474,77 +424,135 @@ public:
   /// The poses' positions, one matrix per pose.
   const std::vector<Point_matrix>& pose_points() const { return m_pipeline.poses(); }
 
+  /// \name Normalised units
+  /// What paths, cursors and one's own continuation of frames build on: the targets and
+  /// frames above in the units of `refinement_state()`, the poses multiplied by
+  /// 2^-`normalisation_exponent()` (an exact scaling), for weights checked once.
+  /// \throws Invalid_input if the weights are not those of `number_of_poses()` poses.
+  /** @{ */
+  /// The targets of `weights`, normalised.
+  Intrinsic_targets normalised_targets(const Checked_weights& weights) const
+  {
+    return m_pipeline.targets(of_these_poses(weights).values(), {}, Units::normalised);
+  }
+  /// `interpolate()`, normalised.
+  Point_matrix normalised_frame(const Checked_weights& weights) const
+  {
+    return frame_of(of_these_poses(weights), nullptr, Units::normalised);
+  }
+  /// `unrefined_frame()`, normalised.
+  Point_matrix normalised_unrefined_frame(const Checked_weights& weights) const
+  {
+    return unrefined(of_these_poses(weights), Units::normalised);
+  }
+  /// `interpolate_with_start()`, normalised (`start` too).
+  Point_matrix normalised_frame_with_start(const Checked_weights& weights, Point_matrix& start) const
+  {
+    return frame_with_start(of_these_poses(weights), start, Units::normalised);
+  }
+  /// `linear_blend()`, normalised.
+  Point_matrix normalised_linear_blend(const Checked_weights& weights) const
+  {
+    return m_pipeline.normalised(m_pipeline.linear_blend(of_these_poses(weights).values()));
+  }
+  /// Positions `x` in normalised units, in the poses' units.
+  Point_matrix in_pose_units(Point_matrix x) const { return m_pipeline.in_pose_units(std::move(x)); }
+  /// Positions `x` in the poses' units, in normalised units.
+  Point_matrix in_normalised_units(Point_matrix x) const { return m_pipeline.normalised(std::move(x)); }
+  /** @} */
+
 private:
   typedef internal::Multiscale_pipeline<Registration_policy, Blending_policy, Refinement_policy, ConcurrencyTag>
     Pipeline;
 
-  // The frame of checked weights: for the weights of a pose that pose, else the pipeline's.
-  // Whether `weights` are those of a pose (1 for one pose, 0 for the others).
-  static bool is_pose(const std::vector<double>& weights)
+  typedef typename Pipeline::Units Units;
+
+  Checked_weights checked(const std::vector<double>& weights) const { return Checked_weights(weights, number_of_poses()); }
+
+  const Checked_weights& of_these_poses(const Checked_weights& weights) const
   {
-    return std::count(weights.begin(), weights.end(), 1.) == 1 &&
-           std::count(weights.begin(), weights.end(), 0.) + 1 == std::ptrdiff_t(weights.size());
+    if(weights.values().size() != number_of_poses())
+      throw Invalid_input("got " + std::to_string(weights.values().size()) + " weights for " +
+                          std::to_string(number_of_poses()) + " poses");
+    return weights;
   }
 
-  Point_matrix frame_of(const std::vector<double>& weights, Frame_timings* timings) const
+  // The pose whose weights `weights` are (1 for it, 0 for the others), if they are.
+  static std::optional<std::size_t> pose_of(const std::vector<double>& weights)
   {
-    if(is_pose(weights))
+    if(std::count(weights.begin(), weights.end(), 1.) != 1 ||
+       std::count(weights.begin(), weights.end(), 0.) + 1 != std::ptrdiff_t(weights.size()))
+      return std::nullopt;
+    return static_cast<std::size_t>(std::find(weights.begin(), weights.end(), 1.) - weights.begin());
+  }
+
+  // The frame of `weights`: for the weights of a pose that pose, else the pipeline's.
+  Point_matrix frame_of(const Checked_weights& weights, Frame_timings* timings, Units units) const
+  {
+    if(const std::optional<std::size_t> pose = pose_of(weights.values()))
     {
-      const auto pose = std::find(weights.begin(), weights.end(), 1.);
       if(timings != nullptr)
         *timings = Frame_timings();
-      return m_pipeline.poses()[static_cast<std::size_t>(pose - weights.begin())];
+      const Point_matrix& x = m_pipeline.poses()[*pose];
+      return units == Units::poses ? x : m_pipeline.normalised(x);
     }
     Point_matrix out;
-    m_pipeline.interpolate(weights, {}, out, timings);
+    m_pipeline.interpolate(weights.values(), {}, out, timings, true, nullptr, units);
+    return out;
+  }
+
+  Point_matrix unrefined(const Checked_weights& weights, Units units) const
+  {
+    Point_matrix out;
+    m_pipeline.interpolate(weights.values(), {}, out, nullptr, false, nullptr, units);
+    return out;
+  }
+
+  Point_matrix frame_with_start(const Checked_weights& weights, Point_matrix& start, Units units) const
+  {
+    if(pose_of(weights.values()))
+      return start = frame_of(weights, nullptr, units);
+    Point_matrix out;
+    m_pipeline.interpolate(weights.values(), {}, out, nullptr, true, &start, units);
     return out;
   }
 
   template <class PoseRange, class NamedParameters>
-  static Pipeline make_pipeline(const PoseRange& poses, const NamedParameters& np)
+  static Pipeline from_face_graphs(const PoseRange& poses, const NamedParameters& np)
   {
-    using CGAL::parameters::choose_parameter;
-    using CGAL::parameters::get_parameter;
-    const std::size_t k = static_cast<std::size_t>(std::distance(std::begin(poses), std::end(poses)));
-    if(k < 2)
-      throw Invalid_input("at least two poses are needed, got " + std::to_string(k));
-
-    std::vector<Point_matrix> points(k);
-    std::vector<std::array<int, 3> > faces0, faces;
-    std::size_t p = 0;
-    const TriangleMesh& first = *std::begin(poses);
-    for(const TriangleMesh& pose : poses)
-    {
-      const Vertex_point_map vpm =
-        choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                         CGAL::get_const_property_map(CGAL::vertex_point, pose));
-      const std::string name = "pose " + std::to_string(p + 1);
-      if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_point_t>::value)
-        if(&pose != &first && vertices(pose).begin() != vertices(pose).end() &&
-           vertices(first).begin() != vertices(first).end() && *vertices(pose).begin() == *vertices(first).begin())
-          throw Invalid_input(name + ": one vertex_point_map is given for several meshes whose vertex descriptors "
-                                     "are equal (as indices are), so it would read the same points for every "
-                                     "pose; give every pose its points in its own mesh, or use the constructor "
-                                     "taking one mesh and one point map per pose");
-      internal::read_face_graph(pose, vpm, name, p == 0 ? faces0 : faces, points[p]);
-      if(p > 0)
-        check_same_combinatorics(faces0, faces, points[0].rows(), points[p].rows(), name);
-      ++p;
-    }
-    return assemble(std::move(points), std::move(faces0), np);
+    std::vector<Point_matrix> points;
+    std::vector<std::array<int, 3> > faces;
+    internal::read_face_graph_poses(poses, np, points, faces);
+    return assemble(std::move(points), std::move(faces), np);
   }
 
-  template <class NamedParameters>
-  static Pipeline make_pipeline_from_maps(const TriangleMesh& mesh, const std::vector<Vertex_point_map>& pose_maps,
-                                          const NamedParameters& np)
+  template <class TriangleMesh, class VertexPointMap, class NamedParameters>
+  static Pipeline from_pose_maps(const TriangleMesh& mesh, const std::vector<VertexPointMap>& pose_maps,
+                                 const NamedParameters& np)
   {
-    if(pose_maps.size() < 2)
-      throw Invalid_input("at least two vertex point maps are needed, got " + std::to_string(pose_maps.size()));
-    std::vector<Point_matrix> points(pose_maps.size());
+    std::vector<Point_matrix> points;
     std::vector<std::array<int, 3> > faces;
-    for(std::size_t p = 0; p < pose_maps.size(); ++p)
-      internal::read_face_graph(mesh, pose_maps[p], "pose " + std::to_string(p + 1), faces, points[p]);
+    internal::read_pose_maps(mesh, pose_maps, points, faces);
     return assemble(std::move(points), std::move(faces), np);
+  }
+
+  // The checks that reading a mesh makes, for poses given as matrices.
+  static void check_pose_matrices(const std::vector<Point_matrix>& poses, const std::vector<std::array<int, 3> >& faces)
+  {
+    if(poses.size() < 2)
+      throw Invalid_input("at least two poses are needed, got " + std::to_string(poses.size()));
+    for(std::size_t p = 0; p < poses.size(); ++p)
+    {
+      const std::string name = "pose " + std::to_string(p + 1);
+      if(poses[p].rows() == 0 || faces.empty())
+        throw Invalid_input(name + " is empty");
+      if(poses[p].rows() != poses[0].rows())
+        throw Invalid_input(name + " has " + std::to_string(poses[p].rows()) + " vertices, pose 1 has " +
+                            std::to_string(poses[0].rows()));
+      for(Eigen::Index i = 0; i < poses[p].rows(); ++i)
+        if(!poses[p].row(i).allFinite())
+          throw Invalid_input(name + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+    }
   }
 
   // The pipeline of poses read into `points` (one matrix per pose) with faces `faces`.
@@ -555,25 +563,22 @@ private:
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     Refinement_policy refinement =
-      internal::make_policy<Refinement_policy, internal_np::refinement_policy_t, internal_np::refinement_t,
-                            internal_np::refinement_iterations_t>(np, internal_np::refinement_policy);
-    const Patch_hierarchy_settings defaults =
-      Patch_hierarchy_settings::defaults_for(faces.size(), refinement.is_enabled());
-    const int m = choose_parameter(get_parameter(np, internal_np::patches_per_node), defaults.patches_per_node);
-    internal::require_at_least("patches_per_node", m, 2);
-    const int leaf_faces = choose_parameter(get_parameter(np, internal_np::leaf_faces), defaults.leaf_faces);
-    internal::require_at_least("leaf_faces", leaf_faces, 0);
+      internal::make_policy<Refinement_policy>(np, internal_np::refinement_policy);
+    const Patch_hierarchy_settings hierarchy_settings =
+      Patch_hierarchy_settings::defaults_for(faces.size(), refinement.is_enabled())
+        .with(internal::optional_parameter<int>(np, internal_np::patches_per_node),
+              internal::optional_parameter<int>(np, internal_np::leaf_faces));
+    internal::require_at_least("patches_per_node", hierarchy_settings.patches_per_node, 2);
+    internal::require_at_least("leaf_faces", hierarchy_settings.leaf_faces, 0);
     const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
     check_magnitude(points);
     internal::check_not_too_thin(points, faces);
     Registration_policy registration =
-      internal::make_policy<Registration_policy, internal_np::registration_policy_t, internal_np::registration_sweeps_t,
-                            internal_np::registration_start_t>(np, internal_np::registration_policy);
-    Blending_policy blending =
-      internal::make_policy<Blending_policy, internal_np::blending_policy_t>(np, internal_np::blending_policy);
+      internal::make_policy<Registration_policy>(np, internal_np::registration_policy);
+    Blending_policy blending = internal::make_policy<Blending_policy>(np, internal_np::blending_policy);
     Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces));
     internal::Stopwatch clock;
-    Patch_hierarchy hierarchy(connectivity, m, seed, leaf_faces);
+    Patch_hierarchy hierarchy(connectivity, hierarchy_settings.patches_per_node, seed, hierarchy_settings.leaf_faces);
     const double hierarchy_ms = clock.lap();
     return Pipeline(std::move(connectivity), std::move(points), std::move(hierarchy), hierarchy_ms, registration,
                     blending, refinement);
@@ -600,24 +605,6 @@ private:
                             ", outside the supported range [1e-6, 1e6]");
   }
 
-  static void check_same_combinatorics(const std::vector<std::array<int, 3> >& a,
-                                       const std::vector<std::array<int, 3> >& b, Eigen::Index nva,
-                                       Eigen::Index nvb, const std::string& name)
-  {
-    if(nva != nvb)
-      throw Invalid_input(name + " has " + std::to_string(nvb) + " vertices, pose 1 has " + std::to_string(nva));
-    if(a.size() != b.size())
-      throw Invalid_input(name + " has " + std::to_string(b.size()) + " faces, pose 1 has " +
-                          std::to_string(a.size()));
-    auto canonical = [](std::array<int, 3> f) {
-      std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
-      return f;
-    };
-    for(std::size_t f = 0; f < a.size(); ++f)
-      if(canonical(a[f]) != canonical(b[f]))
-        throw Invalid_input(name + ": face " + std::to_string(f) + " differs from pose 1's (different combinatorics)");
-  }
-
   Pipeline m_pipeline;
 };
 
@@ -625,11 +612,8 @@ private:
 /// `Multiscale_interpolation` with `ConcurrencyTag` = `CGAL::Parallel_tag`: the leaves, the
 /// nodes of each level, the per-node preprocessing and the frames of `interpolate_frames()`
 /// run in parallel (TBB; link `CGAL::TBB_support`), with the same results.
-template <class TriangleMesh, class Registration = CGAL::Default, class Blending = CGAL::Default,
-          class SolverTraits = CGAL::Default, class VertexPointMap = CGAL::Default, class Refinement = CGAL::Default>
-using Parallel_multiscale_interpolation =
-  Multiscale_interpolation<TriangleMesh, Registration, Blending, SolverTraits, VertexPointMap, Refinement,
-                           CGAL::Parallel_tag>;
+template <class Policies = Default_policies>
+using Parallel_multiscale_interpolation = Multiscale_interpolation<Policies, CGAL::Parallel_tag>;
 
 /// \ingroup PkgShapeInterpolationRef
 /// One-shot interpolation: preprocesses `poses` with `np` (see `Multiscale_interpolation`)
@@ -640,9 +624,7 @@ template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_
 void interpolate(const std::vector<TriangleMesh>& poses, const std::vector<double>& weights, TriangleMesh& out,
                  const NamedParameters& np = CGAL::parameters::default_values())
 {
-  typedef typename CGAL::GetVertexPointMap<TriangleMesh, NamedParameters>::const_type Pose_point_map;
-  const Multiscale_interpolation<TriangleMesh, CGAL::Default, CGAL::Default, CGAL::Default, Pose_point_map>
-    interpolation(poses, np);
+  const Multiscale_interpolation<> interpolation(poses, np);
   if(num_vertices(out) == 0)
     out = poses.front();
   interpolation.interpolate(weights, out);

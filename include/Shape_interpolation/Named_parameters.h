@@ -12,24 +12,21 @@
 /// `Shape_interpolation::parameters` and chain members of the same names from there:
 /// \code
 /// namespace SIP = Shape_interpolation::parameters;
-/// auto np = SIP::patches_per_node(8).registration_sweeps(2).random_seed(7);
+/// auto np = SIP::patches_per_node(8).random_seed(7).refinement_policy(
+///   Shape_interpolation::Selectable_refinement(Shape_interpolation::Refinement_method::Wedge));
 /// \endcode
 /// Every function that takes named parameters also accepts plain CGAL packs such as
 /// `CGAL::parameters::random_seed(7)`, for the CGAL parameters it reads.
 ///
 /// | parameter | value | read by |
 /// |-----------|-------|---------|
-/// | `patches_per_node` | `int`, at least 2 (default 6; 24 on refined meshes of 20,000 faces or more) | `Multiscale_interpolation` |
-/// | `leaf_faces` | `int`, at least 0 (default 0; 192 on refined meshes of 20,000 faces or more) | `Multiscale_interpolation` |
+/// | `patches_per_node` | `int`, at least 2 (default 6; 24 on refined meshes of 20,000 faces or more), or `std::optional<int>` (empty: the default) | `Multiscale_interpolation` |
+/// | `leaf_faces` | `int`, at least 0 (default 0; 192 on refined meshes of 20,000 faces or more), or `std::optional<int>` (empty: the default) | `Multiscale_interpolation` |
 /// | `random_seed` | `unsigned int` (default 0) | `Multiscale_interpolation` |
 /// | `vertex_point_map` | a vertex point map | `Multiscale_interpolation`, its `interpolate()` into a mesh, `interpolate()` |
-/// | `registration_sweeps` | `int`, at least 0 (default 4) | `Williams_bennamoun_registration`, `Alternating_procrustes_registration` |
-/// | `registration_start` | `Registration_start` (default `Spanning_tree`) | `Williams_bennamoun_registration` |
-/// | `registration_policy` | a registration policy object | `Multiscale_interpolation` |
-/// | `blending_policy` | a blending policy object | `Multiscale_interpolation` |
-/// | `refinement` | `Refinement_method` (default `Wedge_then_gauss_newton`) | `Selectable_refinement` |
-/// | `refinement_iterations` | `int`, at least 0 (default: the method's) | `Selectable_refinement` |
-/// | `refinement_policy` | a refinement policy object | `Multiscale_interpolation` |
+/// | `registration_policy` | the registration policy, configured (its type is chosen in `Interpolation_policies`) | `Multiscale_interpolation` |
+/// | `blending_policy` | the blending policy, configured | `Multiscale_interpolation` |
+/// | `refinement_policy` | the refinement policy, configured, e.g. `Selectable_refinement(Refinement_method::Wedge)` | `Multiscale_interpolation` |
 /// | `edge_length_scale` | a property map from edges to positive factors | `Multiscale_interpolation::interpolate()` into a mesh |
 /// | `path_settings` | `Path_settings` (default `Path_settings()`) | `Interpolation_path` |
 /// | `path_samples` | `std::size_t`, at least 2 | `Interpolation_path` |

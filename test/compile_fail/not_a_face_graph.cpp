@@ -13,6 +13,6 @@ struct Not_a_mesh
 int main()
 {
   std::vector<Not_a_mesh> poses(2);
-  Shape_interpolation::Multiscale_interpolation<Not_a_mesh> interpolation(poses);
+  Shape_interpolation::Multiscale_interpolation<> interpolation(poses);
   return 0;
 }

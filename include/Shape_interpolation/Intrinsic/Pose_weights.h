@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace Shape_interpolation {
@@ -33,6 +34,26 @@ std::string weights_problem(const std::vector<double>& weights);
 /// supported range), summing to 1 within 1e-9.
 /// \throws Invalid_input otherwise.
 void check_weights(const std::vector<double>& weights, std::size_t number_of_poses);
+
+/// \ingroup PkgShapeInterpolationRef
+/// Pose weights that passed `check_weights()`: what the functions that continue frames
+/// (`Multiscale_interpolation`'s normalised members) take, so that a weight vector is
+/// checked once on its way through a path or a cursor.
+class Checked_weights
+{
+public:
+  /// \throws Invalid_input as `check_weights(weights, number_of_poses)`.
+  Checked_weights(std::vector<double> weights, std::size_t number_of_poses) : m_values(std::move(weights))
+  {
+    check_weights(m_values, number_of_poses);
+  }
+
+  /// The weights.
+  const std::vector<double>& values() const { return m_values; }
+
+private:
+  std::vector<double> m_values;
+};
 } // namespace Shape_interpolation
 
 #if SHAPE_INTERPOLATION_INCLUDE_DEFINITIONS

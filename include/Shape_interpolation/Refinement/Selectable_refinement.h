@@ -12,7 +12,6 @@
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Mesh/Triangle_connectivity.h>
-#include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Refinement/Gauss_newton.h>
 #include <Shape_interpolation/Refinement/Localized_gauss_newton.h>
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
@@ -48,8 +47,8 @@ Refinement_method refinement_method_from_name(const std::string& name);
 /// \ingroup PkgShapeInterpolationRefinement
 /// %Refinement policy (a model of `Refinement`, see doc/Concepts/Refinement.h) that runs the
 /// method chosen at run time with its iteration count K (`iterations()`); the default policy
-/// of `Multiscale_interpolation`, built from the named parameters `refinement` and
-/// `refinement_iterations` (`from_named_parameters()`).
+/// of `Multiscale_interpolation`, configured by passing one to its named parameter
+/// `refinement_policy`.
 ///
 /// `Refinement_method::Wedge` runs K wedge iterations, `Refinement_method::Gauss_newton` K
 /// Levenberg-Marquardt solves. The probe of a start (the start safeguard of
@@ -124,25 +123,8 @@ public:
   explicit Selectable_refinement(Refinement_method method = default_method, int iterations = -1,
                                  double whole_mesh_solve_seconds = default_whole_mesh_solve_seconds);
 
-  /// The policy of the named parameters `refinement` (default `default_method`) and
-  /// `refinement_iterations` (default: the method's `default_iterations()`).
-  /// \throws Invalid_input if `refinement_iterations` is negative.
-  template <class NamedParameters>
-  static Selectable_refinement from_named_parameters(const NamedParameters& np)
-  {
-    using CGAL::parameters::get_parameter;
-    int iterations = -1; // the method's default
-    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::refinement_iterations_t>::value)
-    {
-      iterations = get_parameter(np, internal_np::refinement_iterations);
-      internal::require_at_least("refinement_iterations", iterations, 0);
-    }
-    return Selectable_refinement(
-      CGAL::parameters::choose_parameter(get_parameter(np, internal_np::refinement), default_method), iterations);
-  }
-
-  /// The iteration count K that `Selectable_refinement(method)` runs with, the default of
-  /// the named parameter `refinement_iterations`: `combined_iterations` for the combined
+  /// The iteration count K that `Selectable_refinement(method)` runs with:
+  /// `combined_iterations` for the combined
   /// methods, 10 for the wedge, 5 for Gauss-Newton, 0 for `Refinement_method::None`.
   static int default_iterations(Refinement_method method);
 

@@ -9,7 +9,6 @@
 
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Mesh/Point_matrix.h>
-#include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Registration/Patch_overlap.h>
 #include <Shape_interpolation/Registration/Rigid_motion.h>
 #include <Shape_interpolation/Registration/Sequential_procrustes.h>
@@ -41,19 +40,6 @@ public:
   explicit Alternating_procrustes_registration(int sweeps = 4) : m_sweeps(sweeps)
   {
     internal::require_at_least("registration_sweeps", sweeps, 0);
-  }
-
-  /// The policy of the named parameter `registration_sweeps` (default 4); giving
-  /// `registration_start`, which it does not use, does not compile.
-  /// \throws Invalid_input if `registration_sweeps` is negative.
-  template <class NamedParameters>
-  static Alternating_procrustes_registration from_named_parameters(const NamedParameters& np)
-  {
-    static_assert(CGAL::parameters::is_default_parameter<NamedParameters, internal_np::registration_start_t>::value,
-                  "Alternating_procrustes_registration always starts from the spanning tree: registration_start "
-                  "is not used");
-    return Alternating_procrustes_registration(
-      CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::registration_sweeps), 4));
   }
 
   /// The number of sweeps after the spanning-tree start.

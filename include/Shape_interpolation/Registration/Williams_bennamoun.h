@@ -9,7 +9,6 @@
 
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Mesh/Point_matrix.h>
-#include <Shape_interpolation/Named_parameters.h>
 #include <Shape_interpolation/Registration/Patch_overlap.h>
 #include <Shape_interpolation/Registration/Rigid_motion.h>
 #include <Shape_interpolation/Registration/Sequential_procrustes.h>
@@ -61,19 +60,6 @@ public:
     : m_sweeps(sweeps), m_start(start)
   {
     internal::require_at_least("registration_sweeps", sweeps, 0);
-  }
-
-  /// The policy of the named parameters `registration_sweeps` (default 4) and
-  /// `registration_start` (default `Registration_start::Spanning_tree`).
-  /// \throws Invalid_input if `registration_sweeps` is negative.
-  template <class NamedParameters>
-  static Williams_bennamoun_registration from_named_parameters(const NamedParameters& np)
-  {
-    using CGAL::parameters::choose_parameter;
-    using CGAL::parameters::get_parameter;
-    return Williams_bennamoun_registration(
-      choose_parameter(get_parameter(np, internal_np::registration_sweeps), 4),
-      choose_parameter(get_parameter(np, internal_np::registration_start), Registration_start::Spanning_tree));
   }
 
   /// The largest number of sweeps over the rotations.

@@ -133,13 +133,13 @@ public:
   /// \throws Numerical_failure if the frame cannot be made finite.
   const Point_matrix& move_to(const std::vector<double>& weights)
   {
-    check_weights(weights, m_interpolation->number_of_poses());
+    const Checked_weights checked(weights, m_interpolation->number_of_poses());
     if(!has_frame() || distance(weights, m_at.weights) > m_jump_distance)
     {
       const Position before = m_at;
       try
       {
-        return jump(weights);
+        return jump(checked);
       }
       catch(...)
       {
@@ -150,8 +150,8 @@ public:
     if(weights == m_at.weights)
       return m_at.frame;
     if(m_interpolation->refinement().is_enabled())
-      return continue_with(weights, m_at.x + predicted_change(weights));
-    Point_matrix x = normalised(m_interpolation->unrefined_frame(weights));
+      return continue_with(checked, m_at.x + predicted_change(weights));
+    Point_matrix x = m_interpolation->normalised_unrefined_frame(checked);
     return advance(weights, best_rigid_motion(x, m_at.x).transformed(x));
   }
 
@@ -171,7 +171,7 @@ public:
       return m_at.frame;
     }
     const Point_matrix independent = m_interpolation->interpolate(m_at.weights);
-    rest_at(normalised(best_rigid_motion(independent, m_at.frame).transformed(independent)));
+    rest_at(m_interpolation->in_normalised_units(best_rigid_motion(independent, m_at.frame).transformed(independent)));
     return m_at.frame;
   }
 
@@ -205,38 +205,25 @@ private:
     return d;
   }
 
-  Point_matrix normalised(Point_matrix x) const
-  {
-    return internal::scaled_by_power_of_two(std::move(x), -m_interpolation->normalisation_exponent());
-  }
-
-  Intrinsic_targets normalised_targets(const std::vector<double>& weights) const
-  {
-    Intrinsic_targets targets = m_interpolation->targets(weights);
-    targets.edge_lengths =
-      internal::scaled_by_power_of_two(std::move(targets.edge_lengths), -m_interpolation->normalisation_exponent());
-    return targets;
-  }
-
   // A jump: the independent frame, settled; the moves' frame is its refinement's start,
   // corrected `jump_corrections` times when the policy has corrections of its own, else the
   // frame itself (see the class description).
-  const Point_matrix& jump(const std::vector<double>& weights)
+  const Point_matrix& jump(const Checked_weights& weights)
   {
     m_at = Position();
     Point_matrix start;
-    Point_matrix frame = normalised(m_interpolation->interpolate_with_start(weights, start));
+    Point_matrix frame = m_interpolation->normalised_frame_with_start(weights, start);
     if(!m_interpolation->refinement().is_enabled() || !internal::has_continuation<Refinement_policy>::value)
     {
-      advance(weights, frame);
+      advance(weights.values(), frame);
       m_at.settled = true;
       return m_at.frame;
     }
-    Point_matrix x = normalised(std::move(start));
-    const Intrinsic_targets targets = normalised_targets(weights);
+    Point_matrix x = std::move(start);
+    const Intrinsic_targets targets = m_interpolation->normalised_targets(weights);
     for(int i = 0; i < jump_corrections; ++i)
       m_continuation.correct(m_interpolation->connectivity(), targets, x);
-    advance(weights, std::move(x));
+    advance(weights.values(), std::move(x));
     rest_at(std::move(frame));
     return m_at.frame;
   }
@@ -253,11 +240,11 @@ private:
   }
 
   // A move by continuation from the prediction `x` of the frame at `weights` (see move_to()).
-  const Point_matrix& continue_with(const std::vector<double>& weights, Point_matrix x)
+  const Point_matrix& continue_with(const Checked_weights& weights, Point_matrix x)
   {
-    m_continuation.correct(m_interpolation->connectivity(), normalised_targets(weights), x);
-    Step step = step_to(weights, x);
-    advance(weights, std::move(x));
+    m_continuation.correct(m_interpolation->connectivity(), m_interpolation->normalised_targets(weights), x);
+    Step step = step_to(weights.values(), x);
+    advance(weights.values(), std::move(x));
     remember(std::move(step));
     return m_at.frame;
   }
@@ -341,7 +328,7 @@ private:
   // `x` in the poses' units. \throws Numerical_failure if a coordinate is not finite.
   Point_matrix scaled(const Point_matrix& x) const
   {
-    Point_matrix frame = internal::scaled_by_power_of_two(x, m_interpolation->normalisation_exponent());
+    Point_matrix frame = m_interpolation->in_pose_units(x);
     if(!frame.allFinite())
       throw Numerical_failure("cursor: the frame has a non-finite coordinate");
     return frame;

@@ -163,6 +163,12 @@ struct Path_settings
   /// number of vertices is at most 2^26 (512 MiB of samples; the precomputation's work
   /// arrays add a few times that), checked before any sample is made.
   static constexpr std::size_t max_sample_coordinates = std::size_t(1) << 26;
+  /// The most samples of a path of meshes of `number_of_vertices` vertices:
+  /// `max_sample_coordinates` / (3 `number_of_vertices`).
+  static std::size_t most_samples(std::size_t number_of_vertices)
+  {
+    return max_sample_coordinates / (3 * (std::max)(std::size_t(1), number_of_vertices));
+  }
 
   /// Evenly spaced samples over the path (step 1); at least 2. The named parameter
   /// `path_samples`, when given, replaces it.
@@ -484,12 +490,11 @@ private:
       settings.polish_solves =
         internal::uses_gauss_newton(interpolation.refinement()) ? Path_settings::default_polish_solves : 0;
     settings.check();
-    const std::size_t per_sample = 3 * (std::max)(std::size_t(1), interpolation.number_of_vertices());
-    if(settings.samples > Path_settings::max_sample_coordinates / per_sample)
+    const std::size_t most = Path_settings::most_samples(interpolation.number_of_vertices());
+    if(settings.samples > most)
       throw Invalid_input("path samples: " + std::to_string(settings.samples) + " samples of " +
                           std::to_string(interpolation.number_of_vertices()) + " vertices exceed the bound of 2^26 " +
-                          "sample coordinates; at most " +
-                          std::to_string(Path_settings::max_sample_coordinates / per_sample) + " samples");
+                          "sample coordinates; at most " + std::to_string(most) + " samples");
     return settings;
   }
 
@@ -516,28 +521,19 @@ private:
     });
   }
 
-  // What the precomputation works with and the path does not keep: the samples' blended
-  // targets, and new continuations of the interpolation's refinement policy. Like the
-  // interpolation's pipeline, it works on positions and lengths scaled by 2^-exponent
-  // (exactly), with `exponent` = `Multiscale_interpolation::normalisation_exponent()`; the
-  // samples are scaled back.
+  // What the precomputation works with and the path does not keep: the samples' checked
+  // weights and blended targets, and new continuations of the interpolation's refinement
+  // policy. Like the interpolation's pipeline, it works in normalised units (the
+  // interpolation's normalised members); the samples are brought back to the poses' units.
   struct Work
   {
-    explicit Work(const Interpolation& interpolation)
-      : exponent(interpolation.normalisation_exponent()), m_interpolation(&interpolation)
-    {
-    }
-    int exponent;
-    template <class Quantity>
-    Quantity normalised(Quantity q) const
-    {
-      return internal::scaled_by_power_of_two(std::move(q), -exponent);
-    }
+    explicit Work(const Interpolation& interpolation) : m_interpolation(&interpolation) {}
     // A new continuation, for one sequence of corrected frames in one thread.
     Continuation continuation() const
     {
       return Continuation(m_interpolation->refinement(), m_interpolation->refinement_state());
     }
+    std::vector<Checked_weights> weights;
     std::vector<Intrinsic_targets> targets;
 
   private:
@@ -597,9 +593,8 @@ private:
     for(std::size_t i = 0; i < n; ++i)
     {
       m_weights[i] = m_path.weights(m_parameters[i]);
-      check_weights(m_weights[i], interp.number_of_poses());
-      work.targets[i] = interp.targets(m_weights[i]);
-      work.targets[i].edge_lengths = work.normalised(std::move(work.targets[i].edge_lengths));
+      work.weights.emplace_back(m_weights[i], interp.number_of_poses());
+      work.targets[i] = interp.normalised_targets(work.weights[i]);
     }
 
     // Anchors, kept as they are: the samples at poses, exact; a path through no pose gets
@@ -610,9 +605,7 @@ private:
     for(std::size_t i = 0; i < n; ++i)
       if(Weight_path::is_pose(m_weights[i]))
       {
-        const std::size_t p = static_cast<std::size_t>(
-          std::max_element(m_weights[i].begin(), m_weights[i].end()) - m_weights[i].begin());
-        m_samples[i] = work.normalised(interp.pose_points()[p]);
+        m_samples[i] = interp.normalised_frame(work.weights[i]); // the pose
         pinned[i] = 1;
         anchors.push_back(i);
       }
@@ -621,7 +614,7 @@ private:
     {
       for(std::size_t i : {std::size_t(0), n - 1})
       {
-        m_samples[i] = work.normalised(interp.interpolate(m_weights[i]));
+        m_samples[i] = interp.normalised_frame(work.weights[i]);
         pinned[i] = 1;
       }
       anchors = {0, n - 1};
@@ -657,7 +650,7 @@ private:
       for(std::size_t i = 0; i < n; ++i)
         if(!pinned[i])
         {
-          m_samples[i] = work.normalised(interp.unrefined_frame(m_weights[i]));
+          m_samples[i] = interp.normalised_unrefined_frame(work.weights[i]);
           advance_progress();
         }
       m_timings.hierarchy_ms = clock.lap();
@@ -665,7 +658,7 @@ private:
     place_coherently(anchors);
     for(std::size_t i = 0; i < n; ++i)
     {
-      m_samples[i] = internal::scaled_by_power_of_two(std::move(m_samples[i]), work.exponent);
+      m_samples[i] = interp.in_pose_units(std::move(m_samples[i]));
       if(!m_samples[i].allFinite())
         throw Numerical_failure("the path's sample at parameter " + internal::key_number(m_parameters[i]) +
                                 " is not finite");
@@ -685,7 +678,7 @@ private:
   // The hierarchy's frame of sample i, corrected `hierarchy_corrections` times.
   Point_matrix corrected_hierarchy_frame(const Work& work, std::size_t i) const
   {
-    Point_matrix x = work.normalised(m_interpolation->unrefined_frame(m_weights[i]));
+    Point_matrix x = m_interpolation->normalised_unrefined_frame(work.weights[i]);
     Continuation continuation = work.continuation();
     correct(continuation, work, i, x, m_settings.hierarchy_corrections);
     return x;
@@ -853,7 +846,7 @@ private:
     {
       // The first step from an anchor has no secant: it goes `first_step_hierarchy_share` of
       // the way towards the hierarchy's frame, rigidly fitted onto the anchor.
-      const Point_matrix h = work.normalised(m_interpolation->unrefined_frame(m_weights[i]));
+      const Point_matrix h = m_interpolation->normalised_unrefined_frame(work.weights[i]);
       x += m_settings.first_step_hierarchy_share * (best_rigid_motion(h, x).transformed(h) - x);
     }
     correct(continuation, work, i, x, corrections);
@@ -907,7 +900,7 @@ private:
              [&] { continue_branch(work, backward, b, a, m_settings.continuation_corrections); });
     for_each_index(b - a + 1, [&](std::size_t k) {
       const std::size_t i = a + k;
-      const Point_matrix linear = work.normalised(m_interpolation->linear_blend(m_weights[i]));
+      const Point_matrix linear = m_interpolation->normalised_linear_blend(work.weights[i]);
       forward[i] = best_rigid_motion(forward[i], linear).transformed(forward[i]);
       backward[i] = best_rigid_motion(backward[i], linear).transformed(backward[i]);
     });

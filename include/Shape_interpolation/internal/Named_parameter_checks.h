@@ -13,12 +13,11 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <functional>
+#include <optional>
 #include <type_traits>
 
 namespace Shape_interpolation {
 
-enum class Refinement_method;
-enum class Registration_start;
 struct Path_settings;
 
 namespace internal_np {
@@ -71,27 +70,32 @@ struct Value_check
 #define SHAPE_INTERPOLATION_NUMBER_CHECK(NAME, TYPE)                                               \
   SHAPE_INTERPOLATION_VALUE_CHECK(NAME##_t, NAME, is_number_value<K>, "the value must be a number (" TYPE ")")
 
-SHAPE_INTERPOLATION_NUMBER_CHECK(patches_per_node, "int")
-SHAPE_INTERPOLATION_NUMBER_CHECK(leaf_faces, "int")
-SHAPE_INTERPOLATION_NUMBER_CHECK(registration_sweeps, "int")
-SHAPE_INTERPOLATION_NUMBER_CHECK(refinement_iterations, "int")
+#define SHAPE_INTERPOLATION_OPTIONAL_NUMBER_CHECK(NAME)                                            \
+  SHAPE_INTERPOLATION_VALUE_CHECK(NAME##_t, NAME, (is_number_value<K> || is_value_of<K, std::optional<int> >), \
+                                  "the value must be a number (int) or a std::optional<int>")
+
+SHAPE_INTERPOLATION_OPTIONAL_NUMBER_CHECK(patches_per_node)
+SHAPE_INTERPOLATION_OPTIONAL_NUMBER_CHECK(leaf_faces)
 SHAPE_INTERPOLATION_NUMBER_CHECK(path_samples, "std::size_t")
 SHAPE_INTERPOLATION_NUMBER_CHECK(path_polish_solves, "int")
 SHAPE_INTERPOLATION_NUMBER_CHECK(independent_frames, "bool")
 SHAPE_INTERPOLATION_VALUE_CHECK(CGAL::internal_np::random_seed_t, random_seed, is_number_value<K>,
                                 "the value must be a number (unsigned int)")
-SHAPE_INTERPOLATION_VALUE_CHECK(registration_start_t, registration_start, (is_value_of<K, Registration_start>),
-                                "the value must be a Shape_interpolation::Registration_start, such as "
-                                "Registration_start::Identity")
-SHAPE_INTERPOLATION_VALUE_CHECK(refinement_t, refinement, (is_value_of<K, Refinement_method>),
-                                "the value must be a Shape_interpolation::Refinement_method, such as "
-                                "Refinement_method::Wedge; a name converts with "
-                                "refinement(Shape_interpolation::refinement_method_from_name(\"wedge\"))")
+SHAPE_INTERPOLATION_VALUE_CHECK(registration_policy_t, registration_policy, std::is_class_v<typename Unwrapped_value<K>::type>,
+                                "the value must be a registration policy object, such as "
+                                "Shape_interpolation::Williams_bennamoun_registration(4, Registration_start::Identity)")
+SHAPE_INTERPOLATION_VALUE_CHECK(blending_policy_t, blending_policy, std::is_class_v<typename Unwrapped_value<K>::type>,
+                                "the value must be a blending policy object")
+SHAPE_INTERPOLATION_VALUE_CHECK(refinement_policy_t, refinement_policy, std::is_class_v<typename Unwrapped_value<K>::type>,
+                                "the value must be a refinement policy object, such as "
+                                "Shape_interpolation::Selectable_refinement(Refinement_method::Wedge); a name converts "
+                                "with Selectable_refinement(Shape_interpolation::refinement_method_from_name(\"wedge\"))")
 SHAPE_INTERPOLATION_VALUE_CHECK(path_settings_t, path_settings, (is_value_of<K, Path_settings>),
                                 "the value must be a Shape_interpolation::Path_settings")
 SHAPE_INTERPOLATION_VALUE_CHECK(progress_t, progress, (std::is_invocable_v<K, double>),
                                 "the value must be callable with a double (the share of the work done)")
 
+#undef SHAPE_INTERPOLATION_OPTIONAL_NUMBER_CHECK
 #undef SHAPE_INTERPOLATION_NUMBER_CHECK
 #undef SHAPE_INTERPOLATION_VALUE_CHECK
 

@@ -7,7 +7,9 @@
 #include <Shape_interpolation/Errors.h>
 #include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Mesh/Triangle_connectivity.h>
+#include <Shape_interpolation/Mesh/internal/Face_graph_check.h>
 
+#include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/number_utils.h>
@@ -15,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -143,6 +146,75 @@ std::vector<double> read_edge_values(const TriangleMesh& tm, EdgeMap edge_map,
   if(static_cast<std::size_t>(f) != connectivity.number_of_faces())
     throw Invalid_input(name + " has fewer faces than the poses");
   return values;
+}
+
+/// Throws unless pose `name`'s faces `b` and vertex count `nvb` are those of pose 1 (`a`,
+/// `nva`), each face up to a rotation of its vertices.
+inline void check_same_combinatorics(const std::vector<std::array<int, 3> >& a,
+                                     const std::vector<std::array<int, 3> >& b, Eigen::Index nva, Eigen::Index nvb,
+                                     const std::string& name)
+{
+  if(nva != nvb)
+    throw Invalid_input(name + " has " + std::to_string(nvb) + " vertices, pose 1 has " + std::to_string(nva));
+  if(a.size() != b.size())
+    throw Invalid_input(name + " has " + std::to_string(b.size()) + " faces, pose 1 has " + std::to_string(a.size()));
+  auto canonical = [](std::array<int, 3> f) {
+    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+    return f;
+  };
+  for(std::size_t f = 0; f < a.size(); ++f)
+    if(canonical(a[f]) != canonical(b[f]))
+      throw Invalid_input(name + ": face " + std::to_string(f) + " differs from pose 1's (different combinatorics)");
+}
+
+/// Reads the poses `poses` (a range of k >= 2 face graphs with identical combinatorics) into
+/// one matrix of points per pose and the faces of the first, through the `vertex_point_map`
+/// of `np` (default: each pose's internal one).
+template <class PoseRange, class NamedParameters>
+void read_face_graph_poses(const PoseRange& poses, const NamedParameters& np, std::vector<Point_matrix>& points,
+                           std::vector<std::array<int, 3> >& faces)
+{
+  typedef typename std::iterator_traits<decltype(std::begin(poses))>::value_type Mesh;
+  static_assert(is_face_graph<Mesh>::value, SHAPE_INTERPOLATION_FACE_GRAPH_MESSAGE);
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const std::size_t k = static_cast<std::size_t>(std::distance(std::begin(poses), std::end(poses)));
+  if(k < 2)
+    throw Invalid_input("at least two poses are needed, got " + std::to_string(k));
+  points.assign(k, Point_matrix());
+  std::vector<std::array<int, 3> > other;
+  std::size_t p = 0;
+  const Mesh& first = *std::begin(poses);
+  for(const Mesh& pose : poses)
+  {
+    const auto vpm =
+      choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), CGAL::get_const_property_map(CGAL::vertex_point, pose));
+    const std::string name = "pose " + std::to_string(p + 1);
+    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_point_t>::value)
+      if(&pose != &first && vertices(pose).begin() != vertices(pose).end() &&
+         vertices(first).begin() != vertices(first).end() && *vertices(pose).begin() == *vertices(first).begin())
+        throw Invalid_input(name + ": one vertex_point_map is given for several meshes whose vertex descriptors "
+                                   "are equal (as indices are), so it would read the same points for every "
+                                   "pose; give every pose its points in its own mesh, or use the constructor "
+                                   "taking one mesh and one point map per pose");
+    read_face_graph(pose, vpm, name, p == 0 ? faces : other, points[p]);
+    if(p > 0)
+      check_same_combinatorics(faces, other, points[0].rows(), points[p].rows(), name);
+    ++p;
+  }
+}
+
+/// Reads the poses given as the vertex point maps `pose_maps` (at least two) of one mesh.
+template <class TriangleMesh, class VertexPointMap>
+void read_pose_maps(const TriangleMesh& mesh, const std::vector<VertexPointMap>& pose_maps,
+                    std::vector<Point_matrix>& points, std::vector<std::array<int, 3> >& faces)
+{
+  static_assert(is_face_graph<TriangleMesh>::value, SHAPE_INTERPOLATION_FACE_GRAPH_MESSAGE);
+  if(pose_maps.size() < 2)
+    throw Invalid_input("at least two vertex point maps are needed, got " + std::to_string(pose_maps.size()));
+  points.assign(pose_maps.size(), Point_matrix());
+  for(std::size_t p = 0; p < pose_maps.size(); ++p)
+    read_face_graph(mesh, pose_maps[p], "pose " + std::to_string(p + 1), faces, points[p]);
 }
 
 /// Writes `points` (one row per vertex, in the order of `vertices(tm)`) into `tm`.

@@ -62,23 +62,35 @@ public:
   int exponent() const { return m_exponent; }
   const typename Refinement::State& refinement_state() const { return m_refinement.state(); }
 
+  /// The units of a result: the poses', or those of the poses scaled by 2^-exponent() (the
+  /// pipeline's and the refinement state's).
+  enum class Units
+  {
+    poses,
+    normalised
+  };
+
   /// The linear blend of the poses.
   Point_matrix linear_blend(const std::vector<double>& weights) const { return weighted_sum(m_poses, weights); }
 
   /// The blended targets of `weights`, each length multiplied by `length_scales[e]`
   /// unless `length_scales` is empty.
-  Intrinsic_targets targets(const std::vector<double>& weights, const std::vector<double>& length_scales) const;
+  Intrinsic_targets targets(const std::vector<double>& weights, const std::vector<double>& length_scales,
+                            Units units = Units::poses) const;
 
   /// One frame. `weights` and `length_scales` (empty, or one positive factor per edge)
   /// are already validated. Without `refined` the hierarchy's result is returned as it is.
   /// If `start` is not null it receives the start of the refinement (Refinement_start).
   void interpolate(const std::vector<double>& weights, const std::vector<double>& length_scales, Point_matrix& out,
-                   Frame_timings* timings, bool refined = true, Point_matrix* start = nullptr) const;
+                   Frame_timings* timings, bool refined = true, Point_matrix* start = nullptr,
+                   Units units = Units::poses) const;
+
+  /// `x` (normalised) in the poses' units.
+  Point_matrix in_pose_units(Point_matrix x) const { return scaled_by_power_of_two(std::move(x), m_exponent); }
+  /// `x` (in the poses' units) normalised.
+  Point_matrix normalised(Point_matrix x) const { return scaled_by_power_of_two(std::move(x), -m_exponent); }
 
 private:
-  // The targets of the poses scaled by 2^-m_exponent.
-  Intrinsic_targets normalised_targets(const std::vector<double>& weights,
-                                       const std::vector<double>& length_scales) const;
 
   // Bottom-up, one level at a time (the nodes of a level are independent): every inner
   // node's children are registered and blended into its coordinates, and then released.
@@ -111,8 +123,8 @@ Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::Multisc
     m_hierarchy(std::move(hierarchy)), m_registration(registration), m_blending(blending), m_refinement(refinement)
 {
   Stopwatch clock;
-  const std::vector<Point_matrix> normalised = scaled_by_power_of_two(m_poses, -m_exponent);
-  m_intrinsic = Intrinsic_coordinates(m_connectivity, normalised);
+  const std::vector<Point_matrix> normalised_poses = scaled_by_power_of_two(m_poses, -m_exponent);
+  m_intrinsic = Intrinsic_coordinates(m_connectivity, normalised_poses);
   const std::vector<Patch_node>& nodes = m_hierarchy.nodes();
   for(std::size_t n = 0; n < nodes.size(); ++n)
   {
@@ -139,59 +151,55 @@ Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::Multisc
   for_each_index<ConcurrencyTag>(m_inner.size(), [&](std::size_t i) {
     m_inner[i].system.emplace(m_blending.prepare(m_inner[i].correspondences.stencil));
   });
-  m_refinement.prepare(m_connectivity, normalised);
+  m_refinement.prepare(m_connectivity, normalised_poses);
   m_timings.factorizing_ms = clock.lap();
 }
 
 template <class Registration, class Blending, class Refinement, class ConcurrencyTag>
 Intrinsic_targets Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::targets(
-  const std::vector<double>& weights, const std::vector<double>& length_scales) const
+  const std::vector<double>& weights, const std::vector<double>& length_scales, Units units) const
 {
-  Intrinsic_targets targets = normalised_targets(weights, length_scales);
-  targets.edge_lengths = scaled_by_power_of_two(std::move(targets.edge_lengths), m_exponent);
+  Intrinsic_targets targets;
+  m_intrinsic.blend(weights, targets);
+  for(std::size_t e = 0; e < length_scales.size(); ++e)
+    targets.edge_lengths[e] *= length_scales[e];
+  if(units == Units::poses)
+    targets.edge_lengths = scaled_by_power_of_two(std::move(targets.edge_lengths), m_exponent);
   return targets;
 }
 
 template <class Registration, class Blending, class Refinement, class ConcurrencyTag>
 void Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::interpolate(
   const std::vector<double>& weights, const std::vector<double>& length_scales, Point_matrix& out,
-  Frame_timings* timings, bool refined, Point_matrix* start) const
+  Frame_timings* timings, bool refined, Point_matrix* start, Units units) const
 {
   Stopwatch total, clock;
   Frame_timings t;
-  const Intrinsic_targets targets = normalised_targets(weights, length_scales);
+  const Intrinsic_targets targets = this->targets(weights, length_scales, Units::normalised);
   std::vector<Point_matrix> coordinates(m_hierarchy.nodes().size()); // per node, until its parent is blended
   for_each_index<ConcurrencyTag>(m_leaves.size(), [&](std::size_t i) {
     build_leaf(m_leaves[i], targets, coordinates[m_leaves[i].node]);
   });
   t.targets_and_leaves_ms = clock.lap();
   register_and_blend(targets, coordinates, t, clock);
-  place_roots(coordinates, scaled_by_power_of_two(linear_blend(weights), -m_exponent), out);
+  place_roots(coordinates, normalised(linear_blend(weights)), out);
   t.blending_ms += clock.lap();
   if(refined)
     m_refinement.refine(m_connectivity, targets, weights, out, start);
   else if(start != nullptr)
     *start = out;
-  out = scaled_by_power_of_two(std::move(out), m_exponent);
-  if(start != nullptr)
-    *start = scaled_by_power_of_two(std::move(*start), m_exponent);
+  if(units == Units::poses)
+  {
+    out = in_pose_units(std::move(out));
+    if(start != nullptr)
+      *start = in_pose_units(std::move(*start));
+  }
   if(!out.allFinite())
     throw Numerical_failure("interpolation: the frame has a non-finite coordinate");
   t.refinement_ms = clock.lap();
   t.total_ms = total.lap();
   if(timings != nullptr)
     *timings = t;
-}
-
-template <class Registration, class Blending, class Refinement, class ConcurrencyTag>
-Intrinsic_targets Multiscale_pipeline<Registration, Blending, Refinement, ConcurrencyTag>::normalised_targets(
-  const std::vector<double>& weights, const std::vector<double>& length_scales) const
-{
-  Intrinsic_targets targets;
-  m_intrinsic.blend(weights, targets);
-  for(std::size_t e = 0; e < length_scales.size(); ++e)
-    targets.edge_lengths[e] *= length_scales[e];
-  return targets;
 }
 
 template <class Registration, class Blending, class Refinement, class ConcurrencyTag>

@@ -6,47 +6,41 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <optional>
 #include <type_traits>
-#include <utility>
 
 namespace Shape_interpolation {
 namespace internal {
 
-/// Whether `Policy` has `static Policy from_named_parameters(const NamedParameters&)`.
-template <class Policy, class NamedParameters, class = void>
-struct Has_from_named_parameters : std::false_type
-{
-};
-
-template <class Policy, class NamedParameters>
-struct Has_from_named_parameters<
-  Policy, NamedParameters, std::void_t<decltype(Policy::from_named_parameters(std::declval<const NamedParameters&>()))> >
-  : std::true_type
-{
-};
-
-/// Whether none of the parameters `Tags` is in the pack `NamedParameters`.
-template <class NamedParameters, class... Tags>
-constexpr bool none_of_parameters_given = (CGAL::parameters::is_default_parameter<NamedParameters, Tags>::value && ...);
-
-/// The policy of the pack `np`: the object passed with `object_tag`, else
-/// `Policy::from_named_parameters(np)` when it exists, else `Policy()`. The parameters
-/// `ReadTags`, which only `from_named_parameters()` reads, must then not be given to a
-/// policy without it.
-template <class Policy, class ObjectTag, class... ReadTags, class NamedParameters>
+/// The policy of the pack `np`: the object passed with `object_tag`, else `Policy()`.
+template <class Policy, class ObjectTag, class NamedParameters>
 Policy make_policy(const NamedParameters& np, ObjectTag object_tag)
 {
-  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, ObjectTag>::value)
-    return CGAL::parameters::get_parameter(np, object_tag);
-  else if constexpr(Has_from_named_parameters<Policy, NamedParameters>::value)
-    return Policy::from_named_parameters(np);
+  if constexpr(CGAL::parameters::is_default_parameter<NamedParameters, ObjectTag>::value)
+    return Policy();
   else
   {
-    static_assert(none_of_parameters_given<NamedParameters, ReadTags...>,
-                  "a named parameter of the policy was given, but the policy has no from_named_parameters() "
-                  "to read it: pass a configured policy object instead");
-    return Policy();
+    typedef std::decay_t<decltype(CGAL::parameters::get_parameter(np, object_tag))> Given;
+    static_assert(std::is_convertible<Given, Policy>::value,
+                  "the policy object given as a named parameter (registration_policy, blending_policy or "
+                  "refinement_policy) is not of the interpolation's policy type: choose the type in "
+                  "Interpolation_policies");
+    if constexpr(std::is_convertible<Given, Policy>::value)
+      return CGAL::parameters::get_parameter(np, object_tag);
+    else
+      return Policy();
   }
+}
+
+/// The value of the parameter `tag` of `np`: empty if it is not given, or given as an empty
+/// `std::optional`.
+template <class T, class Tag, class NamedParameters>
+std::optional<T> optional_parameter(const NamedParameters& np, Tag tag)
+{
+  if constexpr(CGAL::parameters::is_default_parameter<NamedParameters, Tag>::value)
+    return std::nullopt;
+  else
+    return std::optional<T>(CGAL::parameters::get_parameter(np, tag));
 }
 
 } // namespace internal

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Must not compile: the named parameter refinement given a method's name instead of a
-// Refinement_method. The test named_parameter_type_message checks that the compiler's first
+// Must not compile: the named parameter refinement_policy given a method's name instead of a
+// policy object. The test named_parameter_type_message checks that the compiler's first
 // error is the library's sentence, which says how to convert the name, and that the whole
 // error output is short.
 #include <Shape_interpolation/Multiscale_interpolation.h>
@@ -14,7 +14,7 @@ int main()
 {
   typedef CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> Mesh;
   std::vector<Mesh> poses(2);
-  Shape_interpolation::Multiscale_interpolation<Mesh> interpolation(
-    poses, Shape_interpolation::parameters::refinement("wedge"));
+  Shape_interpolation::Multiscale_interpolation<> interpolation(
+    poses, Shape_interpolation::parameters::refinement_policy("wedge"));
   return 0;
 }
