@@ -196,7 +196,7 @@ void run(const Options& o)
   if(!o.write.empty())
   {
     Mesh out = poses[0];
-    SI::internal::write_points(out, get(CGAL::vertex_point, out), x);
+    SI::write_frame(x, out);
     if(!CGAL::IO::write_polygon_mesh(o.write, out, CGAL::parameters::stream_precision(17)))
       throw SI::Invalid_input(o.write + ": cannot be written");
   }

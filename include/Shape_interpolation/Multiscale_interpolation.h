@@ -42,6 +42,20 @@
 namespace Shape_interpolation {
 
 /// \ingroup PkgShapeInterpolationRef
+/// Writes the frame `x` (one row per vertex, in the order of `vertices(out)`) into `out`,
+/// through the `vertex_point_map` of `np` (default: `out`'s internal one); `out`'s faces are
+/// not touched.
+/// \throws Invalid_input if `out` has another number of vertices than `x` has rows.
+template <class OutputMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+void write_frame(const Point_matrix& x, OutputMesh& out, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  internal::write_points(out, CGAL::parameters::choose_parameter(
+                                CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                get(CGAL::vertex_point, out)),
+                         x);
+}
+
+/// \ingroup PkgShapeInterpolationRef
 /// Multi-scale interpolation of k >= 2 poses of one triangle mesh (paper sections 3-3.4).
 ///
 /// Preprocessing (the constructor) computes the edge lengths and dihedral angles of every
@@ -337,10 +351,7 @@ public:
     else
       x = interpolate_scaled(
         weights, edge_length_scales(out, CGAL::parameters::get_parameter(np, internal_np::edge_length_scale)), timings);
-    internal::write_points(out, CGAL::parameters::choose_parameter(
-                                  CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                  get(CGAL::vertex_point, out)),
-                           x);
+    write_frame(x, out, np);
   }
 
   /// The frames of the weight vectors `weights`, in order, as one animation. By default
