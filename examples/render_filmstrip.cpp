@@ -195,7 +195,7 @@ Mesh read_mesh(const std::string& path)
 {
   SI::internal::Triangle_soup soup;
   SI::internal::read_pose_file(path, soup);
-  SI::internal::check_triangle_soup(soup, path);
+  SI::check_triangle_soup(soup, path);
   if(soup.points.size() > std::numeric_limits<GLuint>::max())
     throw std::runtime_error(path + ": too many vertices");
   Mesh m;
