@@ -9,7 +9,7 @@
 
 #include "Command_line.h"
 
-#include <Shape_interpolation/IO/internal/Pose_file_readers.h>
+#include <Shape_interpolation/IO/Read_pose.h>
 
 
 #include <GL/osmesa.h>
@@ -193,9 +193,8 @@ void compute_vertex_normals(Mesh& m)
 // read_pose() triangulates them.
 Mesh read_mesh(const std::string& path)
 {
-  SI::internal::Triangle_soup soup;
-  SI::internal::read_pose_file(path, soup);
-  SI::check_triangle_soup(soup, path);
+  SI::Triangle_soup soup;
+  SI::read_triangle_soup(path, soup);
   if(soup.points.size() > std::numeric_limits<GLuint>::max())
     throw std::runtime_error(path + ": too many vertices");
   Mesh m;

@@ -6,10 +6,13 @@
 
 /// \file Read_pose.h
 /// Reading a pose from a file (OBJ, OFF or PLY) without reordering its vertices, with an
-/// error that names the file and the problem; the readers are IO/internal/Pose_file_readers.h.
+/// error that names the file and the problem: `read_pose()`, or in two steps,
+/// `read_triangle_soup()` then `triangle_soup_to_pose()` (which also takes a soup from
+/// arrays); the readers are IO/internal/Pose_file_readers.h.
 
 #include <Shape_interpolation/Cancellation.h>
 #include <Shape_interpolation/Errors.h>
+#include <Shape_interpolation/IO/Triangle_soup.h>
 #include <Shape_interpolation/IO/internal/Pose_file_readers.h>
 #include <exception>
 
@@ -125,17 +128,46 @@ inline void make_oriented_manifold(Triangle_soup& soup, const std::string& name,
                                "inconsistent orientation, or repeated vertex in a face)");
 }
 
-/// Checks `soup` and makes it an oriented manifold surface (`make_oriented_manifold()`, which
-/// splits non-manifold vertices if `copied` is given), then makes `mesh` of it, its
-/// vertices in the soup's order; the soup's points are released.
-/// \throws Invalid_input naming `name` and the first problem.
+} // namespace internal
+
+/// \ingroup PkgShapeInterpolationRef
+/// Reads the mesh file `path` (OBJ, OFF or PLY by its extension, read as `read_pose()` reads
+/// it) into `soup`, keeping the file's vertex order, each face of n > 3 vertices
+/// (v0, v1, ..., vn-1) split into the triangles (v0, vk, vk+1), k = 1, ..., n - 2, in this
+/// order, and checks it (`check_triangle_soup()`); `soup.first_index` is the number of the
+/// file's first vertex, 1 for OBJ, 0 for OFF and PLY.
+/// \throws Invalid_input naming `path`, as `read_pose()` for a missing or unreadable file,
+///         another extension, a file its reader refuses, or a mesh `check_triangle_soup()`
+///         refuses, or if memory runs out while reading (with the `std::bad_alloc` nested).
+/// \throws Cancelled if a `Cancellation_scope` asks to stop (a checkpoint every 64 KiB of
+///         text and 65536 binary PLY rows).
+inline void read_triangle_soup(const std::string& path, Triangle_soup& soup)
+{
+  internal::read_pose_file(path, soup);
+}
+
+/// \ingroup PkgShapeInterpolationRef
+/// Makes the triangle mesh `mesh` (cleared first) of `soup`, its vertices in the soup's
+/// order, as `read_pose()` makes it of a file: checks `soup` (`check_triangle_soup()`) and
+/// that its edges make an oriented surface, then, if `copied` is given, gives every
+/// non-manifold vertex (whose faces form several fans) a copy for each fan beyond the first,
+/// appended to the vertices, the faces of the fan referring to it, and sets `*copied` to the
+/// vertex (from 0) of each copy: mesh vertex `n + i`, n the number of points the soup had,
+/// is a copy of vertex `(*copied)[i]`. Without `copied` a non-manifold vertex is refused.
+/// The soup's points are released; its triangles then refer to the copies.
+/// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map,
+///         e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`.
+/// \throws Invalid_input naming `name` and the first problem, vertices numbered from
+///         `soup.first_index`: as `check_triangle_soup()`, a non-manifold edge, an
+///         inconsistent orientation, a face that repeats a vertex, or (without `copied`) a
+///         non-manifold vertex.
 template <class TriangleMesh>
 void triangle_soup_to_pose(Triangle_soup& soup, const std::string& name, TriangleMesh& mesh,
                            std::vector<std::size_t>* copied = nullptr)
 {
   typedef typename boost::property_traits<
     typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
-  make_oriented_manifold(soup, name, copied);
+  internal::make_oriented_manifold(soup, name, copied);
   std::vector<Point> points;
   points.reserve(soup.points.size());
   for(const std::array<double, 3>& p : soup.points)
@@ -144,6 +176,11 @@ void triangle_soup_to_pose(Triangle_soup& soup, const std::string& name, Triangl
   CGAL::clear(mesh);
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.triangles, mesh);
 }
+
+namespace internal {
+
+/// The public soup-to-mesh step, also by its name in `internal`.
+using Shape_interpolation::triangle_soup_to_pose;
 
 } // namespace internal
 
@@ -200,11 +237,11 @@ void read_pose(const std::string& path, TriangleMesh& mesh, Pose_file_faces& fac
     internal::Polygon_soup polygons;
     internal::read_pose_file(path, polygons);
     faces.vertex_count = polygons.points.size();
-    internal::Triangle_soup soup;
+    Triangle_soup soup;
     internal::triangulate_polygon_soup(polygons, path, soup);
     faces.polygons = std::move(polygons.polygons);
     internal::throw_if_cancelled();
-    internal::triangle_soup_to_pose(soup, path, mesh, &faces.copied_vertices);
+    triangle_soup_to_pose(soup, path, mesh, &faces.copied_vertices);
   }
   catch(const std::bad_alloc&)
   {
