@@ -355,7 +355,7 @@ public:
     if(refinement_iterations && *refinement_iterations < 0)
       throw SI::Invalid_input("refinement_iterations must be at least 0, got " +
                               std::to_string(*refinement_iterations));
-    std::vector<SI::internal::Triangle_soup> soups(poses.size());
+    std::vector<SI::Triangle_soup> soups(poses.size());
     for(std::size_t p = 0; p < soups.size(); ++p)
     {
       soups[p].points = point_rows(poses[p], "pose " + std::to_string(p + 1));
@@ -366,15 +366,27 @@ public:
     const SI::Refinement_method method = SI::refinement_method_from_name(refinement);
     m_input_vertices = soups.empty() ? 0 : soups[0].points.size();
     m_interpolation = Cancellable_call(std::move(cancel))([&] {
-      std::vector<Mesh> meshes(soups.size());
+      std::vector<SI::Point_matrix> points(soups.size());
       for(std::size_t p = 0; p < soups.size(); ++p) // the same faces: the same copies in every pose
-        SI::internal::triangle_soup_to_pose(soups[p], "pose " + std::to_string(p + 1), meshes[p], &m_copied);
+      {
+        SI::orient_triangle_soup(soups[p], "pose " + std::to_string(p + 1), &m_copied);
+        points[p].resize(static_cast<Eigen::Index>(soups[p].points.size()), 3);
+        for(std::size_t v = 0; v < soups[p].points.size(); ++v)
+          points[p].row(static_cast<Eigen::Index>(v)) << soups[p].points[v][0], soups[p].points[v][1],
+            soups[p].points[v][2];
+        soups[p].points = std::vector<std::array<double, 3> >();
+      }
+      std::vector<std::array<int, 3> > faces;
+      if(!soups.empty())
+        for(const std::array<std::size_t, 3>& t : soups[0].triangles)
+          faces.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
       return std::make_unique<Interpolation>(
-        meshes, SI::parameters::patches_per_node(patches_per_node)
-                  .leaf_faces(leaf_faces)
-                  .registration_policy(SI::Williams_bennamoun_registration(registration_sweeps))
-                  .random_seed(random_seed)
-                  .refinement_policy(SI::Selectable_refinement(method, refinement_iterations.value_or(-1))));
+        std::move(points), std::move(faces),
+        SI::parameters::patches_per_node(patches_per_node)
+          .leaf_faces(leaf_faces)
+          .registration_policy(SI::Williams_bennamoun_registration(registration_sweeps))
+          .random_seed(random_seed)
+          .refinement_policy(SI::Selectable_refinement(method, refinement_iterations.value_or(-1))));
     });
   }
 

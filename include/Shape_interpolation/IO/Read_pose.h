@@ -95,19 +95,23 @@ struct Vertex_split_visitor : CGAL::Polygon_mesh_processing::Default_orientation
   void duplicated_vertex(std::size_t v, std::size_t) { copied->push_back(v); }
 };
 
-/// Checks `soup` (`check_triangle_soup()`, `check_oriented_edges()`) and makes it an oriented
-/// manifold surface: if `copied` is given, every non-manifold vertex (whose faces form
+} // namespace internal
+
+/// \ingroup PkgShapeInterpolationRef
+/// Checks `soup` (`check_triangle_soup()`, and that its edges can make an oriented surface)
+/// and makes it an oriented manifold surface in place, as `read_pose()` does: if `copied` is
+/// given, every non-manifold vertex (whose faces form
 /// several fans) gets a copy for each fan beyond the first, appended to the points, its
 /// faces referring to it (`CGAL::Polygon_mesh_processing::orient_polygon_soup()`), and
 /// `copied` the vertex of each copy; without `copied` such a vertex is refused.
 /// \throws Invalid_input naming `name` and the first problem.
-inline void make_oriented_manifold(Triangle_soup& soup, const std::string& name, std::vector<std::size_t>* copied)
+inline void orient_triangle_soup(Triangle_soup& soup, const std::string& name, std::vector<std::size_t>* copied)
 {
   check_triangle_soup(soup, name);
-  check_oriented_edges(soup.triangles, name, soup.first_index);
+  internal::check_oriented_edges(soup.triangles, name, soup.first_index);
   std::size_t first_non_manifold = std::size_t(-1);
   std::vector<std::size_t> copies;
-  Vertex_split_visitor visitor;
+  internal::Vertex_split_visitor visitor;
   visitor.first_non_manifold = &first_non_manifold;
   visitor.copied = copied ? copied : &copies;
   visitor.copied->clear();
@@ -128,8 +132,6 @@ inline void make_oriented_manifold(Triangle_soup& soup, const std::string& name,
                                "inconsistent orientation, or repeated vertex in a face)");
 }
 
-} // namespace internal
-
 /// \ingroup PkgShapeInterpolationRef
 /// Reads the mesh file `path` (OBJ, OFF or PLY by its extension, read as `read_pose()` reads
 /// it) into `soup`, keeping the file's vertex order, each face of n > 3 vertices
@@ -148,12 +150,9 @@ inline void read_triangle_soup(const std::string& path, Triangle_soup& soup)
 
 /// \ingroup PkgShapeInterpolationRef
 /// Makes the triangle mesh `mesh` (cleared first) of `soup`, its vertices in the soup's
-/// order, as `read_pose()` makes it of a file: checks `soup` (`check_triangle_soup()`) and
-/// that its edges make an oriented surface, then, if `copied` is given, gives every
-/// non-manifold vertex (whose faces form several fans) a copy for each fan beyond the first,
-/// appended to the vertices, the faces of the fan referring to it, and sets `*copied` to the
-/// vertex (from 0) of each copy: mesh vertex `n + i`, n the number of points the soup had,
-/// is a copy of vertex `(*copied)[i]`. Without `copied` a non-manifold vertex is refused.
+/// order, as `read_pose()` makes it of a file: `orient_triangle_soup()`, then the mesh of
+/// the oriented soup; mesh vertex `n + i`, n the number of points the soup had, is a copy
+/// of vertex `(*copied)[i]`.
 /// The soup's points are released; its triangles then refer to the copies.
 /// \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map,
 ///         e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`.
@@ -167,7 +166,7 @@ void triangle_soup_to_pose(Triangle_soup& soup, const std::string& name, Triangl
 {
   typedef typename boost::property_traits<
     typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
-  internal::make_oriented_manifold(soup, name, copied);
+  orient_triangle_soup(soup, name, copied);
   std::vector<Point> points;
   points.reserve(soup.points.size());
   for(const std::array<double, 3>& p : soup.points)
@@ -176,13 +175,6 @@ void triangle_soup_to_pose(Triangle_soup& soup, const std::string& name, Triangl
   CGAL::clear(mesh);
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup.triangles, mesh);
 }
-
-namespace internal {
-
-/// The public soup-to-mesh step, also by its name in `internal`.
-using Shape_interpolation::triangle_soup_to_pose;
-
-} // namespace internal
 
 /// \ingroup PkgShapeInterpolationRef
 /// Reads the mesh in `path` into the triangle mesh `mesh` (cleared first), keeping the

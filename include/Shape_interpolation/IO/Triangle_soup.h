@@ -54,9 +54,6 @@ void check_soup(const std::vector<std::array<double, 3> >& points, const FaceRan
       throw Invalid_input(name + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
 }
 
-/// The public soup type, also by its name in `internal`.
-using Shape_interpolation::Triangle_soup;
-
 } // namespace internal
 
 /// \ingroup PkgShapeInterpolationRef
