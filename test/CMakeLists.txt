@@ -3,27 +3,34 @@
 
 find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 
-# Under ThreadSanitizer only the suites that run threads are built (their four sources) and
-# registered.
+# One source a stage of the library (Intrinsic, Registration, Solvers, Refinement,
+# Pipeline, Shape_space, IO), and test_robustness.cpp for the fuzz regressions, the mesh
+# readers, concurrency and hostile input. Under ThreadSanitizer only the suites that run
+# threads are built (their three sources) and registered.
 if(SHAPE_INTERPOLATION_SANITIZE_THREAD)
-  set(test_sources test_main.cpp test_robustness.cpp test_gauss_newton.cpp test_wedge_refinement.cpp)
+  set(test_sources test_main.cpp test_robustness.cpp test_refinement.cpp)
   set(test_suites concurrency gauss_newton_refinement wedge_refinement)
 else()
-  set(test_sources test_main.cpp test_interpolation.cpp test_gauss_newton.cpp test_wedge_refinement.cpp
-    test_policies.cpp test_robustness.cpp test_metrics.cpp test_genericity.cpp test_shape_space.cpp
-    test_animation.cpp test_gltf_writer.cpp)
-  set(test_suites reproduction rigid_invariance identical_poses helix_fidelity small_meshes multiple_poses
-    determinism bad_input rigid_motion degenerate_geometry gauss_newton_refinement localized_gauss_newton
-    wedge_refinement policies concept_archetypes fuzz_regressions mesh_readers concurrency metrics genericity
-    parallel_execution three_column_solve extrapolation edge_length_scale control_polygon key_frames
-    messages_and_parsing coherent_paths cursor cancellation)
+  set(test_sources test_main.cpp test_intrinsic.cpp test_registration.cpp test_solvers.cpp
+    test_refinement.cpp test_pipeline.cpp test_shape_space.cpp test_io.cpp test_robustness.cpp)
+  set(test_suites
+    metrics                                                                    # test_intrinsic.cpp
+    rigid_motion                                                               # test_registration.cpp
+    three_column_solve                                                         # test_solvers.cpp
+    gauss_newton_refinement localized_gauss_newton wedge_refinement            # test_refinement.cpp
+    reproduction rigid_invariance identical_poses helix_fidelity small_meshes  # test_pipeline.cpp
+    multiple_poses determinism bad_input degenerate_geometry policies concept_archetypes
+    parallel_execution genericity
+    extrapolation edge_length_scale control_polygon key_frames coherent_paths  # test_shape_space.cpp
+    cursor cancellation
+    fuzz_regressions mesh_readers concurrency messages_and_parsing)            # test_robustness.cpp
   if(TARGET shape_interpolation_tinygltf)
-    list(APPEND test_suites gltf_export gltf_streaming)
+    list(APPEND test_suites gltf_export gltf_streaming) # test_io.cpp
   endif()
   if(TARGET shape_interpolation_cholmod)
-    list(APPEND test_suites cholmod_solver)
+    list(APPEND test_suites cholmod_solver) # test_solvers.cpp
   endif()
-  list(APPEND test_suites real_world_meshes)
+  list(APPEND test_suites real_world_meshes) # test_io.cpp
 endif()
 add_executable(test_shape_interpolation ${test_sources})
 target_link_libraries(test_shape_interpolation PRIVATE

@@ -2,7 +2,7 @@
 // Copyright (c) 2026 Shape_interpolation contributors
 //
 // Helpers shared by the test suites: the mesh types, the interpolation without refinement,
-// the generated tube -> helix pair and distances between point matrices.
+// the generated tube -> helix pair, distances between point matrices and key frames.
 
 #ifndef SHAPE_INTERPOLATION_TEST_HELPERS_H
 #define SHAPE_INTERPOLATION_TEST_HELPERS_H
@@ -10,11 +10,13 @@
 #include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
+#include <Shape_interpolation/Shape_space/Key_frame_path.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace test_helpers {
@@ -57,6 +59,18 @@ std::vector<Mesh> tube_and_helix(int segments = 12, int rings = 40, double turns
   p.segments = segments;
   p.rings = rings;
   return Shape_interpolation::tube_and_helix<Mesh>(p, turns);
+}
+
+/// The tube -> helix pair of the defaults: 12 x 40 vertices, one turn.
+inline std::vector<Mesh> tube_and_helix() { return tube_and_helix<Mesh>(); }
+
+/// The key frame of `weights` at `time`.
+inline Shape_interpolation::Key_frame key(double time, std::vector<double> weights)
+{
+  Shape_interpolation::Key_frame k;
+  k.time = time;
+  k.weights = std::move(weights);
+  return k;
 }
 
 } // namespace test_helpers

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 //
-// Suite `metrics`: the public error measures of Metrics.h on cases with known answers.
+// Intrinsic coordinates and measures (Intrinsic/): the public error measures of Metrics.h
+// on cases with known answers.
 
 #include <boost/test/unit_test.hpp>
 

@@ -1,20 +1,31 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 //
-// Test suites of Shape_interpolation. Every mesh is built in memory with Generators.h.
-// Tolerances are relative to the bounding-box diagonal of the reference pose.
+// The pipeline end to end (Multiscale_interpolation.h): reproduction of the poses, rigid
+// invariance, fidelity, small meshes, several poses, determinism, bad input and degenerate
+// geometry; every registration and blending model and the concept archetypes
+// (Policies.h), the parallel execution tag, and genericity over mesh types and kernels.
+// Every mesh is built in memory with Generators.h. Tolerances are relative to the
+// bounding-box diagonal of the reference pose.
 
 #include <boost/test/unit_test.hpp>
 
 #include "Mesh_file_checks.h"
 #include "Test_helpers.h"
+#include <Shape_interpolation/Blending/Edge_least_squares.h>
+#include <Shape_interpolation/Blending/Length_preserving.h>
+#include <Shape_interpolation/Blending/Vertex_averaging.h>
 #include <Shape_interpolation/IO/Read_pose.h>
 #include <Shape_interpolation/Intrinsic/Metrics.h>
 #include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
+#include <Shape_interpolation/Registration/Alternating_procrustes.h>
 #include <Shape_interpolation/Registration/Rigid_motion.h>
+#include <Shape_interpolation/Registration/Sequential_procrustes.h>
+#include <Shape_interpolation/Registration/Williams_bennamoun.h>
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
@@ -24,13 +35,30 @@
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
 
+#ifdef SHAPE_INTERPOLATION_HAS_OPENMESH
+// OpenMesh's PropertyT<VectorT>::push_back() appends a deliberately uninitialised T(), which
+// GCC 12 reports (-Wmaybe-uninitialized) wherever the template is instantiated.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
+#endif
+
+#include <CGAL/Iterator_range.h>
+
+#include <boost/graph/graph_traits.hpp>
+#include <boost/iterator/counting_iterator.hpp>
+
+#include <Eigen/Dense>
 #include <Eigen/Geometry>
 
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace SI = Shape_interpolation;
@@ -827,88 +855,6 @@ BOOST_AUTO_TEST_CASE(read_pose_keeps_the_order_and_names_defects)
 BOOST_AUTO_TEST_SUITE_END()
 
 // =======================================================================================
-BOOST_AUTO_TEST_SUITE(rigid_motion)
-
-// The rotation maximising trace(R K) for K = sum a_i b_i^T with b_i = R0 a_i maps a onto b.
-Eigen::Matrix3d covariance(const std::vector<Eigen::Vector3d>& a, const Eigen::Matrix3d& R0)
-{
-  Eigen::Matrix3d K = Eigen::Matrix3d::Zero();
-  for(const Eigen::Vector3d& p : a)
-    K += p * (R0 * p).transpose();
-  return K;
-}
-
-BOOST_AUTO_TEST_CASE(recovers_rotations_of_spatial_planar_and_scaled_sets)
-{
-  CGAL::Random random(3);
-  for(int trial = 0; trial < 200; ++trial)
-  {
-    const Eigen::Quaterniond q(random.get_double(-1, 1), random.get_double(-1, 1), random.get_double(-1, 1),
-                               random.get_double(-1, 1));
-    const Eigen::Matrix3d R0 = q.normalized().toRotationMatrix();
-    const double scale = std::pow(10., random.get_int(-6, 7));
-    std::vector<Eigen::Vector3d> a;
-    for(int i = 0; i < 5; ++i)
-      a.push_back(scale * Eigen::Vector3d(random.get_double(-1, 1), random.get_double(-1, 1),
-                                          trial % 2 ? 0. : random.get_double(-1, 1))); // odd trials: planar
-    const Eigen::Matrix3d R = SI::closest_rotation_maximizing_trace(covariance(a, R0));
-    BOOST_TEST((R - R0).cwiseAbs().maxCoeff() < 1e-9, "trial " << trial);
-    BOOST_TEST(std::abs(R.determinant() - 1) < 1e-12);
-  }
-}
-
-BOOST_AUTO_TEST_CASE(degenerate_covariances_give_rotations)
-{
-  const Eigen::Matrix3d R0 = Eigen::AngleAxisd(2.5, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  // Collinear points: the rotation about their line is free, the line must be mapped.
-  const std::vector<Eigen::Vector3d> line{{1, 1, 0}, {-2, -2, 0}, {3, 3, 0}};
-  const Eigen::Matrix3d R = SI::closest_rotation_maximizing_trace(covariance(line, R0));
-  BOOST_TEST(((R - R0) * Eigen::Vector3d(1, 1, 0)).norm() < 1e-9);
-  BOOST_TEST((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-12);
-  // Zero and reflecting covariances.
-  BOOST_TEST((SI::closest_rotation_maximizing_trace(Eigen::Matrix3d::Zero()) - Eigen::Matrix3d::Identity()).norm() == 0);
-  const Eigen::Matrix3d reflection = Eigen::Vector3d(1, 1, -1).asDiagonal();
-  const Eigen::Matrix3d Rr = SI::closest_rotation_maximizing_trace(reflection);
-  BOOST_TEST(std::abs(Rr.determinant() - 1) < 1e-12);
-  BOOST_TEST((Rr * reflection).trace() >= 1 - 1e-12); // the best proper rotation reaches 1
-}
-
-// Starting Newton's method from the bound sum |a_i| |b_i| (the wedge refinement's) gives the
-// rotation of the general start: for exact and noisy fits, spatial and planar sets, tight
-// and loose bounds.
-BOOST_AUTO_TEST_CASE(a_trace_bound_gives_the_same_rotation)
-{
-  CGAL::Random random(5);
-  for(int trial = 0; trial < 400; ++trial)
-  {
-    const Eigen::Matrix3d R0 =
-      Eigen::AngleAxisd(random.get_double(-3, 3),
-                        Eigen::Vector3d(random.get_double(-1, 1), random.get_double(-1, 1), random.get_double(0.1, 1)).normalized())
-        .toRotationMatrix();
-    const double noise = (trial % 4) * 0.1, scale = std::pow(10., random.get_int(-4, 5));
-    Eigen::Matrix3d K = Eigen::Matrix3d::Zero();
-    double bound = 0;
-    for(int i = 0; i < 5; ++i)
-    {
-      const Eigen::Vector3d a = scale * Eigen::Vector3d(random.get_double(-1, 1), random.get_double(-1, 1),
-                                                        trial % 3 ? random.get_double(-1, 1) : 0.);
-      const Eigen::Vector3d b =
-        R0 * a + noise * scale * Eigen::Vector3d(random.get_double(-1, 1), random.get_double(-1, 1), random.get_double(-1, 1));
-      K += a * b.transpose();
-      bound += a.norm() * b.norm();
-    }
-    const Eigen::Matrix3d general = SI::closest_rotation_maximizing_trace(K);
-    for(double looseness : {1., 1.5, 100.})
-    {
-      const Eigen::Matrix3d R = SI::internal::closest_rotation_from_trace_bound(K, looseness * bound);
-      BOOST_TEST((R - general).cwiseAbs().maxCoeff() < 1e-10, "trial " << trial << ", bound x " << looseness);
-    }
-  }
-}
-
-BOOST_AUTO_TEST_SUITE_END()
-
-// =======================================================================================
 BOOST_AUTO_TEST_SUITE(degenerate_geometry)
 
 const std::vector<double> degenerate_times{0, 0.5, 1, 2, -1};
@@ -1156,5 +1102,708 @@ BOOST_AUTO_TEST_CASE(slivers_are_interpolated_or_refused_by_a_documented_bound)
   const Interpolation beside(std::vector<Mesh>{sliver_grid(1e-9, false), sliver_grid(1, true)});
   BOOST_TEST(beside.interpolate(w).allFinite());
 }
+
+BOOST_AUTO_TEST_SUITE_END()
+
+namespace {
+
+typedef SI::Default_solver_traits Solver;
+
+using test_helpers::diagonal_of;
+using test_helpers::max_distance;
+using test_helpers::Mesh;
+using test_helpers::Point_matrix;
+
+using test_helpers::tube_and_helix;
+
+// ---------------------------------------------------------------------------------------
+// Registration on synthetic nodes: m patches, each a rigidly moved, optionally noisy copy
+// of an overlapping window of one point cloud.
+
+struct Synthetic_node
+{
+  std::vector<Point_matrix> patches;
+  std::vector<SI::Patch_overlap> overlaps;
+
+  std::vector<const Point_matrix*> pointers() const
+  {
+    std::vector<const Point_matrix*> p;
+    for(const Point_matrix& x : patches)
+      p.push_back(&x);
+    return p;
+  }
+};
+
+// Patch k holds cloud points [k * step, k * step + width); consecutive windows overlap.
+// `noise` adds Gaussian noise, `bend` a smooth non-rigid distortion of its own per patch.
+Synthetic_node synthetic_node(int m, double noise, unsigned seed, double bend = 0)
+{
+  std::mt19937 random(seed);
+  std::normal_distribution<double> gauss(0, 1);
+  const int step = 12, width = 30, n = step * (m - 1) + width;
+  Point_matrix cloud(n, 3);
+  for(int i = 0; i < n; ++i)
+    cloud.row(i) << std::cos(0.2 * i) * (1 + 0.01 * i), std::sin(0.2 * i), 0.05 * i + 0.3 * std::sin(0.7 * i);
+  Synthetic_node node;
+  for(int k = 0; k < m; ++k)
+  {
+    SI::Rigid_motion g;
+    g.rotation = Eigen::AngleAxisd(0.4 * k + 0.3, Eigen::Vector3d(1, k, 2).normalized()).toRotationMatrix();
+    g.translation = Eigen::Vector3d(k, -2. * k, 0.5);
+    Point_matrix window = cloud.middleRows(k * step, width);
+    for(Eigen::Index r = 0; r < window.rows(); ++r)
+      window(r, 2) += bend * std::sin(0.3 * static_cast<double>(r) + k);
+    Point_matrix x = g.transformed(window);
+    for(Eigen::Index r = 0; r < x.rows(); ++r)
+      for(int c = 0; c < 3; ++c)
+        x(r, c) += noise * gauss(random);
+    node.patches.push_back(x);
+  }
+  for(int a = 0; a < m; ++a)
+    for(int b = a + 1; b < m; ++b)
+    {
+      SI::Patch_overlap o;
+      o.first = a;
+      o.second = b;
+      for(int i = b * step; i < a * step + width; ++i)
+        o.vertex_pairs.push_back({i - a * step, i - b * step});
+      if(!o.vertex_pairs.empty())
+        node.overlaps.push_back(o);
+    }
+  return node;
+}
+
+// Sum of squared distances between the registered copies of all shared vertices.
+double registration_energy(const Synthetic_node& node, const std::vector<SI::Rigid_motion>& motions)
+{
+  double e = 0;
+  for(const SI::Patch_overlap& o : node.overlaps)
+    for(const std::array<int, 2>& p : o.vertex_pairs)
+    {
+      const Eigen::Vector3d a = motions[o.first].rotation * node.patches[o.first].row(p[0]).transpose() +
+                                motions[o.first].translation;
+      const Eigen::Vector3d b = motions[o.second].rotation * node.patches[o.second].row(p[1]).transpose() +
+                                motions[o.second].translation;
+      e += (a - b).squaredNorm();
+    }
+  return e;
+}
+
+template <class Registration>
+double registered_energy(const Registration& registration, const Synthetic_node& node)
+{
+  std::vector<SI::Rigid_motion> motions;
+  registration(node.pointers(), node.overlaps, motions);
+  BOOST_TEST(motions.size() == node.patches.size());
+  BOOST_TEST((motions[0].rotation - Eigen::Matrix3d::Identity()).norm() <= 1e-12);
+  BOOST_TEST(motions[0].translation.norm() <= 1e-12);
+  for(const SI::Rigid_motion& g : motions)
+    BOOST_TEST(std::abs(g.rotation.determinant() - 1) <= 1e-9);
+  return registration_energy(node, motions);
+}
+
+// Every registration x blending model, without refinement: the poses come back at
+// weights (1, 0) and (0, 1), and the middle frame is finite and no worse than the linear
+// blend at edge lengths.
+template <class Registration, class Blending>
+void check_combination(const std::vector<Mesh>& poses)
+{
+  const SI::Multiscale_interpolation<Mesh, Registration, Blending> interp(
+    poses, SIP::refinement(SI::Refinement_method::None));
+  const double diag = diagonal_of(interp.pose_points()[0]);
+  BOOST_TEST(max_distance(interp.interpolate({1, 0}), interp.pose_points()[0]) <= 1e-9 * diag);
+  BOOST_TEST(max_distance(interp.interpolate({0, 1}), interp.pose_points()[1]) <= 1e-9 * diag);
+  const Point_matrix x = interp.interpolate({0.5, 0.5});
+  BOOST_TEST(x.allFinite());
+  const double ours = SI::intrinsic_errors(interp, {0.5, 0.5}, x).edge_length.p99;
+  const double linear = SI::intrinsic_errors(interp, {0.5, 0.5}, interp.linear_blend({0.5, 0.5})).edge_length.p99;
+  BOOST_TEST(ours < linear, "edge p99 " << ours << " vs linear " << linear);
+}
+
+template <class Registration>
+void check_with_every_blending(const std::vector<Mesh>& poses)
+{
+  check_combination<Registration, SI::Length_preserving_blending<Solver> >(poses);
+  check_combination<Registration, SI::Edge_least_squares_blending<Solver> >(poses);
+  check_combination<Registration, SI::Vertex_averaging_blending>(poses);
+}
+
+// ---------------------------------------------------------------------------------------
+// Archetypes: only what doc/Concepts requires.
+
+// MultiRegistration: translations that match the centroids of every overlap along the
+// order of the patches, no rotation.
+struct Registration_archetype
+{
+  void operator()(const std::vector<const Point_matrix*>& patches, const std::vector<SI::Patch_overlap>& overlaps,
+                  std::vector<SI::Rigid_motion>& motions) const
+  {
+    motions.assign(patches.size(), SI::Rigid_motion());
+    std::vector<char> placed(patches.size(), 0);
+    placed[0] = 1;
+    for(bool progress = true; progress;)
+    {
+      progress = false;
+      for(const SI::Patch_overlap& o : overlaps)
+        if(placed[o.first] != placed[o.second])
+        {
+          const int fixed = placed[o.first] ? o.first : o.second, moving = placed[o.first] ? o.second : o.first;
+          Eigen::Vector3d d = Eigen::Vector3d::Zero();
+          for(const std::array<int, 2>& p : o.vertex_pairs)
+          {
+            const int pf = fixed == o.first ? p[0] : p[1], pm = fixed == o.first ? p[1] : p[0];
+            d += (patches[fixed]->row(pf) - patches[moving]->row(pm)).transpose();
+          }
+          motions[moving].translation = motions[fixed].translation + d / static_cast<double>(o.vertex_pairs.size());
+          placed[moving] = 1;
+          progress = true;
+        }
+    }
+  }
+};
+
+// Blending: every node vertex from the first child holding it.
+struct Blending_archetype
+{
+  struct Node_system
+  {
+  };
+  Node_system prepare(const SI::Blending_stencil&) const { return Node_system(); }
+  void blend(const Node_system&, const SI::Blending_stencil& stencil, const std::vector<const Point_matrix*>& patches,
+             const std::vector<SI::Rigid_motion>& motions, const std::vector<double>&, Point_matrix& out) const
+  {
+    out.setZero(stencil.number_of_vertices, 3);
+    for(std::size_t k = patches.size(); k-- > 0;)
+      for(std::size_t i = 0; i < stencil.to_node[k].size(); ++i)
+        out.row(stencil.to_node[k][i]) = motions[k].transformed(Point_matrix(patches[k]->row(i)));
+  }
+};
+
+// SparseLinearAlgebraWithFactorTraits_d, as far as the blending uses it: a dense LDLT.
+struct Solver_archetype
+{
+  typedef double NT;
+  struct Vector
+  {
+    explicit Vector(int n) : values(n) {}
+    double& operator[](int i) { return values[i]; }
+    double operator[](int i) const { return values[i]; }
+    Eigen::VectorXd values;
+  };
+  struct Matrix
+  {
+    Matrix(int rows, int columns) : values(Eigen::MatrixXd::Zero(rows, columns)) {}
+    void set_coef(int i, int j, double v, bool /* new_coef */) { values(i, j) = v; }
+    Eigen::MatrixXd values;
+  };
+  bool factor(const Matrix& A, NT& D)
+  {
+    ldlt.compute(A.values);
+    D = 1;
+    return ldlt.info() == Eigen::Success;
+  }
+  bool linear_solver(const Vector& B, Vector& X)
+  {
+    X.values = ldlt.solve(B.values);
+    return true;
+  }
+  Eigen::LDLT<Eigen::MatrixXd> ldlt;
+};
+
+// Refinement: enabled, and its probe and refinement keep x.
+struct Refinement_archetype
+{
+  struct State
+  {
+  };
+  bool is_enabled() const { return true; }
+  State prepare(const SI::Triangle_connectivity&) const { return State(); }
+  void probe(const State&, const SI::Triangle_connectivity&, const SI::Intrinsic_targets&, Point_matrix&) const {}
+  void refine(const State&, const SI::Triangle_connectivity&, const SI::Intrinsic_targets&, Point_matrix&) const {}
+};
+
+} // namespace
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(policies)
+
+// Exact copies (no noise): every model registers the copies onto each other exactly.
+BOOST_AUTO_TEST_CASE(registrations_recover_exact_copies)
+{
+  for(int m : {2, 4, 6, 9})
+  {
+    const Synthetic_node node = synthetic_node(m, 0, 1);
+    const double scale = node.patches[0].squaredNorm();
+    BOOST_TEST(registered_energy(SI::Williams_bennamoun_registration(), node) <= 1e-20 * scale);
+    BOOST_TEST(registered_energy(SI::Sequential_procrustes_registration(), node) <= 1e-20 * scale);
+    BOOST_TEST(registered_energy(SI::Alternating_procrustes_registration(), node) <= 1e-20 * scale);
+  }
+}
+
+// Distorted, noisy copies: the simultaneous methods reach a lower energy than the
+// sequential fit they start from, more sweeps never raise it, and both approach the same
+// minimum.
+BOOST_AUTO_TEST_CASE(simultaneous_registrations_beat_sequential_on_distorted_copies)
+{
+  for(unsigned seed : {1u, 2u, 3u})
+  {
+    const Synthetic_node node = synthetic_node(6, 0.01, seed, 0.1 * seed);
+    const double sequential = registered_energy(SI::Sequential_procrustes_registration(), node);
+    double previous_wb = sequential, previous_ap = sequential;
+    for(int sweeps : {1, 2, 4, 16, 100})
+    {
+      const double wb = registered_energy(SI::Williams_bennamoun_registration(sweeps), node);
+      const double ap = registered_energy(SI::Alternating_procrustes_registration(sweeps), node);
+      BOOST_TEST(wb <= previous_wb * (1 + 1e-9));
+      BOOST_TEST(ap <= previous_ap * (1 + 1e-9));
+      previous_wb = wb;
+      previous_ap = ap;
+    }
+    BOOST_TEST_MESSAGE("sequential " << sequential << ", Williams-Bennamoun " << previous_wb << ", alternating "
+                                     << previous_ap);
+    BOOST_TEST(previous_wb < 0.9 * sequential);
+    BOOST_TEST(previous_ap < 0.9 * sequential);
+    BOOST_TEST(std::abs(previous_wb - previous_ap) <= 2e-3 * previous_wb); // alternating converges slower
+  }
+}
+
+BOOST_AUTO_TEST_CASE(negative_sweeps_throw)
+{
+  BOOST_CHECK_THROW(SI::Alternating_procrustes_registration(-1), SI::Invalid_input);
+  BOOST_CHECK_THROW((SI::Multiscale_interpolation<Mesh, SI::Alternating_procrustes_registration>(
+                      tube_and_helix(), SIP::registration_sweeps(-2))),
+                    SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(every_combination_reproduces_the_poses)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  check_with_every_blending<SI::Williams_bennamoun_registration>(poses);
+  check_with_every_blending<SI::Sequential_procrustes_registration>(poses);
+  check_with_every_blending<SI::Alternating_procrustes_registration>(poses);
+}
+
+// A policy object passed as a named parameter is the one used.
+BOOST_AUTO_TEST_CASE(policy_objects_as_named_parameters)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  typedef SI::Multiscale_interpolation<Mesh, SI::Alternating_procrustes_registration> Alternating;
+  const auto none = SIP::refinement(SI::Refinement_method::None);
+  const Point_matrix by_object =
+    Alternating(poses, none.registration_policy(SI::Alternating_procrustes_registration(1))).interpolate({0.5, 0.5});
+  const Point_matrix by_sweeps = Alternating(poses, none.registration_sweeps(1)).interpolate({0.5, 0.5});
+  const Point_matrix by_default = Alternating(poses, none).interpolate({0.5, 0.5});
+  BOOST_TEST(max_distance(by_object, by_sweeps) == 0);
+  BOOST_TEST(max_distance(by_object, by_default) > 0);
+  typedef SI::Multiscale_interpolation<Mesh, CGAL::Default, SI::Vertex_averaging_blending> Averaging;
+  BOOST_TEST(Averaging(poses, none.blending_policy(SI::Vertex_averaging_blending())).interpolate({0.5, 0.5}).allFinite());
+}
+
+// A registration of one's own: Williams-Bennamoun with the sweeps that its
+// from_named_parameters() reads, as a user's policy would read them.
+struct Own_sweeps_registration
+{
+  int sweeps = 4;
+  template <class NamedParameters>
+  static Own_sweeps_registration from_named_parameters(const NamedParameters& np)
+  {
+    Own_sweeps_registration r;
+    r.sweeps = CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, SI::internal_np::registration_sweeps), 4);
+    return r;
+  }
+  void operator()(const std::vector<const Point_matrix*>& patches, const std::vector<SI::Patch_overlap>& overlaps,
+                  std::vector<SI::Rigid_motion>& motions) const
+  {
+    const SI::Williams_bennamoun_registration registration(sweeps);
+    registration(patches, overlaps, motions);
+  }
+};
+
+// A policy with from_named_parameters() is built by it: it receives registration_sweeps.
+// A refinement object passed as refinement_policy is the one used.
+BOOST_AUTO_TEST_CASE(policies_built_from_named_parameters)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  const auto none = SIP::refinement(SI::Refinement_method::None);
+  const Point_matrix own =
+    SI::Multiscale_interpolation<Mesh, Own_sweeps_registration>(poses, none.registration_sweeps(1)).interpolate({0.5, 0.5});
+  const Point_matrix library = SI::Multiscale_interpolation<Mesh>(poses, none.registration_sweeps(1)).interpolate({0.5, 0.5});
+  const Point_matrix four = SI::Multiscale_interpolation<Mesh>(poses, none).interpolate({0.5, 0.5});
+  BOOST_TEST(max_distance(own, library) == 0);
+  BOOST_TEST(max_distance(own, four) > 0);
+
+  typedef SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default,
+                                       SI::Wedge_local_global_refinement>
+    Wedge_interpolation;
+  const Point_matrix by_object = Wedge_interpolation(poses, SIP::refinement_policy(SI::Wedge_local_global_refinement(3)))
+                                   .interpolate({0.5, 0.5});
+  const Point_matrix selected =
+    SI::Multiscale_interpolation<Mesh>(poses, SIP::refinement(SI::Refinement_method::Wedge).refinement_iterations(3))
+      .interpolate({0.5, 0.5});
+  BOOST_TEST(max_distance(by_object, selected) == 0);
+  BOOST_TEST(max_distance(by_object, Wedge_interpolation(poses).interpolate({0.5, 0.5})) > 0);
+}
+
+// The paper's ordering of the blendings holds on the tube -> helix pair: eq. (3) keeps edge
+// lengths better than eq. (1), and eq. (1) better than averaging.
+BOOST_AUTO_TEST_CASE(length_preserving_blending_keeps_lengths_best)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  const auto none = SIP::refinement(SI::Refinement_method::None);
+  auto edge_p99 = [&](const auto& interp) {
+    return SI::intrinsic_errors(interp, {0.5, 0.5}, interp.interpolate({0.5, 0.5})).edge_length.p99;
+  };
+  const double eq3 = edge_p99(SI::Multiscale_interpolation<Mesh>(poses, none));
+  const double eq1 = edge_p99(
+    SI::Multiscale_interpolation<Mesh, CGAL::Default, SI::Edge_least_squares_blending<Solver> >(poses, none));
+  const double averaging = edge_p99(SI::Multiscale_interpolation<Mesh, CGAL::Default, SI::Vertex_averaging_blending>(poses, none));
+  BOOST_TEST_MESSAGE("edge p99: eq. 3 " << eq3 << ", eq. 1 " << eq1 << ", averaging " << averaging);
+  BOOST_TEST(eq3 < eq1);
+  BOOST_TEST(eq1 < averaging);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(concept_archetypes)
+
+// The pipeline compiles and runs with policies that have only what the concepts require
+// (the solver archetype serves the default blending, below: a Blending of one's own names
+// its solver itself).
+BOOST_AUTO_TEST_CASE(archetype_policies_suffice)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  const SI::Multiscale_interpolation<Mesh, Registration_archetype, Blending_archetype, CGAL::Default, CGAL::Default,
+                                     Refinement_archetype>
+    interp(poses);
+  for(double t : {0., 0.5, 1.})
+  {
+    const Point_matrix x = interp.interpolate({1 - t, t});
+    BOOST_TEST(x.rows() == interp.pose_points()[0].rows());
+    BOOST_TEST(x.allFinite());
+  }
+}
+
+// The solver archetype behind the default blending gives the default solver's frames.
+BOOST_AUTO_TEST_CASE(solver_archetype_matches_the_default_solver)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  const auto none = SIP::refinement(SI::Refinement_method::None);
+  const SI::Multiscale_interpolation<Mesh> reference(poses, none);
+  const SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, Solver_archetype> dense(poses, none);
+  const double diag = diagonal_of(reference.pose_points()[0]);
+  for(double t : {0., 0.3, 1.})
+    BOOST_TEST(max_distance(dense.interpolate({1 - t, t}), reference.interpolate({1 - t, t})) <= 1e-9 * diag);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
+BOOST_AUTO_TEST_SUITE(parallel_execution)
+
+// Parallel_multiscale_interpolation (CGAL::Parallel_tag: TBB when linked, else sequential)
+// gives the sequential frames bit for bit, for single frames and for interpolate_frames()
+// (independent frames, and a path whose precomputation runs its continuations, corrections
+// and polish in parallel), with and without refinement.
+BOOST_AUTO_TEST_CASE(parallel_frames_equal_sequential_frames)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  for(SI::Refinement_method method : {SI::Refinement_method::None, SI::Refinement_method::Wedge_then_gauss_newton})
+  {
+    const auto np = SIP::refinement(method);
+    const SI::Multiscale_interpolation<Mesh> sequential(poses, np);
+    const SI::Parallel_multiscale_interpolation<Mesh> parallel(poses, np);
+    BOOST_TEST(parallel.hierarchy().nodes().size() == sequential.hierarchy().nodes().size());
+    std::vector<std::vector<double> > weights;
+    for(double t : {-0.25, 0., 0.3, 0.5, 1., 1.25})
+      weights.push_back({1 - t, t});
+    const std::vector<Point_matrix> frames = parallel.interpolate_frames(weights, SIP::independent_frames(true));
+    const std::vector<Point_matrix> path = parallel.interpolate_frames(weights);
+    const std::vector<Point_matrix> expected_path = sequential.interpolate_frames(weights);
+    BOOST_TEST(frames.size() == weights.size());
+    BOOST_TEST(path.size() == weights.size());
+    for(std::size_t i = 0; i < weights.size(); ++i)
+    {
+      const Point_matrix expected = sequential.interpolate(weights[i]);
+      BOOST_TEST(max_distance(parallel.interpolate(weights[i]), expected) == 0);
+      BOOST_TEST(max_distance(frames[i], expected) == 0);
+      BOOST_TEST(max_distance(path[i], expected_path[i]) == 0);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(interpolate_frames_checks_every_weight_vector_first)
+{
+  const SI::Multiscale_interpolation<Mesh> interp(tube_and_helix(), SIP::refinement(SI::Refinement_method::None));
+  BOOST_CHECK_THROW(interp.interpolate_frames({{0.5, 0.5}, {0.5, 0.6}}), SI::Invalid_input);
+  BOOST_TEST(interp.interpolate_frames({}).empty());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The genericity suite's helpers, in its namespace: its tube -> helix pair is smaller.
+namespace genericity {
+namespace {
+
+using test_helpers::diagonal_of;
+using test_helpers::K;
+using test_helpers::max_distance;
+using test_helpers::Mesh;
+using test_helpers::Point_matrix;
+
+std::vector<Mesh> tube_and_helix() { return test_helpers::tube_and_helix<Mesh>(10, 30); }
+
+std::vector<std::array<int, 3> > faces_of(const Mesh& mesh)
+{
+  std::vector<std::array<int, 3> > faces;
+  for(Mesh::Face_index f : mesh.faces())
+  {
+    std::array<int, 3> t;
+    int k = 0;
+    for(Mesh::Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      t[k++] = static_cast<int>(v.idx());
+    faces.push_back(t);
+  }
+  return faces;
+}
+
+// The reference: Surface_mesh with double points, at these weights.
+const std::vector<std::vector<double> > weights{{1, 0}, {0.6, 0.4}, {0, 1}, {-0.5, 1.5}};
+
+std::vector<Point_matrix> reference_frames(const std::vector<Mesh>& poses)
+{
+  const SI::Multiscale_interpolation<Mesh> interp(poses);
+  std::vector<Point_matrix> frames;
+  for(const std::vector<double>& w : weights)
+    frames.push_back(interp.interpolate(w));
+  return frames;
+}
+
+template <class Interpolation>
+void check_agrees(const Interpolation& interp, const std::vector<Point_matrix>& reference, double tolerance,
+                  const char* label)
+{
+  const double diag = diagonal_of(reference[0]);
+  for(std::size_t i = 0; i < weights.size(); ++i)
+  {
+    const double d = max_distance(interp.interpolate(weights[i]), reference[i]);
+    BOOST_TEST(d <= tolerance * diag, label << ", frame " << i << ": " << d / diag);
+  }
+}
+
+// The poses copied into meshes of type Target: `point(q)` converts a point and
+// `add_face(mesh, f)` adds a face of three vertex indices.
+template <class Target, class ConvertPoint, class AddFace>
+std::vector<Target> converted(const std::vector<Mesh>& poses, ConvertPoint point, AddFace add_face)
+{
+  std::vector<Target> out(poses.size());
+  for(std::size_t p = 0; p < poses.size(); ++p)
+  {
+    for(Mesh::Vertex_index v : vertices(poses[p]))
+      out[p].add_vertex(point(poses[p].point(v)));
+    for(const std::array<int, 3>& f : faces_of(poses[p]))
+      add_face(out[p], f);
+  }
+  return out;
+}
+
+template <class SurfaceMesh>
+void add_surface_mesh_face(SurfaceMesh& mesh, const std::array<int, 3>& f)
+{
+  typedef typename SurfaceMesh::Vertex_index V;
+  mesh.add_face(V(f[0]), V(f[1]), V(f[2]));
+}
+
+} // namespace
+} // namespace genericity
+
+// ---------------------------------------------------------------------------------------
+// A minimal triangle structure: vertices 0..n-1, faces 0..m-1, halfedge 3 f + k from corner
+// k to corner k + 1 of face f. It models only what Multiscale_interpolation documents as
+// required of a TriangleMesh: `vertices`, `num_vertices`, `faces`, `halfedge(f)`,
+// `next(h)`, `target(h)` and an internal vertex index map.
+
+namespace tiny {
+
+struct Triangle_soup_mesh
+{
+  std::size_t vertex_count = 0;
+  std::vector<std::array<int, 3> > triangles;
+};
+
+typedef boost::counting_iterator<int> Index_iterator;
+
+inline CGAL::Iterator_range<Index_iterator> vertices(const Triangle_soup_mesh& m)
+{
+  return {Index_iterator(0), Index_iterator(static_cast<int>(m.vertex_count))};
+}
+inline std::size_t num_vertices(const Triangle_soup_mesh& m) { return m.vertex_count; }
+inline CGAL::Iterator_range<Index_iterator> faces(const Triangle_soup_mesh& m)
+{
+  return {Index_iterator(0), Index_iterator(static_cast<int>(m.triangles.size()))};
+}
+inline int halfedge(int f, const Triangle_soup_mesh&) { return 3 * f; }
+inline int next(int h, const Triangle_soup_mesh&) { return h % 3 == 2 ? h - 2 : h + 1; }
+inline int target(int h, const Triangle_soup_mesh& m) { return m.triangles[h / 3][(h % 3 + 1) % 3]; }
+
+// The identity vertex index map.
+struct Vertex_index_map
+{
+  typedef int key_type;
+  typedef int value_type;
+  typedef int reference;
+  typedef boost::readable_property_map_tag category;
+  friend int get(Vertex_index_map, int v) { return v; }
+};
+inline Vertex_index_map get(boost::vertex_index_t, const Triangle_soup_mesh&) { return Vertex_index_map(); }
+
+// One pose: a point per vertex.
+struct Pose_map
+{
+  typedef int key_type;
+  typedef K::Point_3 value_type;
+  typedef const K::Point_3& reference;
+  typedef boost::readable_property_map_tag category;
+  const std::vector<K::Point_3>* points;
+  friend reference get(const Pose_map& m, int v) { return (*m.points)[v]; }
+};
+
+} // namespace tiny
+
+namespace boost {
+
+template <>
+struct graph_traits<tiny::Triangle_soup_mesh>
+{
+  typedef int vertex_descriptor;
+  typedef int halfedge_descriptor;
+  typedef int face_descriptor;
+  typedef tiny::Index_iterator vertex_iterator;
+  typedef tiny::Index_iterator face_iterator;
+  typedef std::size_t vertices_size_type;
+  typedef std::size_t faces_size_type;
+};
+
+template <>
+struct property_map<tiny::Triangle_soup_mesh, boost::vertex_index_t>
+{
+  typedef tiny::Vertex_index_map type;
+  typedef tiny::Vertex_index_map const_type;
+};
+
+} // namespace boost
+
+namespace CGAL {
+template <>
+struct graph_has_property<tiny::Triangle_soup_mesh, boost::vertex_index_t> : std::true_type
+{
+};
+} // namespace CGAL
+
+BOOST_AUTO_TEST_SUITE(genericity)
+
+BOOST_AUTO_TEST_CASE(minimal_halfedge_structure)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  tiny::Triangle_soup_mesh mesh;
+  std::vector<std::vector<K::Point_3> > points(2);
+  mesh.vertex_count = num_vertices(poses[0]);
+  mesh.triangles = faces_of(poses[0]);
+  for(int p = 0; p < 2; ++p)
+    for(Mesh::Vertex_index v : vertices(poses[p]))
+      points[p].push_back(poses[p].point(v));
+  const SI::Multiscale_interpolation<tiny::Triangle_soup_mesh, CGAL::Default, CGAL::Default, CGAL::Default,
+                                     tiny::Pose_map>
+    interp(mesh, {tiny::Pose_map{&points[0]}, tiny::Pose_map{&points[1]}});
+  check_agrees(interp, reference_frames(poses), 1e-12, "minimal structure");
+}
+
+// Poses as two vertex point maps of one Surface_mesh give the frames of two meshes.
+BOOST_AUTO_TEST_CASE(one_mesh_with_several_point_maps)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  Mesh mesh = poses[0];
+  Mesh::Property_map<Mesh::Vertex_index, K::Point_3> second =
+    mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:second_pose").first;
+  for(Mesh::Vertex_index v : vertices(mesh))
+    second[v] = poses[1].point(v);
+  const SI::Multiscale_interpolation<Mesh> interp(mesh, {mesh.points(), second});
+  check_agrees(interp, reference_frames(poses), 0, "point maps");
+  BOOST_CHECK_THROW(SI::Multiscale_interpolation<Mesh>(mesh, {mesh.points()}), SI::Invalid_input);
+}
+
+// Simple_cartesian<float>: the numerics run in double on the float coordinates, so the
+// frames equal those of double poses holding the same (rounded) values; only writing a
+// frame back into float points rounds it (relative 6e-8 of the coordinates).
+BOOST_AUTO_TEST_CASE(float_kernel)
+{
+  typedef CGAL::Simple_cartesian<float> Kf;
+  typedef CGAL::Surface_mesh<Kf::Point_3> Float_mesh;
+  std::vector<Mesh> poses = tube_and_helix();
+  const std::vector<Float_mesh> float_poses = converted<Float_mesh>(
+    poses, [](const K::Point_3& q) { return Kf::Point_3(q.x(), q.y(), q.z()); }, add_surface_mesh_face<Float_mesh>);
+  for(int p = 0; p < 2; ++p)
+    for(Mesh::Vertex_index v : vertices(poses[p])) // the double poses get the float values
+    {
+      const Kf::Point_3& q = float_poses[p].point(Float_mesh::Vertex_index(v.idx()));
+      poses[p].point(v) = K::Point_3(q.x(), q.y(), q.z());
+    }
+  const SI::Multiscale_interpolation<Float_mesh> interp(float_poses);
+  const std::vector<Point_matrix> reference = reference_frames(poses);
+  check_agrees(interp, reference, 1e-12, "float kernel");
+  Float_mesh frame = float_poses[0];
+  interp.interpolate(weights[1], frame);
+  Point_matrix written(static_cast<Eigen::Index>(num_vertices(frame)), 3);
+  for(Float_mesh::Vertex_index v : vertices(frame))
+    written.row(v.idx()) << frame.point(v).x(), frame.point(v).y(), frame.point(v).z();
+  BOOST_TEST(max_distance(written, reference[1]) <= 1e-6 * diagonal_of(reference[1]));
+}
+
+// Epeck: coordinates converted to double, results written back exactly.
+BOOST_AUTO_TEST_CASE(exact_kernel)
+{
+  typedef CGAL::Exact_predicates_exact_constructions_kernel Ke;
+  typedef CGAL::Surface_mesh<Ke::Point_3> Exact_mesh;
+  const std::vector<Mesh> poses = tube_and_helix();
+  const std::vector<Exact_mesh> exact_poses = converted<Exact_mesh>(
+    poses, [](const K::Point_3& q) { return Ke::Point_3(q.x(), q.y(), q.z()); }, add_surface_mesh_face<Exact_mesh>);
+  const SI::Multiscale_interpolation<Exact_mesh> interp(exact_poses);
+  const std::vector<Point_matrix> reference = reference_frames(poses);
+  check_agrees(interp, reference, 0, "exact kernel");
+  Exact_mesh frame = exact_poses[0];
+  interp.interpolate(weights[1], frame);
+  double worst = 0;
+  for(Exact_mesh::Vertex_index v : vertices(frame))
+  {
+    const Ke::Point_3& q = frame.point(v);
+    worst = (std::max)(worst, (Eigen::RowVector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()),
+                                                  CGAL::to_double(q.z())) -
+                               reference[1].row(v.idx()))
+                                .norm());
+  }
+  BOOST_TEST(worst == 0);
+}
+
+#ifdef SHAPE_INTERPOLATION_HAS_OPENMESH
+// OpenMesh's TriMesh (double points) through CGAL's graph adapter.
+BOOST_AUTO_TEST_CASE(openmesh_trimesh)
+{
+  struct Double_traits : OpenMesh::DefaultTraits
+  {
+    typedef OpenMesh::Vec3d Point;
+    typedef OpenMesh::Vec3d Normal;
+  };
+  typedef OpenMesh::TriMesh_ArrayKernelT<Double_traits> Open_mesh;
+  const std::vector<Mesh> poses = tube_and_helix();
+  const std::vector<Open_mesh> open_poses = converted<Open_mesh>(
+    poses, [](const K::Point_3& q) { return OpenMesh::Vec3d(q.x(), q.y(), q.z()); },
+    [](Open_mesh& mesh, const std::array<int, 3>& f) {
+      mesh.add_face(OpenMesh::VertexHandle(f[0]), OpenMesh::VertexHandle(f[1]), OpenMesh::VertexHandle(f[2]));
+    });
+  const SI::Multiscale_interpolation<Open_mesh> interp(open_poses);
+  check_agrees(interp, reference_frames(poses), 1e-12, "OpenMesh");
+}
+#endif
 
 BOOST_AUTO_TEST_SUITE_END()
