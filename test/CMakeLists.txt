@@ -3,7 +3,7 @@
 
 find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 
-# One source a stage of the library (Intrinsic, Registration, Solvers, Refinement,
+# One source a stage of the library (Intrinsic, Hierarchy, Registration, Solvers, Refinement,
 # Pipeline, Shape_space, IO), and test_robustness.cpp for the fuzz regressions, the mesh
 # readers, concurrency and hostile input. Under ThreadSanitizer only the suites that run
 # threads are built (their three sources) and registered.
@@ -11,10 +11,11 @@ if(SHAPE_INTERPOLATION_SANITIZE_THREAD)
   set(test_sources test_main.cpp test_robustness.cpp test_refinement.cpp)
   set(test_suites concurrency gauss_newton_refinement wedge_refinement)
 else()
-  set(test_sources test_main.cpp test_intrinsic.cpp test_registration.cpp test_solvers.cpp
+  set(test_sources test_main.cpp test_intrinsic.cpp test_hierarchy.cpp test_registration.cpp test_solvers.cpp
     test_refinement.cpp test_pipeline.cpp test_shape_space.cpp test_io.cpp test_robustness.cpp)
   set(test_suites
     metrics                                                                    # test_intrinsic.cpp
+    patch_hierarchy leaf_construction node_correspondences                     # test_hierarchy.cpp
     rigid_motion                                                               # test_registration.cpp
     three_column_solve                                                         # test_solvers.cpp
     gauss_newton_refinement localized_gauss_newton wedge_refinement            # test_refinement.cpp
