@@ -20,7 +20,7 @@ else()
     three_column_solve                                                         # test_solvers.cpp
     gauss_newton_refinement localized_gauss_newton wedge_refinement            # test_refinement.cpp
     reproduction rigid_invariance identical_poses helix_fidelity small_meshes  # test_pipeline.cpp
-    multiple_poses determinism bad_input degenerate_geometry policies concept_archetypes
+    multiple_poses matrix_core determinism bad_input degenerate_geometry policies concept_archetypes
     parallel_execution genericity
     extrapolation edge_length_scale control_polygon key_frames coherent_paths  # test_shape_space.cpp
     cursor cancellation

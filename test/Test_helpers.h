@@ -25,13 +25,13 @@ namespace test_helpers {
 typedef CGAL::Simple_cartesian<double> K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef Shape_interpolation::Point_matrix Point_matrix;
-typedef Shape_interpolation::Multiscale_interpolation<Mesh> Interpolation;
+typedef Shape_interpolation::Multiscale_interpolation<> Interpolation;
 
 /// The interpolation of `poses` without refinement: `interpolate()` gives the hierarchy's
 /// result, the start the refinements are tested from.
 inline Interpolation unrefined(const std::vector<Mesh>& poses)
 {
-  return Interpolation(poses, Shape_interpolation::parameters::refinement(Shape_interpolation::Refinement_method::None));
+  return Interpolation(poses, Shape_interpolation::parameters::refinement_policy(Shape_interpolation::Selectable_refinement(Shape_interpolation::Refinement_method::None)));
 }
 
 /// Bounding-box diagonal of the rows of `x`.

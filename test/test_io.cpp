@@ -175,7 +175,7 @@ void check_poses(const Points& a, const Points& b, const Polygons& polygons, con
     BOOST_TEST(faces.vertex_count == a.size(), name);
     BOOST_TEST(faces.copied_vertices.size() == copies, name);
     BOOST_TEST(num_vertices(poses[0]) == a.size() + copies, name);
-    const SI::Multiscale_interpolation<Mesh> interpolation(poses);
+    const SI::Multiscale_interpolation<> interpolation(poses);
     for(std::size_t p = 0; p < 2; ++p)
     {
       const Points& pose = p == 0 ? a : b;
@@ -237,7 +237,7 @@ BOOST_AUTO_TEST_CASE(fan_of_the_first_vertex)
                                  files.write("hexagon.off", mesh_text(hexagon, face, false)),
                                  files.write("hexagon.ply", ply)})
   {
-    SI::internal::Triangle_soup soup;
+    SI::Triangle_soup soup;
     SI::internal::read_pose_file(path, soup);
     BOOST_TEST((soup.triangles == fan), path);
   }
@@ -258,14 +258,14 @@ BOOST_AUTO_TEST_CASE(non_manifold_edges_are_named)
   const Points four(points.begin(), points.begin() + 4);
   test_helpers::check_refused(files.write("flipped.obj", mesh_text(four, flipped, true)),
                               {"inconsistent orientation", "the edge of vertices 1 and 2"});
-  SI::internal::Triangle_soup soup;
+  SI::Triangle_soup soup;
   soup.points = pinch_points(false);
   for(const std::vector<std::size_t>& f : pinch_faces)
     soup.triangles.push_back({f[0], f[1], f[2]});
   Mesh mesh;
   try
   {
-    SI::internal::triangle_soup_to_pose(soup, "pinch", mesh);
+    SI::triangle_soup_to_pose(soup, "pinch", mesh);
     BOOST_ERROR("a non-manifold vertex was accepted");
   }
   catch(const SI::Invalid_input& e)
@@ -638,7 +638,7 @@ struct Five_frames
   Five_frames()
   {
     const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 16, 1);
-    const SI::Multiscale_interpolation<test_helpers::Mesh> interpolation(poses);
+    const SI::Multiscale_interpolation<> interpolation(poses);
     faces = interpolation.connectivity().faces();
     const SI::Key_frame_path path({key(0, {1, 0}), key(2, {0, 1})});
     times = path.sample_times(5);

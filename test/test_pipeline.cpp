@@ -56,9 +56,11 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace SI = Shape_interpolation;
@@ -235,8 +237,8 @@ BOOST_AUTO_TEST_CASE(bent_tori)
 BOOST_AUTO_TEST_CASE(larger_leaves)
 {
   const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(SI::Tube_parameters(), 3);
-  const Interpolation paper(poses, SIP::refinement(SI::Refinement_method::None));
-  const Interpolation larger(poses, SIP::refinement(SI::Refinement_method::None).leaf_faces(48));
+  const Interpolation paper(poses, SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
+  const Interpolation larger(poses, SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)).leaf_faces(48));
   BOOST_TEST(larger.hierarchy().nodes().size() * 4 < paper.hierarchy().nodes().size());
   for(const SI::Patch_node& node : larger.hierarchy().nodes())
     if(node.children.empty() && node.parent >= 0)
@@ -277,7 +279,7 @@ BOOST_AUTO_TEST_CASE(hierarchy_defaults_follow_the_face_count_and_the_refinement
   SI::make_torus(large[0], 100, 100, 1, 0.3, 0.1);
   SI::make_torus(large[1], 100, 100, 1, 0.3, 0.4);
   BOOST_TEST(num_faces(large[0]) == wide);
-  const auto refined = SIP::refinement(SI::Refinement_method::Wedge).refinement_iterations(1);
+  const auto refined = SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Wedge, 1));
   const Interpolation defaults(large, refined);
   BOOST_TEST(is(defaults.hierarchy().settings(), 24, 192));
   for(const SI::Patch_node& node : defaults.hierarchy().nodes())
@@ -289,8 +291,8 @@ BOOST_AUTO_TEST_CASE(hierarchy_defaults_follow_the_face_count_and_the_refinement
   const Point_matrix ref = points_of(large[1]);
   BOOST_TEST(max_distance(defaults.interpolate({0, 1}), ref) <= 1e-9 * diagonal_of(ref));
   BOOST_TEST(is(Interpolation(large, refined.patches_per_node(8)).hierarchy().settings(), 8, 192));
-  BOOST_TEST(is(Interpolation(large, SIP::refinement(SI::Refinement_method::None)).hierarchy().settings(), 6, 0));
-  BOOST_TEST(is(Interpolation(large, SIP::refinement_iterations(0)).hierarchy().settings(), 6, 0));
+  BOOST_TEST(is(Interpolation(large, SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None))).hierarchy().settings(), 6, 0));
+  BOOST_TEST(is(Interpolation(large, SIP::refinement_policy(SI::Selectable_refinement(SI::Selectable_refinement::default_method, 0))).hierarchy().settings(), 6, 0));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -497,6 +499,116 @@ BOOST_AUTO_TEST_CASE(three_bent_tori)
 BOOST_AUTO_TEST_SUITE_END()
 
 // =======================================================================================
+// The core on matrices: the constructor from positions and faces, the mesh adapters over
+// it, the policy bundle, optional hierarchy settings, and the normalised members.
+BOOST_AUTO_TEST_SUITE(matrix_core)
+
+// The poses of `meshes` as matrices and their faces.
+void matrices_of(const std::vector<Mesh>& meshes, std::vector<Point_matrix>& points,
+                 std::vector<std::array<int, 3> >& faces)
+{
+  points.clear();
+  for(const Mesh& m : meshes)
+    points.push_back(points_of(m));
+  faces.clear();
+  for(Mesh::Face_index f : meshes[0].faces())
+  {
+    std::array<int, 3> face{};
+    int k = 0;
+    for(Mesh::Vertex_index v : vertices_around_face(meshes[0].halfedge(f), meshes[0]))
+      face[k++] = static_cast<int>(v.idx());
+    faces.push_back(face);
+  }
+}
+
+// Positions and faces give the frames of the meshes they come from, bit for bit, and one
+// type serves Surface_mesh and Polyhedron_3 poses.
+BOOST_AUTO_TEST_CASE(matrices_give_the_frames_of_their_meshes)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  std::vector<Point_matrix> points;
+  std::vector<std::array<int, 3> > faces;
+  matrices_of(poses, points, faces);
+  const Interpolation from_meshes(poses);
+  const Interpolation from_matrices(points, faces);
+  for(double t : {-0.25, 0.3, 1.})
+    BOOST_TEST((from_matrices.interpolate({1 - t, t}) == from_meshes.interpolate({1 - t, t})));
+  static_assert(std::is_same<SI::Multiscale_interpolation<>, SI::Multiscale_interpolation<SI::Default_policies> >::value,
+                "one type for the defaults");
+}
+
+// The matrix constructor checks what reading a mesh checks.
+BOOST_AUTO_TEST_CASE(matrices_are_checked)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  std::vector<Point_matrix> points;
+  std::vector<std::array<int, 3> > faces;
+  matrices_of(poses, points, faces);
+  BOOST_CHECK_THROW(Interpolation({points[0]}, faces), SI::Invalid_input);
+  BOOST_CHECK_THROW(Interpolation({points[0], Point_matrix(points[0].topRows(10))}, faces), SI::Invalid_input);
+  std::vector<Point_matrix> nan = points;
+  nan[1](3, 1) = std::numeric_limits<double>::quiet_NaN();
+  BOOST_CHECK_THROW(Interpolation(nan, faces), SI::Invalid_input);
+  std::vector<std::array<int, 3> > outside = faces;
+  outside[0][2] = static_cast<int>(points[0].rows());
+  BOOST_CHECK_THROW(Interpolation(points, outside), SI::Invalid_input);
+  BOOST_CHECK_THROW(Interpolation(points, {}), SI::Invalid_input);
+}
+
+// An empty std::optional is the default; a given one is the value.
+BOOST_AUTO_TEST_CASE(optional_hierarchy_settings)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  const std::optional<int> none;
+  const Interpolation defaults(poses, SIP::patches_per_node(none).leaf_faces(none));
+  BOOST_TEST((defaults.interpolate({0.5, 0.5}) == Interpolation(poses).interpolate({0.5, 0.5})));
+  const Interpolation eight(poses, SIP::patches_per_node(std::optional<int>(8)));
+  BOOST_TEST((eight.interpolate({0.5, 0.5}) == Interpolation(poses, SIP::patches_per_node(8)).interpolate({0.5, 0.5})));
+  BOOST_CHECK_THROW(Interpolation(poses, SIP::patches_per_node(std::optional<int>(1))), SI::Invalid_input);
+}
+
+// The normalised members are the pose-unit ones scaled by the exact power of two.
+BOOST_AUTO_TEST_CASE(normalised_members_scale_exactly)
+{
+  std::vector<Mesh> poses = tube_and_helix();
+  for(Mesh& m : poses)
+    for(Mesh::Vertex_index v : m.vertices())
+      m.point(v) = Point(m.point(v).x() * 1e3, m.point(v).y() * 1e3, m.point(v).z() * 1e3);
+  const Interpolation interpolation(poses);
+  BOOST_TEST(interpolation.normalisation_exponent() != 0);
+  const SI::Checked_weights w({0.4, 0.6}, 2);
+  BOOST_TEST((interpolation.in_pose_units(interpolation.normalised_frame(w)) == interpolation.interpolate({0.4, 0.6})));
+  BOOST_TEST((interpolation.in_pose_units(interpolation.normalised_unrefined_frame(w)) ==
+              interpolation.unrefined_frame({0.4, 0.6})));
+  BOOST_TEST((interpolation.in_normalised_units(interpolation.linear_blend({0.4, 0.6})) ==
+              interpolation.normalised_linear_blend(w)));
+  const SI::Intrinsic_targets targets = interpolation.targets({0.4, 0.6});
+  const SI::Intrinsic_targets normalised = interpolation.normalised_targets(w);
+  BOOST_TEST(normalised.dihedral_angles == targets.dihedral_angles);
+  for(std::size_t e = 0; e < targets.edge_lengths.size(); ++e)
+    BOOST_TEST(std::ldexp(normalised.edge_lengths[e], interpolation.normalisation_exponent()) ==
+               targets.edge_lengths[e]);
+  BOOST_CHECK_THROW(SI::Checked_weights({0.4, 0.7}, 2), SI::Invalid_input);
+  BOOST_CHECK_THROW(interpolation.normalised_frame(SI::Checked_weights({0.2, 0.3, 0.5}, 3)), SI::Invalid_input);
+}
+
+// write_frame() writes a frame through a point map, as interpolate(weights, mesh) does.
+BOOST_AUTO_TEST_CASE(write_frame_writes_the_points)
+{
+  const std::vector<Mesh> poses = tube_and_helix();
+  const Interpolation interpolation(poses);
+  Mesh a = poses[0], b = poses[0];
+  interpolation.interpolate({0.5, 0.5}, a);
+  SI::write_frame(interpolation.interpolate({0.5, 0.5}), b);
+  BOOST_TEST((points_of(a) == points_of(b)));
+  Mesh small;
+  SI::make_triangle_strip(small, 2, 0.);
+  BOOST_CHECK_THROW(SI::write_frame(interpolation.interpolate({0.5, 0.5}), small), SI::Invalid_input);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =======================================================================================
 BOOST_AUTO_TEST_SUITE(determinism)
 
 BOOST_AUTO_TEST_CASE(same_seed_is_bit_identical)
@@ -534,7 +646,7 @@ void check_agrees_with_surface_mesh(const char* label)
 
   const std::vector<double> w{0.3, 0.7};
   const Point_matrix xs = Interpolation(sm).interpolate(w);
-  const SI::Multiscale_interpolation<OtherMesh> other_interp(other);
+  const SI::Multiscale_interpolation<> other_interp(other);
   const Point_matrix xo = other_interp.interpolate(w);
   const double diag = diagonal_of(xs);
   const double err = max_distance(xs, xo);
@@ -561,7 +673,7 @@ BOOST_AUTO_TEST_CASE(free_function_equals_class)
 {
   const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(tube(8, 40, 0), 3);
   const std::vector<double> w{0.4, 0.6};
-  const auto np = SIP::patches_per_node(8).registration_sweeps(2).random_seed(7u);
+  const auto np = SIP::patches_per_node(8).registration_policy(SI::Williams_bennamoun_registration(2)).random_seed(7u);
   const Point_matrix expected = Interpolation(poses, np).interpolate(w);
   BOOST_TEST(expected.allFinite());
 
@@ -588,7 +700,8 @@ BOOST_AUTO_TEST_CASE(named_parameters)
   const std::vector<double> w{0.5, 0.5};
 
   // A chain of Shape_interpolation parameters.
-  const Interpolation chained(poses, SIP::patches_per_node(8).registration_sweeps(2).random_seed(7u));
+  const Interpolation chained(
+    poses, SIP::patches_per_node(8).registration_policy(SI::Williams_bennamoun_registration(2)).random_seed(7u));
   const Point_matrix x_chained = chained.interpolate(w);
   BOOST_TEST(x_chained.allFinite());
 
@@ -600,12 +713,14 @@ BOOST_AUTO_TEST_CASE(named_parameters)
   BOOST_TEST((x_cgal == si_seed.interpolate(w)));
 
   // Identity start of the registration.
-  const Interpolation identity(poses, SIP::registration_start(SI::Registration_start::Identity));
+  const Interpolation identity(
+    poses, SIP::registration_policy(SI::Williams_bennamoun_registration(4, SI::Registration_start::Identity)));
   const Point_matrix x_identity = identity.interpolate(w);
   BOOST_TEST(x_identity.rows() == x_chained.rows());
   BOOST_TEST(x_identity.allFinite());
   const Interpolation identity_chained(
-    poses, SIP::registration_start(SI::Registration_start::Identity).registration_sweeps(20).patches_per_node(4));
+    poses, SIP::registration_policy(SI::Williams_bennamoun_registration(20, SI::Registration_start::Identity))
+             .patches_per_node(4));
   BOOST_TEST(identity_chained.interpolate(w).allFinite());
 }
 
@@ -746,8 +861,7 @@ BOOST_AUTO_TEST_CASE(invalid_parameters)
   SI::make_triangle_strip(poses[1], 2, 1.2);
   BOOST_CHECK_THROW(Interpolation(poses, SIP::patches_per_node(1)), SI::Invalid_input);
   BOOST_CHECK_THROW(Interpolation(poses, SIP::patches_per_node(0)), SI::Invalid_input);
-  BOOST_CHECK_THROW(Interpolation(poses, SIP::registration_sweeps(-1)), SI::Invalid_input);
-  BOOST_CHECK_THROW(Interpolation(poses, SIP::refinement_iterations(-1)), SI::Invalid_input);
+  BOOST_CHECK_THROW(SI::Williams_bennamoun_registration(-1), SI::Invalid_input);
   BOOST_CHECK_THROW(Interpolation(poses, SIP::leaf_faces(-1)), SI::Invalid_input);
   // The message names the parameter, the bound and the value.
   try
@@ -770,7 +884,7 @@ BOOST_AUTO_TEST_CASE(weights_outside_the_supported_range)
   SI::make_triangle_strip(poses[2], 6, -0.5);
   for(SI::Refinement_method method : {SI::Refinement_method::None, SI::Refinement_method::Wedge})
   {
-    const Interpolation interp(poses, SIP::refinement(method));
+    const Interpolation interp(poses, SIP::refinement_policy(SI::Selectable_refinement(method)));
     try
     {
       interp.interpolate({1e200, -1e200, 1});
@@ -926,7 +1040,7 @@ BOOST_AUTO_TEST_CASE(results_do_not_depend_on_the_scale)
     for(SI::Refinement_method method : {SI::Refinement_method::None, SI::Refinement_method::Wedge,
                                         SI::Refinement_method::Wedge_then_gauss_newton})
     {
-      const Interpolation interp(p, SIP::refinement(method));
+      const Interpolation interp(p, SIP::refinement_policy(SI::Selectable_refinement(method)));
       for(const std::vector<double>& w : weights)
       {
         r.frames.push_back(interp.interpolate(w));
@@ -1002,7 +1116,7 @@ BOOST_AUTO_TEST_CASE(degenerate_poses_give_finite_frames)
     // The weights of a pose give the pose exactly, with and without refinement.
     for(SI::Refinement_method method : {SI::Refinement_method::None, SI::Selectable_refinement::default_method})
     {
-      const Interpolation interpolation(pair, SI::parameters::refinement(method));
+      const Interpolation interpolation(pair, SI::parameters::refinement_policy(SI::Selectable_refinement(method)));
       for(std::size_t p = 0; p < 2; ++p)
         BOOST_TEST((interpolation.interpolate({p == 0 ? 1. : 0., p == 1 ? 1. : 0.}) - points_of(pair[p]))
                        .cwiseAbs()
@@ -1078,7 +1192,7 @@ BOOST_AUTO_TEST_CASE(slivers_are_interpolated_or_refused_by_a_documented_bound)
     const std::vector<Mesh> poses{sliver_grid(h, false), sliver_grid(h, true)};
     for(SI::Refinement_method method : {SI::Refinement_method::None, SI::Selectable_refinement::default_method})
     {
-      const Interpolation interpolation(poses, SIP::refinement(method));
+      const Interpolation interpolation(poses, SIP::refinement_policy(SI::Selectable_refinement(method)));
       const SI::Intrinsic_errors e = SI::intrinsic_errors(interpolation, w, interpolation.interpolate(w));
       const bool refined = method != SI::Refinement_method::None;
       BOOST_TEST(e.edge_length.max <= (refined ? 1e-9 : 5e-3), "h " << h << ": edge error " << e.edge_length.max);
@@ -1208,8 +1322,8 @@ double registered_energy(const Registration& registration, const Synthetic_node&
 template <class Registration, class Blending>
 void check_combination(const std::vector<Mesh>& poses)
 {
-  const SI::Multiscale_interpolation<Mesh, Registration, Blending> interp(
-    poses, SIP::refinement(SI::Refinement_method::None));
+  const SI::Multiscale_interpolation<SI::Interpolation_policies<Registration, Blending> > interp(
+    poses, SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
   const double diag = diagonal_of(interp.pose_points()[0]);
   BOOST_TEST(max_distance(interp.interpolate({1, 0}), interp.pose_points()[0]) <= 1e-9 * diag);
   BOOST_TEST(max_distance(interp.interpolate({0, 1}), interp.pose_points()[1]) <= 1e-9 * diag);
@@ -1370,9 +1484,7 @@ BOOST_AUTO_TEST_CASE(simultaneous_registrations_beat_sequential_on_distorted_cop
 BOOST_AUTO_TEST_CASE(negative_sweeps_throw)
 {
   BOOST_CHECK_THROW(SI::Alternating_procrustes_registration(-1), SI::Invalid_input);
-  BOOST_CHECK_THROW((SI::Multiscale_interpolation<Mesh, SI::Alternating_procrustes_registration>(
-                      tube_and_helix(), SIP::registration_sweeps(-2))),
-                    SI::Invalid_input);
+  BOOST_CHECK_THROW(SI::Williams_bennamoun_registration(-2), SI::Invalid_input);
 }
 
 BOOST_AUTO_TEST_CASE(every_combination_reproduces_the_poses)
@@ -1387,31 +1499,22 @@ BOOST_AUTO_TEST_CASE(every_combination_reproduces_the_poses)
 BOOST_AUTO_TEST_CASE(policy_objects_as_named_parameters)
 {
   const std::vector<Mesh> poses = tube_and_helix();
-  typedef SI::Multiscale_interpolation<Mesh, SI::Alternating_procrustes_registration> Alternating;
-  const auto none = SIP::refinement(SI::Refinement_method::None);
+  typedef SI::Multiscale_interpolation<SI::Default_policies::with_registration<SI::Alternating_procrustes_registration> >
+    Alternating;
+  const auto none = SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None));
   const Point_matrix by_object =
     Alternating(poses, none.registration_policy(SI::Alternating_procrustes_registration(1))).interpolate({0.5, 0.5});
-  const Point_matrix by_sweeps = Alternating(poses, none.registration_sweeps(1)).interpolate({0.5, 0.5});
   const Point_matrix by_default = Alternating(poses, none).interpolate({0.5, 0.5});
-  BOOST_TEST(max_distance(by_object, by_sweeps) == 0);
   BOOST_TEST(max_distance(by_object, by_default) > 0);
-  typedef SI::Multiscale_interpolation<Mesh, CGAL::Default, SI::Vertex_averaging_blending> Averaging;
+  typedef SI::Multiscale_interpolation<SI::Default_policies::with_blending<SI::Vertex_averaging_blending> > Averaging;
   BOOST_TEST(Averaging(poses, none.blending_policy(SI::Vertex_averaging_blending())).interpolate({0.5, 0.5}).allFinite());
 }
 
-// A registration of one's own: Williams-Bennamoun with the sweeps that its
-// from_named_parameters() reads, as a user's policy would read them.
+// A registration of one's own, configured by its object: Williams-Bennamoun with its own
+// number of sweeps.
 struct Own_sweeps_registration
 {
   int sweeps = 4;
-  template <class NamedParameters>
-  static Own_sweeps_registration from_named_parameters(const NamedParameters& np)
-  {
-    Own_sweeps_registration r;
-    r.sweeps = CGAL::parameters::choose_parameter(
-      CGAL::parameters::get_parameter(np, SI::internal_np::registration_sweeps), 4);
-    return r;
-  }
   void operator()(const std::vector<const Point_matrix*>& patches, const std::vector<SI::Patch_overlap>& overlaps,
                   std::vector<SI::Rigid_motion>& motions) const
   {
@@ -1420,26 +1523,31 @@ struct Own_sweeps_registration
   }
 };
 
-// A policy with from_named_parameters() is built by it: it receives registration_sweeps.
-// A refinement object passed as refinement_policy is the one used.
-BOOST_AUTO_TEST_CASE(policies_built_from_named_parameters)
+// A policy of one's own is configured by the object passed as its named parameter: it is
+// the one used. A refinement object passed as refinement_policy is the one used.
+BOOST_AUTO_TEST_CASE(policies_configured_by_their_objects)
 {
   const std::vector<Mesh> poses = tube_and_helix();
-  const auto none = SIP::refinement(SI::Refinement_method::None);
+  const auto none = SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None));
+  Own_sweeps_registration one_sweep;
+  one_sweep.sweeps = 1;
   const Point_matrix own =
-    SI::Multiscale_interpolation<Mesh, Own_sweeps_registration>(poses, none.registration_sweeps(1)).interpolate({0.5, 0.5});
-  const Point_matrix library = SI::Multiscale_interpolation<Mesh>(poses, none.registration_sweeps(1)).interpolate({0.5, 0.5});
-  const Point_matrix four = SI::Multiscale_interpolation<Mesh>(poses, none).interpolate({0.5, 0.5});
+    SI::Multiscale_interpolation<SI::Default_policies::with_registration<Own_sweeps_registration> >(
+      poses, none.registration_policy(one_sweep))
+      .interpolate({0.5, 0.5});
+  const Point_matrix library =
+    SI::Multiscale_interpolation<>(poses, none.registration_policy(SI::Williams_bennamoun_registration(1)))
+      .interpolate({0.5, 0.5});
+  const Point_matrix four = SI::Multiscale_interpolation<>(poses, none).interpolate({0.5, 0.5});
   BOOST_TEST(max_distance(own, library) == 0);
   BOOST_TEST(max_distance(own, four) > 0);
 
-  typedef SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Default,
-                                       SI::Wedge_local_global_refinement>
+  typedef SI::Multiscale_interpolation<SI::Default_policies::with_refinement<SI::Wedge_local_global_refinement> >
     Wedge_interpolation;
   const Point_matrix by_object = Wedge_interpolation(poses, SIP::refinement_policy(SI::Wedge_local_global_refinement(3)))
                                    .interpolate({0.5, 0.5});
   const Point_matrix selected =
-    SI::Multiscale_interpolation<Mesh>(poses, SIP::refinement(SI::Refinement_method::Wedge).refinement_iterations(3))
+    SI::Multiscale_interpolation<>(poses, SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Wedge, 3)))
       .interpolate({0.5, 0.5});
   BOOST_TEST(max_distance(by_object, selected) == 0);
   BOOST_TEST(max_distance(by_object, Wedge_interpolation(poses).interpolate({0.5, 0.5})) > 0);
@@ -1450,14 +1558,16 @@ BOOST_AUTO_TEST_CASE(policies_built_from_named_parameters)
 BOOST_AUTO_TEST_CASE(length_preserving_blending_keeps_lengths_best)
 {
   const std::vector<Mesh> poses = tube_and_helix();
-  const auto none = SIP::refinement(SI::Refinement_method::None);
+  const auto none = SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None));
   auto edge_p99 = [&](const auto& interp) {
     return SI::intrinsic_errors(interp, {0.5, 0.5}, interp.interpolate({0.5, 0.5})).edge_length.p99;
   };
-  const double eq3 = edge_p99(SI::Multiscale_interpolation<Mesh>(poses, none));
+  const double eq3 = edge_p99(SI::Multiscale_interpolation<>(poses, none));
   const double eq1 = edge_p99(
-    SI::Multiscale_interpolation<Mesh, CGAL::Default, SI::Edge_least_squares_blending<Solver> >(poses, none));
-  const double averaging = edge_p99(SI::Multiscale_interpolation<Mesh, CGAL::Default, SI::Vertex_averaging_blending>(poses, none));
+    SI::Multiscale_interpolation<SI::Default_policies::with_blending<SI::Edge_least_squares_blending<Solver> > >(
+      poses, none));
+  const double averaging =
+    edge_p99(SI::Multiscale_interpolation<SI::Default_policies::with_blending<SI::Vertex_averaging_blending> >(poses, none));
   BOOST_TEST_MESSAGE("edge p99: eq. 3 " << eq3 << ", eq. 1 " << eq1 << ", averaging " << averaging);
   BOOST_TEST(eq3 < eq1);
   BOOST_TEST(eq1 < averaging);
@@ -1474,8 +1584,8 @@ BOOST_AUTO_TEST_SUITE(concept_archetypes)
 BOOST_AUTO_TEST_CASE(archetype_policies_suffice)
 {
   const std::vector<Mesh> poses = tube_and_helix();
-  const SI::Multiscale_interpolation<Mesh, Registration_archetype, Blending_archetype, CGAL::Default, CGAL::Default,
-                                     Refinement_archetype>
+  const SI::Multiscale_interpolation<
+    SI::Interpolation_policies<Registration_archetype, Blending_archetype, Refinement_archetype> >
     interp(poses);
   for(double t : {0., 0.5, 1.})
   {
@@ -1489,9 +1599,10 @@ BOOST_AUTO_TEST_CASE(archetype_policies_suffice)
 BOOST_AUTO_TEST_CASE(solver_archetype_matches_the_default_solver)
 {
   const std::vector<Mesh> poses = tube_and_helix();
-  const auto none = SIP::refinement(SI::Refinement_method::None);
-  const SI::Multiscale_interpolation<Mesh> reference(poses, none);
-  const SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, Solver_archetype> dense(poses, none);
+  const auto none = SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None));
+  const SI::Multiscale_interpolation<> reference(poses, none);
+  const SI::Multiscale_interpolation<SI::Default_policies::with_blending<SI::Length_preserving_blending<Solver_archetype> > >
+    dense(poses, none);
   const double diag = diagonal_of(reference.pose_points()[0]);
   for(double t : {0., 0.3, 1.})
     BOOST_TEST(max_distance(dense.interpolate({1 - t, t}), reference.interpolate({1 - t, t})) <= 1e-9 * diag);
@@ -1511,9 +1622,9 @@ BOOST_AUTO_TEST_CASE(parallel_frames_equal_sequential_frames)
   const std::vector<Mesh> poses = tube_and_helix();
   for(SI::Refinement_method method : {SI::Refinement_method::None, SI::Refinement_method::Wedge_then_gauss_newton})
   {
-    const auto np = SIP::refinement(method);
-    const SI::Multiscale_interpolation<Mesh> sequential(poses, np);
-    const SI::Parallel_multiscale_interpolation<Mesh> parallel(poses, np);
+    const auto np = SIP::refinement_policy(SI::Selectable_refinement(method));
+    const SI::Multiscale_interpolation<> sequential(poses, np);
+    const SI::Parallel_multiscale_interpolation<> parallel(poses, np);
     BOOST_TEST(parallel.hierarchy().nodes().size() == sequential.hierarchy().nodes().size());
     std::vector<std::vector<double> > weights;
     for(double t : {-0.25, 0., 0.3, 0.5, 1., 1.25})
@@ -1535,7 +1646,7 @@ BOOST_AUTO_TEST_CASE(parallel_frames_equal_sequential_frames)
 
 BOOST_AUTO_TEST_CASE(interpolate_frames_checks_every_weight_vector_first)
 {
-  const SI::Multiscale_interpolation<Mesh> interp(tube_and_helix(), SIP::refinement(SI::Refinement_method::None));
+  const SI::Multiscale_interpolation<> interp(tube_and_helix(), SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
   BOOST_CHECK_THROW(interp.interpolate_frames({{0.5, 0.5}, {0.5, 0.6}}), SI::Invalid_input);
   BOOST_TEST(interp.interpolate_frames({}).empty());
 }
@@ -1573,7 +1684,7 @@ const std::vector<std::vector<double> > weights{{1, 0}, {0.6, 0.4}, {0, 1}, {-0.
 
 std::vector<Point_matrix> reference_frames(const std::vector<Mesh>& poses)
 {
-  const SI::Multiscale_interpolation<Mesh> interp(poses);
+  const SI::Multiscale_interpolation<> interp(poses);
   std::vector<Point_matrix> frames;
   for(const std::vector<double>& w : weights)
     frames.push_back(interp.interpolate(w));
@@ -1713,9 +1824,7 @@ BOOST_AUTO_TEST_CASE(minimal_halfedge_structure)
   for(int p = 0; p < 2; ++p)
     for(Mesh::Vertex_index v : vertices(poses[p]))
       points[p].push_back(poses[p].point(v));
-  const SI::Multiscale_interpolation<tiny::Triangle_soup_mesh, CGAL::Default, CGAL::Default, CGAL::Default,
-                                     tiny::Pose_map>
-    interp(mesh, {tiny::Pose_map{&points[0]}, tiny::Pose_map{&points[1]}});
+  const SI::Multiscale_interpolation<> interp(mesh, {tiny::Pose_map{&points[0]}, tiny::Pose_map{&points[1]}});
   check_agrees(interp, reference_frames(poses), 1e-12, "minimal structure");
 }
 
@@ -1728,9 +1837,9 @@ BOOST_AUTO_TEST_CASE(one_mesh_with_several_point_maps)
     mesh.add_property_map<Mesh::Vertex_index, K::Point_3>("v:second_pose").first;
   for(Mesh::Vertex_index v : vertices(mesh))
     second[v] = poses[1].point(v);
-  const SI::Multiscale_interpolation<Mesh> interp(mesh, {mesh.points(), second});
+  const SI::Multiscale_interpolation<> interp(mesh, {mesh.points(), second});
   check_agrees(interp, reference_frames(poses), 0, "point maps");
-  BOOST_CHECK_THROW(SI::Multiscale_interpolation<Mesh>(mesh, {mesh.points()}), SI::Invalid_input);
+  BOOST_CHECK_THROW(SI::Multiscale_interpolation<>(mesh, {mesh.points()}), SI::Invalid_input);
 }
 
 // Simple_cartesian<float>: the numerics run in double on the float coordinates, so the
@@ -1749,7 +1858,7 @@ BOOST_AUTO_TEST_CASE(float_kernel)
       const Kf::Point_3& q = float_poses[p].point(Float_mesh::Vertex_index(v.idx()));
       poses[p].point(v) = K::Point_3(q.x(), q.y(), q.z());
     }
-  const SI::Multiscale_interpolation<Float_mesh> interp(float_poses);
+  const SI::Multiscale_interpolation<> interp(float_poses);
   const std::vector<Point_matrix> reference = reference_frames(poses);
   check_agrees(interp, reference, 1e-12, "float kernel");
   Float_mesh frame = float_poses[0];
@@ -1768,7 +1877,7 @@ BOOST_AUTO_TEST_CASE(exact_kernel)
   const std::vector<Mesh> poses = tube_and_helix();
   const std::vector<Exact_mesh> exact_poses = converted<Exact_mesh>(
     poses, [](const K::Point_3& q) { return Ke::Point_3(q.x(), q.y(), q.z()); }, add_surface_mesh_face<Exact_mesh>);
-  const SI::Multiscale_interpolation<Exact_mesh> interp(exact_poses);
+  const SI::Multiscale_interpolation<> interp(exact_poses);
   const std::vector<Point_matrix> reference = reference_frames(poses);
   check_agrees(interp, reference, 0, "exact kernel");
   Exact_mesh frame = exact_poses[0];
@@ -1801,7 +1910,7 @@ BOOST_AUTO_TEST_CASE(openmesh_trimesh)
     [](Open_mesh& mesh, const std::array<int, 3>& f) {
       mesh.add_face(OpenMesh::VertexHandle(f[0]), OpenMesh::VertexHandle(f[1]), OpenMesh::VertexHandle(f[2]));
     });
-  const SI::Multiscale_interpolation<Open_mesh> interp(open_poses);
+  const SI::Multiscale_interpolation<> interp(open_poses);
   check_agrees(interp, reference_frames(poses), 1e-12, "OpenMesh");
 }
 #endif

@@ -186,13 +186,13 @@ BOOST_AUTO_TEST_CASE(coordinate_magnitude_limit)
   for(double z : {1e50, -1e50})
   {
     poses[1].point(v) = SF::Point(0, 0, z);
-    const Point_matrix x = SI::Multiscale_interpolation<Mesh>(poses).interpolate({0.5, 0.5});
+    const Point_matrix x = SI::Multiscale_interpolation<>(poses).interpolate({0.5, 0.5});
     BOOST_TEST(x.allFinite(), "z = " << z);
   }
   for(double z : {1.0000001e50, -1e51, 1e300})
   {
     poses[1].point(v) = SF::Point(0, 0, z);
-    BOOST_CHECK_THROW(SI::Multiscale_interpolation<Mesh>{poses}, SI::Invalid_input);
+    BOOST_CHECK_THROW(SI::Multiscale_interpolation<>{poses}, SI::Invalid_input);
   }
 }
 
@@ -226,9 +226,9 @@ namespace {
 
 // The points and triangles of `path` as the reader of its extension reads them, and
 // read_pose() builds a mesh of as many vertices and faces from it.
-SI::internal::Triangle_soup read_soup(const std::string& path)
+SI::Triangle_soup read_soup(const std::string& path)
 {
-  SI::internal::Triangle_soup soup;
+  SI::Triangle_soup soup;
   std::ifstream in(path, std::ios::binary);
   SI::internal::read_pose_file(in, std::filesystem::file_size(path), path, *SI::internal::pose_file_format(path),
                                soup);
@@ -243,7 +243,7 @@ SI::internal::Triangle_soup read_soup(const std::string& path)
 const std::vector<std::array<double, 3> > strip_points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0.5}};
 const std::vector<std::array<std::size_t, 3> > strip_triangles{{0, 1, 2}, {1, 3, 2}};
 
-void check_strip(const SI::internal::Triangle_soup& soup, const std::string& name)
+void check_strip(const SI::Triangle_soup& soup, const std::string& name)
 {
   BOOST_TEST((soup.points == strip_points), name);
   BOOST_TEST((soup.triangles == strip_triangles), name);
@@ -331,7 +331,7 @@ BOOST_AUTO_TEST_CASE(announced_counts_are_bounded_by_the_file_size)
                                                 "end_header\n"),
                 {"4000000000 elements 'vertex'", "bytes"});
   // The good triangle reads, with its extra element of 0 items.
-  const SI::internal::Triangle_soup soup = read_soup(files.write("triangle.ply", triangle_ply(3, 0)));
+  const SI::Triangle_soup soup = read_soup(files.write("triangle.ply", triangle_ply(3, 0)));
   BOOST_TEST(soup.points.size() == 3u);
   BOOST_TEST(soup.triangles.size() == 1u);
 }
@@ -470,7 +470,7 @@ std::vector<Mesh> tube_and_helix() { return test_helpers::tube_and_helix<Mesh>()
 template <class NamedParameters>
 void check_concurrent_frames(const std::vector<Mesh>& poses, const NamedParameters& np, const char* name)
 {
-  const SI::Multiscale_interpolation<Mesh> interpolation(poses, np);
+  const SI::Multiscale_interpolation<> interpolation(poses, np);
   const std::array<double, 8> ts{0, 0.25, 0.5, 0.75, 1, -0.25, 1.25, 0.6};
   std::array<Point_matrix, 8> sequential, concurrent;
   for(std::size_t i = 0; i < ts.size(); ++i)
@@ -500,27 +500,27 @@ BOOST_AUTO_TEST_CASE(default_refinement)
 
 BOOST_AUTO_TEST_CASE(wedge)
 {
-  check_concurrent_frames(tube_and_helix(), SIP::refinement(SI::Refinement_method::Wedge), "wedge");
+  check_concurrent_frames(tube_and_helix(), SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Wedge)), "wedge");
 }
 
 BOOST_AUTO_TEST_CASE(localized_rounds)
 {
-  check_concurrent_frames(tube_and_helix(), SIP::refinement(SI::Refinement_method::Wedge_then_localized_gauss_newton),
+  check_concurrent_frames(tube_and_helix(), SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Wedge_then_localized_gauss_newton)),
                           "wedge+local-gauss-newton");
 }
 
 BOOST_AUTO_TEST_CASE(gauss_newton)
 {
-  check_concurrent_frames(tube_and_helix(), SIP::refinement(SI::Refinement_method::Gauss_newton), "gauss-newton");
+  check_concurrent_frames(tube_and_helix(), SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Gauss_newton)), "gauss-newton");
 }
 
 // Cursors in several threads on one interpolation give the frames of one thread: jumps,
 // moves and settle() share the interpolation's prepared refinement.
 BOOST_AUTO_TEST_CASE(cursors)
 {
-  const SI::Multiscale_interpolation<Mesh> interpolation(tube_and_helix());
+  const SI::Multiscale_interpolation<> interpolation(tube_and_helix());
   auto drag = [&interpolation](std::vector<Point_matrix>& frames) {
-    SI::Interpolation_cursor<SI::Multiscale_interpolation<Mesh> > cursor(interpolation);
+    SI::Interpolation_cursor<SI::Multiscale_interpolation<> > cursor(interpolation);
     for(int m = 0; m <= 8; ++m)
       frames.push_back(cursor.move_to({0.8 - 0.05 * m, 0.2 + 0.05 * m}));
     frames.push_back(cursor.settle());

@@ -50,7 +50,7 @@ using test_helpers::Point_matrix;
 
 namespace {
 
-typedef SI::Multiscale_interpolation<Mesh> Interpolation;
+typedef SI::Multiscale_interpolation<> Interpolation;
 
 // Shortest edge of `x` relative to the bounding-box diagonal.
 double shortest_relative_edge(const Interpolation& interp, const Point_matrix& x)
@@ -167,7 +167,7 @@ BOOST_AUTO_TEST_CASE(extreme_extrapolation_stays_finite)
   for(SI::Refinement_method method :
       {SI::Refinement_method::None, SI::Refinement_method::Wedge, SI::Refinement_method::Wedge_then_gauss_newton})
   {
-    const Interpolation interp(poses, SIP::refinement(method));
+    const Interpolation interp(poses, SIP::refinement_policy(SI::Selectable_refinement(method)));
     for(double t : {-20., -6., -2., 3., 7., 25.})
     {
       const Point_matrix x = interp.interpolate({1 - t, t});
@@ -691,7 +691,7 @@ BOOST_AUTO_TEST_SUITE_END()
 // Coherent paths (Interpolation_path).
 namespace {
 
-typedef SI::Multiscale_interpolation<test_helpers::Mesh> Path_interpolation;
+typedef SI::Multiscale_interpolation<> Path_interpolation;
 typedef SI::Interpolation_path<Path_interpolation> Path;
 
 } // namespace
@@ -871,7 +871,7 @@ BOOST_AUTO_TEST_CASE(progress_of_the_precomputation)
 {
   const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 24, 1);
   const Path_interpolation refined(poses);
-  const Path_interpolation unrefined(poses, SI::parameters::refinement(SI::Refinement_method::None));
+  const Path_interpolation unrefined(poses, SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
   for(const Path_interpolation* interpolation : {&refined, &unrefined})
     for(const SI::Weight_path& weights : {SI::Weight_path::two_poses(), SI::Weight_path::two_poses(-0.25, 1.25),
                                           SI::Weight_path::two_poses(0.2, 0.7)})
@@ -888,8 +888,8 @@ BOOST_AUTO_TEST_CASE(progress_of_the_precomputation)
     }
   std::mutex guard;
   std::vector<double> parallel;
-  const SI::Parallel_multiscale_interpolation<test_helpers::Mesh> parallel_interpolation(poses);
-  const SI::Interpolation_path<SI::Parallel_multiscale_interpolation<test_helpers::Mesh> > in_parallel(
+  const SI::Parallel_multiscale_interpolation<> parallel_interpolation(poses);
+  const SI::Interpolation_path<SI::Parallel_multiscale_interpolation<> > in_parallel(
     parallel_interpolation, SI::Weight_path::two_poses(), SI::parameters::path_samples(11).progress([&](double share) {
       const std::lock_guard<std::mutex> lock(guard);
       parallel.push_back(share);
@@ -930,7 +930,7 @@ BOOST_AUTO_TEST_CASE(unrefined_frame)
 {
   const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 30, 1);
   const Path_interpolation refined(poses);
-  const Path_interpolation unrefined(poses, SI::parameters::refinement(SI::Refinement_method::None));
+  const Path_interpolation unrefined(poses, SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
   for(double t : {0.3, 1.4})
     BOOST_TEST((refined.unrefined_frame({1 - t, t}) - unrefined.interpolate({1 - t, t})).cwiseAbs().maxCoeff() == 0.);
   BOOST_CHECK_THROW(refined.unrefined_frame({0.5, 0.6}), SI::Invalid_input);
@@ -1078,8 +1078,7 @@ struct Continuing_refinement : Counting_refinement
 };
 
 template <class Refinement>
-using Interpolation_with = SI::Multiscale_interpolation<test_helpers::Mesh, CGAL::Default, CGAL::Default,
-                                                        CGAL::Default, CGAL::Default, Refinement>;
+using Interpolation_with = SI::Multiscale_interpolation<SI::Default_policies::with_refinement<Refinement> >;
 
 } // namespace
 
@@ -1181,7 +1180,7 @@ BOOST_AUTO_TEST_CASE(bad_input)
 // Without refinement a move gives the hierarchy's frame, rigidly fitted onto the last one.
 BOOST_AUTO_TEST_CASE(unrefined_moves_are_the_hierarchys_frames)
 {
-  const Path_interpolation interpolation(three_tubes(), SI::parameters::refinement(SI::Refinement_method::None));
+  const Path_interpolation interpolation(three_tubes(), SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
   Cursor cursor(interpolation);
   cursor.move_to(around(0));
   for(int m = 1; m <= 3; ++m)
@@ -1346,8 +1345,8 @@ BOOST_AUTO_TEST_CASE(cancelled_cursor_stays)
 // computations of an inner one.
 BOOST_AUTO_TEST_CASE(scopes_in_threads_and_nested)
 {
-  const SI::Parallel_multiscale_interpolation<test_helpers::Mesh> parallel(three_tubes());
-  typedef SI::Interpolation_path<SI::Parallel_multiscale_interpolation<test_helpers::Mesh> > Parallel_path;
+  const SI::Parallel_multiscale_interpolation<> parallel(three_tubes());
+  typedef SI::Interpolation_path<SI::Parallel_multiscale_interpolation<> > Parallel_path;
   const Stop_at_call late{0};
   {
     const SI::Cancellation_scope scope(late);

@@ -120,10 +120,11 @@ BOOST_AUTO_TEST_SUITE(cholmod_solver)
 BOOST_AUTO_TEST_CASE(cholmod_matches_the_default_solver)
 {
   const std::vector<Mesh> poses = tube_and_helix();
-  const auto none = SIP::refinement(SI::Refinement_method::None);
-  const SI::Multiscale_interpolation<Mesh> reference(poses, none);
-  const SI::Multiscale_interpolation<Mesh, CGAL::Default, CGAL::Default, SI::Cholmod_solver_traits> cholmod(poses,
-                                                                                                           none);
+  const auto none = SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None));
+  const SI::Multiscale_interpolation<> reference(poses, none);
+  const SI::Multiscale_interpolation<
+    SI::Default_policies::with_blending<SI::Length_preserving_blending<SI::Cholmod_solver_traits> > >
+    cholmod(poses, none);
   const double diag = diagonal_of(reference.pose_points()[0]);
   const std::vector<double> ts{0., 0.25, 0.5, 1., 1.5};
   std::vector<Point_matrix> sequential;

@@ -148,7 +148,7 @@ inline std::optional<Mesh> read_mesh(const std::string& text)
     : first_word.size() >= 3 && first_word.compare(first_word.size() - 3, 3, "OFF") == 0
       ? internal::Pose_file_format::off
       : internal::Pose_file_format::obj;
-  internal::Triangle_soup soup;
+  Triangle_soup soup;
   std::istringstream is(text);
   Mesh mesh;
   std::size_t vertex_count = 0;
@@ -158,7 +158,7 @@ inline std::optional<Mesh> read_mesh(const std::string& text)
     vertex_count = soup.points.size();
     if(vertex_count > max_vertices)
       return std::nullopt;
-    internal::triangle_soup_to_pose(soup, "mesh", mesh);
+    triangle_soup_to_pose(soup, "mesh", mesh);
   }
   catch(const Shape_interpolation::Invalid_input&)
   {
@@ -186,11 +186,10 @@ inline Outcome run(const std::uint8_t* data, std::size_t size)
   }
   try
   {
-    const Multiscale_interpolation<Mesh> interpolation(
+    const Multiscale_interpolation<> interpolation(
       poses, parameters::patches_per_node(in->patches_per_node)
-               .registration_sweeps(in->registration_sweeps)
-               .refinement(in->refinement)
-               .refinement_iterations(in->refinement_iterations));
+               .registration_policy(Williams_bennamoun_registration(in->registration_sweeps))
+               .refinement_policy(Selectable_refinement(in->refinement, in->refinement_iterations)));
     const Point_matrix x = interpolation.interpolate({1 - in->t, in->t});
     return x.rows() == static_cast<Eigen::Index>(num_vertices(poses[0])) && x.allFinite()
              ? Outcome::Interpolated
@@ -231,7 +230,7 @@ inline Reader_outcome run_reader(const std::uint8_t* data, std::size_t size)
     }
     const internal::Pose_file_format formats[] = {internal::Pose_file_format::obj, internal::Pose_file_format::off,
                                                   internal::Pose_file_format::ply};
-    internal::Triangle_soup soup;
+    Triangle_soup soup;
     internal::read_pose_file(in, text.size(), "mesh", formats[data[0] % 4], soup);
     if(soup.points.size() > text.size() || soup.triangles.size() > text.size())
       throw std::logic_error("a mesh larger than its input");
