@@ -13,7 +13,7 @@
 #include <Shape_interpolation/Intrinsic/Intrinsic_coordinates.h>
 #include <Shape_interpolation/Mesh/Triangle_connectivity.h>
 #include <Shape_interpolation/Registration/Rigid_motion.h>
-#include <Shape_interpolation/Solvers/internal/Three_column_solve.h>
+#include <Shape_interpolation/Solvers/Three_column_solve.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
@@ -121,7 +121,7 @@ public:
         x.row(j) -= target;
       }
     }
-    Shape_interpolation::internal::solve_three_columns(m_solver, x); // in place: x becomes the solution
+    Shape_interpolation::solve_three_columns(m_solver, x); // in place: x becomes the solution
     // Rigid placement onto the linear blend, as the multi-scale pipeline does.
     return Shape_interpolation::best_rigid_motion(x, linear).transformed(x);
   }

@@ -111,7 +111,7 @@ Row measure_frames(const Interpolation& interpolation, const Settings& settings,
 template <class Registration, class Blending>
 Row measure(const benchmark::Named_pair& pair, const Settings& settings, Row row)
 {
-  SI::internal::Stopwatch clock;
+  SI::Stopwatch clock;
   const SI::Multiscale_interpolation<Mesh, Registration, Blending> interpolation(pair.poses,
                                                                                 row_parameters<Registration>(row));
   row.preprocessing_ms = clock.lap();
@@ -125,7 +125,7 @@ Row measure_refinement(const benchmark::Named_pair& pair, const Settings& settin
   Row row = with("refinement", "Williams-Bennamoun", "length-preserving (eq. 3)", 6, 4);
   row.pair = pair.name;
   row.refinement = SI::refinement_method_name(method);
-  SI::internal::Stopwatch clock;
+  SI::Stopwatch clock;
   const SI::Multiscale_interpolation<Mesh> interpolation(
     pair.poses, SIP::refinement(method).patches_per_node(6).leaf_faces(0));
   row.preprocessing_ms = clock.lap();

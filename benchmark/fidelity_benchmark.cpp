@@ -64,7 +64,7 @@ void run(const std::string& name, const std::vector<Mesh>& poses, double t, int 
     const int iterations = configuration.iterations >= 0
                              ? configuration.iterations
                              : SI::Selectable_refinement::default_iterations(configuration.method);
-    SI::internal::Stopwatch clock;
+    SI::Stopwatch clock;
     const SI::Multiscale_interpolation<Mesh> interpolation(
       poses, hierarchy.parameters(SI::Selectable_refinement(configuration.method, iterations, whole_mesh_solve_seconds),
                                   poses));

@@ -126,7 +126,7 @@ void run(const Options& o)
   for(std::size_t p = 0; p < poses.size(); ++p)
     SI::read_pose(o.poses[p], poses[p]);
 
-  SI::internal::Stopwatch clock;
+  SI::Stopwatch clock;
   const SI::Multiscale_interpolation<Mesh> interpolation(
     poses, SI::parameters::refinement(SI::Refinement_method::None).random_seed(o.seed));
   const double preprocessing_ms = clock.lap();

@@ -142,7 +142,7 @@ void print_parallel(const benchmark::Named_pair& pair, const benchmark::Hierarch
 {
   const Parallel_interpolation interpolation(pair.poses,
                                              hierarchy.parameters(SI::Selectable_refinement(o.refinement), pair.poses));
-  SI::internal::Stopwatch clock;
+  SI::Stopwatch clock;
   const SI::Interpolation_path<Parallel_interpolation> path = make_path(interpolation, o);
   const double ms = clock.lap();
   std::printf(", \"parallel_precompute_ms\": %.1f, \"parallel_speedup\": %.2f, \"parallel_same_samples\": %s", ms,
@@ -163,7 +163,7 @@ void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings&
     weights.push_back({1 - ts[f], ts[f]});
   }
 
-  SI::internal::Stopwatch clock;
+  SI::Stopwatch clock;
   const SI::Interpolation_path<Interpolation> path = make_path(interpolation, o);
   const double precompute_ms = clock.lap();
   const std::vector<SI::Point_matrix> path_frames = path.frames(ts);

@@ -51,7 +51,7 @@
 #include <Shape_interpolation/Intrinsic/Metrics.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Shape_space/Interpolation_cursor.h>
-#include <Shape_interpolation/internal/Stopwatch.h>
+#include <Shape_interpolation/Timings.h>
 
 #include <cmath>
 #include <cstdio>
@@ -114,7 +114,7 @@ Stops measure_stops(const Interpolation& interpolation, int moves, double outsid
 {
   const std::size_t k = interpolation.number_of_poses();
   Stops out;
-  SI::internal::Stopwatch clock;
+  SI::Stopwatch clock;
   Cursor resting(interpolation);
   resting.move_to(trajectory_weights(k, 0, moves, outside));
   for(int m = 1; m <= moves; ++m)
@@ -157,7 +157,7 @@ Drag dragged(const Interpolation& interpolation, int moves, double outside)
   Cursor cursor(interpolation);
   Drag drag;
   drag.frames.push_back(cursor.move_to(trajectory_weights(k, 0, moves, outside)));
-  SI::internal::Stopwatch clock;
+  SI::Stopwatch clock;
   for(int m = 1; m <= moves; ++m)
   {
     const std::vector<double> w = trajectory_weights(k, m, moves, outside);
@@ -206,7 +206,7 @@ void run(const benchmark::Named_pair& set, const benchmark::Hierarchy_settings& 
   const benchmark::Deformation_gradient_peer peer(interpolation.connectivity(), interpolation.pose_points());
   std::vector<double> dg_ms;
   std::vector<SI::Point_matrix> dg_frames;
-  SI::internal::Stopwatch clock;
+  SI::Stopwatch clock;
   for(int m = 0; m <= moves; ++m)
   {
     clock.lap();

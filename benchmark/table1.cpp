@@ -108,7 +108,7 @@ std::vector<std::vector<double> > all_frame_weights(int frames)
 void measure_parallel(const std::vector<Mesh>& poses, int frames, SI::Refinement_method method,
                       const benchmark::Hierarchy_settings& hierarchy, Timing_row& row)
 {
-  SI::internal::Stopwatch clock;
+  SI::Stopwatch clock;
   const Parallel_interpolation interpolation(poses, hierarchy.parameters(SI::Selectable_refinement(method), poses));
   row.parallel_preprocessing_ms = clock.lap();
   std::vector<double> totals;
@@ -156,7 +156,7 @@ Timing_row time_pair(const std::string& name, const std::vector<Mesh>& poses, in
   row.frame.refinement_ms = benchmark::median(refine);
   row.frame.total_ms = benchmark::median(total);
 
-  SI::internal::Stopwatch clock;
+  SI::Stopwatch clock;
   interpolation.interpolate_frames(all_frame_weights(frames), SI::parameters::independent_frames(true));
   row.batch_ms = clock.lap() / frames;
   const benchmark::Deformation_gradient_peer peer(interpolation.connectivity(), interpolation.pose_points()[0],

@@ -954,7 +954,7 @@ struct Frames
     }
     else
     {
-      SI::internal::Stopwatch clock;
+      SI::Stopwatch clock;
       last = coherent->frame(path_parameters[count]);
       path_frame_ms.push_back(clock.lap());
     }

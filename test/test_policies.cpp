@@ -20,7 +20,7 @@
 #include <Shape_interpolation/Registration/Alternating_procrustes.h>
 #include <Shape_interpolation/Registration/Sequential_procrustes.h>
 #include <Shape_interpolation/Registration/Williams_bennamoun.h>
-#include <Shape_interpolation/Solvers/internal/Three_column_solve.h>
+#include <Shape_interpolation/Solvers/Three_column_solve.h>
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
 #include <Shape_interpolation/Solvers/Cholmod_solver_traits.h>
 #endif
@@ -516,7 +516,7 @@ void check_against_eigen(const Eigen::SparseMatrix<double>& a)
   // In place, in a block of a taller matrix as the blending systems use it.
   Point_matrix taller = Point_matrix::Constant(a.rows() + 1, 3, 7.);
   taller.bottomRows(a.rows()) = b;
-  BOOST_TEST(SI::internal::solve_three_columns(solver, taller.bottomRows(a.rows())));
+  BOOST_TEST(SI::solve_three_columns(solver, taller.bottomRows(a.rows())));
   BOOST_TEST((taller.row(0).array() == 7.).all());
   BOOST_TEST((taller.bottomRows(a.rows()) - expected).cwiseAbs().maxCoeff() <= 1e-12 * expected.cwiseAbs().maxCoeff());
   BOOST_TEST((a * taller.bottomRows(a.rows()) - b).cwiseAbs().maxCoeff() <= 1e-10);
@@ -544,7 +544,7 @@ BOOST_AUTO_TEST_CASE(reports_a_failed_factorization)
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > solver(singular);
   BOOST_TEST_REQUIRE((solver.info() != Eigen::Success));
   Point_matrix b = Point_matrix::Ones(2, 3);
-  BOOST_TEST(!SI::internal::solve_three_columns(solver, b));
+  BOOST_TEST(!SI::solve_three_columns(solver, b));
   BOOST_TEST((b.array() == 1.).all());
 }
 

@@ -25,7 +25,6 @@
 #include <Shape_interpolation/Shape_space/Interpolation_path.h>
 #include <Shape_interpolation/Timings.h>
 #include <Shape_interpolation/internal/Parallel_for.h>
-#include <Shape_interpolation/internal/Stopwatch.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Eigen_solver_traits.h>
@@ -572,7 +571,7 @@ private:
     Blending_policy blending =
       internal::make_policy<Blending_policy, internal_np::blending_policy_t>(np, internal_np::blending_policy);
     Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces));
-    internal::Stopwatch clock;
+    Stopwatch clock;
     Patch_hierarchy hierarchy(connectivity, m, seed, leaf_faces);
     const double hierarchy_ms = clock.lap();
     return Pipeline(std::move(connectivity), std::move(points), std::move(hierarchy), hierarchy_ms, registration,

@@ -5,9 +5,41 @@
 #define SHAPE_INTERPOLATION_TIMINGS_H
 
 /// \file Timings.h
-/// The stage times that `Multiscale_interpolation` reports for preprocessing and frames.
+/// The stage times that `Multiscale_interpolation` reports for preprocessing and frames, and
+/// `Stopwatch`, the wall clock that measures them.
+
+#include <chrono>
 
 namespace Shape_interpolation {
+
+/// \ingroup PkgShapeInterpolationRef
+/// A wall clock that measures laps in milliseconds on `std::chrono::steady_clock` (monotonic,
+/// unaffected by changes of the system time). The library fills the timings structures below
+/// with it; programs can time their own stages the same way.
+///
+/// \code
+/// Shape_interpolation::Stopwatch clock;
+/// const Shape_interpolation::Point_matrix frame = interpolation.interpolate({0.5, 0.5});
+/// const double frame_ms = clock.lap(); // and the next lap starts
+/// \endcode
+class Stopwatch
+{
+public:
+  /// Starts the first lap.
+  Stopwatch() : m_start(std::chrono::steady_clock::now()) {}
+
+  /// Milliseconds since construction or the previous call; starts the next lap.
+  double lap()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - m_start).count();
+    m_start = now;
+    return ms;
+  }
+
+private:
+  std::chrono::steady_clock::time_point m_start;
+};
 
 /// \ingroup PkgShapeInterpolationRef
 /// Wall-clock times of preprocessing, in milliseconds (paper Table 1).

@@ -14,7 +14,7 @@
 #include <Shape_interpolation/Refinement/internal/Counted_refinement.h>
 #include <Shape_interpolation/Refinement/internal/Rest_wedges.h>
 #include <Shape_interpolation/Registration/Rigid_motion.h>
-#include <Shape_interpolation/Solvers/internal/Three_column_solve.h>
+#include <Shape_interpolation/Solvers/Three_column_solve.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
 
 #include <Eigen/Dense>

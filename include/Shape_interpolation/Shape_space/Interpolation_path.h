@@ -26,7 +26,7 @@
 #include <Shape_interpolation/Shape_space/internal/Progress_report.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
 #include <Shape_interpolation/internal/Parallel_for.h>
-#include <Shape_interpolation/internal/Stopwatch.h>
+#include <Shape_interpolation/Timings.h>
 
 #include <CGAL/number_utils.h>
 
@@ -394,7 +394,7 @@ public:
                      const NamedParameters& np = CGAL::parameters::default_values())
     : m_interpolation(&interpolation), m_path(path), m_settings(settings_of(interpolation, np))
   {
-    internal::Stopwatch total;
+    Stopwatch total;
     place_sample_parameters(m_settings.samples);
     internal::Progress_report progress = internal::progress_report_of(np);
     m_progress = progress.is_active() ? &progress : nullptr;
@@ -616,7 +616,7 @@ private:
         pinned[i] = 1;
         anchors.push_back(i);
       }
-    internal::Stopwatch clock;
+    Stopwatch clock;
     if(anchors.empty())
     {
       for(std::size_t i : {std::size_t(0), n - 1})

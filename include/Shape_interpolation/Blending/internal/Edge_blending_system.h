@@ -10,7 +10,7 @@
 #include <Shape_interpolation/Mesh/Point_matrix.h>
 #include <Shape_interpolation/Registration/Rigid_motion.h>
 #include <Shape_interpolation/Solvers/internal/Solver_mutex.h>
-#include <Shape_interpolation/Solvers/internal/Three_column_solve.h>
+#include <Shape_interpolation/Solvers/Three_column_solve.h>
 #include <Shape_interpolation/internal/Compiled_definitions.h>
 
 #include <CGAL/Eigen_solver_traits.h>

@@ -22,7 +22,6 @@
 #include <Shape_interpolation/Registration/Rigid_motion.h>
 #include <Shape_interpolation/Timings.h>
 #include <Shape_interpolation/internal/Parallel_for.h>
-#include <Shape_interpolation/internal/Stopwatch.h>
 
 #include <CGAL/tags.h>
 

@@ -185,7 +185,7 @@ Wedge_local_global_refinement::iterate(const State& state, Weighting weighting, 
     internal::throw_if_cancelled();
     assemble_right_hand_side(state, rest, weights, rows, rhs);
     solution = rhs.topRows(state.m_unknowns);
-    internal::solve_three_columns(solver, solution);
+    solve_three_columns(solver, solution);
     for(std::size_t v = 0; v < state.m_column.size(); ++v)
     {
       const int col = state.m_column[v];

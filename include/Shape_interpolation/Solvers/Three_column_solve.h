@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // Copyright (c) 2026 Shape_interpolation contributors
 
-#ifndef SHAPE_INTERPOLATION_SOLVERS_INTERNAL_THREE_COLUMN_SOLVE_H
-#define SHAPE_INTERPOLATION_SOLVERS_INTERNAL_THREE_COLUMN_SOLVE_H
+#ifndef SHAPE_INTERPOLATION_SOLVERS_THREE_COLUMN_SOLVE_H
+#define SHAPE_INTERPOLATION_SOLVERS_THREE_COLUMN_SOLVE_H
+
+/// \file Three_column_solve.h
+/// Back-substitution of three right-hand sides (the x, y and z coordinates of the unknowns) with a
+/// factorized Eigen sparse solver, the solve every linear stage of the library uses.
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -10,13 +14,14 @@
 #include <vector>
 
 namespace Shape_interpolation {
-namespace internal {
 
+/// \ingroup PkgShapeInterpolationRef
 /// Right-hand sides of the back-substitutions: the x, y and z coordinates of every unknown.
 typedef Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, 3> > Three_columns;
 
+/// \ingroup PkgShapeInterpolationRef
 /// Solves A X = B in place (`b` holds B, then X) with any Eigen sparse solver that has
-/// factorized A; false if the solver reports a failure.
+/// factorized A; false if the solver reports a failure (then `b` is unspecified).
 template <class Solver>
 bool solve_three_columns(const Solver& solver, Three_columns b)
 {
@@ -24,11 +29,14 @@ bool solve_three_columns(const Solver& solver, Three_columns b)
   return solver.info() == Eigen::Success;
 }
 
+/// \ingroup PkgShapeInterpolationRef
 /// The same for Eigen's `SimplicialLDLT`, with one pass over its factor L per triangular
 /// solve for the three columns together. Eigen's own sparse triangular solves go column by
 /// column, reading the factor three times; this interleaves the coordinates of every
-/// unknown instead, which is faster once the factor no longer fits in the cache (figures in
-/// doc/benchmarks.md). The results agree with Eigen's to rounding.
+/// unknown instead, so the factor is read once, which matters once it no longer fits in the
+/// cache (see \ref md_doc_benchmarks "Benchmarks", "Where the time goes"). The results agree
+/// with Eigen's to rounding.
+/// Threads may solve at the same time: the scratch space is per thread.
 template <class MatrixType, int UpLo, class Ordering>
 bool solve_three_columns(const Eigen::SimplicialLDLT<MatrixType, UpLo, Ordering>& solver, Three_columns b)
 {
@@ -92,7 +100,6 @@ bool solve_three_columns(const Eigen::SimplicialLDLT<MatrixType, UpLo, Ordering>
   return true;
 }
 
-} // namespace internal
 } // namespace Shape_interpolation
 
-#endif // SHAPE_INTERPOLATION_SOLVERS_INTERNAL_THREE_COLUMN_SOLVE_H
+#endif // SHAPE_INTERPOLATION_SOLVERS_THREE_COLUMN_SOLVE_H
