@@ -65,14 +65,13 @@ struct Patch_hierarchy_settings
   /// The defaults of `Multiscale_interpolation` for a mesh of `number_of_faces` faces whose
   /// frames are refined (`refined`: the refinement policy's `is_enabled()`) or not: the wide
   /// hierarchy (24, 192) for refined meshes of at least `wide_from_faces` faces, the paper's
-  /// (6, 0) otherwise. On the meshes of 25k-340k faces measured, the wide hierarchy's own
-  /// part of a frame is 10-20 x faster, the preprocessing about 2 x, and the peak memory
-  /// less than half, while the refined E is neither lower nor higher on the whole: with either
-  /// hierarchy it moves by up to half from one seed to another. On the lion (10k faces) wide leaves
-  /// raised the refined E by a third. Without refinement the hierarchy's result is final, and
-  /// there the wide hierarchy was better on some large meshes and worse on others, so the
-  /// paper's method stays the paper's (`doc/benchmarks.md`, "The default hierarchy of large
-  /// meshes").
+  /// (6, 0) otherwise. Wide nodes and large leaves give a tree of few levels and few nodes,
+  /// so the hierarchy's part of a frame, its preprocessing and its memory shrink; its frames
+  /// are coarser, which the refinement makes up for on large meshes, where the refined E
+  /// depends more on the seed than on the hierarchy, and less so on small ones, hence the
+  /// threshold. Without refinement the hierarchy's result is final, so the paper's method
+  /// keeps the paper's hierarchy (see \ref md_doc_benchmarks "Benchmarks", "The default
+  /// hierarchy of large meshes").
   static Patch_hierarchy_settings defaults_for(std::size_t number_of_faces, bool refined)
   {
     return refined && number_of_faces >= wide_from_faces ? Patch_hierarchy_settings{24, 192}

@@ -220,11 +220,13 @@ public:
   /// simplicial factorization, which concurrent calls also run in parallel.
   static constexpr Eigen::Index supernodal_unknowns = 3000;
   /// Nominal rate (floating-point operations per second, one core) of the simplicial
-  /// factorization in `State::predicted_solve_seconds()`: 2.1-3.0e9 were measured on the
-  /// benchmark pairs (\ref md_doc_benchmarks "Benchmarks").
+  /// factorization in `State::predicted_solve_seconds()`: a round figure of the rates of
+  /// the benchmark meshes (see \ref md_doc_benchmarks "Benchmarks", "Localized
+  /// Levenberg-Marquardt rounds").
   static constexpr double simplicial_flops_per_second = 2.5e9;
-  /// Nominal rate of the supernodal factorization: 1.2e10 was measured on the elephant pair
-  /// (4-6e9 on the smaller pairs, whose supernodes are smaller).
+  /// Nominal rate of the supernodal factorization, that of large meshes: its dense blocks
+  /// run faster the larger the supernodes, so that smaller meshes, whose supernodes are
+  /// smaller, factorize at a lower rate (same section).
   static constexpr double supernodal_flops_per_second = 1e10;
 
   /// Builds the sparsity pattern of J^T J for `c`, its fill-reducing ordering and value

@@ -46,8 +46,8 @@ std::vector<bool> vertices_near_largest_residuals(
 /// a fold), a small share of the residuals holds most of the energy. A Levenberg-Marquardt
 /// solve on the whole mesh factors a matrix whose cost grows faster than the mesh;
 /// restricted to those places it costs their size only. Where the energy is spread, the
-/// rounds help less (the shares and timings on three meshes are in
-/// \ref md_doc_benchmarks "Benchmarks").
+/// rounds help less (see \ref md_doc_benchmarks "Benchmarks", "Localized Levenberg-Marquardt
+/// rounds").
 ///
 /// One round: the `seed_fraction()` of all residuals (edges and interior edges) with the
 /// largest magnitude, at least one, gives its vertices; `rings()` rings of face neighbours
@@ -73,9 +73,9 @@ public:
   static constexpr int default_rings = 3;
   /// Damping lambda of the first solve of every round, larger than
   /// `Gauss_newton_refinement::default_initial_damping`: rounds solve around the largest
-  /// residuals, where the Gauss-Newton model is poorest, and from 1e-6 the steps of most
-  /// rounds on the elephant pair are rejected (each rejection costs a factorization) and the
-  /// rounds stop early (\ref md_doc_benchmarks "Benchmarks").
+  /// residuals, where the Gauss-Newton model is poorest: from the smaller damping most of
+  /// their steps are rejected (each rejection costs a factorization) and the rounds stop
+  /// early (see \ref md_doc_benchmarks "Benchmarks", "Whole-mesh solves on large meshes").
   static constexpr double initial_damping = 1e-3;
   /// Default relative energy decrease of a round below which `refine()` stops.
   static constexpr double default_tolerance = 1e-3;

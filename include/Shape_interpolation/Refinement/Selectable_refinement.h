@@ -67,10 +67,12 @@ Refinement_method refinement_method_from_name(const std::string& name);
 /// `whole_mesh_solve_seconds()` (`State::uses_localized_rounds()`), the second stage is
 /// ceil(K / 2) rounds of `Localized_gauss_newton_refinement` (with its default settings)
 /// instead, which solve only near the largest residuals. At the default,
-/// `default_whole_mesh_solve_seconds`, CHOLMOD's supernodal factorization keeps the
-/// whole-mesh solves up to about 1e9 operations (the lion pair, 5k vertices, needs 2.3e8, the
-/// horse pair, 8k vertices, 6.5e8; open meshes of 13k-26k vertices 1.7-5.8e9, the elephant
-/// pair, 42k vertices, 1.6e10), Eigen's simplicial one up to about 2.5e8.
+/// `default_whole_mesh_solve_seconds`, and the nominal rates of
+/// `Gauss_newton_refinement::supernodal_flops_per_second` and `simplicial_flops_per_second`,
+/// whole-mesh solves are kept up to about 1e9 operations with CHOLMOD's supernodal
+/// factorization and up to about 2.5e8 with Eigen's simplicial one: meshes of up to several
+/// thousand vertices, depending on the fill of their factors (the counts of the benchmark
+/// meshes are in \ref md_doc_benchmarks "Benchmarks", "Localized Levenberg-Marquardt rounds").
 ///
 /// `Refinement_method::Wedge_then_localized_gauss_newton` runs K wedge iterations, then up to
 /// ceil(K / 2) localized rounds, on meshes of any size.
@@ -89,10 +91,9 @@ public:
   /// Relative energy decrease below which the combined method's Gauss-Newton solves stop.
   static constexpr double combined_tolerance = 1e-3;
   /// Default of `whole_mesh_solve_seconds()`: ten solves, the most a second stage of the
-  /// default K runs, then take about a second. On open meshes of 13k-26k vertices (solves
-  /// predicted at 0.17-0.58 s) the localized rounds end at the E of whole-mesh solves or up
-  /// to 11 % above it, in 4-9 x less time (see \ref md_doc_benchmarks "Benchmarks",
-  /// "Whole-mesh solves on large meshes").
+  /// default K runs, then take about a second. Beyond it, the localized rounds end near the
+  /// E of whole-mesh solves in a fraction of their time (see
+  /// \ref md_doc_benchmarks "Benchmarks", "Whole-mesh solves on large meshes").
   static constexpr double default_whole_mesh_solve_seconds = 0.1;
 
   /// The preprocessed data of the chosen method.

@@ -295,8 +295,8 @@ private:
 ///    before they are added. Beyond the first and last anchors, where there is no blend to
 ///    correct, each continuation step gets `Path_settings::outward_corrections` corrections instead.
 /// 4. **The hierarchy's branch, where the continuation lags.** A local corrector (the wedge):
-///    a motion that turns parts by tens of degrees per step (a tube wound into a helix of
-///    three turns) it follows only slowly, and the continuation's energy stays far above the
+///    a motion that turns parts by tens of degrees per step (a tube winding up into a coil)
+///    it follows only slowly, and the continuation's energy stays far above the
 ///    minima, where the hierarchy, which registers whole patches, has no such lag. So the
 ///    hierarchy's frame (`Multiscale_interpolation::unrefined_frame()`) at the sample of
 ///    largest energy, corrected `Path_settings::hierarchy_corrections` times, is compared with that
@@ -307,8 +307,8 @@ private:
 ///    the one before) no larger than the continuation's, or within `Path_settings::smooth_rms_step_ratio`
 ///    and `Path_settings::smooth_largest_step_ratio`: one branch or the other for the whole path, never a
 ///    mix.
-///    On the poses of real animals (lion, horse, elephant) the hierarchy's frames pop and
-///    the check keeps the continuation.
+///    Where the hierarchy's frames pop from one sample to the next, the check keeps the
+///    continuation (see \ref md_doc_benchmarks "Benchmarks", "Coherent paths").
 /// 5. **Polish** (by default for policies that refine with Gauss-Newton solves, see
 ///    `Path_settings::polish_solves`). The wedge corrector leaves the energy above the minima where
 ///    the blended lengths and angles admit no embedding, and most of it sits at few residuals. One set
@@ -326,8 +326,9 @@ private:
 ///    chain arrives at the second is spread over the samples in proportion to the
 ///    parameter: no frame turns against its neighbours. (Fitting every frame onto the linear
 ///    blend instead, as independent frames are placed, turns a frame by a large angle where
-///    that fit switches between two near-equal rotations: on a tube wound into a helix of
-///    three turns, independent frames whose shapes change smoothly jump twice that way.)
+///    that fit switches between two near-equal rotations, so that frames whose shapes
+///    change smoothly can still jump; see \ref md_doc_benchmarks "Benchmarks", "How the
+///    path's settings were chosen".)
 ///
 /// `frame(s)` returns the sample at a sample parameter and, between two samples, the cubic
 /// Hermite blend of the four samples around s (each sample's velocity is the difference of
