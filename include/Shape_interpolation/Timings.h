@@ -14,8 +14,9 @@ namespace Shape_interpolation {
 
 /// \ingroup PkgShapeInterpolationRef
 /// A wall clock that measures laps in milliseconds on `std::chrono::steady_clock` (monotonic,
-/// unaffected by changes of the system time). The library fills the timings structures below
-/// with it; programs can time their own stages the same way.
+/// unaffected by changes of the system time). The library fills `Preprocessing_timings`,
+/// `Frame_timings` and `Path_timings` with it; programs can time their own stages the same
+/// way. `lap()` changes the object: one stopwatch per thread.
 ///
 /// \code
 /// Shape_interpolation::Stopwatch clock;
