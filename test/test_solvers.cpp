@@ -2,7 +2,7 @@
 // Copyright (c) 2026 Shape_interpolation contributors
 //
 // Solvers (Solvers/): the blending systems' three-column back-substitution
-// (Solvers/internal/Three_column_solve.h) and, when built with CHOLMOD, Cholmod_solver_traits.
+// (Solvers/Three_column_solve.h) and, when built with CHOLMOD, Cholmod_solver_traits.
 
 #include <boost/test/unit_test.hpp>
 
@@ -10,7 +10,7 @@
 #include <Shape_interpolation/Mesh/Generators.h>
 #include <Shape_interpolation/Multiscale_interpolation.h>
 #include <Shape_interpolation/Named_parameters.h>
-#include <Shape_interpolation/Solvers/internal/Three_column_solve.h>
+#include <Shape_interpolation/Solvers/Three_column_solve.h>
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
 #include <Shape_interpolation/Solvers/Cholmod_solver_traits.h>
 #endif
@@ -78,7 +78,7 @@ void check_against_eigen(const Eigen::SparseMatrix<double>& a)
   // In place, in a block of a taller matrix as the blending systems use it.
   Point_matrix taller = Point_matrix::Constant(a.rows() + 1, 3, 7.);
   taller.bottomRows(a.rows()) = b;
-  BOOST_TEST(SI::internal::solve_three_columns(solver, taller.bottomRows(a.rows())));
+  BOOST_TEST(SI::solve_three_columns(solver, taller.bottomRows(a.rows())));
   BOOST_TEST((taller.row(0).array() == 7.).all());
   BOOST_TEST((taller.bottomRows(a.rows()) - expected).cwiseAbs().maxCoeff() <= 1e-12 * expected.cwiseAbs().maxCoeff());
   BOOST_TEST((a * taller.bottomRows(a.rows()) - b).cwiseAbs().maxCoeff() <= 1e-10);
@@ -106,7 +106,7 @@ BOOST_AUTO_TEST_CASE(reports_a_failed_factorization)
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > solver(singular);
   BOOST_TEST_REQUIRE((solver.info() != Eigen::Success));
   Point_matrix b = Point_matrix::Ones(2, 3);
-  BOOST_TEST(!SI::internal::solve_three_columns(solver, b));
+  BOOST_TEST(!SI::solve_three_columns(solver, b));
   BOOST_TEST((b.array() == 1.).all());
 }
 

@@ -23,7 +23,6 @@
 #include <Shape_interpolation/Shape_space/Interpolation_path.h>
 #include <Shape_interpolation/Timings.h>
 #include <Shape_interpolation/internal/Parallel_for.h>
-#include <Shape_interpolation/internal/Stopwatch.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -588,7 +587,7 @@ private:
       internal::make_policy<Registration_policy>(np, internal_np::registration_policy);
     Blending_policy blending = internal::make_policy<Blending_policy>(np, internal_np::blending_policy);
     Triangle_connectivity connectivity(static_cast<std::size_t>(points[0].rows()), std::move(faces));
-    internal::Stopwatch clock;
+    Stopwatch clock;
     Patch_hierarchy hierarchy(connectivity, hierarchy_settings.patches_per_node, seed, hierarchy_settings.leaf_faces);
     const double hierarchy_ms = clock.lap();
     return Pipeline(std::move(connectivity), std::move(points), std::move(hierarchy), hierarchy_ms, registration,
