@@ -855,7 +855,7 @@ void bind_path(py::module_& m)
         py::list out;
         for(const double s : self->path->evenly_spaced_parameters(count))
           out.append(self->owner->frame_to_numpy(call([&] {
-            SI::internal::throw_if_cancelled();
+            SI::throw_if_cancelled();
             return self->path->frame(s);
           })));
         return out;

@@ -238,17 +238,11 @@ bool one_region_covers(const SI::Triangle_connectivity& c, const std::vector<int
   return false;
 }
 
-/// Checks every documented invariant of `h`, built from `c` with `s`.
-void check_invariants(const SI::Triangle_connectivity& c, const SI::Patch_hierarchy& h, const Settings& s,
-                      const std::string& what)
+/// One root per component of `c`, in the components' order, holding the component's faces.
+void check_roots(const SI::Triangle_connectivity& c, const SI::Patch_hierarchy& h, const std::string& what)
 {
   const std::vector<SI::Patch_node>& nodes = h.nodes();
-  const int bound = (std::max)(s.m, s.leaf_faces);
   const int nf = static_cast<int>(c.number_of_faces());
-  BOOST_TEST(h.settings().patches_per_node == s.m);
-  BOOST_TEST(h.settings().leaf_faces == s.leaf_faces);
-
-  // One root per component, in the components' order, holding the component's faces.
   BOOST_TEST_REQUIRE(static_cast<int>(h.roots().size()) == c.number_of_components(), what);
   std::vector<std::vector<int> > components(c.number_of_components());
   for(int f = 0; f < nf; ++f)
@@ -261,6 +255,69 @@ void check_invariants(const SI::Triangle_connectivity& c, const SI::Patch_hierar
     BOOST_TEST(nodes[root].level == 0, what << ", root " << root);
     BOOST_TEST(nodes[root].faces == components[r], what << ", root " << root << " of component " << r);
   }
+}
+
+/// The one-strip overlap of the children of `node`: every face of the node lies in some
+/// child together with all its edge neighbours in the node (a region face of that child), so
+/// the two faces at every edge of the node lie together in a child, and where two children's
+/// regions meet at an edge both children hold both faces at it.
+void check_strip_overlap(const SI::Triangle_connectivity& c, const std::vector<SI::Patch_node>& nodes,
+                         const SI::Patch_node& node, const std::string& at)
+{
+  for(int f : node.faces)
+  {
+    bool inside = false;
+    for(int child : node.children)
+    {
+      const std::vector<int>& cf = nodes[child].faces;
+      bool all = holds(cf, f);
+      for(int k = 0; all && k < 3; ++k)
+      {
+        const int g = c.face_neighbor(f, k);
+        all = g == -1 || !holds(node.faces, g) || holds(cf, g);
+      }
+      inside = inside || all;
+    }
+    BOOST_TEST(inside, at << ": face " << f << " is inside no child with its neighbours");
+  }
+}
+
+/// The overlap graph of the children of `node` (two children adjacent when they share a
+/// face) is connected.
+void check_overlap_graph(const std::vector<SI::Patch_node>& nodes, const SI::Patch_node& node, const std::string& at)
+{
+  const std::size_t k = node.children.size();
+  std::vector<char> reached(k, 0);
+  std::vector<std::size_t> queue(1, 0);
+  reached[0] = 1;
+  for(std::size_t q = 0; q < queue.size(); ++q)
+    for(std::size_t b = 0; b < k; ++b)
+    {
+      if(reached[b])
+        continue;
+      const std::vector<int>& fa = nodes[node.children[queue[q]]].faces;
+      const std::vector<int>& fb = nodes[node.children[b]].faces;
+      std::vector<int> shared;
+      std::set_intersection(fa.begin(), fa.end(), fb.begin(), fb.end(), std::back_inserter(shared));
+      if(!shared.empty())
+      {
+        reached[b] = 1;
+        queue.push_back(b);
+      }
+    }
+  BOOST_TEST(queue.size() == k, at << ": the overlap graph of its " << k << " children is not connected");
+}
+
+/// Checks every documented invariant of `h`, built from `c` with `s`.
+void check_invariants(const SI::Triangle_connectivity& c, const SI::Patch_hierarchy& h, const Settings& s,
+                      const std::string& what)
+{
+  const std::vector<SI::Patch_node>& nodes = h.nodes();
+  const int bound = (std::max)(s.m, s.leaf_faces);
+  BOOST_TEST(h.settings().patches_per_node == s.m);
+  BOOST_TEST(h.settings().leaf_faces == s.leaf_faces);
+
+  check_roots(c, h, what);
   int parentless = 0;
   std::vector<int> times_a_child(nodes.size(), 0);
   for(std::size_t n = 0; n < nodes.size(); ++n)
@@ -309,48 +366,8 @@ void check_invariants(const SI::Triangle_connectivity& c, const SI::Patch_hierar
       for(std::size_t b = a + 1; b < node.children.size(); ++b)
         BOOST_TEST(nodes[node.children[a]].faces != nodes[node.children[b]].faces,
                    at << ": identical children " << node.children[a] << " and " << node.children[b]);
-    // The one-strip overlap: every face of the node lies in some child together with all its
-    // edge neighbours in the node (a region face of that child), so the two faces at every
-    // edge of the node lie together in a child, and where two children's regions meet at an
-    // edge both children hold both faces at it.
-    for(int f : node.faces)
-    {
-      bool inside = false;
-      for(int child : node.children)
-      {
-        const std::vector<int>& cf = nodes[child].faces;
-        bool all = holds(cf, f);
-        for(int k = 0; all && k < 3; ++k)
-        {
-          const int g = c.face_neighbor(f, k);
-          all = g == -1 || !holds(node.faces, g) || holds(cf, g);
-        }
-        inside = inside || all;
-      }
-      BOOST_TEST(inside, at << ": face " << f << " is inside no child with its neighbours");
-    }
-    // The overlap graph of the children (two children adjacent when they share a face) is
-    // connected.
-    const std::size_t k = node.children.size();
-    std::vector<char> reached(k, 0);
-    std::vector<std::size_t> queue(1, 0);
-    reached[0] = 1;
-    for(std::size_t q = 0; q < queue.size(); ++q)
-      for(std::size_t b = 0; b < k; ++b)
-      {
-        if(reached[b])
-          continue;
-        const std::vector<int>& fa = nodes[node.children[queue[q]]].faces;
-        const std::vector<int>& fb = nodes[node.children[b]].faces;
-        std::vector<int> shared;
-        std::set_intersection(fa.begin(), fa.end(), fb.begin(), fb.end(), std::back_inserter(shared));
-        if(!shared.empty())
-        {
-          reached[b] = 1;
-          queue.push_back(b);
-        }
-      }
-    BOOST_TEST(queue.size() == k, at << ": the overlap graph of its " << k << " children is not connected");
+    check_strip_overlap(c, nodes, node, at);
+    check_overlap_graph(nodes, node, at);
   }
   BOOST_TEST(parentless == static_cast<int>(h.roots().size()), what);
   for(std::size_t n = 0; n < nodes.size(); ++n)
@@ -551,6 +568,91 @@ BOOST_AUTO_TEST_SUITE_END()
 // =======================================================================================
 BOOST_AUTO_TEST_SUITE(node_correspondences)
 
+/// The overlaps of `nc` (of `node`): one per pair of children sharing a vertex, first <
+/// second, listing exactly the shared vertices once each.
+void check_overlaps(const std::vector<SI::Patch_node>& nodes, const SI::Patch_node& node,
+                    const SI::internal::Node_correspondences& nc, const std::string& at)
+{
+  const std::size_t k = node.children.size();
+  std::map<std::pair<int, int>, const SI::Patch_overlap*> of;
+  for(const SI::Patch_overlap& o : nc.overlaps)
+  {
+    BOOST_TEST((0 <= o.first && o.first < o.second && o.second < static_cast<int>(k)), at);
+    BOOST_TEST(of.emplace(std::make_pair(o.first, o.second), &o).second, at << ": a pair listed twice");
+  }
+  for(std::size_t a = 0; a < k; ++a)
+    for(std::size_t b = a + 1; b < k; ++b)
+    {
+      const std::vector<int>& va = nodes[node.children[a]].vertices;
+      const std::vector<int>& vb = nodes[node.children[b]].vertices;
+      std::vector<int> shared;
+      std::set_intersection(va.begin(), va.end(), vb.begin(), vb.end(), std::back_inserter(shared));
+      const auto it = of.find({static_cast<int>(a), static_cast<int>(b)});
+      if(shared.empty())
+      {
+        BOOST_TEST((it == of.end()), at << ": an overlap of children " << a << " and " << b << ", disjoint");
+        continue;
+      }
+      BOOST_TEST_REQUIRE((it != of.end()), at << ": children " << a << " and " << b << " share vertices");
+      std::vector<int> listed;
+      for(const std::array<int, 2>& p : it->second->vertex_pairs)
+      {
+        BOOST_TEST_REQUIRE((p[0] >= 0 && p[0] < static_cast<int>(va.size())), at);
+        BOOST_TEST_REQUIRE((p[1] >= 0 && p[1] < static_cast<int>(vb.size())), at);
+        BOOST_TEST(va[p[0]] == vb[p[1]], at << ": a pair of different vertices");
+        listed.push_back(va[p[0]]);
+      }
+      std::sort(listed.begin(), listed.end());
+      BOOST_TEST(listed == shared, at << ": children " << a << " and " << b);
+    }
+}
+
+/// The blending stencil of `nc` (of `node`): node-local indices of every child vertex, and
+/// one row per (child, edge of the child's faces) with consistent indices.
+void check_stencil(const SI::Triangle_connectivity& c, const std::vector<SI::Patch_node>& nodes,
+                   const SI::Patch_node& node, const SI::internal::Node_correspondences& nc, const std::string& at)
+{
+  const std::size_t k = node.children.size();
+  const SI::Blending_stencil& st = nc.stencil;
+  BOOST_TEST(st.number_of_vertices == static_cast<int>(node.vertices.size()), at);
+  BOOST_TEST_REQUIRE(st.to_node.size() == k, at);
+  for(std::size_t p = 0; p < k; ++p)
+  {
+    const std::vector<int>& cv = nodes[node.children[p]].vertices;
+    BOOST_TEST_REQUIRE(st.to_node[p].size() == cv.size(), at);
+    for(std::size_t i = 0; i < cv.size(); ++i)
+      BOOST_TEST(node.vertices.at(st.to_node[p][i]) == cv[i], at << ", child " << p << ", vertex " << i);
+  }
+  // One row per (child, edge of the child's faces), consistent indices.
+  std::set<std::pair<int, int> > rows; // (child, edge)
+  std::set<int> node_edges_seen;
+  for(const SI::Blending_row& r : st.rows)
+  {
+    BOOST_TEST_REQUIRE((r.patch >= 0 && r.patch < static_cast<int>(k)), at);
+    const std::vector<int>& cv = nodes[node.children[r.patch]].vertices;
+    BOOST_TEST(rows.insert({r.patch, r.edge}).second, at << ": edge " << r.edge << " twice in child " << r.patch);
+    BOOST_TEST_REQUIRE((r.pi >= 0 && r.pi < static_cast<int>(cv.size()) && r.pj >= 0 &&
+                        r.pj < static_cast<int>(cv.size())), at);
+    BOOST_TEST(cv[r.pi] == c.edge(r.edge)[0], at << ", edge " << r.edge);
+    BOOST_TEST(cv[r.pj] == c.edge(r.edge)[1], at << ", edge " << r.edge);
+    BOOST_TEST(r.i == st.to_node[r.patch][r.pi], at << ", edge " << r.edge);
+    BOOST_TEST(r.j == st.to_node[r.patch][r.pj], at << ", edge " << r.edge);
+    node_edges_seen.insert(r.edge);
+  }
+  std::set<std::pair<int, int> > expected;
+  std::set<int> node_edges;
+  for(std::size_t p = 0; p < k; ++p)
+    for(int f : nodes[node.children[p]].faces)
+      for(int e = 0; e < 3; ++e)
+        expected.insert({static_cast<int>(p), c.face_edge(f, e)});
+  for(int f : node.faces)
+    for(int e = 0; e < 3; ++e)
+      node_edges.insert(c.face_edge(f, e));
+  BOOST_TEST((rows == expected), at << ": " << rows.size() << " rows, " << expected.size() << " occurrences");
+  BOOST_TEST(st.rows.size() == expected.size(), at);
+  BOOST_TEST((node_edges_seen == node_edges), at << ": not every node edge occurs in a child");
+}
+
 // For every inner node: the overlaps list exactly the vertices each pair of children
 // shares, as child-local index pairs; the stencil has one row per occurrence of a node edge
 // in a child, with local and global indices that agree, and every node edge occurs.
@@ -572,81 +674,9 @@ BOOST_AUTO_TEST_CASE(overlaps_and_stencil)
         ++inner;
         const std::string at = label(mesh, s) + ", node " + std::to_string(n);
         const SI::internal::Node_correspondences nc = SI::internal::make_node_correspondences(c, nodes, node);
-        const std::size_t k = node.children.size();
 
-        // Overlaps: one per pair of children sharing a vertex, first < second, listing
-        // exactly the shared vertices once each.
-        std::map<std::pair<int, int>, const SI::Patch_overlap*> of;
-        for(const SI::Patch_overlap& o : nc.overlaps)
-        {
-          BOOST_TEST((0 <= o.first && o.first < o.second && o.second < static_cast<int>(k)), at);
-          BOOST_TEST(of.emplace(std::make_pair(o.first, o.second), &o).second, at << ": a pair listed twice");
-        }
-        for(std::size_t a = 0; a < k; ++a)
-          for(std::size_t b = a + 1; b < k; ++b)
-          {
-            const std::vector<int>& va = nodes[node.children[a]].vertices;
-            const std::vector<int>& vb = nodes[node.children[b]].vertices;
-            std::vector<int> shared;
-            std::set_intersection(va.begin(), va.end(), vb.begin(), vb.end(), std::back_inserter(shared));
-            const auto it = of.find({static_cast<int>(a), static_cast<int>(b)});
-            if(shared.empty())
-            {
-              BOOST_TEST((it == of.end()), at << ": an overlap of children " << a << " and " << b << ", disjoint");
-              continue;
-            }
-            BOOST_TEST_REQUIRE((it != of.end()), at << ": children " << a << " and " << b << " share vertices");
-            std::vector<int> listed;
-            for(const std::array<int, 2>& p : it->second->vertex_pairs)
-            {
-              BOOST_TEST_REQUIRE((p[0] >= 0 && p[0] < static_cast<int>(va.size())), at);
-              BOOST_TEST_REQUIRE((p[1] >= 0 && p[1] < static_cast<int>(vb.size())), at);
-              BOOST_TEST(va[p[0]] == vb[p[1]], at << ": a pair of different vertices");
-              listed.push_back(va[p[0]]);
-            }
-            std::sort(listed.begin(), listed.end());
-            BOOST_TEST(listed == shared, at << ": children " << a << " and " << b);
-          }
-
-        // Stencil: node-local indices of every child vertex.
-        const SI::Blending_stencil& st = nc.stencil;
-        BOOST_TEST(st.number_of_vertices == static_cast<int>(node.vertices.size()), at);
-        BOOST_TEST_REQUIRE(st.to_node.size() == k, at);
-        for(std::size_t p = 0; p < k; ++p)
-        {
-          const std::vector<int>& cv = nodes[node.children[p]].vertices;
-          BOOST_TEST_REQUIRE(st.to_node[p].size() == cv.size(), at);
-          for(std::size_t i = 0; i < cv.size(); ++i)
-            BOOST_TEST(node.vertices.at(st.to_node[p][i]) == cv[i], at << ", child " << p << ", vertex " << i);
-        }
-        // One row per (child, edge of the child's faces), consistent indices.
-        std::set<std::pair<int, int> > rows; // (child, edge)
-        std::set<int> node_edges_seen;
-        for(const SI::Blending_row& r : st.rows)
-        {
-          BOOST_TEST_REQUIRE((r.patch >= 0 && r.patch < static_cast<int>(k)), at);
-          const std::vector<int>& cv = nodes[node.children[r.patch]].vertices;
-          BOOST_TEST(rows.insert({r.patch, r.edge}).second, at << ": edge " << r.edge << " twice in child " << r.patch);
-          BOOST_TEST_REQUIRE((r.pi >= 0 && r.pi < static_cast<int>(cv.size()) && r.pj >= 0 &&
-                              r.pj < static_cast<int>(cv.size())), at);
-          BOOST_TEST(cv[r.pi] == c.edge(r.edge)[0], at << ", edge " << r.edge);
-          BOOST_TEST(cv[r.pj] == c.edge(r.edge)[1], at << ", edge " << r.edge);
-          BOOST_TEST(r.i == st.to_node[r.patch][r.pi], at << ", edge " << r.edge);
-          BOOST_TEST(r.j == st.to_node[r.patch][r.pj], at << ", edge " << r.edge);
-          node_edges_seen.insert(r.edge);
-        }
-        std::set<std::pair<int, int> > expected;
-        std::set<int> node_edges;
-        for(std::size_t p = 0; p < k; ++p)
-          for(int f : nodes[node.children[p]].faces)
-            for(int e = 0; e < 3; ++e)
-              expected.insert({static_cast<int>(p), c.face_edge(f, e)});
-        for(int f : node.faces)
-          for(int e = 0; e < 3; ++e)
-            node_edges.insert(c.face_edge(f, e));
-        BOOST_TEST((rows == expected), at << ": " << rows.size() << " rows, " << expected.size() << " occurrences");
-        BOOST_TEST(st.rows.size() == expected.size(), at);
-        BOOST_TEST((node_edges_seen == node_edges), at << ": not every node edge occurs in a child");
+        check_overlaps(nodes, node, nc, at);
+        check_stencil(c, nodes, node, nc, at);
       }
       BOOST_TEST(inner > 0, label(mesh, s));
     }

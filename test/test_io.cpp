@@ -649,6 +649,35 @@ struct Five_frames
   std::vector<double> times;
 };
 
+// The STEP animation of the node's weights in `model` (of `data`): frame i shows target i - 1
+// alone, at the frame's time.
+void check_step_animation(const tinygltf::Model& model, const Five_frames& data)
+{
+  const std::size_t nf = data.frames.size();
+  BOOST_REQUIRE(model.animations.size() == 1u);
+  const tinygltf::Animation& animation = model.animations[0];
+  BOOST_REQUIRE(animation.channels.size() == 1u);
+  BOOST_REQUIRE(animation.samplers.size() == 1u);
+  BOOST_TEST(animation.channels[0].target_node == 0);
+  BOOST_TEST(animation.channels[0].target_path == "weights");
+  const tinygltf::AnimationSampler& sampler = animation.samplers[static_cast<std::size_t>(animation.channels[0].sampler)];
+  BOOST_TEST(sampler.interpolation == "STEP");
+  const tinygltf::Accessor& input = model.accessors.at(static_cast<std::size_t>(sampler.input));
+  const tinygltf::Accessor& output = model.accessors.at(static_cast<std::size_t>(sampler.output));
+  BOOST_TEST(input.count == nf);
+  BOOST_TEST(output.count == nf * (nf - 1));
+  BOOST_TEST(input.minValues.size() == 1u);
+  BOOST_TEST(input.maxValues.size() == 1u);
+  const std::vector<float> times = accessor_floats(model, sampler.input);
+  for(std::size_t i = 0; i < nf; ++i)
+    BOOST_TEST(times[i] == static_cast<float>(data.times[i]));
+  BOOST_TEST(input.maxValues[0] == 2.);
+  const std::vector<float> weights = accessor_floats(model, sampler.output);
+  for(std::size_t i = 0; i < nf; ++i)
+    for(std::size_t t = 0; t + 1 < nf; ++t)
+      BOOST_TEST(weights[i * (nf - 1) + t] == (i >= 1 && t == i - 1 ? 1.f : 0.f));
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_SUITE(gltf_export)
@@ -739,29 +768,7 @@ BOOST_AUTO_TEST_CASE(frames_read_back_as_morph_targets)
     BOOST_TEST(error <= 4 * std::numeric_limits<float>::epsilon() * scale, "target " << t << ": error " << error);
   }
 
-  // The STEP animation of the node's weights: frame i shows target i - 1 alone.
-  BOOST_REQUIRE(model.animations.size() == 1u);
-  const tinygltf::Animation& animation = model.animations[0];
-  BOOST_REQUIRE(animation.channels.size() == 1u);
-  BOOST_REQUIRE(animation.samplers.size() == 1u);
-  BOOST_TEST(animation.channels[0].target_node == 0);
-  BOOST_TEST(animation.channels[0].target_path == "weights");
-  const tinygltf::AnimationSampler& sampler = animation.samplers[static_cast<std::size_t>(animation.channels[0].sampler)];
-  BOOST_TEST(sampler.interpolation == "STEP");
-  const tinygltf::Accessor& input = model.accessors.at(static_cast<std::size_t>(sampler.input));
-  const tinygltf::Accessor& output = model.accessors.at(static_cast<std::size_t>(sampler.output));
-  BOOST_TEST(input.count == nf);
-  BOOST_TEST(output.count == nf * (nf - 1));
-  BOOST_TEST(input.minValues.size() == 1u);
-  BOOST_TEST(input.maxValues.size() == 1u);
-  const std::vector<float> times = accessor_floats(model, sampler.input);
-  for(std::size_t i = 0; i < nf; ++i)
-    BOOST_TEST(times[i] == static_cast<float>(data.times[i]));
-  BOOST_TEST(input.maxValues[0] == 2.);
-  const std::vector<float> weights = accessor_floats(model, sampler.output);
-  for(std::size_t i = 0; i < nf; ++i)
-    for(std::size_t t = 0; t + 1 < nf; ++t)
-      BOOST_TEST(weights[i * (nf - 1) + t] == (i >= 1 && t == i - 1 ? 1.f : 0.f));
+  check_step_animation(model, data);
 }
 
 BOOST_AUTO_TEST_CASE(one_frame_is_a_static_mesh)

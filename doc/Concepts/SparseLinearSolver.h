@@ -6,8 +6,9 @@
 /// \ingroup PkgShapeInterpolationConcepts
 /// \cgalConcept
 ///
-/// The sparse solver of `Length_preserving_blending` and `Edge_least_squares_blending` (the
-/// `SolverTraits` parameter of `Multiscale_interpolation`) is a model of CGAL's concept
+/// The sparse solver of `Length_preserving_blending` and `Edge_least_squares_blending` (their
+/// `SolverTraits` parameter, e.g. `Default_policies::with_blending<Length_preserving_blending<S> >`)
+/// is a model of CGAL's concept
 /// `SparseLinearAlgebraWithFactorTraits_d`. Of it the blending uses exactly:
 ///
 /// - default construction (one object per inner node);

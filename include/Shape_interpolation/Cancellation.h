@@ -5,8 +5,8 @@
 #define SHAPE_INTERPOLATION_CANCELLATION_H
 
 /// \file Cancellation.h
-/// Stopping long computations on request: `Cancellation_scope`, `Cancellation_token` and the
-/// exception `Cancelled`.
+/// Stopping long computations on request: `Cancellation_scope`, `Cancellation_token`, the
+/// checkpoint `throw_if_cancelled()` and the exception `Cancelled`.
 
 #include <atomic>
 #include <functional>
@@ -60,20 +60,6 @@ struct Cancellation_state
 
 inline thread_local Cancellation_state* current_cancellation = nullptr;
 
-/// Throws `Cancelled` when a cancellation scope of the current thread (or of the thread
-/// whose parallel loop runs this task) asks to stop. A scope's predicate is called only
-/// on the thread that made it; other threads see its answer at their next check.
-inline void throw_if_cancelled()
-{
-  for(Cancellation_state* s = current_cancellation; s != nullptr; s = s->enclosing)
-  {
-    if(!s->cancelled.load(std::memory_order_relaxed) && s->owner == std::this_thread::get_id() && s->requested())
-      s->cancelled.store(true, std::memory_order_relaxed);
-    if(s->cancelled.load(std::memory_order_relaxed))
-      throw Cancelled("the computation was cancelled");
-  }
-}
-
 /// Makes the scopes of another thread those of the current one while it exists: the tasks
 /// of a parallel loop check the scopes of the thread that started the loop.
 class Adopted_cancellation
@@ -92,6 +78,23 @@ private:
 };
 
 } // namespace internal
+
+/// \ingroup PkgShapeInterpolationRef
+/// A checkpoint: throws `Cancelled` when a `Cancellation_scope` of the current thread (or of
+/// the thread whose parallel loop runs this task) asks to stop. The library's computations
+/// call it at their checkpoints; a program calls it in its own long loops. A scope's
+/// predicate is called only on the thread that made it; other threads see its answer at
+/// their next check.
+inline void throw_if_cancelled()
+{
+  for(internal::Cancellation_state* s = internal::current_cancellation; s != nullptr; s = s->enclosing)
+  {
+    if(!s->cancelled.load(std::memory_order_relaxed) && s->owner == std::this_thread::get_id() && s->requested())
+      s->cancelled.store(true, std::memory_order_relaxed);
+    if(s->cancelled.load(std::memory_order_relaxed))
+      throw Cancelled("the computation was cancelled");
+  }
+}
 
 /// \ingroup PkgShapeInterpolationRef
 /// While a scope exists, the long computations that the thread which made it starts (the

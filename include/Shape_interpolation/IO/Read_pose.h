@@ -232,7 +232,7 @@ void read_pose(const std::string& path, TriangleMesh& mesh, Pose_file_faces& fac
     Triangle_soup soup;
     internal::triangulate_polygon_soup(polygons, path, soup);
     faces.polygons = std::move(polygons.polygons);
-    internal::throw_if_cancelled();
+    throw_if_cancelled();
     triangle_soup_to_pose(soup, path, mesh, &faces.copied_vertices);
   }
   catch(const std::bad_alloc&)

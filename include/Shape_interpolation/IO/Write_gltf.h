@@ -644,7 +644,7 @@ public:
   void add_frame(const Point_matrix& frame)
   {
     check_open();
-    internal::throw_if_cancelled();
+    throw_if_cancelled();
     const std::size_t f = m_bounds.size();
     if(f == m_times.size())
       throw Invalid_input("glTF export: frame " + std::to_string(f) + " is one more than the " +

@@ -362,9 +362,9 @@ private:
       }
       for(Eigen::Index u = 0; u < size; ++u)
         matrix.valuePtr()[state.m_diagonal[u]] = system.diagonal[u] + schedule.lambda * system.damping[u];
-      internal::throw_if_cancelled();
+      throw_if_cancelled();
       solver.factorize(matrix);
-      internal::throw_if_cancelled();
+      throw_if_cancelled();
       ++solves;
       const bool factorized = solver.info() == Eigen::Success;
       bool full_step = false;

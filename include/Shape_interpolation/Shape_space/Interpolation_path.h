@@ -671,7 +671,7 @@ private:
   {
     for(int k = 0; k < corrections; ++k)
     {
-      internal::throw_if_cancelled();
+      throw_if_cancelled();
       continuation.correct(m_interpolation->connectivity(), work.targets[i], x);
     }
   }

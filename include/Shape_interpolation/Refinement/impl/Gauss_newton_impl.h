@@ -96,7 +96,7 @@ Gauss_newton_refinement::prepare_movable(const Triangle_connectivity& c, const s
   std::vector<std::pair<int, int> > pairs = list_residuals(c, s);
   // Reorder the unknowns by approximate minimum degree.
   const std::vector<int> position = vertex_order(m, pairs);
-  internal::throw_if_cancelled();
+  throw_if_cancelled();
   for(int& r : s.m_rank)
     if(r >= 0)
       r = position[static_cast<std::size_t>(r)];
@@ -104,7 +104,7 @@ Gauss_newton_refinement::prepare_movable(const Triangle_connectivity& c, const s
     p = std::make_pair(position[static_cast<std::size_t>(p.first)], position[static_cast<std::size_t>(p.second)]);
   const Block_pattern pattern(m, pairs);
   place_value_slots(c, pattern, s);
-  internal::throw_if_cancelled();
+  throw_if_cancelled();
   s.m_factorization = resolved_factorization(m_factorization, s.number_of_unknowns());
   const bool supernodal = s.m_factorization == Cholesky_factorization::Supernodal;
   s.m_pool = internal::Analysed_solver_pool<Solver>(pattern.matrix(), [supernodal] {

@@ -85,7 +85,7 @@ Selectable_refinement::prepared(const Triangle_connectivity& c, const std::vecto
   State s;
   if(m_method == Refinement_method::Wedge || combined(m_method))
     s.m_wedge.emplace(reference_lengths == nullptr ? m_wedge.prepare(c) : m_wedge.prepare(c, *reference_lengths));
-  internal::throw_if_cancelled();
+  throw_if_cancelled();
   if(m_method == Refinement_method::Gauss_newton)
     s.m_gauss_newton.emplace(m_gauss_newton.prepare(c));
   else if(m_method == Refinement_method::Wedge_then_gauss_newton && second_stage_iterations() > 0)

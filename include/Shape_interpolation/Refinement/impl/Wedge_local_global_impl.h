@@ -182,7 +182,7 @@ Wedge_local_global_refinement::iterate(const State& state, Weighting weighting, 
   Eigen::Matrix<double, Eigen::Dynamic, 3> solution(state.m_unknowns, 3);
   for(int it = 0; it < iterations; ++it)
   {
-    internal::throw_if_cancelled();
+    throw_if_cancelled();
     assemble_right_hand_side(state, rest, weights, rows, rhs);
     solution = rhs.topRows(state.m_unknowns);
     solve_three_columns(solver, solution);
