@@ -66,7 +66,8 @@ void run(const std::string& name, const std::vector<Mesh>& poses, double t, int 
                              : SI::Selectable_refinement::default_iterations(configuration.method);
     SI::Stopwatch clock;
     const SI::Multiscale_interpolation<> interpolation(
-      poses, hierarchy.parameters(SI::Selectable_refinement(configuration.method, iterations, whole_mesh_solve_seconds)));
+      poses,
+      hierarchy.parameters(SI::Selectable_refinement(configuration.method, iterations, whole_mesh_solve_seconds)));
     const double preprocessing = clock.lap();
     std::vector<double> totals;
     SI::Point_matrix x;

@@ -128,7 +128,8 @@ void run(const Options& o)
 
   SI::Stopwatch clock;
   const SI::Multiscale_interpolation<> interpolation(
-    poses, SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)).random_seed(o.seed));
+    poses,
+    SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)).random_seed(o.seed));
   const double preprocessing_ms = clock.lap();
   // Unrefined: the hierarchy's result.
   const SI::Point_matrix hierarchy = interpolation.interpolate(o.weights);

@@ -251,7 +251,8 @@ std::string ground_truth(const std::string& dir, const benchmark::Hierarchy_sett
   {
     const benchmark::Named_pair pair = benchmark::read_pair("gt=" + frame_path(k) + "," + frame_path(k + 4));
     const SI::Point_matrix reference = benchmark::points_of(benchmark::read_mesh(frame_path(k + 2)));
-    const Interpolation hierarchy(pair.poses, settings.parameters(SI::Selectable_refinement(SI::Refinement_method::None)));
+    const Interpolation hierarchy(pair.poses,
+                                  settings.parameters(SI::Selectable_refinement(SI::Refinement_method::None)));
     const Interpolation refined(pair.poses, settings.parameters(SI::Selectable_refinement()));
     const benchmark::Deformation_gradient_peer peer(hierarchy.connectivity(), hierarchy.pose_points()[0],
                                                     hierarchy.pose_points()[1]);
@@ -277,7 +278,8 @@ std::string envelopes(const benchmark::Named_pair& pair, const benchmark::Hierar
   std::ostringstream out;
   out.precision(9);
   out << "method,t,edge_p99,edge_p999,edge_max,dihedral_p99_deg,dihedral_p999_deg,dihedral_max_deg,volume_relative,energy\n";
-  const Interpolation hierarchy(pair.poses, settings.parameters(SI::Selectable_refinement(SI::Refinement_method::None)));
+  const Interpolation hierarchy(pair.poses,
+                                settings.parameters(SI::Selectable_refinement(SI::Refinement_method::None)));
   const Interpolation refined(pair.poses, settings.parameters(SI::Selectable_refinement()));
   const benchmark::Deformation_gradient_peer peer(hierarchy.connectivity(), hierarchy.pose_points()[0],
                                                   hierarchy.pose_points()[1]);

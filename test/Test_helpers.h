@@ -31,7 +31,9 @@ typedef Shape_interpolation::Multiscale_interpolation<> Interpolation;
 /// result, the start the refinements are tested from.
 inline Interpolation unrefined(const std::vector<Mesh>& poses)
 {
-  return Interpolation(poses, Shape_interpolation::parameters::refinement_policy(Shape_interpolation::Selectable_refinement(Shape_interpolation::Refinement_method::None)));
+  namespace SI = Shape_interpolation;
+  const SI::Selectable_refinement none(SI::Refinement_method::None);
+  return Interpolation(poses, SI::parameters::refinement_policy(none));
 }
 
 /// Bounding-box diagonal of the rows of `x`.

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
-# Every header whose definitions are in an internal/*_impl.h file (it includes
+# Every header whose definitions are in a *_impl.h file (it includes
 # internal/Compiled_definitions.h) is included by src/Shape_interpolation.cpp, so that the
 # compiled library defines its functions.
 #   -DSOURCE_DIR=...

@@ -29,7 +29,8 @@ typedef SI::Multiscale_interpolation<> Interpolation;
 // An interpolation of a pose with itself: its targets are the pose's lengths and angles.
 Interpolation of(const Mesh& pose)
 {
-  return Interpolation(std::vector<Mesh>{pose, pose}, SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
+  return Interpolation(std::vector<Mesh>{pose, pose},
+                       SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
 }
 
 } // namespace

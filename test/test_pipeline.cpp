@@ -238,7 +238,8 @@ BOOST_AUTO_TEST_CASE(larger_leaves)
 {
   const std::vector<Mesh> poses = SI::tube_and_helix<Mesh>(SI::Tube_parameters(), 3);
   const Interpolation paper(poses, SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
-  const Interpolation larger(poses, SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)).leaf_faces(48));
+  const Interpolation larger(
+    poses, SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)).leaf_faces(48));
   BOOST_TEST(larger.hierarchy().nodes().size() * 4 < paper.hierarchy().nodes().size());
   for(const SI::Patch_node& node : larger.hierarchy().nodes())
     if(node.children.empty() && node.parent >= 0)
@@ -291,8 +292,10 @@ BOOST_AUTO_TEST_CASE(hierarchy_defaults_follow_the_face_count_and_the_refinement
   const Point_matrix ref = points_of(large[1]);
   BOOST_TEST(max_distance(defaults.interpolate({0, 1}), ref) <= 1e-9 * diagonal_of(ref));
   BOOST_TEST(is(Interpolation(large, refined.patches_per_node(8)).hierarchy().settings(), 8, 192));
-  BOOST_TEST(is(Interpolation(large, SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None))).hierarchy().settings(), 6, 0));
-  BOOST_TEST(is(Interpolation(large, SIP::refinement_policy(SI::Selectable_refinement(SI::Selectable_refinement::default_method, 0))).hierarchy().settings(), 6, 0));
+  const SI::Selectable_refinement none(SI::Refinement_method::None);
+  const SI::Selectable_refinement no_iterations(SI::Selectable_refinement::default_method, 0);
+  BOOST_TEST(is(Interpolation(large, SIP::refinement_policy(none)).hierarchy().settings(), 6, 0));
+  BOOST_TEST(is(Interpolation(large, SIP::refinement_policy(no_iterations)).hierarchy().settings(), 6, 0));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -533,8 +536,9 @@ BOOST_AUTO_TEST_CASE(matrices_give_the_frames_of_their_meshes)
   const Interpolation from_matrices(points, faces);
   for(double t : {-0.25, 0.3, 1.})
     BOOST_TEST((from_matrices.interpolate({1 - t, t}) == from_meshes.interpolate({1 - t, t})));
-  static_assert(std::is_same<SI::Multiscale_interpolation<>, SI::Multiscale_interpolation<SI::Default_policies> >::value,
-                "one type for the defaults");
+  static_assert(
+    std::is_same<SI::Multiscale_interpolation<>, SI::Multiscale_interpolation<SI::Default_policies> >::value,
+    "one type for the defaults");
 }
 
 // The matrix constructor checks what reading a mesh checks.
@@ -1499,8 +1503,8 @@ BOOST_AUTO_TEST_CASE(every_combination_reproduces_the_poses)
 BOOST_AUTO_TEST_CASE(policy_objects_as_named_parameters)
 {
   const std::vector<Mesh> poses = tube_and_helix();
-  typedef SI::Multiscale_interpolation<SI::Default_policies::with_registration<SI::Alternating_procrustes_registration> >
-    Alternating;
+  typedef SI::Default_policies::with_registration<SI::Alternating_procrustes_registration> Alternating_policies;
+  typedef SI::Multiscale_interpolation<Alternating_policies> Alternating;
   const auto none = SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None));
   const Point_matrix by_object =
     Alternating(poses, none.registration_policy(SI::Alternating_procrustes_registration(1))).interpolate({0.5, 0.5});
@@ -1547,7 +1551,8 @@ BOOST_AUTO_TEST_CASE(policies_configured_by_their_objects)
   const Point_matrix by_object = Wedge_interpolation(poses, SIP::refinement_policy(SI::Wedge_local_global_refinement(3)))
                                    .interpolate({0.5, 0.5});
   const Point_matrix selected =
-    SI::Multiscale_interpolation<>(poses, SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Wedge, 3)))
+    SI::Multiscale_interpolation<>(poses,
+                                   SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Wedge, 3)))
       .interpolate({0.5, 0.5});
   BOOST_TEST(max_distance(by_object, selected) == 0);
   BOOST_TEST(max_distance(by_object, Wedge_interpolation(poses).interpolate({0.5, 0.5})) > 0);
@@ -1566,8 +1571,8 @@ BOOST_AUTO_TEST_CASE(length_preserving_blending_keeps_lengths_best)
   const double eq1 = edge_p99(
     SI::Multiscale_interpolation<SI::Default_policies::with_blending<SI::Edge_least_squares_blending<Solver> > >(
       poses, none));
-  const double averaging =
-    edge_p99(SI::Multiscale_interpolation<SI::Default_policies::with_blending<SI::Vertex_averaging_blending> >(poses, none));
+  typedef SI::Default_policies::with_blending<SI::Vertex_averaging_blending> Averaging_policies;
+  const double averaging = edge_p99(SI::Multiscale_interpolation<Averaging_policies>(poses, none));
   BOOST_TEST_MESSAGE("edge p99: eq. 3 " << eq3 << ", eq. 1 " << eq1 << ", averaging " << averaging);
   BOOST_TEST(eq3 < eq1);
   BOOST_TEST(eq1 < averaging);
@@ -1601,8 +1606,8 @@ BOOST_AUTO_TEST_CASE(solver_archetype_matches_the_default_solver)
   const std::vector<Mesh> poses = tube_and_helix();
   const auto none = SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None));
   const SI::Multiscale_interpolation<> reference(poses, none);
-  const SI::Multiscale_interpolation<SI::Default_policies::with_blending<SI::Length_preserving_blending<Solver_archetype> > >
-    dense(poses, none);
+  typedef SI::Default_policies::with_blending<SI::Length_preserving_blending<Solver_archetype> > Dense_policies;
+  const SI::Multiscale_interpolation<Dense_policies> dense(poses, none);
   const double diag = diagonal_of(reference.pose_points()[0]);
   for(double t : {0., 0.3, 1.})
     BOOST_TEST(max_distance(dense.interpolate({1 - t, t}), reference.interpolate({1 - t, t})) <= 1e-9 * diag);
@@ -1646,7 +1651,8 @@ BOOST_AUTO_TEST_CASE(parallel_frames_equal_sequential_frames)
 
 BOOST_AUTO_TEST_CASE(interpolate_frames_checks_every_weight_vector_first)
 {
-  const SI::Multiscale_interpolation<> interp(tube_and_helix(), SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
+  const SI::Multiscale_interpolation<> interp(
+    tube_and_helix(), SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
   BOOST_CHECK_THROW(interp.interpolate_frames({{0.5, 0.5}, {0.5, 0.6}}), SI::Invalid_input);
   BOOST_TEST(interp.interpolate_frames({}).empty());
 }

@@ -822,9 +822,11 @@ BOOST_AUTO_TEST_CASE(combined_method_improves_on_its_wedge)
 {
   const std::vector<Mesh> poses = tube_and_helix<Mesh>(12, 100, 3);
   const std::vector<double> w{0.5, 0.5};
-  const Interpolation wedge(poses, SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Wedge, 6)));
+  const SI::Selectable_refinement six_wedge_iterations(SI::Refinement_method::Wedge, 6);
+  const Interpolation wedge(poses, SI::parameters::refinement_policy(six_wedge_iterations));
   const Interpolation combined(
-    poses, SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Wedge_then_localized_gauss_newton, 6)));
+    poses, SI::parameters::refinement_policy(
+             SI::Selectable_refinement(SI::Refinement_method::Wedge_then_localized_gauss_newton, 6)));
   const SI::Intrinsic_targets t = wedge.targets(w);
   const double e_wedge = SI::intrinsic_energy(wedge.connectivity(), t, wedge.interpolate(w));
   const double e_combined = SI::intrinsic_energy(combined.connectivity(), t, combined.interpolate(w));
@@ -1315,7 +1317,8 @@ struct Reference_recording_refinement
 BOOST_AUTO_TEST_CASE(reference_lengths_reach_the_policy)
 {
   const std::vector<Mesh> poses = torus_pair();
-  const SI::Multiscale_interpolation<SI::Default_policies::with_refinement<Reference_recording_refinement> > interp(poses);
+  typedef SI::Default_policies::with_refinement<Reference_recording_refinement> Recording_policies;
+  const SI::Multiscale_interpolation<Recording_policies> interp(poses);
   const SI::Triangle_connectivity& c = interp.connectivity();
   const std::vector<double>& reference = interp.refinement_state().reference;
   BOOST_TEST_REQUIRE(reference.size() == c.number_of_edges());

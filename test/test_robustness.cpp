@@ -500,18 +500,23 @@ BOOST_AUTO_TEST_CASE(default_refinement)
 
 BOOST_AUTO_TEST_CASE(wedge)
 {
-  check_concurrent_frames(tube_and_helix(), SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Wedge)), "wedge");
+  check_concurrent_frames(tube_and_helix(),
+                          SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Wedge)), "wedge");
 }
 
 BOOST_AUTO_TEST_CASE(localized_rounds)
 {
-  check_concurrent_frames(tube_and_helix(), SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Wedge_then_localized_gauss_newton)),
+  check_concurrent_frames(tube_and_helix(),
+                          SIP::refinement_policy(
+                            SI::Selectable_refinement(SI::Refinement_method::Wedge_then_localized_gauss_newton)),
                           "wedge+local-gauss-newton");
 }
 
 BOOST_AUTO_TEST_CASE(gauss_newton)
 {
-  check_concurrent_frames(tube_and_helix(), SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Gauss_newton)), "gauss-newton");
+  check_concurrent_frames(tube_and_helix(),
+                          SIP::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::Gauss_newton)),
+                          "gauss-newton");
 }
 
 // Cursors in several threads on one interpolation give the frames of one thread: jumps,

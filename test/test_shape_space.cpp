@@ -871,7 +871,8 @@ BOOST_AUTO_TEST_CASE(progress_of_the_precomputation)
 {
   const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 24, 1);
   const Path_interpolation refined(poses);
-  const Path_interpolation unrefined(poses, SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
+  const Path_interpolation unrefined(
+    poses, SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
   for(const Path_interpolation* interpolation : {&refined, &unrefined})
     for(const SI::Weight_path& weights : {SI::Weight_path::two_poses(), SI::Weight_path::two_poses(-0.25, 1.25),
                                           SI::Weight_path::two_poses(0.2, 0.7)})
@@ -930,7 +931,8 @@ BOOST_AUTO_TEST_CASE(unrefined_frame)
 {
   const std::vector<test_helpers::Mesh> poses = test_helpers::tube_and_helix<test_helpers::Mesh>(8, 30, 1);
   const Path_interpolation refined(poses);
-  const Path_interpolation unrefined(poses, SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
+  const Path_interpolation unrefined(
+    poses, SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
   for(double t : {0.3, 1.4})
     BOOST_TEST((refined.unrefined_frame({1 - t, t}) - unrefined.interpolate({1 - t, t})).cwiseAbs().maxCoeff() == 0.);
   BOOST_CHECK_THROW(refined.unrefined_frame({0.5, 0.6}), SI::Invalid_input);
@@ -1180,7 +1182,8 @@ BOOST_AUTO_TEST_CASE(bad_input)
 // Without refinement a move gives the hierarchy's frame, rigidly fitted onto the last one.
 BOOST_AUTO_TEST_CASE(unrefined_moves_are_the_hierarchys_frames)
 {
-  const Path_interpolation interpolation(three_tubes(), SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
+  const Path_interpolation interpolation(
+    three_tubes(), SI::parameters::refinement_policy(SI::Selectable_refinement(SI::Refinement_method::None)));
   Cursor cursor(interpolation);
   cursor.move_to(around(0));
   for(int m = 1; m <= 3; ++m)

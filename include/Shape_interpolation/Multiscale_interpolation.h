@@ -477,7 +477,10 @@ private:
 
   typedef typename Pipeline::Units Units;
 
-  Checked_weights checked(const std::vector<double>& weights) const { return Checked_weights(weights, number_of_poses()); }
+  Checked_weights checked(const std::vector<double>& weights) const
+  {
+    return Checked_weights(weights, number_of_poses());
+  }
 
   const Checked_weights& of_these_poses(const Checked_weights& weights) const
   {

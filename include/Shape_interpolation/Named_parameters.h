@@ -20,13 +20,13 @@
 ///
 /// | parameter | value | read by |
 /// |-----------|-------|---------|
-/// | `patches_per_node` | `int`, at least 2 (default 6; 24 on refined meshes of 20,000 faces or more), or `std::optional<int>` (empty: the default) | `Multiscale_interpolation` |
-/// | `leaf_faces` | `int`, at least 0 (default 0; 192 on refined meshes of 20,000 faces or more), or `std::optional<int>` (empty: the default) | `Multiscale_interpolation` |
+/// | `patches_per_node` | `int` >= 2 or `std::optional<int>` (default 6; 24 on refined meshes of >= 20,000 faces) | `Multiscale_interpolation` |
+/// | `leaf_faces` | `int` >= 0 or `std::optional<int>` (default 0; 192 on refined meshes of >= 20,000 faces) | `Multiscale_interpolation` |
 /// | `random_seed` | `unsigned int` (default 0) | `Multiscale_interpolation` |
 /// | `vertex_point_map` | a vertex point map | `Multiscale_interpolation`, its `interpolate()` into a mesh, `interpolate()` |
-/// | `registration_policy` | the registration policy, configured (its type is chosen in `Interpolation_policies`) | `Multiscale_interpolation` |
+/// | `registration_policy` | the registration policy, configured (its type: `Interpolation_policies`) | `Multiscale_interpolation` |
 /// | `blending_policy` | the blending policy, configured | `Multiscale_interpolation` |
-/// | `refinement_policy` | the refinement policy, configured, e.g. `Selectable_refinement(Refinement_method::Wedge)` | `Multiscale_interpolation` |
+/// | `refinement_policy` | the refinement policy, configured: `Selectable_refinement(Refinement_method::Wedge)` | `Multiscale_interpolation` |
 /// | `edge_length_scale` | a property map from edges to positive factors | `Multiscale_interpolation::interpolate()` into a mesh |
 /// | `path_settings` | `Path_settings` (default `Path_settings()`) | `Interpolation_path` |
 /// | `path_samples` | `std::size_t`, at least 2 | `Interpolation_path` |

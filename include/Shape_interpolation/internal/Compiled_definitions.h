@@ -5,9 +5,9 @@
 #define SHAPE_INTERPOLATION_INTERNAL_COMPILED_DEFINITIONS_H
 
 // Where the non-template functions of the library are defined. Header-only (the default):
-// each header includes its `internal/*_impl.h` file and every function is `inline`. With
-// SHAPE_INTERPOLATION_COMPILED_LIBRARY (set for the users of the CMake target
-// Shape_interpolation::Compiled), the headers only declare them, and the default pipeline
+// each header includes its `*_impl.h` file (in `impl/` or `internal/`) and every function
+// is `inline`. With SHAPE_INTERPOLATION_COMPILED_LIBRARY (set for the users of the CMake
+// target Shape_interpolation::Compiled), the headers only declare them, and the default pipeline
 // is an explicit instantiation declaration: the definitions are compiled once, in the
 // library (src/Shape_interpolation.cpp, which defines SHAPE_INTERPOLATION_BUILDING_LIBRARY).
 

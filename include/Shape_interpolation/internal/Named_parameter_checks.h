@@ -81,15 +81,19 @@ SHAPE_INTERPOLATION_NUMBER_CHECK(path_polish_solves, "int")
 SHAPE_INTERPOLATION_NUMBER_CHECK(independent_frames, "bool")
 SHAPE_INTERPOLATION_VALUE_CHECK(CGAL::internal_np::random_seed_t, random_seed, is_number_value<K>,
                                 "the value must be a number (unsigned int)")
-SHAPE_INTERPOLATION_VALUE_CHECK(registration_policy_t, registration_policy, std::is_class_v<typename Unwrapped_value<K>::type>,
+template <class K>
+constexpr bool is_object_value = std::is_class_v<typename Unwrapped_value<K>::type>;
+
+SHAPE_INTERPOLATION_VALUE_CHECK(registration_policy_t, registration_policy, is_object_value<K>,
                                 "the value must be a registration policy object, such as "
                                 "Shape_interpolation::Williams_bennamoun_registration(4, Registration_start::Identity)")
-SHAPE_INTERPOLATION_VALUE_CHECK(blending_policy_t, blending_policy, std::is_class_v<typename Unwrapped_value<K>::type>,
+SHAPE_INTERPOLATION_VALUE_CHECK(blending_policy_t, blending_policy, is_object_value<K>,
                                 "the value must be a blending policy object")
-SHAPE_INTERPOLATION_VALUE_CHECK(refinement_policy_t, refinement_policy, std::is_class_v<typename Unwrapped_value<K>::type>,
+SHAPE_INTERPOLATION_VALUE_CHECK(refinement_policy_t, refinement_policy, is_object_value<K>,
                                 "the value must be a refinement policy object, such as "
                                 "Shape_interpolation::Selectable_refinement(Refinement_method::Wedge); a name converts "
-                                "with Selectable_refinement(Shape_interpolation::refinement_method_from_name(\"wedge\"))")
+                                "with Selectable_refinement("
+                                "Shape_interpolation::refinement_method_from_name(\"wedge\"))")
 SHAPE_INTERPOLATION_VALUE_CHECK(path_settings_t, path_settings, (is_value_of<K, Path_settings>),
                                 "the value must be a Shape_interpolation::Path_settings")
 SHAPE_INTERPOLATION_VALUE_CHECK(progress_t, progress, (std::is_invocable_v<K, double>),

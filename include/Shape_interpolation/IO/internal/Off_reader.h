@@ -165,7 +165,8 @@ inline void read_off_face(Tokens& tokens, const Text_lines& lines, const std::st
   }
   const std::size_t n = tokens.count();
   if(n > 4)
-    throw Invalid_input(lines.where() + "a face is followed by a colour of at most 4 numbers, not " + std::to_string(n));
+    throw Invalid_input(lines.where() + "a face is followed by a colour of at most 4 numbers, not " +
+                        std::to_string(n));
   double unused = 0;
   while(tokens.next(token))
     if(!parse_real(token, unused))

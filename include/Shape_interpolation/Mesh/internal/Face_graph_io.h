@@ -187,8 +187,8 @@ void read_face_graph_poses(const PoseRange& poses, const NamedParameters& np, st
   const Mesh& first = *std::begin(poses);
   for(const Mesh& pose : poses)
   {
-    const auto vpm =
-      choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), CGAL::get_const_property_map(CGAL::vertex_point, pose));
+    const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                      CGAL::get_const_property_map(CGAL::vertex_point, pose));
     const std::string name = "pose " + std::to_string(p + 1);
     if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_point_t>::value)
       if(&pose != &first && vertices(pose).begin() != vertices(pose).end() &&
