@@ -566,6 +566,11 @@ private:
         if(!poses[p].row(i).allFinite())
           throw Invalid_input(name + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
     }
+    for(std::size_t f = 0; f < faces.size(); ++f)
+      for(int v : faces[f])
+        if(v < 0 || v >= poses[0].rows())
+          throw Invalid_input("face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + " of " +
+                              std::to_string(poses[0].rows()));
   }
 
   // The pipeline of poses read into `points` (one matrix per pose) with faces `faces`.
