@@ -25,7 +25,7 @@
 //                                    corrections use and the independent frames too
 //   precompute_ms                    the path's construction (S samples, default 41; K
 //                                    polish solves per sample, default the library's for the
-//                                    refinement: polish_solves)
+//                                    refinement: polish_solves; and polish_sweeps vertex sweeps)
 //   frame_ms                         median time of a frame at the midpoints between samples
 //   e_mean_between                   E averaged over those frames
 //   independent_frame_ms             median time of an independent default frame
@@ -115,6 +115,8 @@ void set_path_setting(SI::Path_settings& settings, const std::string& spec)
     {"polish_seed_fraction", [&](double v) { settings.polish_seed_fraction = v; }},
     {"polish_largest_seeds", [&](double v) { settings.polish_largest_seeds = static_cast<std::size_t>(v); }},
     {"polish_rings", [&](double v) { settings.polish_rings = static_cast<int>(v); }},
+    {"polish_sweeps", [&](double v) { settings.polish_sweeps = static_cast<int>(v); }},
+    {"polish_swept_vertices", [&](double v) { settings.polish_swept_vertices = static_cast<std::size_t>(v); }},
     {"transition_rate", [&](double v) { settings.transition_rate = v; }},
     {"hierarchy_energy_ratio", [&](double v) { settings.hierarchy_energy_ratio = v; }},
     {"smooth_rms_step_ratio", [&](double v) { settings.smooth_rms_step_ratio = v; }},
@@ -196,9 +198,11 @@ void run(const benchmark::Named_pair& pair, const benchmark::Hierarchy_settings&
   const SI::Point_matrix& a = interpolation.pose_points()[0];
   const double diagonal = (a.colwise().maxCoeff() - a.colwise().minCoeff()).norm();
   std::printf("{\"pair\": \"%s\", \"vertices\": %zu, \"frames\": %d, \"t0\": %g, \"t1\": %g, \"samples\": %zu, "
-              "\"refinement\": \"%s\", \"polish_solves\": %d, \"rms_step_ratio\": %.4f, \"max_step_ratio\": %.4f, ",
+              "\"refinement\": \"%s\", \"polish_solves\": %d, \"polish_sweeps\": %d, \"rms_step_ratio\": %.4f, "
+              "\"max_step_ratio\": %.4f, ",
               pair.name.c_str(), interpolation.number_of_vertices(), frames, t0, t1, sp.size(),
-              SI::refinement_method_name(o.refinement), path.polish_solves(), path_coherence.rms, path_coherence.largest);
+              SI::refinement_method_name(o.refinement), path.polish_solves(), path.settings().polish_sweeps,
+              path_coherence.rms, path_coherence.largest);
   if(t0 == 0 && t1 == 1)
     std::printf("\"end_error\": %.3e, ",
                 (std::max)((path_frames.front() - interpolation.pose_points()[0]).cwiseAbs().maxCoeff(),

@@ -27,6 +27,7 @@
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
 #include <Shape_interpolation/Refinement/internal/Rest_wedges.h>
+#include <Shape_interpolation/Refinement/internal/Vertex_sweep.h>
 #include <Shape_interpolation/Registration/Alternating_procrustes.h>
 #include <Shape_interpolation/Registration/Rigid_motion.h>
 #include <Shape_interpolation/Registration/Sequential_procrustes.h>

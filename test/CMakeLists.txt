@@ -18,7 +18,7 @@ else()
     patch_hierarchy leaf_construction node_correspondences                     # test_hierarchy.cpp
     rigid_motion                                                               # test_registration.cpp
     three_column_solve                                                         # test_solvers.cpp
-    gauss_newton_refinement localized_gauss_newton wedge_refinement            # test_refinement.cpp
+    gauss_newton_refinement localized_gauss_newton wedge_refinement vertex_sweep # test_refinement.cpp
     reproduction rigid_invariance identical_poses helix_fidelity small_meshes  # test_pipeline.cpp
     multiple_poses matrix_core determinism bad_input degenerate_geometry policies concept_archetypes
     parallel_execution genericity

@@ -20,6 +20,7 @@
 #include <Shape_interpolation/Refinement/Localized_gauss_newton.h>
 #include <Shape_interpolation/Refinement/Selectable_refinement.h>
 #include <Shape_interpolation/Refinement/Wedge_local_global.h>
+#include <Shape_interpolation/Refinement/internal/Vertex_sweep.h>
 #include <Shape_interpolation/Registration/Rigid_motion.h>
 #ifdef SHAPE_INTERPOLATION_HAS_CHOLMOD
 #include <Shape_interpolation/Solvers/internal/Supernodal_cholesky.h>
@@ -1526,6 +1527,79 @@ BOOST_AUTO_TEST_CASE(two_threads_share_one_state)
   BOOST_TEST((y1 == expected1));
   BOOST_TEST((y2 == expected2));
   BOOST_TEST(!(expected1 == x1));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// ---------------------------------------------------------------------------------------
+// Vertex sweeps (the last part of a path's polish)
+
+BOOST_AUTO_TEST_SUITE(vertex_sweep)
+
+using wedge_refinement::half;
+using wedge_refinement::torus_pair;
+using wedge_refinement::with_noise;
+
+// A sweep never raises E, lowers it from the hierarchy's frame, a noisy frame and the
+// linear blend, gives the same result for the same input, and leaves a pose's own frame
+// (E = 0 up to rounding) where it is, up to rounding.
+BOOST_AUTO_TEST_CASE(lowers_the_energy_and_keeps_exact_frames)
+{
+  const Interpolation interp = unrefined(torus_pair());
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const SI::internal::Vertex_sweep sweep(c);
+  const SI::Intrinsic_targets t = interp.targets(half);
+  const Point_matrix frame = interp.interpolate(half);
+  for(const Point_matrix& start : {frame, with_noise(frame, 0.01, 3), interp.linear_blend(half)})
+  {
+    Point_matrix x = start, y = start;
+    const double before = SI::intrinsic_energy(c, t, x);
+    sweep.sweep(t, x);
+    const double after = SI::intrinsic_energy(c, t, x);
+    BOOST_TEST(after < before);
+    sweep.sweep(t, y);
+    BOOST_TEST((x - y).cwiseAbs().maxCoeff() == 0.);
+    sweep.sweep(t, x);
+    BOOST_TEST(SI::intrinsic_energy(c, t, x) <= after);
+    BOOST_TEST_MESSAGE("torus t = 0.5: E " << before << " -> " << after << " -> " << SI::intrinsic_energy(c, t, x));
+  }
+  Point_matrix pose = interp.pose_points()[0];
+  sweep.sweep(interp.targets({1, 0}), pose);
+  BOOST_TEST((pose - interp.pose_points()[0]).cwiseAbs().maxCoeff() <= 1e-12 * diagonal_of(pose));
+}
+
+// Degenerate input stays finite and never raises E: an edge of zero length, a face of zero
+// area; a vertex in no face is not moved.
+BOOST_AUTO_TEST_CASE(degenerate_frames_and_lone_vertices)
+{
+  const Interpolation interp = unrefined(torus_pair());
+  const SI::Triangle_connectivity& c = interp.connectivity();
+  const SI::internal::Vertex_sweep sweep(c);
+  const SI::Intrinsic_targets t = interp.targets(half);
+  Point_matrix x = interp.interpolate(half);
+  const std::array<int, 3>& f = c.face(5);
+  x.row(f[1]) = x.row(f[0]);                            // a zero-length edge
+  x.row(c.face(40)[2]) = 0.5 * (x.row(c.face(40)[0]) + x.row(c.face(40)[1])); // a flat face
+  const double before = SI::intrinsic_energy(c, t, x);
+  sweep.sweep(t, x);
+  BOOST_TEST(x.allFinite());
+  BOOST_TEST(SI::intrinsic_energy(c, t, x) <= before);
+
+  std::vector<Point_matrix> poses(2);
+  std::vector<std::array<int, 3> > faces{{1, 2, 3}, {1, 3, 4}};
+  poses[0] = Point_matrix(5, 3);
+  poses[0] << 7, 7, 7, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
+  poses[1] = poses[0];
+  poses[1](4, 2) = 0.5;
+  const SI::Triangle_connectivity strip(5, faces);
+  const SI::Intrinsic_coordinates coordinates(strip, poses);
+  SI::Intrinsic_targets blended;
+  coordinates.blend(half, blended);
+  Point_matrix y = poses[0];
+  const SI::internal::Vertex_sweep strip_sweep(strip);
+  strip_sweep.sweep(blended, y);
+  BOOST_TEST((y.row(0) - poses[0].row(0)).norm() == 0.);
+  BOOST_TEST(SI::intrinsic_energy(strip, blended, y) < SI::intrinsic_energy(strip, blended, poses[0]));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

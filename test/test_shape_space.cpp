@@ -828,6 +828,8 @@ BOOST_AUTO_TEST_CASE(settings)
   refused([](SI::Path_settings& s) { s.polish_seed_fraction = 1.5; });
   refused([](SI::Path_settings& s) { s.polish_largest_seeds = 0; });
   refused([](SI::Path_settings& s) { s.polish_rings = -1; });
+  refused([](SI::Path_settings& s) { s.polish_sweeps = -1; });
+  refused([](SI::Path_settings& s) { s.polish_swept_vertices = 0; });
   refused([](SI::Path_settings& s) { s.transition_rate = 0; });
   refused([](SI::Path_settings& s) { s.transition_rate = std::numeric_limits<double>::infinity(); });
   refused([](SI::Path_settings& s) { s.hierarchy_energy_ratio = -1; });
@@ -1218,11 +1220,12 @@ BOOST_AUTO_TEST_CASE(users_policies_receive_the_calls)
   const int refinements = *continuing.refinements;
   SI::Interpolation_cursor<Interpolation_with<Continuing_refinement> > b(own);
   BOOST_TEST(*continuing.continuations == 1);
-  b.move_to(around(0)); // a jump: an independent frame, its start corrected for the moves
-  const int along_the_jump = *continuing.corrections;
-  BOOST_TEST(along_the_jump == SI::Interpolation_cursor<Interpolation_with<Continuing_refinement> >::jump_corrections);
+  b.move_to(around(0)); // a jump: an independent frame; the next move corrects its start
+  BOOST_TEST(*continuing.corrections == 0);
   BOOST_TEST(*continuing.refinements == refinements + 1);
+  const int along_the_jump = SI::Interpolation_cursor<Interpolation_with<Continuing_refinement> >::jump_corrections;
   b.move_to(around(1));
+  BOOST_TEST(*continuing.corrections == along_the_jump + 1);
   b.move_to(around(2));
   BOOST_TEST(*continuing.corrections == along_the_jump + 2);
   BOOST_TEST(*continuing.refinements == refinements + 1);

@@ -49,9 +49,11 @@ namespace Shape_interpolation {
 ///   `Multiscale_interpolation::interpolate()` of the weights, settled (`is_settled()`).
 ///   The moves after it continue from the start that frame's refinement ran from
 ///   (`Multiscale_interpolation::interpolate_with_start()`), corrected `jump_corrections`
-///   times by the policy, and release the difference to the independent frame as after
-///   `settle()`; with a policy that has no `correct()` they continue from the independent
-///   frame itself.
+///   times by the policy at the jump's weights, and release the difference to the
+///   independent frame as after `settle()`; with a policy that has no `correct()` they
+///   continue from the independent frame itself. The first move after the jump makes these
+///   corrections, so that a jump costs one independent frame and that move costs
+///   `jump_corrections` corrections more than the others.
 /// - **`settle()`** (what an application calls when the slider rests) gives the current
 ///   weights their independent frame, `Multiscale_interpolation::interpolate()`, rigidly
 ///   fitted onto the current frame: a settled frame has the energy of the independent frame
@@ -135,20 +137,14 @@ public:
   {
     const Checked_weights checked(weights, m_interpolation->number_of_poses());
     if(!has_frame() || distance(weights, m_at.weights) > m_jump_distance)
-    {
-      const Position before = m_at;
-      try
-      {
-        return jump(checked);
-      }
-      catch(...)
-      {
-        m_at = before;
-        throw;
-      }
-    }
+      return unchanged_on_throw([&]() -> const Point_matrix& { return jump(checked); });
     if(weights == m_at.weights)
       return m_at.frame;
+    if(m_at.deferred_corrections > 0)
+      return unchanged_on_throw([&]() -> const Point_matrix& {
+        make_deferred_corrections();
+        return continue_with(checked, m_at.x + predicted_change(weights));
+      });
     if(m_interpolation->refinement().is_enabled())
       return continue_with(checked, m_at.x + predicted_change(weights));
     Point_matrix x = m_interpolation->normalised_unrefined_frame(checked);
@@ -195,7 +191,24 @@ private:
     Point_matrix frame;
     std::deque<Step> steps;   // newest first
     bool settled = false;
+    int deferred_corrections = 0; // corrections of x a jump left to the next move
   };
+
+  // Calls `f` (which returns the new frame), leaving the cursor as it was when it throws.
+  template <class Function>
+  const Point_matrix& unchanged_on_throw(Function f)
+  {
+    const Position before = m_at;
+    try
+    {
+      return f();
+    }
+    catch(...)
+    {
+      m_at = before;
+      throw;
+    }
+  }
 
   static double distance(const std::vector<double>& a, const std::vector<double>& b)
   {
@@ -206,8 +219,8 @@ private:
   }
 
   // A jump: the independent frame, settled; the moves' frame is its refinement's start,
-  // corrected `jump_corrections` times when the policy has corrections of its own, else the
-  // frame itself (see the class description).
+  // to be corrected `jump_corrections` times by the next move when the policy has
+  // corrections of its own, else the frame itself (see the class description).
   const Point_matrix& jump(const Checked_weights& weights)
   {
     m_at = Position();
@@ -219,13 +232,22 @@ private:
       m_at.settled = true;
       return m_at.frame;
     }
-    Point_matrix x = std::move(start);
-    const Intrinsic_targets targets = m_interpolation->normalised_targets(weights);
-    for(int i = 0; i < jump_corrections; ++i)
-      m_continuation.correct(m_interpolation->connectivity(), targets, x);
-    advance(weights.values(), std::move(x));
+    advance(weights.values(), std::move(start));
     rest_at(std::move(frame));
+    m_at.deferred_corrections = jump_corrections;
     return m_at.frame;
+  }
+
+  // The corrections a jump left to the next move: the moves' frame corrected at the jump's
+  // weights, the settled correction taken from the corrected frame.
+  void make_deferred_corrections()
+  {
+    const Intrinsic_targets targets =
+      m_interpolation->normalised_targets(Checked_weights(m_at.weights, m_interpolation->number_of_poses()));
+    for(int i = 0; i < m_at.deferred_corrections; ++i)
+      m_continuation.correct(m_interpolation->connectivity(), targets, m_at.x);
+    m_at.correction = m_interpolation->in_normalised_units(m_at.frame) - m_at.x;
+    m_at.deferred_corrections = 0;
   }
 
   // Makes `x` (normalised) the settled frame at the current weights, its correction of the

@@ -20,6 +20,7 @@
 #include <Shape_interpolation/Refinement/Gauss_newton.h>
 #include <Shape_interpolation/Refinement/Localized_gauss_newton.h>
 #include <Shape_interpolation/Refinement/internal/Refinement_continuation.h>
+#include <Shape_interpolation/Refinement/internal/Vertex_sweep.h>
 #include <Shape_interpolation/Registration/Rigid_motion.h>
 #include <Shape_interpolation/Shape_space/Key_frame_path.h>
 #include <Shape_interpolation/Shape_space/internal/Evenly_spaced.h>
@@ -145,7 +146,7 @@ struct Path_timings
   double continuation_ms = 0; ///< the continuations from the anchors (predictor and wedge corrector)
   double anchors_ms = 0;      ///< independent frames at the ends of a path through no pose
   double hierarchy_ms = 0;    ///< the check of the hierarchy's frames against the continuation (and those frames)
-  double polish_ms = 0;       ///< the Levenberg-Marquardt polish near the largest residuals
+  double polish_ms = 0;       ///< the polish: Levenberg-Marquardt near the largest residuals, then vertex sweeps
   double total_ms = 0;        ///< the whole precomputation
 };
 
@@ -158,7 +159,7 @@ struct Path_settings
   /// `samples` by default.
   static constexpr std::size_t default_samples = 41;
   /// `polish_solves` by default for a policy that refines with Gauss-Newton solves.
-  static constexpr int default_polish_solves = 5;
+  static constexpr int default_polish_solves = 2;
   /// The most coordinates the samples of a path may hold: `samples` times 3 times the
   /// number of vertices is at most 2^26 (512 MiB of samples; the precomputation's work
   /// arrays add a few times that), checked before any sample is made.
@@ -202,6 +203,12 @@ struct Path_settings
   std::size_t polish_largest_seeds = 1000;
   /// Rings of face neighbours added to the polish's seed vertices (step 5); at least 0.
   int polish_rings = 3;
+  /// Vertex sweeps of every polished sample after its solves (step 5, only when the polish
+  /// runs: `polish_solves` above 0); at least 0.
+  int polish_sweeps = 1;
+  /// The most vertices a sweep of the polish moves (step 5; on large meshes its gain, like
+  /// the solves', stays where few residuals are large); at least 1.
+  std::size_t polish_swept_vertices = 4000;
   /// The largest displacement per step added by a switch between two continuations, as a
   /// fraction of the continuations' own step (step 3); positive and finite.
   double transition_rate = 0.2;
@@ -235,6 +242,8 @@ struct Path_settings
             polish_seed_fraction);
     internal::require_at_least("path polish largest seeds", static_cast<long long>(polish_largest_seeds), 1);
     internal::require_at_least("path polish rings", polish_rings, 0);
+    internal::require_at_least("path polish sweeps", polish_sweeps, 0);
+    internal::require_at_least("path polish swept vertices", static_cast<long long>(polish_swept_vertices), 1);
     require(transition_rate > 0 && std::isfinite(transition_rate), "path transition rate", "positive and finite",
             transition_rate);
     internal::require_finite_non_negative("path hierarchy energy ratio", hierarchy_energy_ratio);
@@ -325,7 +334,13 @@ private:
 ///    `Gauss_newton_refinement` on them, with a `Proximal_term` of weight `Path_settings::polish_weight`
 ///    towards the blended sample. Since every sample accepts or rejects its steps on its own,
 ///    the corrections are then smoothed over neighbouring samples (weights 1/4, 1/2, 1/4),
-///    so that a step taken by one sample only does not show as a jump.
+///    so that a step taken by one sample only does not show as a jump. Last, every sample gets
+///    `Path_settings::polish_sweeps` sweeps of nonlinear Gauss-Seidel on E over the quarter of its
+///    vertices whose residuals weigh most, at most `Path_settings::polish_swept_vertices` of them
+///    (one damped Gauss-Newton step per vertex, the others held, kept only where it lowers the
+///    residuals of that vertex), which remove the high-frequency part of the residuals that the
+///    continuation's corrections leave all over the mesh. These are not smoothed: a sweep's
+///    correction is the same for the same sample, and it is small.
 /// 6. **Placement.** Anchors keep their places (poses exactly; independent frames on the
 ///    linear blend of the poses). Every other sample is fitted rigidly onto its neighbour,
 ///    chained from the anchors, and between two anchors the rigid mismatch with which the
@@ -779,6 +794,23 @@ private:
     for(std::size_t i = 0; i < n; ++i)
       if(!pinned[i])
         m_samples[i] += smoothed(correction, i);
+    sweep_vertices(work, pinned);
+  }
+
+  // The polish's last part: `Path_settings::polish_sweeps` vertex sweeps of every sample but
+  // the pinned ones.
+  void sweep_vertices(const Work& work, const std::vector<char>& pinned)
+  {
+    if(m_settings.polish_sweeps == 0)
+      return;
+    const internal::Vertex_sweep sweep(m_interpolation->connectivity());
+    for_each_index(m_parameters.size(), [&](std::size_t i) {
+      if(pinned[i])
+        return;
+      throw_if_cancelled();
+      for(int s = 0; s < m_settings.polish_sweeps; ++s)
+        sweep.sweep(work.targets[i], m_samples[i], m_settings.polish_swept_vertices);
+    });
   }
 
   // Correction i smoothed over its neighbours with weights 1/4, 1/2, 1/4 (at either end of
